@@ -1,0 +1,76 @@
+//! Generates the MuJoCo bindings with bindgen and compiles the small C guard that turns
+//! MuJoCo's fatal errors into recoverable ones (see `csrc/mj_guard.c`).
+//!
+//! Headers and library come from `MUJOCO_INCLUDE_DIR` / `MUJOCO_LIB_DIR` when set, else
+//! from Debian's `libmujoco-dev` paths.
+
+use std::env;
+use std::path::{Path, PathBuf};
+
+const DEBIAN_INCLUDE: &str = "/usr/include";
+const DEBIAN_LIB: &str = "/usr/lib/x86_64-linux-gnu";
+
+fn fail(msg: &str) -> ! {
+    // cargo shows build-script stderr; one clear line, then stop.
+    eprintln!("error: {msg}");
+    println!("cargo:warning={msg}");
+    std::process::exit(1);
+}
+
+fn main() {
+    println!("cargo:rerun-if-env-changed=MUJOCO_INCLUDE_DIR");
+    println!("cargo:rerun-if-env-changed=MUJOCO_LIB_DIR");
+    println!("cargo:rerun-if-changed=csrc/mj_guard.c");
+    println!("cargo:rerun-if-changed=build.rs");
+
+    let include_dir = env::var("MUJOCO_INCLUDE_DIR").unwrap_or_else(|_| DEBIAN_INCLUDE.into());
+    let lib_dir = env::var("MUJOCO_LIB_DIR").unwrap_or_else(|_| DEBIAN_LIB.into());
+    let header = Path::new(&include_dir).join("mujoco/mujoco.h");
+    if !header.exists() {
+        fail(&format!(
+            "MuJoCo header not found at {}: install Debian's libmujoco-dev (apt-get install libmujoco-dev, or run scripts/setup.sh), or set MUJOCO_INCLUDE_DIR",
+            header.display()
+        ));
+    }
+    println!("cargo:rerun-if-changed={}", header.display());
+
+    let bindings = bindgen::Builder::default()
+        .header(header.to_string_lossy())
+        .clang_arg(format!("-I{include_dir}"))
+        .allowlist_function("mj_(version|loadXML|makeData|deleteData|deleteModel|resetData|step|forward|rnePostConstraint|defaultVFS|makeEmptyFileVFS|findFileVFS|deleteVFS|name2id)")
+        .allowlist_var("mjVERSION_HEADER")
+        .allowlist_type("mjModel|mjData|mjVFS|mjtWarning|mjtObj")
+        .layout_tests(false)
+        .derive_default(false)
+        .generate_comments(false)
+        .parse_callbacks(Box::new(bindgen::CargoCallbacks::new()))
+        .generate()
+        .unwrap_or_else(|e| {
+            fail(&format!(
+                "bindgen could not process {} ({e}); if libclang is missing install Debian's libclang-dev (or run scripts/setup.sh)",
+                header.display()
+            ))
+        });
+    let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
+    bindings
+        .write_to_file(out.join("mujoco_bindings.rs"))
+        .unwrap_or_else(|e| fail(&format!("cannot write the MuJoCo bindings: {e}")));
+
+    cc::Build::new()
+        .file("csrc/mj_guard.c")
+        .include(&include_dir)
+        .flag_if_supported("-std=c11")
+        .warnings(true)
+        .compile("abq_mj_guard");
+
+    let lib_ok = ["libmujoco.so", "libmujoco.so.2.2.2"]
+        .iter()
+        .any(|f| Path::new(&lib_dir).join(f).exists());
+    if !lib_ok {
+        fail(&format!(
+            "libmujoco.so not found in {lib_dir}: install Debian's libmujoco-dev, or set MUJOCO_LIB_DIR"
+        ));
+    }
+    println!("cargo:rustc-link-search=native={lib_dir}");
+    println!("cargo:rustc-link-lib=dylib=mujoco");
+}

@@ -1,0 +1,139 @@
+//! Gymnasium-shaped environments: the [`Env`] trait, the four v4/v1 tasks, the action
+//! discretiser and the registry that makes an env from its Gymnasium id and kwargs.
+
+pub mod discretise;
+pub mod mujoco_envs;
+pub mod pendulum;
+pub mod registry;
+pub mod replay;
+
+pub use discretise::Discretiser;
+pub use registry::{make, EnvInfo, ModelSource, ENV_IDS};
+
+use crate::mujoco::MjError;
+
+/// Static facts about an environment (Gymnasium's spaces, `dt` and the TimeLimit).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnvSpec {
+    /// Gymnasium id, e.g. `HalfCheetah-v4`.
+    pub id: &'static str,
+    /// Length of the observation vector.
+    pub obs_dim: usize,
+    /// Lower action bounds (float32 values widened to f64, as Gymnasium's Box holds them).
+    pub action_low: Vec<f64>,
+    /// Upper action bounds.
+    pub action_high: Vec<f64>,
+    /// Seconds of simulated time per env step.
+    pub dt: f64,
+    /// TimeLimit: `truncated` becomes true on this step count.
+    pub time_limit: usize,
+}
+
+impl EnvSpec {
+    /// Number of action dimensions.
+    pub fn action_dim(&self) -> usize {
+        self.action_low.len()
+    }
+}
+
+/// What `step` returns besides the observation and info (read through [`Env::obs`] and
+/// [`Env::info`], so that stepping allocates nothing).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepOutcome {
+    /// The reward of this step.
+    pub reward: f64,
+    /// The MDP ended (no bootstrap).
+    pub terminated: bool,
+    /// The time limit ended the episode (bootstrap from the next state).
+    pub truncated: bool,
+}
+
+/// A full simulator state to reset to, for replaying a recorded episode.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EnvState {
+    /// MuJoCo generalised positions and velocities (as after Gymnasium's `set_state`).
+    Mujoco { qpos: Vec<f64>, qvel: Vec<f64> },
+    /// Pendulum's `[theta, thetadot]`.
+    Pendulum { theta: f64, theta_dot: f64 },
+}
+
+/// Errors of environment construction and stepping.
+#[derive(Debug, thiserror::Error)]
+pub enum EnvError {
+    /// The id is not in the registry.
+    #[error("unknown environment '{id}'; known: {}", ENV_IDS.join(", "))]
+    UnknownEnv { id: String },
+    /// A constructor kwarg is unknown or has the wrong type or value.
+    #[error("bad kwargs for {id}: {message}")]
+    BadKwargs { id: String, message: String },
+    /// The action has the wrong length or a non-finite value.
+    #[error("{id}: action must have {expected} finite values, got {found}")]
+    BadAction {
+        id: &'static str,
+        expected: usize,
+        found: String,
+    },
+    /// The reset state does not fit the model.
+    #[error("{id}: cannot reset to the given state: {message}")]
+    BadState { id: &'static str, message: String },
+    /// A model file could not be read.
+    #[error("cannot read model {path}: {message}")]
+    ModelFile { path: String, message: String },
+    /// MuJoCo reported an error or an unstable simulation.
+    #[error("{id}: {source}")]
+    Physics { id: &'static str, source: MjError },
+    /// step() before reset().
+    #[error("{id}: step() called before reset()")]
+    NotReset { id: &'static str },
+    /// The simulation produced a non-finite state or reward.
+    #[error("{id}: non-finite {what} at step {step}")]
+    NonFinite {
+        id: &'static str,
+        what: &'static str,
+        step: usize,
+    },
+    /// Any other environment failure (e.g. the Box2D backend).
+    #[error("{id}: {message}")]
+    Other { id: &'static str, message: String },
+}
+
+/// A Gymnasium environment with its TimeLimit wrapper.
+///
+/// `reset(Some(seed))` seeds the env's own RNG (ChaCha8) like Gymnasium's
+/// `reset(seed=...)`; `reset(None)` continues the stream. Observations are f64 (the
+/// MuJoCo envs' float64; float32 envs widen their values).
+pub trait Env: Send {
+    /// Spaces, dt and time limit.
+    fn spec(&self) -> &EnvSpec;
+    /// Starts an episode and returns the first observation.
+    fn reset(&mut self, seed: Option<u64>) -> Result<&[f64], EnvError>;
+    /// Applies one action; the new observation is in [`Env::obs`].
+    fn step(&mut self, action: &[f64]) -> Result<StepOutcome, EnvError>;
+    /// The current observation.
+    fn obs(&self) -> &[f64];
+    /// Gymnasium's float info terms of the last step (empty after reset).
+    fn info(&self) -> &[(&'static str, f64)];
+    /// Steps since the last reset (what TimeLimit counts).
+    fn elapsed_steps(&self) -> usize;
+    /// Starts an episode from an explicit state (replay); returns the first observation.
+    fn reset_to(&mut self, state: &EnvState) -> Result<&[f64], EnvError>;
+    /// The current simulator state.
+    fn state(&self) -> EnvState;
+}
+
+/// Checks the length and finiteness of an action.
+pub(crate) fn check_action(spec: &EnvSpec, action: &[f64]) -> Result<(), EnvError> {
+    if action.len() != spec.action_dim() || action.iter().any(|a| !a.is_finite()) {
+        let found = if action.len() != spec.action_dim() {
+            format!("{} values", action.len())
+        } else {
+            format!("{action:?}")
+        };
+        return Err(EnvError::BadAction {
+            id: spec.id,
+            expected: spec.action_dim(),
+            found,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,353 @@
+//! Conformance: replays a trace recorded from Gymnasium as one episode and compares every
+//! recorded field, step by step.
+//!
+//! A trace holds the state after reset (`init`), then per step the action and what
+//! Gymnasium returned. Replay resets to `init` (one `mj_forward`), then only steps, so a
+//! conformant env reproduces qpos, qvel and obs bit for bit.
+
+use super::{make, EnvState, ModelSource};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Why a trace could not be replayed at all (exit code 2), as opposed to not conforming.
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {message}")]
+pub struct TraceError {
+    /// The trace file.
+    pub file: String,
+    /// What is wrong with it.
+    pub message: String,
+}
+
+/// Comparison tolerances, relative to `max(1, |expected|)`.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Tolerance {
+    /// For simulator state and observations (default 0: bit for bit).
+    pub state: f64,
+    /// For rewards and info terms (default 1e-12: float64 round-off).
+    pub reward: f64,
+}
+
+impl Default for Tolerance {
+    fn default() -> Self {
+        Tolerance {
+            state: 0.0,
+            reward: 1e-12,
+        }
+    }
+}
+
+impl Tolerance {
+    /// Loosens both tolerances to at least `t`.
+    pub fn loosened(t: f64) -> Tolerance {
+        let d = Tolerance::default();
+        Tolerance {
+            state: d.state.max(t),
+            reward: d.reward.max(t),
+        }
+    }
+}
+
+/// Worst deviation of one field over a trace.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct FieldStats {
+    /// Values compared.
+    pub count: usize,
+    /// Largest |ours - expected|.
+    pub max_abs: f64,
+    /// Largest |ours - expected| / max(|expected|, tiny).
+    pub max_rel: f64,
+    /// First step (0-based) where the field exceeds its tolerance.
+    pub first_violation: Option<usize>,
+}
+
+/// The result of replaying one trace.
+#[derive(Debug, Clone, Serialize)]
+pub struct TraceReport {
+    /// The trace file.
+    pub file: String,
+    /// The env id.
+    pub env: String,
+    /// Steps replayed.
+    pub steps: usize,
+    /// Per field: qpos, qvel, state, obs, reward, terminated, truncated, info.<name>, ...
+    pub fields: BTreeMap<String, FieldStats>,
+    /// First step where anything exceeded its tolerance.
+    pub first_violation: Option<usize>,
+    /// Replay stopped early because the env returned an error.
+    pub error: Option<String>,
+}
+
+impl TraceReport {
+    /// True when every field stayed within tolerance and the replay ran to the end.
+    pub fn conforms(&self) -> bool {
+        self.first_violation.is_none() && self.error.is_none()
+    }
+}
+
+/// Accumulates per-field deviations (shared by the MuJoCo, Pendulum and Box2D replays).
+pub struct Comparator {
+    report: TraceReport,
+}
+
+impl Comparator {
+    /// Starts a report for `file`, an episode of `env`.
+    pub fn new(file: &str, env: &str) -> Comparator {
+        Comparator {
+            report: TraceReport {
+                file: file.into(),
+                env: env.into(),
+                steps: 0,
+                fields: BTreeMap::new(),
+                first_violation: None,
+                error: None,
+            },
+        }
+    }
+
+    /// Compares values of `field` at `step` with tolerance `tol` (relative to max(1, |expected|)).
+    pub fn values(&mut self, field: &str, step: usize, ours: &[f64], expected: &[f64], tol: f64) {
+        let stats = self.report.fields.entry(field.to_string()).or_default();
+        let mut violated = ours.len() != expected.len();
+        for (a, b) in ours.iter().zip(expected) {
+            stats.count += 1;
+            let same = a == b || (a.is_nan() && b.is_nan());
+            let abs = if same { 0.0 } else { (a - b).abs() };
+            let abs = if abs.is_nan() { f64::INFINITY } else { abs };
+            stats.max_abs = stats.max_abs.max(abs);
+            stats.max_rel = stats.max_rel.max(if abs == 0.0 {
+                0.0
+            } else {
+                abs / b.abs().max(f64::MIN_POSITIVE)
+            });
+            if abs > tol * b.abs().max(1.0) {
+                violated = true;
+            }
+        }
+        if violated {
+            stats.first_violation.get_or_insert(step);
+            self.report.first_violation.get_or_insert(step);
+        }
+    }
+
+    /// Compares a flag (exact).
+    pub fn flag(&mut self, field: &str, step: usize, ours: bool, expected: bool) {
+        self.values(
+            field,
+            step,
+            &[f64::from(u8::from(ours))],
+            &[f64::from(u8::from(expected))],
+            0.0,
+        );
+    }
+
+    /// Records that the replay stopped at `step` with an env error.
+    pub fn fail(&mut self, step: usize, message: String) {
+        self.report.error = Some(format!("step {step}: {message}"));
+        self.report.first_violation.get_or_insert(step);
+    }
+
+    /// Sets the number of steps replayed and returns the report.
+    pub fn finish(mut self, steps: usize) -> TraceReport {
+        self.report.steps = steps;
+        self.report
+    }
+}
+
+#[derive(Deserialize)]
+struct Init {
+    qpos: Option<Vec<f64>>,
+    qvel: Option<Vec<f64>>,
+    state: Option<Vec<f64>>,
+}
+
+#[derive(Deserialize)]
+struct TraceStep {
+    action: Vec<f64>,
+    qpos: Option<Vec<f64>>,
+    qvel: Option<Vec<f64>>,
+    state: Option<Vec<f64>>,
+    obs: Vec<f64>,
+    reward: f64,
+    terminated: bool,
+    truncated: bool,
+    #[serde(default)]
+    info: BTreeMap<String, f64>,
+}
+
+#[derive(Deserialize)]
+struct Trace {
+    env: String,
+    #[serde(default)]
+    env_kwargs: Option<serde_json::Value>,
+    init: Init,
+    init_obs: Vec<f64>,
+    steps: Vec<TraceStep>,
+}
+
+/// Reads and replays the trace at `path`.
+pub fn replay_file(
+    path: &Path,
+    models: &ModelSource,
+    tol: Tolerance,
+) -> Result<TraceReport, TraceError> {
+    let file = path.display().to_string();
+    let err = |message: String| TraceError {
+        file: file.clone(),
+        message,
+    };
+    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    let value: serde_json::Value =
+        serde_json::from_slice(&bytes).map_err(|e| err(format!("not valid JSON: {e}")))?;
+    let env_id = value
+        .get("env")
+        .and_then(|v| v.as_str())
+        .ok_or_else(|| err("missing string field 'env'".into()))?
+        .to_string();
+    if env_id.starts_with("BipedalWalker") {
+        return replay_bipedal(&file, value, tol);
+    }
+    let trace: Trace =
+        serde_json::from_value(value).map_err(|e| err(format!("not a {env_id} trace: {e}")))?;
+    replay(&file, &trace, models, tol)
+}
+
+#[cfg(feature = "box2d")]
+fn replay_bipedal(
+    file: &str,
+    value: serde_json::Value,
+    tol: Tolerance,
+) -> Result<TraceReport, TraceError> {
+    super::bipedal::replay_trace(file, value, tol)
+}
+
+#[cfg(not(feature = "box2d"))]
+fn replay_bipedal(
+    file: &str,
+    _value: serde_json::Value,
+    _tol: Tolerance,
+) -> Result<TraceReport, TraceError> {
+    Err(TraceError {
+        file: file.into(),
+        message: "BipedalWalker needs abq-bench built with the 'box2d' feature".into(),
+    })
+}
+
+fn replay(
+    file: &str,
+    trace: &Trace,
+    models: &ModelSource,
+    tol: Tolerance,
+) -> Result<TraceReport, TraceError> {
+    let err = |message: String| TraceError {
+        file: file.into(),
+        message,
+    };
+    let kwargs = trace.env_kwargs.clone().unwrap_or(serde_json::Value::Null);
+    let kwargs = if kwargs.as_object().is_some_and(|o| o.is_empty()) {
+        serde_json::Value::Null
+    } else {
+        kwargs
+    };
+    let mut env = make(&trace.env, &kwargs, models).map_err(|e| err(e.to_string()))?;
+    let spec = env.spec().clone();
+    let init = match (&trace.init.qpos, &trace.init.qvel, &trace.init.state) {
+        (Some(qpos), Some(qvel), _) => EnvState::Mujoco {
+            qpos: qpos.clone(),
+            qvel: qvel.clone(),
+        },
+        (_, _, Some(s)) if s.len() == 2 => EnvState::Pendulum {
+            theta: s[0],
+            theta_dot: s[1],
+        },
+        _ => {
+            return Err(err(
+                "'init' needs {qpos, qvel} or {state: [theta, thetadot]}".into(),
+            ))
+        }
+    };
+    if trace.init_obs.len() != spec.obs_dim {
+        return Err(err(format!(
+            "init_obs has {} values, {} has obs_dim {}",
+            trace.init_obs.len(),
+            spec.id,
+            spec.obs_dim
+        )));
+    }
+    for (i, s) in trace.steps.iter().enumerate() {
+        if s.action.len() != spec.action_dim() {
+            return Err(err(format!(
+                "step {i}: action has {} values, {} takes {}",
+                s.action.len(),
+                spec.id,
+                spec.action_dim()
+            )));
+        }
+        if s.obs.len() != spec.obs_dim {
+            return Err(err(format!(
+                "step {i}: obs has {} values, {} has obs_dim {}",
+                s.obs.len(),
+                spec.id,
+                spec.obs_dim
+            )));
+        }
+    }
+    let mut cmp = Comparator::new(file, &trace.env);
+    match env.reset_to(&init) {
+        Ok(obs) => cmp.values("obs", 0, obs, &trace.init_obs, tol.state),
+        Err(e) => return Err(err(e.to_string())),
+    }
+    let mut done = 0;
+    for (i, s) in trace.steps.iter().enumerate() {
+        let out = match env.step(&s.action) {
+            Ok(o) => o,
+            Err(e) => {
+                cmp.fail(i, e.to_string());
+                break;
+            }
+        };
+        done = i + 1;
+        match env.state() {
+            EnvState::Mujoco { qpos, qvel } => {
+                cmp.values(
+                    "qpos",
+                    i,
+                    &qpos,
+                    s.qpos.as_deref().unwrap_or(&[]),
+                    tol.state,
+                );
+                cmp.values(
+                    "qvel",
+                    i,
+                    &qvel,
+                    s.qvel.as_deref().unwrap_or(&[]),
+                    tol.state,
+                );
+            }
+            EnvState::Pendulum { theta, theta_dot } => {
+                cmp.values(
+                    "state",
+                    i,
+                    &[theta, theta_dot],
+                    s.state.as_deref().unwrap_or(&[]),
+                    tol.state,
+                );
+            }
+        }
+        cmp.values("obs", i, env.obs(), &s.obs, tol.state);
+        cmp.values("reward", i, &[out.reward], &[s.reward], tol.reward);
+        cmp.flag("terminated", i, out.terminated, s.terminated);
+        cmp.flag("truncated", i, out.truncated, s.truncated);
+        let info = env.info();
+        for (name, expected) in &s.info {
+            match info.iter().find(|(n, _)| n == name) {
+                Some((_, v)) => {
+                    cmp.values(&format!("info.{name}"), i, &[*v], &[*expected], tol.reward)
+                }
+                None => cmp.values(&format!("info.{name}"), i, &[], &[*expected], tol.reward),
+            }
+        }
+    }
+    Ok(cmp.finish(done))
+}
