@@ -1,0 +1,346 @@
+//! The result files of a sweep, the one schema the runner writes and `report`/`check` read.
+//!
+//! Layout: `DIR/<env>/<algo>/seed-<k>/` holding `config.yaml` (the resolved job config),
+//! `train.csv`, `test.csv`, and `summary.json` (written last: a job is done exactly when
+//! its summary exists) or `failure.json` (the job failed; a re-run retries it).
+//! Every file is written atomically (temp file in the same folder, then rename).
+
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Errors reading or writing result files; each names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum ResultsError {
+    /// An I/O error on a file.
+    #[error("{path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    /// A file exists but does not parse.
+    #[error("{path}: corrupt result file: {message}")]
+    Corrupt { path: String, message: String },
+    /// A results folder has no jobs at all.
+    #[error("{path}: no job folders (<env>/<algo>/seed-<k>) found; is this a results folder?")]
+    Empty { path: String },
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ResultsError + '_ {
+    move |source| ResultsError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// One training episode (a row of `train.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainRow {
+    /// Episode index, from 0.
+    pub episode: usize,
+    /// Env steps taken so far, this episode included.
+    pub env_steps: u64,
+    /// Undiscounted return of the episode.
+    #[serde(rename = "return")]
+    pub ret: f64,
+    /// Steps in the episode.
+    pub length: usize,
+    /// Exploration value at the end of the episode (epsilon or noise sigma).
+    pub exploration: f64,
+    /// Mean training loss over the episode's updates (empty before learning starts).
+    pub loss: Option<f64>,
+    /// Wall-clock seconds since the job started.
+    pub wall_seconds: f64,
+}
+
+/// One greedy test episode (a row of `test.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TestRow {
+    /// Test episode index, from 0.
+    pub episode: usize,
+    /// Undiscounted return.
+    #[serde(rename = "return")]
+    pub ret: f64,
+    /// Steps in the episode.
+    pub length: usize,
+}
+
+/// A finished job (`summary.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Summary {
+    /// Gymnasium env id.
+    pub env: String,
+    /// Algorithm name as the experiment file names it (e.g. `abq`).
+    pub algo: String,
+    /// The job's seed.
+    pub seed: u64,
+    /// Training episodes run.
+    pub train_episodes: usize,
+    /// Training env steps.
+    pub env_steps: u64,
+    /// Return of every greedy test episode.
+    pub test_returns: Vec<f64>,
+    /// Mean of `test_returns`.
+    pub test_mean: f64,
+    /// Population standard deviation of `test_returns`.
+    pub test_std: f64,
+    /// Wall-clock seconds of the whole job.
+    pub wall_seconds: f64,
+    /// abq-bench version that made it.
+    pub abq_bench_version: String,
+    /// MuJoCo library version used ("2.2.2").
+    pub mujoco_version: String,
+    /// Hash of the resolved job config (hex); a re-run with another config is refused.
+    pub config_hash: String,
+}
+
+/// A failed job (`failure.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Failure {
+    /// Gymnasium env id.
+    pub env: String,
+    /// Algorithm name.
+    pub algo: String,
+    /// The job's seed.
+    pub seed: u64,
+    /// Why it failed (MuJoCo error, NaN in the network, ...).
+    pub error: String,
+    /// Training episode during which it failed, if it got that far.
+    pub episode: Option<usize>,
+    /// Hash of the resolved job config.
+    pub config_hash: String,
+}
+
+/// Mean and population standard deviation.
+pub fn mean_std(x: &[f64]) -> (f64, f64) {
+    if x.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n;
+    (mean, var.sqrt())
+}
+
+/// Writes `bytes` to `path` atomically: a temp file in the same folder, fsync, rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ResultsError> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let mut f = std::fs::File::create(&tmp).map_err(io_err(&tmp))?;
+    f.write_all(bytes).map_err(io_err(&tmp))?;
+    f.sync_all().map_err(io_err(&tmp))?;
+    drop(f);
+    std::fs::rename(&tmp, path).map_err(io_err(path))
+}
+
+/// Serialises rows as CSV with a header.
+pub fn to_csv<T: Serialize>(rows: &[T]) -> Vec<u8> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        // Serialising plain structs of numbers into memory cannot fail.
+        w.serialize(r).expect("CSV serialisation of a result row");
+    }
+    w.into_inner().expect("CSV writer into memory")
+}
+
+/// Reads a CSV file of rows.
+pub fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<Vec<T>, ResultsError> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| ResultsError::Corrupt {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    r.deserialize()
+        .enumerate()
+        .map(|(i, row)| {
+            row.map_err(|e| ResultsError::Corrupt {
+                path: path.display().to_string(),
+                message: format!("row {}: {e}", i + 1),
+            })
+        })
+        .collect()
+}
+
+/// Reads a JSON file into `T`.
+pub fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, ResultsError> {
+    let bytes = std::fs::read(path).map_err(io_err(path))?;
+    serde_json::from_slice(&bytes).map_err(|e| ResultsError::Corrupt {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// The folder of one job.
+pub fn job_dir(root: &Path, env: &str, algo: &str, seed: u64) -> PathBuf {
+    root.join(env).join(algo).join(format!("seed-{seed}"))
+}
+
+/// What a job folder holds.
+#[derive(Debug, Clone)]
+pub enum JobStatus {
+    /// `summary.json` exists.
+    Done(Summary),
+    /// `failure.json` exists and no summary.
+    Failed(Failure),
+    /// Neither: interrupted or never started.
+    Unfinished,
+}
+
+/// A job folder found under a results root.
+#[derive(Debug, Clone)]
+pub struct JobEntry {
+    /// Env id (first path level).
+    pub env: String,
+    /// Algorithm name (second level).
+    pub algo: String,
+    /// Seed (from `seed-<k>`).
+    pub seed: u64,
+    /// The folder.
+    pub dir: PathBuf,
+    /// Its state.
+    pub status: JobStatus,
+}
+
+impl JobEntry {
+    /// The training curve of this job.
+    pub fn train_rows(&self) -> Result<Vec<TrainRow>, ResultsError> {
+        read_csv(&self.dir.join("train.csv"))
+    }
+}
+
+/// Reads the state of one job folder.
+pub fn job_status(dir: &Path) -> Result<JobStatus, ResultsError> {
+    let summary = dir.join("summary.json");
+    if summary.exists() {
+        return Ok(JobStatus::Done(read_json(&summary)?));
+    }
+    let failure = dir.join("failure.json");
+    if failure.exists() {
+        return Ok(JobStatus::Failed(read_json(&failure)?));
+    }
+    Ok(JobStatus::Unfinished)
+}
+
+fn subdirs(dir: &Path) -> Result<Vec<PathBuf>, ResultsError> {
+    let mut v = Vec::new();
+    for e in std::fs::read_dir(dir).map_err(io_err(dir))? {
+        let p = e.map_err(io_err(dir))?.path();
+        if p.is_dir()
+            && !p
+                .file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with('.'))
+        {
+            v.push(p);
+        }
+    }
+    v.sort();
+    Ok(v)
+}
+
+/// Every job folder under `root`, sorted by env, algo, seed.
+pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
+    if !root.is_dir() {
+        return Err(ResultsError::Io {
+            path: root.display().to_string(),
+            source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such results folder"),
+        });
+    }
+    let mut jobs = Vec::new();
+    for env_dir in subdirs(root)? {
+        for algo_dir in subdirs(&env_dir)? {
+            for seed_dir in subdirs(&algo_dir)? {
+                let name = seed_dir
+                    .file_name()
+                    .map(|n| n.to_string_lossy().to_string())
+                    .unwrap_or_default();
+                let Some(seed) = name
+                    .strip_prefix("seed-")
+                    .and_then(|s| s.parse::<u64>().ok())
+                else {
+                    continue;
+                };
+                let status = job_status(&seed_dir)?;
+                let name_of = |p: &Path| {
+                    p.file_name()
+                        .map(|n| n.to_string_lossy().to_string())
+                        .unwrap_or_default()
+                };
+                jobs.push(JobEntry {
+                    env: name_of(&env_dir),
+                    algo: name_of(&algo_dir),
+                    seed,
+                    dir: seed_dir,
+                    status,
+                });
+            }
+        }
+    }
+    if jobs.is_empty() {
+        return Err(ResultsError::Empty {
+            path: root.display().to_string(),
+        });
+    }
+    jobs.sort_by(|a, b| (&a.env, &a.algo, a.seed).cmp(&(&b.env, &b.algo, b.seed)));
+    Ok(jobs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_round_trip_and_atomic_write() {
+        let dir = tempfile::tempdir().unwrap();
+        let rows = vec![
+            TrainRow {
+                episode: 0,
+                env_steps: 10,
+                ret: -1.5,
+                length: 10,
+                exploration: 1.0,
+                loss: None,
+                wall_seconds: 0.1,
+            },
+            TrainRow {
+                episode: 1,
+                env_steps: 20,
+                ret: 2.25,
+                length: 10,
+                exploration: 0.9,
+                loss: Some(0.5),
+                wall_seconds: 0.2,
+            },
+        ];
+        let p = dir.path().join("a/b/train.csv");
+        write_atomic(&p, &to_csv(&rows)).unwrap();
+        assert_eq!(read_csv::<TrainRow>(&p).unwrap(), rows);
+        let text = std::fs::read_to_string(&p).unwrap();
+        assert!(
+            text.starts_with("episode,env_steps,return,length,exploration,loss,wall_seconds\n"),
+            "{text}"
+        );
+        // No temp files are left behind.
+        assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn corrupt_summary_names_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let job = job_dir(dir.path(), "Pendulum-v1", "abq", 0);
+        std::fs::create_dir_all(&job).unwrap();
+        std::fs::write(job.join("summary.json"), b"{\"env\": ").unwrap();
+        let e = scan(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("summary.json") && e.contains("corrupt"), "{e}");
+    }
+
+    #[test]
+    fn mean_and_std() {
+        assert_eq!(mean_std(&[1.0, 3.0]), (2.0, 1.0));
+    }
+}
