@@ -1,6 +1,7 @@
 //! Gymnasium-shaped environments: the [`Env`] trait, the four v4/v1 tasks, the action
 //! discretiser and the registry that makes an env from its Gymnasium id and kwargs.
 
+pub mod bench;
 pub mod discretise;
 pub mod mujoco_envs;
 pub mod pendulum;

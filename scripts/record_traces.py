@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Record conformance traces from Gymnasium 0.29.1 in abq-bench's trace schema.
+
+Developer tooling only (never used by the Rust binary). Set up with:
+    pip install gymnasium==0.29.1 "numpy<2" "imageio>=2.14.1" mujoco==2.3.3
+(for HalfCheetah, Ant and Humanoid MuJoCo 2.3.3 steps bit-identically to Debian's 2.2.2.)
+
+Examples:
+    scripts/record_traces.py --env Ant-v4 --seed 7 --policy uniform --out /tmp/traces
+    scripts/record_traces.py --env Humanoid-v4 --seed 3 --policy grid25 \
+        --kwargs '{"terminate_when_unhealthy": false}' --max-steps 300 --tag alive
+
+Schema: tests/data/conformance/README.md. The random policy uses
+numpy.random.default_rng(seed), independent of the env's RNG (seeded by reset(seed)).
+Actions are computed in float64, rounded to float32 and passed as float64 arrays.
+"""
+import argparse
+import json
+import os
+
+import gymnasium as gym
+import numpy as np
+
+MUJOCO_XML = {"HalfCheetah-v4": "half_cheetah.xml", "Ant-v4": "ant.xml", "Humanoid-v4": "humanoid.xml"}
+
+
+def floats(a):
+    return [float(x) for x in np.asarray(a, dtype=np.float64).ravel()]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--env", required=True, choices=sorted(list(MUJOCO_XML) + ["Pendulum-v1"]))
+    ap.add_argument("--seed", type=int, required=True)
+    ap.add_argument("--policy", choices=["grid25", "uniform"], default="uniform")
+    ap.add_argument("--kwargs", default="{}", help="Gymnasium constructor kwargs as JSON")
+    ap.add_argument("--max-steps", type=int, default=None)
+    ap.add_argument("--tag", default=None, help="suffix of the file name")
+    ap.add_argument("--out", default=".")
+    args = ap.parse_args()
+
+    kwargs = json.loads(args.kwargs)
+    env = gym.make(args.env, **kwargs)
+    u = env.unwrapped
+    is_mujoco = args.env in MUJOCO_XML
+    if is_mujoco:
+        import mujoco
+        low, high = (u.model.actuator_ctrlrange[:, 0].copy(), u.model.actuator_ctrlrange[:, 1].copy())
+    else:
+        low, high = np.array([-2.0]), np.array([2.0])
+    time_limit = env.spec.max_episode_steps
+    max_steps = args.max_steps or time_limit
+
+    obs, _ = env.reset(seed=args.seed)
+    rng = np.random.default_rng(args.seed)
+    if is_mujoco:
+        init = {"qpos": floats(u.data.qpos), "qvel": floats(u.data.qvel)}
+    else:
+        init = {"state": floats(u.state)}
+    trace = {
+        "env": args.env,
+        "gymnasium": gym.__version__,
+        "mujoco": mujoco.__version__ if is_mujoco else None,
+        "seed": args.seed,
+        "policy": args.policy,
+        "env_kwargs": kwargs,
+        "dt": float(u.dt),
+        "frame_skip": int(u.frame_skip) if is_mujoco else None,
+        "max_steps": max_steps,
+        "time_limit": time_limit,
+        "action_low": floats(env.action_space.low),
+        "action_high": floats(env.action_space.high),
+    }
+    if is_mujoco:
+        trace.update({"xml": MUJOCO_XML[args.env], "nq": int(u.model.nq), "nv": int(u.model.nv), "nu": int(u.model.nu)})
+    trace.update({"obs_dim": int(np.asarray(obs).size), "init": init, "init_obs": floats(obs)})
+
+    steps = []
+    for _ in range(max_steps):
+        if args.policy == "grid25":
+            j = rng.integers(0, 25, size=low.shape)
+            a = low + j * (high - low) / 24
+        else:
+            a = rng.uniform(low, high)
+        a = np.asarray(a, dtype=np.float32).astype(np.float64)
+        obs, reward, terminated, truncated, info = env.step(a)
+        step = {"action": floats(a)}
+        if is_mujoco:
+            step.update({"qpos": floats(u.data.qpos), "qvel": floats(u.data.qvel)})
+        else:
+            step["state"] = floats(u.state)
+        step.update({
+            "obs": floats(obs),
+            "reward": float(reward),
+            "terminated": bool(terminated),
+            "truncated": bool(truncated),
+            "info": {k: float(v) for k, v in info.items() if np.isscalar(v) and isinstance(v, (float, np.floating))},
+        })
+        steps.append(step)
+        if terminated or truncated:
+            break
+    trace["steps"] = steps
+    trace["n_steps"] = len(steps)
+
+    name = f"{args.env}_seed{args.seed}_{args.policy}" + (f"_{args.tag}" if args.tag else "") + ".json"
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, name)
+    with open(path, "w") as f:
+        json.dump(trace, f)
+    print(f"{path}: {len(steps)} steps, terminated={steps[-1]['terminated']}, truncated={steps[-1]['truncated']}")
+
+
+if __name__ == "__main__":
+    main()

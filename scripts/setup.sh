@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the system packages abq-bench needs on Debian (idempotent).
+#   libmujoco-dev   MuJoCo 2.2.2 headers and library (the physics)
+#   libclang-dev    libclang for bindgen in build.rs
+#   pkg-config, build-essential, cmake   C/C++ toolchain (Box2D is built with cmake)
+#   libopenblas-dev single-threaded SGEMM for the networks
+# Uses sudo only when not root. Set ABQ_SKIP_APT=1 to skip (packages already present).
+set -euo pipefail
+
+PACKAGES=(libmujoco-dev libclang-dev pkg-config build-essential cmake libopenblas-dev)
+
+if [ "${ABQ_SKIP_APT:-0}" = "1" ]; then
+  exit 0
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "setup.sh: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    SUDO="sudo"
+  fi
+  echo "setup.sh: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+if ! command -v cargo >/dev/null; then
+  echo "setup.sh: cargo not found; install Rust (rustup) first" >&2
+  exit 1
+fi
+echo "setup.sh: system packages ready (MuJoCo $(dpkg-query -W -f='${Version}' libmujoco-dev))"

@@ -1,0 +1,139 @@
+//! `abq-bench bench env`: env steps per second next to raw physics in the same process.
+//!
+//! Both loops replay the same pre-drawn random actions and the same episode boundaries,
+//! so the ratio isolates what the env wrapper adds (obs, reward, info, checks, and
+//! Gymnasium's `mj_rnePostConstraint`) over `mj_step` x frame_skip. Repetitions alternate
+//! env and raw runs and keep the fastest of each, which is robust on a noisy machine.
+
+use super::{make, Env, EnvError, ModelSource};
+use crate::mujoco::Data;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::time::Instant;
+
+/// Throughput of one env.
+#[derive(Debug, Clone, Serialize)]
+pub struct EnvBench {
+    /// Env id.
+    pub env: String,
+    /// Env steps per repetition.
+    pub steps: usize,
+    /// Episodes (resets) per repetition.
+    pub episodes: usize,
+    /// Env steps per second through the `Env` trait (resets included), best repetition.
+    pub env_steps_per_s: f64,
+    /// The same transitions as raw physics only (`mj_step` x frame_skip), best repetition.
+    pub raw_steps_per_s: Option<f64>,
+    /// Raw physics plus Gymnasium's `mj_rnePostConstraint` per step.
+    pub raw_rne_steps_per_s: Option<f64>,
+    /// env time / raw time - 1 (the wrapper's cost over `mj_step`).
+    pub overhead_vs_mj_step: Option<f64>,
+    /// env time / (raw + rnePostConstraint) time - 1.
+    pub overhead_vs_mj_step_rne: Option<f64>,
+    /// What "raw" means for this env.
+    pub raw_kind: String,
+}
+
+fn env_run(env: &mut dyn Env, actions: &[f64], steps: usize, seed: u64) -> Result<(f64, Vec<usize>), EnvError> {
+    let dim = env.spec().action_dim();
+    let mut ends = Vec::new();
+    let t = Instant::now();
+    env.reset(Some(seed))?;
+    for i in 0..steps {
+        let a = &actions[(i % 4096) * dim..(i % 4096 + 1) * dim];
+        let out = env.step(a)?;
+        if out.terminated || out.truncated {
+            ends.push(i + 1);
+            env.reset(None)?;
+        }
+    }
+    Ok((t.elapsed().as_secs_f64(), ends))
+}
+
+fn raw_run(data: &mut Data, init: &[(Vec<f64>, Vec<f64>)], actions: &[f64], steps: usize, ends: &[usize], frame_skip: usize, rne: bool) -> Result<f64, EnvError> {
+    let phys = |source| EnvError::Physics { id: "raw", source };
+    let dim = data.model().nu();
+    let mut episode = 0;
+    let mut next_end = ends.first().copied().unwrap_or(usize::MAX);
+    let t = Instant::now();
+    let reset = |data: &mut Data, k: usize| -> Result<(), EnvError> {
+        data.reset().map_err(phys)?;
+        let (qpos, qvel) = &init[k % init.len()];
+        data.qpos_mut().copy_from_slice(qpos);
+        data.qvel_mut().copy_from_slice(qvel);
+        data.forward().map_err(phys)
+    };
+    reset(data, 0)?;
+    for i in 0..steps {
+        data.ctrl_mut().copy_from_slice(&actions[(i % 4096) * dim..(i % 4096 + 1) * dim]);
+        data.step(frame_skip).map_err(phys)?;
+        if rne {
+            data.rne_post_constraint().map_err(phys)?;
+        }
+        if i + 1 == next_end {
+            episode += 1;
+            next_end = ends.get(episode).copied().unwrap_or(usize::MAX);
+            reset(data, episode)?;
+        }
+    }
+    Ok(t.elapsed().as_secs_f64())
+}
+
+/// Measures `id` over `steps` env steps, `reps` alternating repetitions.
+pub fn bench_env(id: &str, models: &ModelSource, steps: usize, reps: usize) -> Result<EnvBench, EnvError> {
+    let mut env = make(id, &serde_json::Value::Null, models)?;
+    let spec = env.spec().clone();
+    let dim = spec.action_dim();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let actions: Vec<f64> = (0..4096 * dim).map(|i| {
+        let d = i % dim;
+        rng.gen_range(spec.action_low[d]..=spec.action_high[d])
+    }).collect();
+    let mujoco_file = match id {
+        "HalfCheetah-v4" => Some("half_cheetah.xml"),
+        "Ant-v4" => Some("ant.xml"),
+        "Humanoid-v4" => Some("humanoid.xml"),
+        _ => None,
+    };
+    let mut best_env = f64::INFINITY;
+    let mut best_raw = f64::INFINITY;
+    let mut best_rne = f64::INFINITY;
+    let mut episodes = 0;
+    let mut raw = match mujoco_file {
+        Some(f) => Some(Data::new(&models.load(f)?).map_err(|source| EnvError::Physics { id: spec.id, source })?),
+        None => None,
+    };
+    let frame_skip = (spec.dt / raw.as_ref().map_or(spec.dt, |d| d.model().timestep())).round() as usize;
+    for rep in 0..reps.max(1) {
+        let (t, ends) = env_run(env.as_mut(), &actions, steps, rep as u64)?;
+        best_env = best_env.min(t);
+        episodes = ends.len() + 1;
+        if let Some(data) = raw.as_mut() {
+            // The raw loop starts its episodes from the env's own reset states.
+            let mut init = Vec::new();
+            env.reset(Some(rep as u64))?;
+            for _ in 0..=ends.len().min(64) {
+                if let super::EnvState::Mujoco { qpos, qvel } = env.state() {
+                    init.push((qpos, qvel));
+                }
+                env.reset(None)?;
+            }
+            best_raw = best_raw.min(raw_run(data, &init, &actions, steps, &ends, frame_skip, false)?);
+            best_rne = best_rne.min(raw_run(data, &init, &actions, steps, &ends, frame_skip, true)?);
+        }
+    }
+    let rate = |t: f64| steps as f64 / t;
+    let has_raw = raw.is_some();
+    Ok(EnvBench {
+        env: id.to_string(),
+        steps,
+        episodes,
+        env_steps_per_s: rate(best_env),
+        raw_steps_per_s: has_raw.then(|| rate(best_raw)),
+        raw_rne_steps_per_s: has_raw.then(|| rate(best_rne)),
+        overhead_vs_mj_step: has_raw.then(|| best_env / best_raw - 1.0),
+        overhead_vs_mj_step_rne: has_raw.then(|| best_env / best_rne - 1.0),
+        raw_kind: if has_raw { format!("mj_step x {frame_skip}") } else { "none (closed-form dynamics)".into() },
+    })
+}
