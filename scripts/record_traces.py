@@ -51,10 +51,22 @@ def main():
     time_limit = env.spec.max_episode_steps
     max_steps = args.max_steps or time_limit
 
+    # Capture the exact arguments reset_model passes to set_state: the recorded init.qpos
+    # is the state after mj_forward normalised the quaternion, and normalising it again can
+    # move the last bit (and with it the solver's warm start).
+    captured = {}
+    if is_mujoco:
+        orig_set_state = u.set_state
+
+        def capture(qpos, qvel):
+            captured["qpos"], captured["qvel"] = floats(qpos), floats(qvel)
+            orig_set_state(qpos, qvel)
+
+        u.set_state = capture
     obs, _ = env.reset(seed=args.seed)
     rng = np.random.default_rng(args.seed)
     if is_mujoco:
-        init = {"qpos": floats(u.data.qpos), "qvel": floats(u.data.qvel)}
+        init = {"qpos": floats(u.data.qpos), "qvel": floats(u.data.qvel), "set_state": captured}
     else:
         init = {"state": floats(u.state)}
     trace = {

@@ -8,7 +8,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "abq-bench", version, about = "Benchmark harness for RL in large action spaces (ABQ, BDQ, DDPG, TD3 on Gymnasium v4)")]
+#[command(
+    name = "abq-bench",
+    version,
+    about = "Benchmark harness for RL in large action spaces (ABQ, BDQ, DDPG, TD3 on Gymnasium v4)"
+)]
 struct Cli {
     /// Load the MuJoCo XML models from DIR instead of the copies embedded in the binary.
     #[arg(long, global = true, value_name = "DIR")]
@@ -84,24 +88,55 @@ fn env_list(models: &ModelSource, bins: usize, json: bool) -> Result<ExitCode> {
     }
     let mut rows = Vec::new();
     for id in env::ENV_IDS {
-        let e = env::make(id, &serde_json::Value::Null, models).with_context(|| format!("making {id}"))?;
+        let e = env::make(id, &serde_json::Value::Null, models)
+            .with_context(|| format!("making {id}"))?;
         rows.push(EnvInfo::of(e.spec(), bins));
     }
     if json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
         return Ok(ExitCode::SUCCESS);
     }
-    println!("{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} {:>9}", "env", "n_S", "n_A", format!("|A|@{bins}"), "dt", "limit", "bounds");
+    println!(
+        "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} {:>9}",
+        "env",
+        "n_S",
+        "n_A",
+        format!("|A|@{bins}"),
+        "dt",
+        "limit",
+        "bounds"
+    );
     for r in &rows {
-        let (lo, hi) = (r.action_low.iter().cloned().fold(f64::INFINITY, f64::min), r.action_high.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
-        println!("{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} [{lo}, {hi}]", r.id, r.obs_dim, r.action_dim, format!("{:.1e}", r.joint_actions), r.dt, r.time_limit);
+        let (lo, hi) = (
+            r.action_low.iter().cloned().fold(f64::INFINITY, f64::min),
+            r.action_high
+                .iter()
+                .cloned()
+                .fold(f64::NEG_INFINITY, f64::max),
+        );
+        println!(
+            "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} [{lo}, {hi}]",
+            r.id,
+            r.obs_dim,
+            r.action_dim,
+            format!("{:.1e}", r.joint_actions),
+            r.dt,
+            r.time_limit
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn env_replay(models: &ModelSource, traces: &[PathBuf], tolerance: Option<f64>, json: bool) -> Result<ExitCode> {
+fn env_replay(
+    models: &ModelSource,
+    traces: &[PathBuf],
+    tolerance: Option<f64>,
+    json: bool,
+) -> Result<ExitCode> {
     let tol = match tolerance {
-        Some(t) if !(t >= 0.0 && t.is_finite()) => anyhow::bail!("--tolerance must be a finite number >= 0, got {t}"),
+        Some(t) if !(t >= 0.0 && t.is_finite()) => {
+            anyhow::bail!("--tolerance must be a finite number >= 0, got {t}")
+        }
         Some(t) => replay::Tolerance::loosened(t),
         None => replay::Tolerance::default(),
     };
@@ -117,7 +152,12 @@ fn env_replay(models: &ModelSource, traces: &[PathBuf], tolerance: Option<f64>, 
     }
     let all_ok = reports.iter().all(|r| r.conforms());
     if json {
-        println!("{}", serde_json::to_string_pretty(&serde_json::json!({ "tolerance": tol, "conforms": all_ok, "traces": reports }))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &serde_json::json!({ "tolerance": tol, "conforms": all_ok, "traces": reports })
+            )?
+        );
     } else {
         for r in &reports {
             let verdict = if r.conforms() { "CONFORMS" } else { "DIFFERS" };
@@ -129,17 +169,38 @@ fn env_replay(models: &ModelSource, traces: &[PathBuf], tolerance: Option<f64>, 
                 println!("  env error: {e}");
             }
             for (name, f) in &r.fields {
-                let mark = if f.first_violation.is_some() { "  <-- over tolerance" } else { "" };
-                println!("  {name:<28} n={:<7} max_abs={:<10.3e} max_rel={:<10.3e}{mark}", f.count, f.max_abs, f.max_rel);
+                let mark = if f.first_violation.is_some() {
+                    "  <-- over tolerance"
+                } else {
+                    ""
+                };
+                println!(
+                    "  {name:<28} n={:<7} max_abs={:<10.3e} max_rel={:<10.3e}{mark}",
+                    f.count, f.max_abs, f.max_rel
+                );
             }
         }
-        println!("{} of {} traces conform (state/obs tolerance {:e}, reward/info {:e})", reports.iter().filter(|r| r.conforms()).count(), reports.len(), tol.state, tol.reward);
+        println!(
+            "{} of {} traces conform (state/obs tolerance {:e}, reward/info {:e})",
+            reports.iter().filter(|r| r.conforms()).count(),
+            reports.len(),
+            tol.state,
+            tol.reward
+        );
     }
-    Ok(if all_ok { ExitCode::SUCCESS } else { ExitCode::from(1) })
+    Ok(if all_ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
-    let ids: Vec<String> = if a.envs.is_empty() { env::ENV_IDS.iter().map(|s| s.to_string()).collect() } else { a.envs.clone() };
+    let ids: Vec<String> = if a.envs.is_empty() {
+        env::ENV_IDS.iter().map(|s| s.to_string()).collect()
+    } else {
+        a.envs.clone()
+    };
     let mut out = Vec::new();
     for id in &ids {
         out.push(bench_env(id, models, a.steps.max(1), a.reps)?);
@@ -147,11 +208,21 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(&out)?);
     } else {
-        println!("{:<18} {:>12} {:>14} {:>12} {:>16}", "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)");
+        println!(
+            "{:<18} {:>12} {:>14} {:>12} {:>16}",
+            "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)"
+        );
         for b in &out {
             let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
-            println!("{:<18} {:>12.0} {:>14} {:>12} {:>16}   raw = {}", b.env, b.env_steps_per_s,
-                b.raw_steps_per_s.map_or("-".into(), |v| format!("{v:.0}")), pct(b.overhead_vs_mj_step), pct(b.overhead_vs_mj_step_rne), b.raw_kind);
+            println!(
+                "{:<18} {:>12.0} {:>14} {:>12} {:>16}   raw = {}",
+                b.env,
+                b.env_steps_per_s,
+                b.raw_steps_per_s.map_or("-".into(), |v| format!("{v:.0}")),
+                pct(b.overhead_vs_mj_step),
+                pct(b.overhead_vs_mj_step_rne),
+                b.raw_kind
+            );
         }
     }
     Ok(ExitCode::SUCCESS)
@@ -161,7 +232,11 @@ fn run(cli: Cli) -> Result<ExitCode> {
     let models = models(&cli.models);
     match cli.command {
         Command::Env(EnvCommand::List { bins, json }) => env_list(&models, bins, json),
-        Command::Env(EnvCommand::Replay { traces, tolerance, json }) => env_replay(&models, &traces, tolerance, json),
+        Command::Env(EnvCommand::Replay {
+            traces,
+            tolerance,
+            json,
+        }) => env_replay(&models, &traces, tolerance, json),
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
     }
 }

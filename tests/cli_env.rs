@@ -12,11 +12,17 @@ fn run(args: &[&str]) -> Output {
 }
 
 fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/conformance").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/conformance")
+        .join(name)
 }
 
 fn text(o: &Output) -> String {
-    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
 }
 
 #[test]
@@ -24,12 +30,28 @@ fn env_list_is_the_papers_table_1() {
     let o = run(&["env", "list", "--json"]);
     assert!(o.status.success(), "{}", text(&o));
     let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let get = |id: &str| rows.as_array().unwrap().iter().find(|r| r["id"] == id).unwrap_or_else(|| panic!("{id} missing")).clone();
-    for (id, obs, act, size) in [("Pendulum-v1", 3, 1, "2.5e1"), ("HalfCheetah-v4", 17, 6, "2.4e8"), ("Ant-v4", 27, 8, "1.5e11"), ("Humanoid-v4", 376, 17, "5.8e23")] {
+    let get = |id: &str| {
+        rows.as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["id"] == id)
+            .unwrap_or_else(|| panic!("{id} missing"))
+            .clone()
+    };
+    for (id, obs, act, size) in [
+        ("Pendulum-v1", 3, 1, "2.5e1"),
+        ("HalfCheetah-v4", 17, 6, "2.4e8"),
+        ("Ant-v4", 27, 8, "1.5e11"),
+        ("Humanoid-v4", 376, 17, "5.8e23"),
+    ] {
         let r = get(id);
         assert_eq!(r["obs_dim"], obs, "{id}");
         assert_eq!(r["action_dim"], act, "{id}");
-        assert_eq!(format!("{:.1e}", r["joint_actions"].as_f64().unwrap()), size, "{id}");
+        assert_eq!(
+            format!("{:.1e}", r["joint_actions"].as_f64().unwrap()),
+            size,
+            "{id}"
+        );
     }
     assert_eq!(get("Humanoid-v4")["time_limit"], 1000);
     assert_eq!(get("Pendulum-v1")["time_limit"], 200);
@@ -39,7 +61,13 @@ fn env_list_is_the_papers_table_1() {
 
 #[test]
 fn replay_conforms_and_reports_json() {
-    let o = run(&["env", "replay", "--json", data("HalfCheetah-v4_seed0_grid25.json").to_str().unwrap(), data("Pendulum-v1_seed1_uniform.json").to_str().unwrap()]);
+    let o = run(&[
+        "env",
+        "replay",
+        "--json",
+        data("HalfCheetah-v4_seed0_grid25.json").to_str().unwrap(),
+        data("Pendulum-v1_seed1_uniform.json").to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(r["conforms"], true);
@@ -48,7 +76,8 @@ fn replay_conforms_and_reports_json() {
 }
 
 fn tampered(dir: &Path, f: impl FnOnce(&mut serde_json::Value)) -> PathBuf {
-    let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(data("Ant-v4_seed0_uniform.json")).unwrap()).unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(data("Ant-v4_seed0_uniform.json")).unwrap()).unwrap();
     f(&mut v);
     let p = dir.join("trace.json");
     std::fs::write(&p, serde_json::to_vec(&v).unwrap()).unwrap();
@@ -64,7 +93,11 @@ fn a_deviating_trace_exits_1_and_names_the_step() {
     });
     let o = run(&["env", "replay", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
-    assert!(text(&o).contains("first step over tolerance: 7"), "{}", text(&o));
+    assert!(
+        text(&o).contains("first step over tolerance: 7"),
+        "{}",
+        text(&o)
+    );
     // Loosened tolerance accepts it.
     let o = run(&["env", "replay", "--tolerance", "1e-9", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
@@ -76,33 +109,61 @@ fn unusable_traces_exit_2_naming_file_and_problem() {
     let missing = dir.path().join("nope.json");
     let o = run(&["env", "replay", missing.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o).contains("nope.json") && text(&o).contains("cannot read"), "{}", text(&o));
+    assert!(
+        text(&o).contains("nope.json") && text(&o).contains("cannot read"),
+        "{}",
+        text(&o)
+    );
 
     let bad = dir.path().join("bad.json");
     std::fs::write(&bad, b"{\"env\": \"Ant-v4\", ").unwrap();
     let o = run(&["env", "replay", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o).contains("bad.json") && text(&o).contains("not valid JSON"), "{}", text(&o));
+    assert!(
+        text(&o).contains("bad.json") && text(&o).contains("not valid JSON"),
+        "{}",
+        text(&o)
+    );
 
     let p = tampered(dir.path(), |v| v["env"] = serde_json::json!("Walker-v9"));
     let o = run(&["env", "replay", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o).contains("unknown environment 'Walker-v9'"), "{}", text(&o));
+    assert!(
+        text(&o).contains("unknown environment 'Walker-v9'"),
+        "{}",
+        text(&o)
+    );
 
-    let p = tampered(dir.path(), |v| v["steps"][3]["action"] = serde_json::json!([0.0, 0.0]));
+    let p = tampered(dir.path(), |v| {
+        v["steps"][3]["action"] = serde_json::json!([0.0, 0.0])
+    });
     let o = run(&["env", "replay", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o).contains("step 3: action has 2 values, Ant-v4 takes 8"), "{}", text(&o));
+    assert!(
+        text(&o).contains("step 3: action has 2 values, Ant-v4 takes 8"),
+        "{}",
+        text(&o)
+    );
 }
 
 #[test]
 fn models_override_and_missing_model_dir() {
     let models = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models");
-    let o = run(&["--models", models.to_str().unwrap(), "env", "replay", data("Humanoid-v4_seed0_grid25.json").to_str().unwrap()]);
+    let o = run(&[
+        "--models",
+        models.to_str().unwrap(),
+        "env",
+        "replay",
+        data("Humanoid-v4_seed0_grid25.json").to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let o = run(&["--models", "/nonexistent", "env", "list"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o).contains("/nonexistent/half_cheetah.xml") && text(&o).contains("file not found"), "{}", text(&o));
+    assert!(
+        text(&o).contains("/nonexistent/half_cheetah.xml") && text(&o).contains("file not found"),
+        "{}",
+        text(&o)
+    );
 }
 
 #[test]

@@ -26,23 +26,29 @@ fn every_gymnasium_trace_replays_exactly() {
         "expected the 18 shipped traces, found {}",
         files.len()
     );
+    let bad = check_all(&files);
+    assert!(bad.is_empty(), "non-conformant traces:\n{}", bad.join("\n"));
+}
+
+fn check_all(files: &[PathBuf]) -> Vec<String> {
     let mut bad = Vec::new();
-    for f in &files {
+    for f in files {
         let r = replay_file(f, &ModelSource::Embedded, Tolerance::default()).unwrap();
         assert!(r.steps > 0);
         if !r.conforms() {
             bad.push(format!(
-                "{}: first violation at step {:?}, error {:?}, fields {:?}",
-                r.file,
-                r.first_violation,
-                r.error,
-                r.fields
-                    .iter()
-                    .filter(|(_, s)| s.first_violation.is_some())
-                    .map(|(k, s)| (k, s.max_abs))
-                    .collect::<Vec<_>>()
+                "{}: first violation at step {:?}, error {:?}",
+                r.file, r.first_violation, r.error
             ));
         }
     }
+    bad
+}
+
+#[test]
+fn traces_recorded_with_other_seeds_and_kwargs_replay_exactly() {
+    let files = traces("recorded");
+    assert!(files.len() >= 7, "found {}", files.len());
+    let bad = check_all(&files);
     assert!(bad.is_empty(), "non-conformant traces:\n{}", bad.join("\n"));
 }

@@ -35,7 +35,12 @@ pub struct EnvBench {
     pub raw_kind: String,
 }
 
-fn env_run(env: &mut dyn Env, actions: &[f64], steps: usize, seed: u64) -> Result<(f64, Vec<usize>), EnvError> {
+fn env_run(
+    env: &mut dyn Env,
+    actions: &[f64],
+    steps: usize,
+    seed: u64,
+) -> Result<(f64, Vec<usize>), EnvError> {
     let dim = env.spec().action_dim();
     let mut ends = Vec::new();
     let t = Instant::now();
@@ -51,7 +56,15 @@ fn env_run(env: &mut dyn Env, actions: &[f64], steps: usize, seed: u64) -> Resul
     Ok((t.elapsed().as_secs_f64(), ends))
 }
 
-fn raw_run(data: &mut Data, init: &[(Vec<f64>, Vec<f64>)], actions: &[f64], steps: usize, ends: &[usize], frame_skip: usize, rne: bool) -> Result<f64, EnvError> {
+fn raw_run(
+    data: &mut Data,
+    init: &[(Vec<f64>, Vec<f64>)],
+    actions: &[f64],
+    steps: usize,
+    ends: &[usize],
+    frame_skip: usize,
+    rne: bool,
+) -> Result<f64, EnvError> {
     let phys = |source| EnvError::Physics { id: "raw", source };
     let dim = data.model().nu();
     let mut episode = 0;
@@ -66,7 +79,8 @@ fn raw_run(data: &mut Data, init: &[(Vec<f64>, Vec<f64>)], actions: &[f64], step
     };
     reset(data, 0)?;
     for i in 0..steps {
-        data.ctrl_mut().copy_from_slice(&actions[(i % 4096) * dim..(i % 4096 + 1) * dim]);
+        data.ctrl_mut()
+            .copy_from_slice(&actions[(i % 4096) * dim..(i % 4096 + 1) * dim]);
         data.step(frame_skip).map_err(phys)?;
         if rne {
             data.rne_post_constraint().map_err(phys)?;
@@ -81,15 +95,22 @@ fn raw_run(data: &mut Data, init: &[(Vec<f64>, Vec<f64>)], actions: &[f64], step
 }
 
 /// Measures `id` over `steps` env steps, `reps` alternating repetitions.
-pub fn bench_env(id: &str, models: &ModelSource, steps: usize, reps: usize) -> Result<EnvBench, EnvError> {
+pub fn bench_env(
+    id: &str,
+    models: &ModelSource,
+    steps: usize,
+    reps: usize,
+) -> Result<EnvBench, EnvError> {
     let mut env = make(id, &serde_json::Value::Null, models)?;
     let spec = env.spec().clone();
     let dim = spec.action_dim();
     let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let actions: Vec<f64> = (0..4096 * dim).map(|i| {
-        let d = i % dim;
-        rng.gen_range(spec.action_low[d]..=spec.action_high[d])
-    }).collect();
+    let actions: Vec<f64> = (0..4096 * dim)
+        .map(|i| {
+            let d = i % dim;
+            rng.gen_range(spec.action_low[d]..=spec.action_high[d])
+        })
+        .collect();
     let mujoco_file = match id {
         "HalfCheetah-v4" => Some("half_cheetah.xml"),
         "Ant-v4" => Some("ant.xml"),
@@ -101,10 +122,16 @@ pub fn bench_env(id: &str, models: &ModelSource, steps: usize, reps: usize) -> R
     let mut best_rne = f64::INFINITY;
     let mut episodes = 0;
     let mut raw = match mujoco_file {
-        Some(f) => Some(Data::new(&models.load(f)?).map_err(|source| EnvError::Physics { id: spec.id, source })?),
+        Some(f) => Some(
+            Data::new(&models.load(f)?).map_err(|source| EnvError::Physics {
+                id: spec.id,
+                source,
+            })?,
+        ),
         None => None,
     };
-    let frame_skip = (spec.dt / raw.as_ref().map_or(spec.dt, |d| d.model().timestep())).round() as usize;
+    let frame_skip =
+        (spec.dt / raw.as_ref().map_or(spec.dt, |d| d.model().timestep())).round() as usize;
     for rep in 0..reps.max(1) {
         let (t, ends) = env_run(env.as_mut(), &actions, steps, rep as u64)?;
         best_env = best_env.min(t);
@@ -119,8 +146,12 @@ pub fn bench_env(id: &str, models: &ModelSource, steps: usize, reps: usize) -> R
                 }
                 env.reset(None)?;
             }
-            best_raw = best_raw.min(raw_run(data, &init, &actions, steps, &ends, frame_skip, false)?);
-            best_rne = best_rne.min(raw_run(data, &init, &actions, steps, &ends, frame_skip, true)?);
+            best_raw = best_raw.min(raw_run(
+                data, &init, &actions, steps, &ends, frame_skip, false,
+            )?);
+            best_rne = best_rne.min(raw_run(
+                data, &init, &actions, steps, &ends, frame_skip, true,
+            )?);
         }
     }
     let rate = |t: f64| steps as f64 / t;
@@ -134,6 +165,10 @@ pub fn bench_env(id: &str, models: &ModelSource, steps: usize, reps: usize) -> R
         raw_rne_steps_per_s: has_raw.then(|| rate(best_rne)),
         overhead_vs_mj_step: has_raw.then(|| best_env / best_raw - 1.0),
         overhead_vs_mj_step_rne: has_raw.then(|| best_env / best_rne - 1.0),
-        raw_kind: if has_raw { format!("mj_step x {frame_skip}") } else { "none (closed-form dynamics)".into() },
+        raw_kind: if has_raw {
+            format!("mj_step x {frame_skip}")
+        } else {
+            "none (closed-form dynamics)".into()
+        },
     })
 }

@@ -52,8 +52,12 @@ pub struct StepOutcome {
 /// A full simulator state to reset to, for replaying a recorded episode.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EnvState {
-    /// MuJoCo generalised positions and velocities (as after Gymnasium's `set_state`).
+    /// MuJoCo generalised positions and velocities as they are after Gymnasium's
+    /// `set_state` (quaternions already normalised); kept as given.
     Mujoco { qpos: Vec<f64>, qvel: Vec<f64> },
+    /// The arguments Gymnasium's `reset_model` passed to `set_state` (before `mj_forward`
+    /// normalised the quaternions), which reproduces a reset exactly.
+    MujocoSetState { qpos: Vec<f64>, qvel: Vec<f64> },
     /// Pendulum's `[theta, thetadot]`.
     Pendulum { theta: f64, theta_dot: f64 },
 }

@@ -360,7 +360,7 @@ impl Env for MujocoEnv {
                 }
             }
         }
-        self.set_state(&EnvState::Mujoco { qpos, qvel }, ReplayMode::Noise)
+        self.set_state(&EnvState::MujocoSetState { qpos, qvel }, ReplayMode::Noise)
     }
 
     fn step(&mut self, action: &[f64]) -> Result<StepOutcome, EnvError> {
@@ -510,8 +510,9 @@ impl MujocoEnv {
     /// Gymnasium's `mj_resetData` + `set_state(qpos, qvel)` (which ends with `mj_forward`).
     fn set_state(&mut self, state: &EnvState, mode: ReplayMode) -> Result<&[f64], EnvError> {
         let id = self.spec.id;
-        let (qpos, qvel) = match state {
-            EnvState::Mujoco { qpos, qvel } => (qpos, qvel),
+        let (qpos, qvel, mode) = match state {
+            EnvState::Mujoco { qpos, qvel } => (qpos, qvel, mode),
+            EnvState::MujocoSetState { qpos, qvel } => (qpos, qvel, ReplayMode::Noise),
             _ => {
                 return Err(EnvError::BadState {
                     id,

@@ -156,7 +156,16 @@ impl Comparator {
 }
 
 #[derive(Deserialize)]
+struct SetStateArgs {
+    qpos: Vec<f64>,
+    qvel: Vec<f64>,
+}
+
+#[derive(Deserialize)]
 struct Init {
+    /// What Gymnasium passed to set_state, when the recorder captured it (exact resets).
+    #[serde(default)]
+    set_state: Option<SetStateArgs>,
     qpos: Option<Vec<f64>>,
     qvel: Option<Vec<f64>>,
     state: Option<Vec<f64>>,
@@ -253,6 +262,18 @@ fn replay(
     let mut env = make(&trace.env, &kwargs, models).map_err(|e| err(e.to_string()))?;
     let spec = env.spec().clone();
     let init = match (&trace.init.qpos, &trace.init.qvel, &trace.init.state) {
+        _ if trace.init.set_state.is_some() => {
+            let a = trace
+                .init
+                .set_state
+                .as_ref()
+                .map(|a| (a.qpos.clone(), a.qvel.clone()))
+                .unwrap_or_default();
+            EnvState::MujocoSetState {
+                qpos: a.0,
+                qvel: a.1,
+            }
+        }
         (Some(qpos), Some(qvel), _) => EnvState::Mujoco {
             qpos: qpos.clone(),
             qvel: qvel.clone(),
@@ -309,7 +330,7 @@ fn replay(
         };
         done = i + 1;
         match env.state() {
-            EnvState::Mujoco { qpos, qvel } => {
+            EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
                 cmp.values(
                     "qpos",
                     i,
