@@ -3,5 +3,8 @@
 //! Data flows one way: `experiment` drives `env` and `agent`; `agent` uses `nn`;
 //! `env` uses `mujoco`; `report` reads only the result files.
 
+pub mod agent;
 pub mod env;
+pub mod experiment;
 pub mod mujoco;
+pub mod nn;

@@ -1,0 +1,282 @@
+//! The DDPG and TD3 agents: one type over [`ActorCriticNets`]; DDPG is the case of one
+//! critic, no target smoothing and no actor delay (as "OurDDPG" vs "TD3" of the authors).
+
+use super::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
+use super::config::ActorCriticParams;
+use super::replay::{ActionStorage, ReplayBuffer};
+use super::{Agent, AgentError};
+use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Network};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// A DDPG or TD3 agent.
+pub struct ActorCriticAgent {
+    p: ActorCriticParams,
+    nets: ActorCriticNets<f32>,
+    actor_adam: Adam<f32>,
+    critic_adams: Vec<Adam<f32>>,
+    batch: AcBatch<f32>,
+    idx: Vec<usize>,
+    buffer: ReplayBuffer,
+    mid: Vec<f64>,
+    half: Vec<f64>,
+    u: Vec<f32>,
+    u_store: Vec<f32>,
+    env_steps: usize,
+    updates: usize,
+    episodes: usize,
+    last_actor_loss: f32,
+}
+
+impl ActorCriticAgent {
+    /// A fresh agent.
+    pub fn new(
+        p: &ActorCriticParams,
+        obs_dim: usize,
+        low: &[f64],
+        high: &[f64],
+        rng: &mut ChaCha8Rng,
+    ) -> ActorCriticAgent {
+        let m = low.len();
+        let b = p.batch_size;
+        let mut nets = ActorCriticNets::new(
+            obs_dim,
+            m,
+            &p.actor_hidden,
+            &p.critic_hidden,
+            p.twin,
+            b,
+            rng,
+        );
+        hard_update(&mut nets.actor_target, &nets.actor);
+        let adam = |lr: f64| AdamConfig {
+            eps: p.adam_eps,
+            ..AdamConfig::with_lr(lr)
+        };
+        let actor_adam = Adam::new(adam(p.actor_lr), &nets.actor);
+        let critic_adams = nets
+            .critics
+            .iter()
+            .map(|c| Adam::new(adam(p.critic_lr), c))
+            .collect();
+        ActorCriticAgent {
+            p: p.clone(),
+            actor_adam,
+            critic_adams,
+            nets,
+            batch: AcBatch::zeros(b, obs_dim, m),
+            idx: vec![0; b],
+            buffer: ReplayBuffer::new(p.buffer_size, obs_dim, m, ActionStorage::Continuous),
+            mid: low.iter().zip(high).map(|(l, h)| 0.5 * (l + h)).collect(),
+            half: low.iter().zip(high).map(|(l, h)| 0.5 * (h - l)).collect(),
+            u: vec![0.0; m],
+            u_store: vec![0.0; m],
+            env_steps: 0,
+            updates: 0,
+            episodes: 0,
+            last_actor_loss: 0.0,
+        }
+    }
+
+    /// The networks.
+    pub fn nets(&self) -> &ActorCriticNets<f32> {
+        &self.nets
+    }
+
+    /// Fills the replay buffer with transitions (benchmarks and tests).
+    pub fn buffer_mut(&mut self) -> &mut ReplayBuffer {
+        &mut self.buffer
+    }
+
+    /// The actor loss of the last actor update (0 before the first).
+    pub fn last_actor_loss(&self) -> f32 {
+        self.last_actor_loss
+    }
+
+    /// One TD3/DDPG iteration on a sampled minibatch; returns the critic loss.
+    pub fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
+        self.buffer.sample_indices(rng, &mut self.idx);
+        let bb = &mut self.batch;
+        self.buffer.gather(
+            &self.idx,
+            bb.obs.view_mut(),
+            bb.next_obs.view_mut(),
+            bb.reward.view_mut(),
+            bb.terminated.view_mut(),
+            None,
+            Some(bb.action.view_mut()),
+        );
+        // Target policy smoothing noise eps ~ N(0, sigma^2) (clipped inside the loss).
+        if self.p.policy_noise > 0.0 {
+            let sigma = self.p.policy_noise;
+            for e in self.batch.noise.iter_mut() {
+                let z: f64 = StandardNormal.sample(rng);
+                *e = (sigma * z) as f32;
+            }
+        }
+        let nonfinite = |what, update| AgentError::NonFinite { what, update };
+        // Critic step: y = r + gamma (1 - d) min_i Q-_i(s', u'); minimise sum_i MSE(Q_i, y).
+        let loss = critic_loss(&mut self.nets, &self.batch, self.p.gamma, self.p.noise_clip);
+        if !loss.is_finite() {
+            return Err(nonfinite("critic loss", self.updates));
+        }
+        for (c, adam) in self
+            .nets
+            .critics
+            .iter_mut()
+            .zip(self.critic_adams.iter_mut())
+        {
+            adam.step(c)
+                .map_err(|_| nonfinite("critic gradient", self.updates))?;
+        }
+        self.updates += 1;
+        // Delayed policy update: every d critic updates, the actor ascends Q_1(s, pi(s))
+        // and all targets move by Polyak averaging.
+        if self.updates % self.p.policy_delay == 0 {
+            let a = actor_loss(&mut self.nets, &self.batch);
+            if !a.is_finite() {
+                return Err(nonfinite("actor loss", self.updates));
+            }
+            self.last_actor_loss = a;
+            self.actor_adam
+                .step(&mut self.nets.actor)
+                .map_err(|_| nonfinite("actor gradient", self.updates))?;
+            let tau = self.p.tau as f32;
+            soft_update(&mut self.nets.actor_target, &self.nets.actor, tau);
+            for (t, c) in self
+                .nets
+                .critic_targets
+                .iter_mut()
+                .zip(self.nets.critics.iter())
+            {
+                soft_update(t, c, tau);
+            }
+        }
+        Ok(loss)
+    }
+}
+
+impl Agent for ActorCriticAgent {
+    fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]) {
+        if explore && self.env_steps < self.p.start_steps {
+            // Random start steps: uniform over the action box.
+            for u in self.u.iter_mut() {
+                *u = rng.gen_range(-1.0f32..=1.0);
+            }
+        } else {
+            self.nets.policy(obs, &mut self.u);
+            if explore {
+                // Gaussian exploration around pi(s), clipped to the bounds.
+                let s = self.p.exploration_noise;
+                for u in self.u.iter_mut() {
+                    let z: f64 = StandardNormal.sample(rng);
+                    *u = (*u as f64 + s * z).clamp(-1.0, 1.0) as f32;
+                }
+            }
+        }
+        for (d, a) in action.iter_mut().enumerate() {
+            *a = self.mid[d] + self.half[d] * self.u[d] as f64;
+        }
+    }
+
+    fn observe(
+        &mut self,
+        obs: &[f32],
+        action: &[f64],
+        reward: f64,
+        next_obs: &[f32],
+        terminated: bool,
+    ) {
+        for (d, u) in self.u_store.iter_mut().enumerate() {
+            *u = ((action[d] - self.mid[d]) / self.half[d]).clamp(-1.0, 1.0) as f32;
+        }
+        self.buffer
+            .push_continuous(obs, &self.u_store, reward, next_obs, terminated);
+        self.env_steps += 1;
+    }
+
+    fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
+        // TD3.py trains from step start_timesteps on, one iteration per env step.
+        if self.env_steps >= self.p.start_steps.max(1)
+            && self.buffer.len() >= 1
+            && self.env_steps % self.p.train_every == 0
+        {
+            return self.train_step(rng).map(Some);
+        }
+        Ok(None)
+    }
+
+    fn end_episode(&mut self, episode: usize) {
+        self.episodes = episode + 1;
+    }
+
+    fn exploration(&self) -> f64 {
+        if self.env_steps < self.p.start_steps {
+            1.0
+        } else {
+            self.p.exploration_noise
+        }
+    }
+
+    fn episodes_trained(&self) -> usize {
+        self.episodes
+    }
+
+    fn save(&self, path: &Path) -> Result<(), AgentError> {
+        let mut t = Vec::new();
+        io::collect("actor", &self.nets.actor, &mut t);
+        io::collect("actor_target", &self.nets.actor_target, &mut t);
+        for (i, (c, ct)) in self
+            .nets
+            .critics
+            .iter()
+            .zip(&self.nets.critic_targets)
+            .enumerate()
+        {
+            io::collect(&format!("critic{}", i + 1), c, &mut t);
+            io::collect(&format!("critic{}_target", i + 1), ct, &mut t);
+        }
+        let meta = HashMap::from([
+            (
+                "agent".to_string(),
+                if self.p.twin { "td3" } else { "ddpg" }.to_string(),
+            ),
+            (
+                "layout".to_string(),
+                "w is in x out; actions normalised to [-1, 1]; critic input [s, u]".to_string(),
+            ),
+        ]);
+        Ok(io::write::<f32>(path, &t, meta)?)
+    }
+
+    fn load(&mut self, path: &Path) -> Result<(), AgentError> {
+        let bytes = io::read(path)?;
+        let st = io::parse(path, &bytes)?;
+        io::load_into(path, &st, "actor", &mut self.nets.actor)?;
+        io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
+        for i in 0..self.nets.critics.len() {
+            io::load_into(
+                path,
+                &st,
+                &format!("critic{}", i + 1),
+                &mut self.nets.critics[i],
+            )?;
+            io::load_into(
+                path,
+                &st,
+                &format!("critic{}_target", i + 1),
+                &mut self.nets.critic_targets[i],
+            )?;
+        }
+        if !self.nets.actor.all_finite() {
+            return Err(AgentError::NonFinite {
+                what: "loaded weights",
+                update: self.updates,
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,430 @@
+//! `abq-bench bench agent`: update throughput, greedy-action latency and FLOP rate of
+//! each agent on the HalfCheetah (17 -> 6 x 25) and Humanoid (376 -> 17 x 25) shapes,
+//! next to a large GEMM measured in the same process (the machine's practical limit),
+//! and TD3's end-to-end training rate on HalfCheetah-v4.
+
+use super::actor_critic::ActorCriticAgent;
+use super::branching::BranchingAgent;
+use super::config::{ActorCriticParams, BranchingConfig, DdpgConfig, Td3Config};
+use super::{Agent, AgentConfig, AgentError, Aggregation};
+use crate::env::{self, EnvError, ModelSource};
+use crate::experiment::rollout::{run_episode, RolloutError};
+use crate::nn::gemm;
+use ndarray::Array2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::fmt;
+use std::time::Instant;
+
+/// What to measure.
+#[derive(Debug, Clone)]
+pub struct AgentBenchOptions {
+    /// Timed updates per (agent, shape).
+    pub updates: usize,
+    /// Untimed updates before (warms caches and Adam).
+    pub warmup: usize,
+    /// Timed greedy actions per (agent, shape).
+    pub acts: usize,
+    /// Side of the square large GEMM.
+    pub gemm_size: usize,
+    /// Env steps of TD3 training timed on HalfCheetah-v4 (0: skip).
+    pub td3_train_steps: usize,
+}
+
+impl Default for AgentBenchOptions {
+    fn default() -> Self {
+        AgentBenchOptions {
+            updates: 300,
+            warmup: 20,
+            acts: 2000,
+            gemm_size: 1024,
+            td3_train_steps: 2000,
+        }
+    }
+}
+
+/// Why the benchmark could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum BenchError {
+    /// An agent failed (diverged on random data).
+    #[error(transparent)]
+    Agent(#[from] AgentError),
+    /// The env of the training measurement failed.
+    #[error(transparent)]
+    Env(#[from] EnvError),
+    /// The training episode failed.
+    #[error(transparent)]
+    Rollout(#[from] RolloutError),
+    /// Options out of range.
+    #[error("bad bench options: {0}")]
+    Options(String),
+}
+
+/// One (agent, shape) measurement.
+#[derive(Debug, Clone, Serialize)]
+pub struct AgentBenchEntry {
+    /// abq, bdq, ddpg, td3.
+    pub agent: String,
+    /// HalfCheetah or Humanoid.
+    pub shape: String,
+    /// Observation length.
+    pub obs_dim: usize,
+    /// Action dimensions.
+    pub action_dim: usize,
+    /// Bins per dimension (branching agents).
+    pub bins: Option<usize>,
+    /// Minibatch size (the config default: 64 branching, 256 DDPG/TD3).
+    pub batch: usize,
+    /// Trainable parameters (online networks).
+    pub params: usize,
+    /// Updates per second.
+    pub updates_per_s: f64,
+    /// Milliseconds per update.
+    pub ms_per_update: f64,
+    /// Mean greedy-action latency in microseconds (batch 1 forward + arg-max/scale).
+    pub act_latency_us: f64,
+    /// Matrix-product FLOPs per update, counted by the GEMM wrapper (TD3: mean over the
+    /// delayed-actor cycle).
+    pub flops_per_update: f64,
+    /// Achieved GFLOP/s of the matrix products over the whole update time.
+    pub gflops: f64,
+    /// `gflops` over the large-GEMM rate.
+    pub fraction_of_large_gemm: f64,
+}
+
+/// TD3 end-to-end training rate (env + act + store + update) on HalfCheetah-v4.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrainRate {
+    /// Which network sizes.
+    pub label: String,
+    /// Hidden widths of actor and critics.
+    pub hidden: Vec<usize>,
+    /// Minibatch size.
+    pub batch: usize,
+    /// Timed env steps (all with an update).
+    pub steps: usize,
+    /// Env steps per second.
+    pub steps_per_s: f64,
+}
+
+/// The report of `bench agent`.
+#[derive(Debug, Clone, Serialize)]
+pub struct AgentBenchReport {
+    /// GEMM backend compiled in.
+    pub backend: String,
+    /// `OPENBLAS_CORETYPE` if set (it selects an older OpenBLAS kernel).
+    pub openblas_coretype: Option<String>,
+    /// Side of the large GEMM.
+    pub large_gemm_size: usize,
+    /// Its GFLOP/s (best of 3).
+    pub large_gemm_gflops: f64,
+    /// Per agent and shape.
+    pub entries: Vec<AgentBenchEntry>,
+    /// TD3 training throughput.
+    pub td3_training: Vec<TrainRate>,
+}
+
+fn large_gemm_gflops(n: usize) -> f64 {
+    gemm::init();
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let a = Array2::from_shape_simple_fn((n, n), || rng.gen_range(-1.0f32..1.0));
+    let b = Array2::from_shape_simple_fn((n, n), || rng.gen_range(-1.0f32..1.0));
+    let mut c = Array2::<f32>::zeros((n, n));
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        let t = Instant::now();
+        gemm::gemm(1.0, &a.view(), &b.view(), 0.0, &mut c.view_mut());
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    2.0 * (n * n * n) as f64 / best / 1e9
+}
+
+fn random_obs(rng: &mut ChaCha8Rng, out: &mut [f32]) {
+    for x in out.iter_mut() {
+        *x = rng.gen_range(-1.0f32..1.0);
+    }
+}
+
+/// Times `step` after `warmup` calls; returns (seconds per call, FLOPs per call).
+fn time_updates(
+    opts: &AgentBenchOptions,
+    mut step: impl FnMut() -> Result<(), AgentError>,
+) -> Result<(f64, f64), AgentError> {
+    for _ in 0..opts.warmup {
+        step()?;
+    }
+    gemm::reset_flops();
+    let t = Instant::now();
+    for _ in 0..opts.updates {
+        step()?;
+    }
+    let secs = t.elapsed().as_secs_f64() / opts.updates as f64;
+    Ok((secs, gemm::flops() as f64 / opts.updates as f64))
+}
+
+fn time_acts(
+    opts: &AgentBenchOptions,
+    agent: &mut dyn Agent,
+    obs_dim: usize,
+    action_dim: usize,
+) -> f64 {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut obs = vec![0.0f32; obs_dim];
+    let mut action = vec![0.0f64; action_dim];
+    random_obs(&mut rng, &mut obs);
+    let t = Instant::now();
+    for _ in 0..opts.acts {
+        agent.act(&obs, false, &mut rng, &mut action);
+    }
+    t.elapsed().as_secs_f64() / opts.acts as f64 * 1e6
+}
+
+fn bench_one(
+    opts: &AgentBenchOptions,
+    kind: &str,
+    shape: &str,
+    obs_dim: usize,
+    action_dim: usize,
+    large: f64,
+) -> Result<AgentBenchEntry, AgentError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let low = vec![-1.0; action_dim];
+    let high = vec![1.0; action_dim];
+    // Enough random transitions to sample from; the capacity does not change update cost.
+    let fill = 5000;
+    let mut obs = vec![0.0f32; obs_dim];
+    let mut next = vec![0.0f32; obs_dim];
+    let (secs, flops, act_us, batch, bins, params) = match kind {
+        "abq" | "bdq" => {
+            let cfg = BranchingConfig {
+                buffer_size: fill,
+                ..BranchingConfig::default()
+            };
+            let agg = if kind == "abq" {
+                Aggregation::Abq
+            } else {
+                Aggregation::Bdq
+            };
+            let mut a = BranchingAgent::new(&cfg, agg, obs_dim, &low, &high, &mut rng);
+            let mut bins = vec![0u8; action_dim];
+            for t in 0..fill {
+                random_obs(&mut rng, &mut obs);
+                random_obs(&mut rng, &mut next);
+                bins.iter_mut()
+                    .for_each(|b| *b = rng.gen_range(0..cfg.bins) as u8);
+                a.buffer_mut().push_bins(
+                    &obs,
+                    &bins,
+                    rng.gen_range(-1.0..1.0),
+                    &next,
+                    t % 100 == 99,
+                );
+            }
+            let mut r2 = ChaCha8Rng::seed_from_u64(2);
+            let (secs, flops) = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
+            let act = time_acts(opts, &mut a, obs_dim, action_dim);
+            let params = crate::nn::Network::num_params(a.online());
+            (secs, flops, act, cfg.batch_size, Some(cfg.bins), params)
+        }
+        _ => {
+            let p: ActorCriticParams = if kind == "td3" {
+                (&Td3Config {
+                    buffer_size: fill,
+                    ..Td3Config::default()
+                })
+                    .into()
+            } else {
+                (&DdpgConfig {
+                    buffer_size: fill,
+                    ..DdpgConfig::default()
+                })
+                    .into()
+            };
+            let mut a = ActorCriticAgent::new(&p, obs_dim, &low, &high, &mut rng);
+            let mut act = vec![0.0f32; action_dim];
+            for t in 0..fill {
+                random_obs(&mut rng, &mut obs);
+                random_obs(&mut rng, &mut next);
+                random_obs(&mut rng, &mut act);
+                a.buffer_mut().push_continuous(
+                    &obs,
+                    &act,
+                    rng.gen_range(-1.0..1.0),
+                    &next,
+                    t % 100 == 99,
+                );
+            }
+            let mut r2 = ChaCha8Rng::seed_from_u64(2);
+            let (secs, flops) = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
+            let act_us = time_acts(opts, &mut a, obs_dim, action_dim);
+            let params = a.nets().num_params();
+            (secs, flops, act_us, p.batch_size, None, params)
+        }
+    };
+    let gflops = flops / secs / 1e9;
+    Ok(AgentBenchEntry {
+        agent: kind.to_string(),
+        shape: shape.to_string(),
+        obs_dim,
+        action_dim,
+        bins,
+        batch,
+        params,
+        updates_per_s: 1.0 / secs,
+        ms_per_update: secs * 1e3,
+        act_latency_us: act_us,
+        flops_per_update: flops,
+        gflops,
+        fraction_of_large_gemm: gflops / large,
+    })
+}
+
+fn td3_training(hidden: &[usize], label: &str, steps: usize) -> Result<TrainRate, BenchError> {
+    let mut env = env::make(
+        "HalfCheetah-v4",
+        &serde_json::Value::Null,
+        &ModelSource::Embedded,
+    )?;
+    let spec = env.spec().clone();
+    let start = 1000;
+    let cfg = AgentConfig::Td3(Td3Config {
+        actor_hidden: hidden.to_vec(),
+        critic_hidden: hidden.to_vec(),
+        start_steps: start,
+        buffer_size: start + steps + spec.time_limit,
+        ..Td3Config::default()
+    });
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let mut agent = super::make_agent(
+        &cfg,
+        spec.obs_dim,
+        &spec.action_low,
+        &spec.action_high,
+        &mut rng,
+    )?;
+    // Random start steps first (untimed), then whole training episodes timed.
+    let mut done = 0;
+    let mut episode_seed = 0;
+    while done < start {
+        done += run_episode(
+            env.as_mut(),
+            agent.as_mut(),
+            true,
+            Some(episode_seed),
+            &mut rng,
+        )?
+        .length;
+        episode_seed += 1;
+    }
+    let t = Instant::now();
+    let mut timed = 0;
+    while timed < steps {
+        timed += run_episode(
+            env.as_mut(),
+            agent.as_mut(),
+            true,
+            Some(episode_seed),
+            &mut rng,
+        )?
+        .length;
+        episode_seed += 1;
+    }
+    Ok(TrainRate {
+        label: label.to_string(),
+        hidden: hidden.to_vec(),
+        batch: Td3Config::default().batch_size,
+        steps: timed,
+        steps_per_s: timed as f64 / t.elapsed().as_secs_f64(),
+    })
+}
+
+/// Runs the whole measurement.
+pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, BenchError> {
+    if opts.updates == 0 || opts.acts == 0 || opts.gemm_size == 0 {
+        return Err(BenchError::Options(
+            "updates, acts and gemm_size must be >= 1".into(),
+        ));
+    }
+    let large = large_gemm_gflops(opts.gemm_size);
+    let mut entries = Vec::new();
+    for (shape, obs_dim, action_dim) in [("HalfCheetah", 17, 6), ("Humanoid", 376, 17)] {
+        for kind in ["abq", "bdq", "ddpg", "td3"] {
+            entries.push(bench_one(opts, kind, shape, obs_dim, action_dim, large)?);
+        }
+    }
+    let mut td3 = Vec::new();
+    if opts.td3_train_steps > 0 {
+        td3.push(td3_training(
+            &Td3Config::default().actor_hidden,
+            "author 256-256",
+            opts.td3_train_steps,
+        )?);
+        td3.push(td3_training(
+            &[256, 128],
+            "SB3-comparable 256-128",
+            opts.td3_train_steps,
+        )?);
+    }
+    Ok(AgentBenchReport {
+        backend: gemm::backend_name().to_string(),
+        openblas_coretype: std::env::var("OPENBLAS_CORETYPE").ok(),
+        large_gemm_size: opts.gemm_size,
+        large_gemm_gflops: large,
+        entries,
+        td3_training: td3,
+    })
+}
+
+impl fmt::Display for AgentBenchReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "GEMM backend: {}", self.backend)?;
+        if let Some(c) = &self.openblas_coretype {
+            writeln!(f, "OPENBLAS_CORETYPE={c} (an older kernel may run)")?;
+        }
+        writeln!(
+            f,
+            "large GEMM {n}x{n}x{n}: {:.1} GFLOP/s (one thread)\n",
+            self.large_gemm_gflops,
+            n = self.large_gemm_size
+        )?;
+        writeln!(
+            f,
+            "| agent | shape | batch | params | updates/s | ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM |"
+        )?;
+        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|")?;
+        for e in &self.entries {
+            writeln!(
+                f,
+                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {:.1} | {:.1} | {:.1} | {:.0}% |",
+                e.agent,
+                e.shape,
+                e.obs_dim,
+                e.action_dim,
+                e.bins.map(|b| format!(" x {b}")).unwrap_or_default(),
+                e.batch,
+                e.params,
+                e.updates_per_s,
+                e.ms_per_update,
+                e.act_latency_us,
+                e.flops_per_update / 1e6,
+                e.gflops,
+                100.0 * e.fraction_of_large_gemm
+            )?;
+        }
+        if !self.td3_training.is_empty() {
+            writeln!(
+                f,
+                "\nTD3 training on HalfCheetah-v4 (env + act + store + update per step):"
+            )?;
+            for t in &self.td3_training {
+                writeln!(
+                    f,
+                    "  {} {:?}, batch {}: {:.0} env steps/s over {} steps",
+                    t.label, t.hidden, t.batch, t.steps_per_s, t.steps
+                )?;
+            }
+        }
+        Ok(())
+    }
+}

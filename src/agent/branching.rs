@@ -1,0 +1,296 @@
+//! The ABQ and BDQ agents: one type over [`BranchingNet`], differing only in its
+//! [`Aggregation`] (paper Algorithm 1).
+
+use super::branching_net::{
+    td_loss, Aggregation, BranchBatch, BranchingNet, BranchingShape, TdLossParams, TdScratch,
+};
+use super::config::{BranchExploration, BranchingConfig, TargetUnit};
+use super::replay::{ActionStorage, ReplayBuffer};
+use super::{Agent, AgentError};
+use crate::env::Discretiser;
+use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// A branching dueling Q agent (ABQ or BDQ).
+pub struct BranchingAgent {
+    cfg: BranchingConfig,
+    online: BranchingNet<f32>,
+    target: BranchingNet<f32>,
+    adam: Adam<f32>,
+    scratch: TdScratch<f32>,
+    batch: BranchBatch<f32>,
+    idx: Vec<usize>,
+    buffer: ReplayBuffer,
+    disc: Discretiser,
+    low: Vec<f64>,
+    high: Vec<f64>,
+    last_bins: Vec<u8>,
+    epsilon: f64,
+    env_steps: usize,
+    updates: usize,
+    episodes: usize,
+    params: TdLossParams,
+}
+
+impl BranchingAgent {
+    /// A fresh agent; `aggregation` decides ABQ vs BDQ.
+    pub fn new(
+        cfg: &BranchingConfig,
+        aggregation: Aggregation,
+        obs_dim: usize,
+        low: &[f64],
+        high: &[f64],
+        rng: &mut ChaCha8Rng,
+    ) -> BranchingAgent {
+        let n = low.len();
+        let shape = BranchingShape {
+            obs_dim,
+            trunk: cfg.trunk.clone(),
+            value_hidden: cfg.value_hidden,
+            branch_hidden: cfg.branch_hidden,
+            branches: n,
+            bins: cfg.bins,
+        };
+        let b = cfg.batch_size;
+        // s and s' share one forward through the online net, hence 2b rows.
+        let online = BranchingNet::new(&shape, aggregation, 2 * b, rng);
+        let mut target = online.clone();
+        hard_update(&mut target, &online); // Algorithm 1 line 3: theta- <- theta
+        let adam = Adam::new(
+            AdamConfig {
+                eps: cfg.adam_eps,
+                clip_norm: cfg.grad_clip_norm,
+                ..AdamConfig::with_lr(cfg.lr)
+            },
+            &online,
+        );
+        let epsilon = match cfg.exploration {
+            BranchExploration::EpsilonGreedy { start, .. } => start,
+            BranchExploration::Gaussian { .. } => 0.0,
+        };
+        BranchingAgent {
+            params: TdLossParams {
+                gamma: cfg.gamma,
+                target_mode: cfg.target_mode,
+                loss: cfg.loss,
+                trunk_scale: if cfg.scale_trunk_grad {
+                    1.0 / (n as f64 + 1.0)
+                } else {
+                    1.0
+                },
+            },
+            cfg: cfg.clone(),
+            online,
+            target,
+            adam,
+            scratch: TdScratch::new(b, n),
+            batch: BranchBatch::zeros(b, obs_dim, n),
+            idx: vec![0; b],
+            buffer: ReplayBuffer::new(cfg.buffer_size, obs_dim, n, ActionStorage::Bins),
+            disc: Discretiser::new(low, high, cfg.bins),
+            low: low.to_vec(),
+            high: high.to_vec(),
+            last_bins: vec![0; n],
+            epsilon,
+            env_steps: 0,
+            updates: 0,
+            episodes: 0,
+        }
+    }
+
+    /// The online network.
+    pub fn online(&self) -> &BranchingNet<f32> {
+        &self.online
+    }
+
+    /// The replay buffer.
+    pub fn buffer(&self) -> &ReplayBuffer {
+        &self.buffer
+    }
+
+    /// Fills the replay buffer with transitions (benchmarks and tests).
+    pub fn buffer_mut(&mut self) -> &mut ReplayBuffer {
+        &mut self.buffer
+    }
+
+    /// Lines 13-16 of Algorithm 1: V, A <- Q(s); B <- baseline(A); Q <- tune(A, B, V);
+    /// a <- argmax Q per branch (into `last_bins`).
+    fn greedy(&mut self, obs: &[f32]) {
+        for (dst, &x) in self.online.input_mut(1).iter_mut().zip(obs) {
+            *dst = x;
+        }
+        self.online.forward(1);
+        self.online.greedy_row(0, &mut self.last_bins);
+    }
+
+    /// One gradient step on a uniformly sampled minibatch (Algorithm 1 lines 22-24).
+    pub fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
+        self.buffer.sample_indices(rng, &mut self.idx);
+        let bb = &mut self.batch;
+        self.buffer.gather(
+            &self.idx,
+            bb.obs.view_mut(),
+            bb.next_obs.view_mut(),
+            bb.reward.view_mut(),
+            bb.terminated.view_mut(),
+            Some(&mut bb.bins),
+            None,
+        );
+        // Line 23: loss of Eq. 7 (Double Q) and its gradient.
+        let loss = td_loss(
+            &mut self.online,
+            &mut self.target,
+            &self.batch,
+            &mut self.scratch,
+            &self.params,
+        );
+        if !loss.is_finite() {
+            return Err(AgentError::NonFinite {
+                what: "TD loss",
+                update: self.updates,
+            });
+        }
+        // Line 24: Adam step (per-parameter clipping inside).
+        self.adam
+            .step(&mut self.online)
+            .map_err(|_| AgentError::NonFinite {
+                what: "gradient",
+                update: self.updates,
+            })?;
+        self.updates += 1;
+        Ok(loss)
+    }
+}
+
+impl Agent for BranchingAgent {
+    fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]) {
+        if !explore {
+            self.greedy(obs);
+            self.disc.to_action(&self.last_bins, action);
+            return;
+        }
+        match self.cfg.exploration {
+            // Line 10: with probability epsilon a random action.
+            BranchExploration::EpsilonGreedy { .. } => {
+                if rng.gen::<f64>() < self.epsilon {
+                    for b in self.last_bins.iter_mut() {
+                        *b = rng.gen_range(0..self.cfg.bins) as u8;
+                    }
+                } else {
+                    self.greedy(obs);
+                }
+                self.disc.to_action(&self.last_bins, action);
+            }
+            BranchExploration::Gaussian { sigma } => {
+                self.greedy(obs);
+                for d in 0..action.len() {
+                    let half = 0.5 * (self.high[d] - self.low[d]);
+                    let z: f64 = StandardNormal.sample(rng);
+                    let a = (self.disc.value(d, self.last_bins[d] as usize) + sigma * half * z)
+                        .clamp(self.low[d], self.high[d]);
+                    action[d] = a;
+                    self.last_bins[d] = self.disc.nearest(d, a) as u8;
+                }
+            }
+        }
+    }
+
+    fn observe(
+        &mut self,
+        obs: &[f32],
+        _action: &[f64],
+        reward: f64,
+        next_obs: &[f32],
+        terminated: bool,
+    ) {
+        // Line 20: store (s, a, r, s'); a as the bins chosen by the last explored act.
+        self.buffer
+            .push_bins(obs, &self.last_bins, reward, next_obs, terminated);
+        self.env_steps += 1;
+    }
+
+    fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
+        let mut loss = None;
+        if self.buffer.len() >= self.cfg.learning_starts.max(1)
+            && self.env_steps % self.cfg.train_every == 0
+        {
+            loss = Some(self.train_step(rng)?);
+        }
+        if self.cfg.target_update.unit == TargetUnit::Steps
+            && self.env_steps % self.cfg.target_update.every == 0
+        {
+            hard_update(&mut self.target, &self.online);
+        }
+        Ok(loss)
+    }
+
+    fn end_episode(&mut self, episode: usize) {
+        self.episodes = episode + 1;
+        // Line 28: every T episodes Q- <- Q.
+        let tu = self.cfg.target_update;
+        if tu.unit == TargetUnit::Episodes && self.episodes % tu.every == 0 {
+            hard_update(&mut self.target, &self.online);
+        }
+        if let BranchExploration::EpsilonGreedy {
+            start,
+            end,
+            decay_episodes,
+        } = self.cfg.exploration
+        {
+            let frac = if decay_episodes == 0 {
+                1.0
+            } else {
+                (self.episodes as f64 / decay_episodes as f64).min(1.0)
+            };
+            self.epsilon = start + (end - start) * frac;
+        }
+    }
+
+    fn exploration(&self) -> f64 {
+        match self.cfg.exploration {
+            BranchExploration::EpsilonGreedy { .. } => self.epsilon,
+            BranchExploration::Gaussian { sigma } => sigma,
+        }
+    }
+
+    fn episodes_trained(&self) -> usize {
+        self.episodes
+    }
+
+    fn save(&self, path: &Path) -> Result<(), AgentError> {
+        let mut t = Vec::new();
+        io::collect("online", &self.online, &mut t);
+        io::collect("target", &self.target, &mut t);
+        let meta = HashMap::from([
+            (
+                "agent".to_string(),
+                format!("{:?}", self.online.aggregation).to_lowercase(),
+            ),
+            ("bins".to_string(), self.cfg.bins.to_string()),
+            (
+                "layout".to_string(),
+                "w is in x out; body = trunk + fused [value|branch] hidden; then value, heads"
+                    .to_string(),
+            ),
+        ]);
+        Ok(io::write::<f32>(path, &t, meta)?)
+    }
+
+    fn load(&mut self, path: &Path) -> Result<(), AgentError> {
+        let bytes = io::read(path)?;
+        let st = io::parse(path, &bytes)?;
+        io::load_into(path, &st, "online", &mut self.online)?;
+        io::load_into(path, &st, "target", &mut self.target)?;
+        if !self.online.all_finite() {
+            return Err(AgentError::NonFinite {
+                what: "loaded weights",
+                update: self.updates,
+            });
+        }
+        Ok(())
+    }
+}

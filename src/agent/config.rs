@@ -1,0 +1,516 @@
+//! Every agent hyperparameter, deserialised from YAML (`kind: abq|bdq|ddpg|td3`).
+//!
+//! Defaults: network sizes, 25 bins, epsilon-greedy and the episode-wise hard target copy
+//! come from the ABQ paper (Sec. 3.3, Algorithm 1); what the paper leaves open comes from
+//! BDQ's reference code (atavakol/action-branching-agents) for ABQ/BDQ, and from the TD3
+//! author code (sfujim/TD3, `TD3.py` / `OurDDPG.py`) for TD3/DDPG. ABQ and BDQ share one
+//! config type so that they can only differ where the YAML says so.
+
+use super::branching_net::TargetMode;
+use crate::nn::loss::LossKind;
+use serde::{Deserialize, Serialize};
+
+/// One agent's configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum AgentConfig {
+    /// Advantage Branching Dueling Q-network (the paper).
+    Abq(BranchingConfig),
+    /// Branching Dueling Q-network (Tavakoli et al. 2018).
+    Bdq(BranchingConfig),
+    /// DDPG as in the TD3 authors' "OurDDPG".
+    Ddpg(DdpgConfig),
+    /// TD3 (Fujimoto et al. 2018).
+    Td3(Td3Config),
+}
+
+/// Exploration of the branching agents.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum BranchExploration {
+    /// The paper: with probability epsilon a uniformly random action (all branches),
+    /// epsilon linear in the episode index from `start` to `end` over `decay_episodes`.
+    EpsilonGreedy {
+        /// Epsilon in the first episode.
+        start: f64,
+        /// Epsilon from episode `decay_episodes` on.
+        end: f64,
+        /// Episodes of the linear decay.
+        decay_episodes: usize,
+    },
+    /// BDQ's reference: the greedy bin's value plus N(0, (sigma (high - low) / 2)^2),
+    /// clipped to the bounds; the buffer stores the nearest bin.
+    Gaussian {
+        /// Noise standard deviation as a fraction of the half range (BDQ: 0.2).
+        sigma: f64,
+    },
+}
+
+/// When the target network is overwritten with the online one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TargetUnit {
+    /// Every `every` training episodes (the paper's Algorithm 1, line 28).
+    Episodes,
+    /// Every `every` env steps (BDQ's reference: 1000).
+    Steps,
+}
+
+/// Hard target copy schedule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetUpdate {
+    /// Period.
+    pub every: usize,
+    /// Unit of the period.
+    pub unit: TargetUnit,
+}
+
+/// ABQ and BDQ hyperparameters (one type: the two agents share structure and values).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BranchingConfig {
+    /// Sub-actions per dimension (paper: 25). At most 256 (stored as u8).
+    pub bins: usize,
+    /// Shared trunk widths (paper: 256, 128).
+    pub trunk: Vec<usize>,
+    /// State-value hidden width (paper: 64).
+    pub value_hidden: usize,
+    /// Hidden width of each branch (paper: 64).
+    pub branch_hidden: usize,
+    /// Adam learning rate (BDQ: 1e-4).
+    pub lr: f64,
+    /// Adam epsilon (TensorFlow/PyTorch default 1e-8).
+    pub adam_eps: f64,
+    /// Discount (BDQ: 0.99).
+    pub gamma: f64,
+    /// Minibatch size (BDQ: 64).
+    pub batch_size: usize,
+    /// Replay capacity in transitions (BDQ: 1e6).
+    pub buffer_size: usize,
+    /// Transitions stored before the first update (BDQ: 1000).
+    pub learning_starts: usize,
+    /// One update every this many env steps (BDQ: 1).
+    pub train_every: usize,
+    /// Shared (BDQ, `mean`) or per-branch (paper Eq. 7, `independent`) TD target.
+    pub target_mode: TargetMode,
+    /// Regression loss (BDQ: squared error).
+    pub loss: LossKind,
+    /// Clip each parameter tensor's gradient to this norm (BDQ: 10); null: no clipping.
+    pub grad_clip_norm: Option<f64>,
+    /// Scale the trunk's gradients by 1/(branches + 1) (BDQ: yes).
+    pub scale_trunk_grad: bool,
+    /// Exploration (paper: epsilon-greedy).
+    pub exploration: BranchExploration,
+    /// Hard target copy (paper: every T episodes; T = 1 here, which on the 1000-step
+    /// MuJoCo tasks equals BDQ's 1000 steps).
+    pub target_update: TargetUpdate,
+}
+
+impl Default for BranchingConfig {
+    fn default() -> Self {
+        BranchingConfig {
+            bins: 25,
+            trunk: vec![256, 128],
+            value_hidden: 64,
+            branch_hidden: 64,
+            lr: 1e-4,
+            adam_eps: 1e-8,
+            gamma: 0.99,
+            batch_size: 64,
+            buffer_size: 1_000_000,
+            learning_starts: 1000,
+            train_every: 1,
+            target_mode: TargetMode::Mean,
+            loss: LossKind::SquaredError,
+            grad_clip_norm: Some(10.0),
+            scale_trunk_grad: true,
+            // The paper gives no values; 1 -> 0.05 over the first 10% of its 2000 episodes.
+            exploration: BranchExploration::EpsilonGreedy {
+                start: 1.0,
+                end: 0.05,
+                decay_episodes: 200,
+            },
+            target_update: TargetUpdate {
+                every: 1,
+                unit: TargetUnit::Episodes,
+            },
+        }
+    }
+}
+
+/// DDPG hyperparameters ("OurDDPG" of the TD3 authors).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DdpgConfig {
+    /// Actor hidden widths (256, 256).
+    pub actor_hidden: Vec<usize>,
+    /// Critic hidden widths (256, 256).
+    pub critic_hidden: Vec<usize>,
+    /// Actor learning rate (3e-4).
+    pub actor_lr: f64,
+    /// Critic learning rate (3e-4).
+    pub critic_lr: f64,
+    /// Adam epsilon (1e-8).
+    pub adam_eps: f64,
+    /// Discount (0.99).
+    pub gamma: f64,
+    /// Polyak factor of the target update (0.005).
+    pub tau: f64,
+    /// Minibatch size (256).
+    pub batch_size: usize,
+    /// Replay capacity (1e6).
+    pub buffer_size: usize,
+    /// Uniformly random actions for this many env steps; updates start after them
+    /// (25 000 in the author code, 10 000 in the 2018 paper).
+    pub start_steps: usize,
+    /// Exploration noise std as a fraction of the half action range (0.1).
+    pub exploration_noise: f64,
+    /// One update every this many env steps (1).
+    pub train_every: usize,
+}
+
+impl Default for DdpgConfig {
+    fn default() -> Self {
+        DdpgConfig {
+            actor_hidden: vec![256, 256],
+            critic_hidden: vec![256, 256],
+            actor_lr: 3e-4,
+            critic_lr: 3e-4,
+            adam_eps: 1e-8,
+            gamma: 0.99,
+            tau: 0.005,
+            batch_size: 256,
+            buffer_size: 1_000_000,
+            start_steps: 25_000,
+            exploration_noise: 0.1,
+            train_every: 1,
+        }
+    }
+}
+
+/// TD3 hyperparameters (author code `TD3.py`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Td3Config {
+    /// Actor hidden widths (256, 256).
+    pub actor_hidden: Vec<usize>,
+    /// Critic hidden widths, each of the twins (256, 256).
+    pub critic_hidden: Vec<usize>,
+    /// Actor learning rate (3e-4).
+    pub actor_lr: f64,
+    /// Critic learning rate (3e-4).
+    pub critic_lr: f64,
+    /// Adam epsilon (1e-8).
+    pub adam_eps: f64,
+    /// Discount (0.99).
+    pub gamma: f64,
+    /// Polyak factor (0.005).
+    pub tau: f64,
+    /// Minibatch size (256).
+    pub batch_size: usize,
+    /// Replay capacity (1e6).
+    pub buffer_size: usize,
+    /// Uniformly random actions first; updates start after them (25 000).
+    pub start_steps: usize,
+    /// Exploration noise std, fraction of the half range (0.1).
+    pub exploration_noise: f64,
+    /// Target policy smoothing noise std, fraction of the half range (0.2).
+    pub policy_noise: f64,
+    /// Clip of the smoothing noise, fraction of the half range (0.5).
+    pub noise_clip: f64,
+    /// Actor and target updates every this many critic updates (2).
+    pub policy_delay: usize,
+    /// One update every this many env steps (1).
+    pub train_every: usize,
+}
+
+impl Default for Td3Config {
+    fn default() -> Self {
+        Td3Config {
+            actor_hidden: vec![256, 256],
+            critic_hidden: vec![256, 256],
+            actor_lr: 3e-4,
+            critic_lr: 3e-4,
+            adam_eps: 1e-8,
+            gamma: 0.99,
+            tau: 0.005,
+            batch_size: 256,
+            buffer_size: 1_000_000,
+            start_steps: 25_000,
+            exploration_noise: 0.1,
+            policy_noise: 0.2,
+            noise_clip: 0.5,
+            policy_delay: 2,
+            train_every: 1,
+        }
+    }
+}
+
+/// DDPG and TD3 in one shape: DDPG is TD3 with one critic, no smoothing, no delay.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActorCriticParams {
+    /// Actor hidden widths.
+    pub actor_hidden: Vec<usize>,
+    /// Critic hidden widths.
+    pub critic_hidden: Vec<usize>,
+    /// Actor learning rate.
+    pub actor_lr: f64,
+    /// Critic learning rate.
+    pub critic_lr: f64,
+    /// Adam epsilon.
+    pub adam_eps: f64,
+    /// Discount.
+    pub gamma: f64,
+    /// Polyak factor.
+    pub tau: f64,
+    /// Minibatch size.
+    pub batch_size: usize,
+    /// Replay capacity.
+    pub buffer_size: usize,
+    /// Random steps before learning.
+    pub start_steps: usize,
+    /// Exploration noise (fraction of half range).
+    pub exploration_noise: f64,
+    /// Target smoothing noise (0 for DDPG).
+    pub policy_noise: f64,
+    /// Smoothing noise clip.
+    pub noise_clip: f64,
+    /// Actor delay (1 for DDPG).
+    pub policy_delay: usize,
+    /// Env steps per update.
+    pub train_every: usize,
+    /// Two critics and the clipped double-Q target (TD3) or one (DDPG).
+    pub twin: bool,
+}
+
+impl From<&DdpgConfig> for ActorCriticParams {
+    fn from(c: &DdpgConfig) -> Self {
+        ActorCriticParams {
+            actor_hidden: c.actor_hidden.clone(),
+            critic_hidden: c.critic_hidden.clone(),
+            actor_lr: c.actor_lr,
+            critic_lr: c.critic_lr,
+            adam_eps: c.adam_eps,
+            gamma: c.gamma,
+            tau: c.tau,
+            batch_size: c.batch_size,
+            buffer_size: c.buffer_size,
+            start_steps: c.start_steps,
+            exploration_noise: c.exploration_noise,
+            policy_noise: 0.0,
+            noise_clip: 0.0,
+            policy_delay: 1,
+            train_every: c.train_every,
+            twin: false,
+        }
+    }
+}
+
+impl From<&Td3Config> for ActorCriticParams {
+    fn from(c: &Td3Config) -> Self {
+        ActorCriticParams {
+            actor_hidden: c.actor_hidden.clone(),
+            critic_hidden: c.critic_hidden.clone(),
+            actor_lr: c.actor_lr,
+            critic_lr: c.critic_lr,
+            adam_eps: c.adam_eps,
+            gamma: c.gamma,
+            tau: c.tau,
+            batch_size: c.batch_size,
+            buffer_size: c.buffer_size,
+            start_steps: c.start_steps,
+            exploration_noise: c.exploration_noise,
+            policy_noise: c.policy_noise,
+            noise_clip: c.noise_clip,
+            policy_delay: c.policy_delay,
+            train_every: c.train_every,
+            twin: true,
+        }
+    }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), String> {
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{key} must be a finite number > 0, found {v}"))
+    }
+}
+
+fn at_least(key: &str, v: usize, min: usize) -> Result<(), String> {
+    if v >= min {
+        Ok(())
+    } else {
+        Err(format!("{key} must be at least {min}, found {v}"))
+    }
+}
+
+fn unit_interval(key: &str, v: f64) -> Result<(), String> {
+    if (0.0..=1.0).contains(&v) {
+        Ok(())
+    } else {
+        Err(format!("{key} must be in [0, 1], found {v}"))
+    }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<(), String> {
+    if v >= 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{key} must be a finite number >= 0, found {v}"))
+    }
+}
+
+fn widths(key: &str, w: &[usize]) -> Result<(), String> {
+    if w.is_empty() || w.contains(&0) {
+        Err(format!(
+            "{key} must be a non-empty list of widths >= 1, found {w:?}"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+impl BranchingConfig {
+    fn validate(&self) -> Result<(), String> {
+        at_least("bins", self.bins, 2)?;
+        if self.bins > 256 {
+            return Err(format!(
+                "bins must be at most 256 (stored as u8), found {}",
+                self.bins
+            ));
+        }
+        widths("trunk", &self.trunk)?;
+        at_least("value_hidden", self.value_hidden, 1)?;
+        at_least("branch_hidden", self.branch_hidden, 1)?;
+        positive("lr", self.lr)?;
+        positive("adam_eps", self.adam_eps)?;
+        unit_interval("gamma", self.gamma)?;
+        at_least("batch_size", self.batch_size, 1)?;
+        at_least("buffer_size", self.buffer_size, 1)?;
+        at_least("train_every", self.train_every, 1)?;
+        if let Some(c) = self.grad_clip_norm {
+            positive("grad_clip_norm", c)?;
+        }
+        match &self.exploration {
+            BranchExploration::EpsilonGreedy { start, end, .. } => {
+                unit_interval("exploration.start", *start)?;
+                unit_interval("exploration.end", *end)?;
+            }
+            BranchExploration::Gaussian { sigma } => non_negative("exploration.sigma", *sigma)?,
+        }
+        at_least("target_update.every", self.target_update.every, 1)
+    }
+}
+
+impl ActorCriticParams {
+    fn validate(&self) -> Result<(), String> {
+        widths("actor_hidden", &self.actor_hidden)?;
+        widths("critic_hidden", &self.critic_hidden)?;
+        positive("actor_lr", self.actor_lr)?;
+        positive("critic_lr", self.critic_lr)?;
+        positive("adam_eps", self.adam_eps)?;
+        unit_interval("gamma", self.gamma)?;
+        unit_interval("tau", self.tau)?;
+        at_least("batch_size", self.batch_size, 1)?;
+        at_least("buffer_size", self.buffer_size, 1)?;
+        at_least("train_every", self.train_every, 1)?;
+        at_least("policy_delay", self.policy_delay, 1)?;
+        non_negative("exploration_noise", self.exploration_noise)?;
+        non_negative("policy_noise", self.policy_noise)?;
+        non_negative("noise_clip", self.noise_clip)
+    }
+}
+
+impl AgentConfig {
+    /// Rejects impossible values, naming the key.
+    pub fn validate(&self) -> Result<(), String> {
+        match self {
+            AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.validate(),
+            AgentConfig::Ddpg(c) => ActorCriticParams::from(c).validate(),
+            AgentConfig::Td3(c) => ActorCriticParams::from(c).validate(),
+        }
+    }
+
+    /// `abq`, `bdq`, `ddpg` or `td3`.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            AgentConfig::Abq(_) => "abq",
+            AgentConfig::Bdq(_) => "bdq",
+            AgentConfig::Ddpg(_) => "ddpg",
+            AgentConfig::Td3(_) => "td3",
+        }
+    }
+
+    /// The defaults of an agent kind (`abq`, `bdq`, `ddpg`, `td3`).
+    pub fn default_for(kind: &str) -> Option<AgentConfig> {
+        Some(match kind {
+            "abq" => AgentConfig::Abq(BranchingConfig::default()),
+            "bdq" => AgentConfig::Bdq(BranchingConfig::default()),
+            "ddpg" => AgentConfig::Ddpg(DdpgConfig::default()),
+            "td3" => AgentConfig::Td3(Td3Config::default()),
+            _ => return None,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn yaml_with_kind_and_partial_keys_uses_the_defaults() {
+        let c: AgentConfig = serde_yaml::from_str(
+            "kind: abq\nlr: 0.001\nexploration: {kind: epsilon_greedy, start: 1.0, end: 0.1, decay_episodes: 50}\ntarget_update: {every: 500, unit: steps}\ntarget_mode: independent\n",
+        )
+        .expect("valid yaml");
+        let AgentConfig::Abq(b) = &c else {
+            panic!("wrong kind {c:?}")
+        };
+        assert_eq!(b.lr, 0.001);
+        assert_eq!(b.bins, 25);
+        assert_eq!(b.target_mode, TargetMode::Independent);
+        assert_eq!(
+            b.target_update,
+            TargetUpdate {
+                every: 500,
+                unit: TargetUnit::Steps
+            }
+        );
+        assert!(c.validate().is_ok());
+        assert_eq!(c.kind_name(), "abq");
+        let t: AgentConfig = serde_yaml::from_str("kind: td3\nstart_steps: 1000\n").expect("valid");
+        assert_eq!(
+            t,
+            AgentConfig::Td3(Td3Config {
+                start_steps: 1000,
+                ..Td3Config::default()
+            })
+        );
+    }
+
+    #[test]
+    fn unknown_keys_and_impossible_values_are_named() {
+        let e = serde_yaml::from_str::<AgentConfig>("kind: bdq\nlearning_rate: 0.1\n").unwrap_err();
+        assert!(e.to_string().contains("learning_rate"), "{e}");
+        let e = serde_yaml::from_str::<AgentConfig>(
+            "kind: bdq\nexploration: {kind: gaussian, sigma: 0.2, mu: 1}\n",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("mu"), "{e}");
+        assert!(serde_yaml::from_str::<AgentConfig>("kind: dqn\n").is_err());
+        let bad = |y: &str| {
+            serde_yaml::from_str::<AgentConfig>(y)
+                .expect("parses")
+                .validate()
+                .unwrap_err()
+        };
+        assert!(bad("kind: abq\nbins: 1\n").contains("bins"));
+        assert!(bad("kind: abq\nbins: 300\n").contains("bins"));
+        assert!(bad("kind: bdq\nlr: 0\n").contains("lr"));
+        assert!(bad("kind: ddpg\nbatch_size: 0\n").contains("batch_size"));
+        assert!(bad("kind: td3\ngamma: 1.5\n").contains("gamma"));
+        assert!(bad("kind: td3\npolicy_delay: 0\n").contains("policy_delay"));
+    }
+}

@@ -1,0 +1,137 @@
+//! The agents the run loop drives: ABQ and BDQ (one branching type), DDPG and TD3 (one
+//! actor-critic type), behind the [`Agent`] trait, plus the replay buffer and the
+//! `bench agent` measurement.
+
+pub mod actor_critic;
+pub mod actor_critic_net;
+pub mod bench;
+pub mod branching;
+pub mod branching_net;
+pub mod config;
+pub mod replay;
+
+pub use bench::{run_agent_bench, AgentBenchOptions, AgentBenchReport};
+pub use branching_net::{Aggregation, TargetMode};
+pub use config::{
+    AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, TargetUnit, TargetUpdate,
+    Td3Config,
+};
+
+use rand_chacha::ChaCha8Rng;
+use std::path::Path;
+
+/// Errors of agent construction, training and weight files.
+#[derive(Debug, thiserror::Error)]
+pub enum AgentError {
+    /// The configuration has an impossible value (the message names the key).
+    #[error("invalid agent config: {0}")]
+    InvalidConfig(String),
+    /// The env's action space does not fit the agent.
+    #[error("invalid action space: {0}")]
+    ActionSpace(String),
+    /// Training diverged.
+    #[error("non-finite {what} at update {update}")]
+    NonFinite {
+        /// Which quantity.
+        what: &'static str,
+        /// Number of updates done before.
+        update: usize,
+    },
+    /// Saving or loading weights failed.
+    #[error(transparent)]
+    Weights(#[from] crate::nn::io::WeightsError),
+}
+
+/// What the run loop (paper Algorithm 1) drives.
+pub trait Agent: Send {
+    /// Writes the env action for `obs` into `action`; explore=false is greedy (no
+    /// exploration noise, no state change beyond caches).
+    fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]);
+    /// Stores the transition of the last explored action (branching agents store its bin
+    /// indices). terminated=true means no bootstrap; truncation bootstraps (pass
+    /// terminated=false).
+    fn observe(
+        &mut self,
+        obs: &[f32],
+        action: &[f64],
+        reward: f64,
+        next_obs: &[f32],
+        terminated: bool,
+    );
+    /// Called once per env step after observe; does the learning update(s) when due;
+    /// returns the loss if it updated. Err on NaN/inf in loss or weights.
+    fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError>;
+    /// Called at the end of every training episode (episode index from 0): epsilon
+    /// schedule, hard target copy every T episodes, etc.
+    fn end_episode(&mut self, episode: usize);
+    /// Current exploration value (epsilon or noise sigma) for train.csv.
+    fn exploration(&self) -> f64;
+    /// Training episodes ended so far (the index the next `end_episode` gets).
+    fn episodes_trained(&self) -> usize;
+    /// Writes all networks (online and target) as safetensors.
+    fn save(&self, path: &Path) -> Result<(), AgentError>;
+    /// Reads networks written by [`Agent::save`] for the same config and env.
+    fn load(&mut self, path: &Path) -> Result<(), AgentError>;
+}
+
+/// Builds the agent of `cfg` for an env with `obs_dim` observations and the given action
+/// bounds; the weights are drawn from `rng`.
+pub fn make_agent(
+    cfg: &AgentConfig,
+    obs_dim: usize,
+    action_low: &[f64],
+    action_high: &[f64],
+    rng: &mut ChaCha8Rng,
+) -> Result<Box<dyn Agent>, AgentError> {
+    cfg.validate().map_err(AgentError::InvalidConfig)?;
+    if action_low.is_empty() || action_low.len() != action_high.len() {
+        return Err(AgentError::ActionSpace(format!(
+            "expected equal, non-empty low/high, found {} and {} values",
+            action_low.len(),
+            action_high.len()
+        )));
+    }
+    if let Some(d) = (0..action_low.len()).find(|&d| {
+        !(action_low[d].is_finite() && action_high[d].is_finite() && action_low[d] < action_high[d])
+    }) {
+        return Err(AgentError::ActionSpace(format!(
+            "dimension {d}: expected finite low < high, found [{}, {}]",
+            action_low[d], action_high[d]
+        )));
+    }
+    if obs_dim == 0 {
+        return Err(AgentError::ActionSpace("observation length 0".into()));
+    }
+    Ok(match cfg {
+        AgentConfig::Abq(c) => Box::new(branching::BranchingAgent::new(
+            c,
+            Aggregation::Abq,
+            obs_dim,
+            action_low,
+            action_high,
+            rng,
+        )),
+        AgentConfig::Bdq(c) => Box::new(branching::BranchingAgent::new(
+            c,
+            Aggregation::Bdq,
+            obs_dim,
+            action_low,
+            action_high,
+            rng,
+        )),
+        AgentConfig::Ddpg(c) => Box::new(actor_critic::ActorCriticAgent::new(
+            &c.into(),
+            obs_dim,
+            action_low,
+            action_high,
+            rng,
+        )),
+        AgentConfig::Td3(c) => Box::new(actor_critic::ActorCriticAgent::new(
+            &c.into(),
+            obs_dim,
+            action_low,
+            action_high,
+            rng,
+        )),
+    })
+}

@@ -1,0 +1,259 @@
+//! Fixed-capacity ring replay buffer with uniform sampling.
+//!
+//! Per transition it stores obs and next obs as f32, the action as u8 bin indices
+//! (branching agents) or f32 values (DDPG/TD3), the reward as f32 and the termination
+//! flag as one byte: `(2 obs_dim) 4 + action_dim (1 or 4) + 4 + 1` bytes, within the
+//! `(2 obs_dim + action_dim + 2) 4` bound. Storage is allocated zeroed at construction
+//! (the OS maps pages lazily, so an unfilled 1e6 buffer costs only what is written).
+
+use ndarray::{ArrayViewMut1, ArrayViewMut2};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// How actions are stored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ActionStorage {
+    /// One u8 bin index per dimension.
+    Bins,
+    /// One f32 per dimension.
+    Continuous,
+}
+
+/// The ring buffer.
+#[derive(Debug, Clone)]
+pub struct ReplayBuffer {
+    capacity: usize,
+    obs_dim: usize,
+    action_dim: usize,
+    storage: ActionStorage,
+    len: usize,
+    pos: usize,
+    obs: Vec<f32>,
+    next_obs: Vec<f32>,
+    bins: Vec<u8>,
+    actions: Vec<f32>,
+    rewards: Vec<f32>,
+    terminated: Vec<u8>,
+}
+
+impl ReplayBuffer {
+    /// A buffer of `capacity >= 1` transitions.
+    pub fn new(
+        capacity: usize,
+        obs_dim: usize,
+        action_dim: usize,
+        storage: ActionStorage,
+    ) -> ReplayBuffer {
+        assert!(capacity >= 1, "replay capacity must be at least 1");
+        let (nb, na) = match storage {
+            ActionStorage::Bins => (capacity * action_dim, 0),
+            ActionStorage::Continuous => (0, capacity * action_dim),
+        };
+        ReplayBuffer {
+            capacity,
+            obs_dim,
+            action_dim,
+            storage,
+            len: 0,
+            pos: 0,
+            obs: vec![0.0; capacity * obs_dim],
+            next_obs: vec![0.0; capacity * obs_dim],
+            bins: vec![0; nb],
+            actions: vec![0.0; na],
+            rewards: vec![0.0; capacity],
+            terminated: vec![0; capacity],
+        }
+    }
+
+    /// Bytes one stored transition takes.
+    pub fn bytes_per_transition(
+        obs_dim: usize,
+        action_dim: usize,
+        storage: ActionStorage,
+    ) -> usize {
+        let a = match storage {
+            ActionStorage::Bins => 1,
+            ActionStorage::Continuous => 4,
+        };
+        2 * obs_dim * 4 + action_dim * a + 4 + 1
+    }
+
+    /// Transitions stored (at most the capacity).
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// True before the first push.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Capacity in transitions.
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    fn push_common(
+        &mut self,
+        obs: &[f32],
+        reward: f64,
+        next_obs: &[f32],
+        terminated: bool,
+    ) -> usize {
+        assert_eq!(obs.len(), self.obs_dim);
+        assert_eq!(next_obs.len(), self.obs_dim);
+        let i = self.pos;
+        let o = i * self.obs_dim..(i + 1) * self.obs_dim;
+        self.obs[o.clone()].copy_from_slice(obs);
+        self.next_obs[o].copy_from_slice(next_obs);
+        self.rewards[i] = reward as f32;
+        self.terminated[i] = terminated as u8;
+        self.pos = (self.pos + 1) % self.capacity;
+        self.len = (self.len + 1).min(self.capacity);
+        i
+    }
+
+    /// Stores a transition whose action is bin indices (overwrites the oldest when full).
+    pub fn push_bins(
+        &mut self,
+        obs: &[f32],
+        bins: &[u8],
+        reward: f64,
+        next_obs: &[f32],
+        terminated: bool,
+    ) {
+        assert_eq!(self.storage, ActionStorage::Bins);
+        assert_eq!(bins.len(), self.action_dim);
+        let i = self.push_common(obs, reward, next_obs, terminated);
+        self.bins[i * self.action_dim..(i + 1) * self.action_dim].copy_from_slice(bins);
+    }
+
+    /// Stores a transition with a continuous action.
+    pub fn push_continuous(
+        &mut self,
+        obs: &[f32],
+        action: &[f32],
+        reward: f64,
+        next_obs: &[f32],
+        terminated: bool,
+    ) {
+        assert_eq!(self.storage, ActionStorage::Continuous);
+        assert_eq!(action.len(), self.action_dim);
+        let i = self.push_common(obs, reward, next_obs, terminated);
+        self.actions[i * self.action_dim..(i + 1) * self.action_dim].copy_from_slice(action);
+    }
+
+    /// Draws `idx.len()` indices uniformly (with replacement) from the stored transitions.
+    pub fn sample_indices(&self, rng: &mut ChaCha8Rng, idx: &mut [usize]) {
+        assert!(self.len > 0, "sampling from an empty replay buffer");
+        for i in idx.iter_mut() {
+            *i = rng.gen_range(0..self.len);
+        }
+    }
+
+    /// Copies the transitions `idx` into batch rows (obs, next obs, reward, termination
+    /// as 0/1) and the actions into `bins` (row-major, `idx.len() x action_dim`) or
+    /// `actions`, whichever this buffer stores.
+    #[allow(clippy::too_many_arguments)]
+    pub fn gather(
+        &self,
+        idx: &[usize],
+        mut obs: ArrayViewMut2<f32>,
+        mut next_obs: ArrayViewMut2<f32>,
+        mut reward: ArrayViewMut1<f32>,
+        mut terminated: ArrayViewMut1<f32>,
+        bins: Option<&mut [u8]>,
+        actions: Option<ArrayViewMut2<f32>>,
+    ) {
+        let (od, ad) = (self.obs_dim, self.action_dim);
+        for (r, &i) in idx.iter().enumerate() {
+            for (dst, src) in obs
+                .row_mut(r)
+                .iter_mut()
+                .zip(&self.obs[i * od..(i + 1) * od])
+            {
+                *dst = *src;
+            }
+            for (dst, src) in next_obs
+                .row_mut(r)
+                .iter_mut()
+                .zip(&self.next_obs[i * od..(i + 1) * od])
+            {
+                *dst = *src;
+            }
+            reward[r] = self.rewards[i];
+            terminated[r] = self.terminated[i] as f32;
+        }
+        if let Some(bins) = bins {
+            for (r, &i) in idx.iter().enumerate() {
+                bins[r * ad..(r + 1) * ad].copy_from_slice(&self.bins[i * ad..(i + 1) * ad]);
+            }
+        }
+        if let Some(mut actions) = actions {
+            for (r, &i) in idx.iter().enumerate() {
+                for (dst, src) in actions
+                    .row_mut(r)
+                    .iter_mut()
+                    .zip(&self.actions[i * ad..(i + 1) * ad])
+                {
+                    *dst = *src;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ndarray::{Array1, Array2};
+    use rand::SeedableRng;
+
+    #[test]
+    fn ring_overwrites_the_oldest_and_gathers_what_was_stored() {
+        let mut b = ReplayBuffer::new(3, 2, 2, ActionStorage::Bins);
+        for t in 0..5u8 {
+            let o = [t as f32, 0.5];
+            let n = [t as f32 + 1.0, 0.5];
+            b.push_bins(&o, &[t, 24 - t], t as f64 * 0.5, &n, t == 4);
+        }
+        assert_eq!(b.len(), 3);
+        // Slot 0 holds t=3, slot 1 t=4, slot 2 t=2.
+        let idx = [1usize, 2, 0];
+        let (mut o, mut n) = (Array2::zeros((3, 2)), Array2::zeros((3, 2)));
+        let (mut r, mut d) = (Array1::zeros(3), Array1::zeros(3));
+        let mut bins = [0u8; 6];
+        b.gather(
+            &idx,
+            o.view_mut(),
+            n.view_mut(),
+            r.view_mut(),
+            d.view_mut(),
+            Some(&mut bins),
+            None,
+        );
+        assert_eq!(o.column(0).to_vec(), vec![4.0, 2.0, 3.0]);
+        assert_eq!(n.column(0).to_vec(), vec![5.0, 3.0, 4.0]);
+        assert_eq!(r.to_vec(), vec![2.0, 1.0, 1.5]);
+        assert_eq!(d.to_vec(), vec![1.0, 0.0, 0.0]);
+        assert_eq!(bins, [4, 20, 2, 22, 3, 21]);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut ix = [0usize; 100];
+        b.sample_indices(&mut rng, &mut ix);
+        assert!(ix.iter().all(|&i| i < 3));
+        assert!((0..3).all(|k| ix.contains(&k)));
+    }
+
+    #[test]
+    fn memory_per_transition_is_within_the_bound() {
+        for (od, ad) in [(17, 6), (376, 17), (3, 1)] {
+            let bound = (2 * od + ad + 2) * 4;
+            assert!(ReplayBuffer::bytes_per_transition(od, ad, ActionStorage::Bins) <= bound);
+            assert!(ReplayBuffer::bytes_per_transition(od, ad, ActionStorage::Continuous) <= bound);
+        }
+        assert_eq!(
+            ReplayBuffer::bytes_per_transition(376, 17, ActionStorage::Bins),
+            3030
+        );
+    }
+}

@@ -1,0 +1,80 @@
+//! One episode of the paper's Algorithm 1 (lines 6-28): act, step, store, update, and the
+//! end-of-episode bookkeeping. No printing; the caller records the stats.
+
+use crate::agent::{Agent, AgentError};
+use crate::env::{Env, EnvError};
+use rand_chacha::ChaCha8Rng;
+
+/// What one episode gave.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct EpisodeStats {
+    /// Undiscounted return.
+    pub ret: f64,
+    /// Env steps.
+    pub length: usize,
+    /// Mean loss over the updates of the episode (None if none happened or not training).
+    pub loss: Option<f64>,
+    /// Exploration value (epsilon or sigma) in force during the episode.
+    pub exploration: f64,
+}
+
+/// Why an episode could not finish.
+#[derive(Debug, thiserror::Error)]
+pub enum RolloutError {
+    /// The env failed (physics error, non-finite state...).
+    #[error("env: {0}")]
+    Env(#[from] EnvError),
+    /// The agent diverged.
+    #[error("agent: {0}")]
+    Agent(#[from] AgentError),
+}
+
+/// Runs one episode. `train = true`: explore, store every transition, update after each
+/// step and call `end_episode` with the agent's episode count; `train = false`: greedy
+/// actions, the agent is not changed. `seed` goes to `env.reset` (None continues the env's
+/// stream).
+pub fn run_episode(
+    env: &mut dyn Env,
+    agent: &mut dyn Agent,
+    train: bool,
+    seed: Option<u64>,
+    rng: &mut ChaCha8Rng,
+) -> Result<EpisodeStats, RolloutError> {
+    let action_dim = env.spec().action_dim();
+    let mut obs: Vec<f32> = env.reset(seed)?.iter().map(|&x| x as f32).collect();
+    let mut next_obs = vec![0.0f32; obs.len()];
+    let mut action = vec![0.0f64; action_dim];
+    let exploration = agent.exploration();
+    let (mut ret, mut length) = (0.0, 0);
+    let (mut loss_sum, mut updates) = (0.0f64, 0usize);
+    loop {
+        agent.act(&obs, train, rng, &mut action);
+        let out = env.step(&action)?;
+        for (dst, &x) in next_obs.iter_mut().zip(env.obs()) {
+            *dst = x as f32;
+        }
+        ret += out.reward;
+        length += 1;
+        if train {
+            // Truncation bootstraps: only `terminated` ends the target.
+            agent.observe(&obs, &action, out.reward, &next_obs, out.terminated);
+            if let Some(l) = agent.update(rng)? {
+                loss_sum += l as f64;
+                updates += 1;
+            }
+        }
+        if out.terminated || out.truncated {
+            break;
+        }
+        std::mem::swap(&mut obs, &mut next_obs);
+    }
+    if train {
+        agent.end_episode(agent.episodes_trained());
+    }
+    Ok(EpisodeStats {
+        ret,
+        length,
+        loss: (updates > 0).then(|| loss_sum / updates as f64),
+        exploration,
+    })
+}

@@ -1,0 +1,129 @@
+//! Adam (Kingma & Ba 2015, PyTorch's formulation) with optional per-parameter gradient
+//! norm clipping (BDQ's reference clips each variable's gradient to norm 10).
+
+use super::{Network, Scalar};
+use ndarray::{Array1, Array2, Zip};
+
+/// Adam's constants.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdamConfig {
+    /// Learning rate.
+    pub lr: f64,
+    /// First-moment decay.
+    pub beta1: f64,
+    /// Second-moment decay.
+    pub beta2: f64,
+    /// Denominator constant.
+    pub eps: f64,
+    /// Clip each parameter tensor's gradient to this L2 norm before the step.
+    pub clip_norm: Option<f64>,
+}
+
+impl AdamConfig {
+    /// PyTorch/TensorFlow defaults (0.9, 0.999, 1e-8) at learning rate `lr`.
+    pub fn with_lr(lr: f64) -> AdamConfig {
+        AdamConfig {
+            lr,
+            beta1: 0.9,
+            beta2: 0.999,
+            eps: 1e-8,
+            clip_norm: None,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+struct Moments<F> {
+    mw: Array2<F>,
+    vw: Array2<F>,
+    mb: Array1<F>,
+    vb: Array1<F>,
+}
+
+/// Adam state for one network (moments preallocated in the network's layer order).
+#[derive(Debug, Clone)]
+pub struct Adam<F> {
+    /// The constants.
+    pub cfg: AdamConfig,
+    moments: Vec<Moments<F>>,
+    t: i32,
+}
+
+/// A gradient was NaN or infinite.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("non-finite gradient in layer {layer}")]
+pub struct NonFiniteGradient {
+    /// Index of the layer in the network's order.
+    pub layer: usize,
+}
+
+impl<F: Scalar> Adam<F> {
+    /// Zero moments shaped like `net`.
+    pub fn new<N: Network<F>>(cfg: AdamConfig, net: &N) -> Adam<F> {
+        let moments = net
+            .linears()
+            .map(|l| Moments {
+                mw: Array2::zeros(l.w.dim()),
+                vw: Array2::zeros(l.w.dim()),
+                mb: Array1::zeros(l.b.dim()),
+                vb: Array1::zeros(l.b.dim()),
+            })
+            .collect();
+        Adam { cfg, moments, t: 0 }
+    }
+
+    /// One step on the gradients stored in `net`'s layers.
+    pub fn step<N: Network<F>>(&mut self, net: &mut N) -> Result<(), NonFiniteGradient> {
+        self.t += 1;
+        let c = self.cfg;
+        let (b1, b2) = (F::of(c.beta1), F::of(c.beta2));
+        let (one_b1, one_b2) = (F::one() - b1, F::one() - b2);
+        // Bias corrections folded into the step size and epsilon (PyTorch's algebra).
+        let bc1 = 1.0 - c.beta1.powi(self.t);
+        let bc2 = 1.0 - c.beta2.powi(self.t);
+        let step = F::of(c.lr / bc1);
+        let bc2_sqrt = F::of(bc2.sqrt());
+        let eps = F::of(c.eps);
+        for (layer, (lin, m)) in net.linears_mut().zip(self.moments.iter_mut()).enumerate() {
+            let scale_w =
+                clip_scale(lin.gw.iter(), c.clip_norm).ok_or(NonFiniteGradient { layer })?;
+            let scale_b =
+                clip_scale(lin.gb.iter(), c.clip_norm).ok_or(NonFiniteGradient { layer })?;
+            let update = |p: &mut F, g: &F, m: &mut F, v: &mut F, s: F| {
+                let g = *g * s;
+                *m = b1 * *m + one_b1 * g;
+                *v = b2 * *v + one_b2 * g * g;
+                *p = *p - step * *m / ((*v).sqrt() / bc2_sqrt + eps);
+            };
+            Zip::from(&mut lin.w)
+                .and(&lin.gw)
+                .and(&mut m.mw)
+                .and(&mut m.vw)
+                .for_each(|p, g, m, v| update(p, g, m, v, scale_w));
+            Zip::from(&mut lin.b)
+                .and(&lin.gb)
+                .and(&mut m.mb)
+                .and(&mut m.vb)
+                .for_each(|p, g, m, v| update(p, g, m, v, scale_b));
+        }
+        Ok(())
+    }
+}
+
+/// The factor that brings the gradient to at most `clip` in L2 norm (1 without clipping);
+/// None if the gradient is not finite.
+fn clip_scale<'a, F: Scalar>(g: impl Iterator<Item = &'a F>, clip: Option<f64>) -> Option<F> {
+    let sq: f64 = g
+        .map(|x| {
+            let x = x.f64();
+            x * x
+        })
+        .sum();
+    if !sq.is_finite() {
+        return None;
+    }
+    Some(match clip {
+        Some(c) if sq.sqrt() > c => F::of(c / sq.sqrt()),
+        _ => F::one(),
+    })
+}

@@ -1,0 +1,81 @@
+//! The one matrix-product entry point of the crate, so that the backend choice, the
+//! single-thread setting and the FLOP count live in one place.
+//!
+//! Backend: with the default `openblas` feature ndarray's `general_mat_mul` calls the
+//! system OpenBLAS `cblas_sgemm` (Debian `libopenblas-dev`); without it, ndarray's
+//! built-in matrixmultiply. On this machine kind OpenBLAS is 1.3-2x faster on the small
+//! shapes of our updates (see `abq-bench bench agent`, which prints both the backend and
+//! a large-GEMM rate measured in the same process).
+
+use super::Scalar;
+use ndarray::linalg::general_mat_mul;
+use ndarray::{ArrayView2, ArrayViewMut2};
+use std::cell::Cell;
+use std::sync::Once;
+
+thread_local! {
+    /// FLOPs (2 m k n per product) issued by this thread since the last reset.
+    static FLOPS: Cell<u64> = const { Cell::new(0) };
+}
+
+/// The GEMM backend compiled in.
+pub fn backend_name() -> &'static str {
+    if cfg!(feature = "openblas") {
+        "openblas (ndarray blas feature, cblas_sgemm, 1 thread)"
+    } else {
+        "matrixmultiply (ndarray default)"
+    }
+}
+
+#[cfg(feature = "openblas")]
+mod openblas {
+    // Links the system OpenBLAS for ndarray's cblas calls.
+    extern crate blas_src;
+
+    extern "C" {
+        fn openblas_set_num_threads(num_threads: std::ffi::c_int);
+    }
+
+    pub fn single_thread() {
+        // SAFETY: a plain setter of OpenBLAS's global thread count, with no pointer
+        // arguments; it is called once (under `Once`) before any product. Parallelism in
+        // this project is across jobs, so each job must use one core.
+        unsafe { openblas_set_num_threads(1) }
+    }
+}
+
+static INIT: Once = Once::new();
+
+/// Prepares the backend (OpenBLAS: one thread). Network constructors call it; calling it
+/// again is free.
+pub fn init() {
+    INIT.call_once(|| {
+        #[cfg(feature = "openblas")]
+        openblas::single_thread();
+    });
+}
+
+/// `c <- alpha * a * b + beta * c`, counting 2 m k n FLOPs.
+#[inline]
+pub fn gemm<F: Scalar>(
+    alpha: F,
+    a: &ArrayView2<F>,
+    b: &ArrayView2<F>,
+    beta: F,
+    c: &mut ArrayViewMut2<F>,
+) {
+    let (m, k) = a.dim();
+    let n = b.ncols();
+    FLOPS.with(|f| f.set(f.get() + 2 * (m * k * n) as u64));
+    general_mat_mul(alpha, a, b, beta, c);
+}
+
+/// FLOPs of matrix products issued by this thread since the last [`reset_flops`].
+pub fn flops() -> u64 {
+    FLOPS.with(|f| f.get())
+}
+
+/// Resets this thread's FLOP counter.
+pub fn reset_flops() {
+    FLOPS.with(|f| f.set(0));
+}

@@ -1,0 +1,125 @@
+//! A fully connected layer `y = x W + b` (row-major batch: one sample per row) and the
+//! element-wise activations.
+
+use super::gemm::gemm;
+use super::Scalar;
+use ndarray::{Array1, Array2, ArrayView2, ArrayViewMut2, Zip};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// Element-wise activation applied after a layer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Activation {
+    /// No activation (linear output).
+    Identity,
+    /// max(0, x).
+    Relu,
+    /// tanh(x).
+    Tanh,
+}
+
+impl Activation {
+    /// Applies the activation in place.
+    pub fn forward<F: Scalar>(self, y: &mut ArrayViewMut2<F>) {
+        match self {
+            Activation::Identity => {}
+            Activation::Relu => y.mapv_inplace(|v| v.max(F::zero())),
+            Activation::Tanh => y.mapv_inplace(|v| v.tanh()),
+        }
+    }
+
+    /// Turns `dy` (gradient w.r.t. the activation's output `y`) into the gradient w.r.t.
+    /// its input, in place. Written in terms of the output so only outputs are cached:
+    /// relu' = [y > 0], tanh' = 1 - y^2.
+    pub fn backward<F: Scalar>(self, y: &ArrayView2<F>, dy: &mut ArrayViewMut2<F>) {
+        match self {
+            Activation::Identity => {}
+            Activation::Relu => Zip::from(dy).and(y).for_each(|d, &y| {
+                if y <= F::zero() {
+                    *d = F::zero();
+                }
+            }),
+            Activation::Tanh => Zip::from(dy)
+                .and(y)
+                .for_each(|d, &y| *d = *d * (F::one() - y * y)),
+        }
+    }
+}
+
+/// Weights `w` (in x out), bias `b` (out) and their gradients.
+#[derive(Debug, Clone)]
+pub struct Linear<F> {
+    /// Weights, `in x out` so that a batch multiplies from the left.
+    pub w: Array2<F>,
+    /// Bias.
+    pub b: Array1<F>,
+    /// dLoss/dw of the last backward.
+    pub gw: Array2<F>,
+    /// dLoss/db of the last backward.
+    pub gb: Array1<F>,
+}
+
+impl<F: Scalar> Linear<F> {
+    /// PyTorch's `nn.Linear` default initialisation: w and b uniform in
+    /// `[-1/sqrt(fan_in), 1/sqrt(fan_in)]` (kaiming_uniform with a = sqrt(5)).
+    pub fn new(fan_in: usize, fan_out: usize, rng: &mut ChaCha8Rng) -> Linear<F> {
+        super::gemm::init();
+        let bound = 1.0 / (fan_in as f64).sqrt();
+        let mut draw = || F::of(rng.gen_range(-bound..bound));
+        let w = Array2::from_shape_simple_fn((fan_in, fan_out), &mut draw);
+        let b = Array1::from_shape_simple_fn(fan_out, &mut draw);
+        Linear {
+            gw: Array2::zeros(w.dim()),
+            gb: Array1::zeros(b.dim()),
+            w,
+            b,
+        }
+    }
+
+    /// Input width.
+    pub fn fan_in(&self) -> usize {
+        self.w.nrows()
+    }
+
+    /// Output width.
+    pub fn fan_out(&self) -> usize {
+        self.w.ncols()
+    }
+
+    /// `y <- x W + b` for a batch `x` (rows are samples).
+    pub fn forward(&self, x: &ArrayView2<F>, y: &mut ArrayViewMut2<F>) {
+        y.assign(&self.b);
+        gemm(F::one(), x, &self.w.view(), F::one(), y);
+    }
+
+    /// Parameter gradients from the layer input `x` and the output gradient `dy`:
+    /// `gw <- x^T dy`, `gb <- sum_rows dy` (overwritten, not accumulated).
+    pub fn backward_params(&mut self, x: &ArrayView2<F>, dy: &ArrayView2<F>) {
+        gemm(F::one(), &x.t(), dy, F::zero(), &mut self.gw.view_mut());
+        self.gb.fill(F::zero());
+        for row in dy.rows() {
+            self.gb.zip_mut_with(&row, |g, &d| *g = *g + d);
+        }
+    }
+
+    /// Input gradient `dx <- dy W^T`.
+    pub fn backward_input(&self, dy: &ArrayView2<F>, dx: &mut ArrayViewMut2<F>) {
+        gemm(F::one(), dy, &self.w.t(), F::zero(), dx);
+    }
+
+    /// FLOPs of one forward over `batch` rows (the product only).
+    pub fn forward_flops(&self, batch: usize) -> u64 {
+        2 * (batch * self.fan_in() * self.fan_out()) as u64
+    }
+
+    /// Converts the weights to another float type (for the f64 gradient checks).
+    pub fn cast<G: Scalar>(&self) -> Linear<G> {
+        let c = |x: &F| G::of(x.f64());
+        Linear {
+            w: self.w.map(c),
+            b: self.b.map(c),
+            gw: Array2::zeros(self.gw.dim()),
+            gb: Array1::zeros(self.gb.dim()),
+        }
+    }
+}
