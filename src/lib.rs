@@ -7,5 +7,5 @@ pub mod agent;
 pub mod env;
 pub mod experiment;
 pub mod mujoco;
-pub mod results;
 pub mod nn;
+pub mod results;

@@ -2,10 +2,16 @@
 //! exit codes (0 ok, 1 a check failed, 2 unusable input, 130 interrupted).
 
 use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
+use abq_bench::experiment::config::Sweep;
+use abq_bench::experiment::progress::{CliProgress, Mode};
+use abq_bench::experiment::runner::{self, JobOutcome, RunOptions};
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 #[derive(Parser)]
 #[command(
@@ -29,6 +35,37 @@ enum Command {
     /// Throughput benchmarks.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// Run a YAML sweep: train and test every (env, algorithm, seed) job.
+    Run(RunArgs),
+    /// Check an experiment file without running it.
+    Validate {
+        /// The experiment file.
+        file: PathBuf,
+    },
+}
+
+#[derive(Args)]
+struct RunArgs {
+    /// The experiment file (e.g. experiments/quick.yaml).
+    file: PathBuf,
+    /// Results folder (default: results/<name of the sweep>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Jobs run at a time (default: the number of cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Only jobs whose `env/algo/seed-k` matches (`*` wildcards, else substring).
+    #[arg(long)]
+    only: Option<String>,
+    /// Redo jobs that are done or were made by a different config.
+    #[arg(long)]
+    force: bool,
+    /// No progress output, only failures and the final summary.
+    #[arg(long)]
+    quiet: bool,
+    /// Do not save the trained agents' weights (agent.safetensors).
+    #[arg(long)]
+    no_weights: bool,
 }
 
 #[derive(Subcommand)]
@@ -228,6 +265,110 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+fn validate(file: &PathBuf) -> Result<ExitCode> {
+    match Sweep::load(file) {
+        Ok(s) => {
+            let envs: std::collections::BTreeSet<&str> =
+                s.jobs.iter().map(|j| j.env.as_str()).collect();
+            let algos: std::collections::BTreeSet<&str> =
+                s.jobs.iter().map(|j| j.algo.as_str()).collect();
+            let episodes: usize = s
+                .jobs
+                .iter()
+                .map(|j| j.train_episodes + j.test_episodes)
+                .sum();
+            println!("{}: valid; sweep '{}' has {} jobs ({} envs x {} algorithms x seeds), {} episodes in all", file.display(), s.name, s.jobs.len(), envs.len(), algos.len(), episodes);
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+    }
+}
+
+fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
+    let sweep = match Sweep::load(&a.file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let jobs = match &a.only {
+        Some(p) => sweep.filter(p),
+        None => sweep.jobs.clone(),
+    };
+    if jobs.is_empty() {
+        eprintln!(
+            "error: no job of {} matches --only {:?}",
+            a.file.display(),
+            a.only.as_deref().unwrap_or("")
+        );
+        return Ok(ExitCode::from(2));
+    }
+    let cores = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1);
+    let opts = RunOptions {
+        out: a
+            .out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("results").join(&sweep.name)),
+        jobs: a.jobs.unwrap_or(cores).max(1),
+        force: a.force,
+        models,
+        save_weights: !a.no_weights,
+    };
+    let planned = match runner::plan(&jobs, &opts) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: cannot run into {}:\n{e}", opts.out.display());
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let stop = Arc::new(AtomicBool::new(false));
+    let handler_stop = stop.clone();
+    // First Ctrl-C: finish the current episodes and stop cleanly; second: leave at once
+    // (every file is written atomically, so nothing is torn either way).
+    ctrlc::set_handler(move || {
+        if handler_stop.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: stopping after the current episodes (Ctrl-C again to quit now)");
+    })
+    .context("installing the Ctrl-C handler")?;
+    let mode = if a.quiet {
+        Mode::Quiet
+    } else if std::io::stderr().is_terminal() {
+        Mode::Bars
+    } else {
+        Mode::Lines
+    };
+    let progress = CliProgress::new(mode, opts.jobs, std::time::Duration::from_secs(10));
+    let outcome = runner::run(&planned, &opts, &progress, &stop);
+    progress.finish();
+    let done = outcome.count(|o| matches!(o, JobOutcome::Done(_)));
+    let skipped = outcome.count(|o| matches!(o, JobOutcome::Skipped(_)));
+    let failed = outcome.count(|o| matches!(o, JobOutcome::Failed(_)));
+    let unfinished = outcome.count(|o| matches!(o, JobOutcome::Interrupted));
+    for (key, o) in &outcome.jobs {
+        if let JobOutcome::Failed(f) = o {
+            eprintln!("failed: {key}: {}", f.error);
+        }
+    }
+    println!("{}: {done} done, {skipped} skipped (already done), {failed} failed, {unfinished} unfinished; results in {}", sweep.name, opts.out.display());
+    if outcome.interrupted {
+        println!("interrupted: re-run the same command to finish the remaining jobs");
+        return Ok(ExitCode::from(130));
+    }
+    Ok(if failed > 0 {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
 fn run(cli: Cli) -> Result<ExitCode> {
     let models = models(&cli.models);
     match cli.command {
@@ -238,6 +379,8 @@ fn run(cli: Cli) -> Result<ExitCode> {
             json,
         }) => env_replay(&models, &traces, tolerance, json),
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
+        Command::Run(a) => run_sweep(models, &a),
+        Command::Validate { file } => validate(&file),
     }
 }
 

@@ -1,3 +1,6 @@
-//! Experiments: the episode loop (and, later, the sweep schema, runner and result store).
+//! Experiments: YAML sweeps, their expansion into jobs, the run loop and the result store.
 
+pub mod config;
+pub mod progress;
 pub mod rollout;
+pub mod runner;

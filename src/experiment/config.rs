@@ -1,0 +1,589 @@
+//! Experiment files (YAML): the schema, validation with file/line/key errors, and the
+//! expansion of a sweep into jobs.
+//!
+//! ```yaml
+//! name: quick
+//! seeds: [0, 1]
+//! train_episodes: 30          # shared defaults ...
+//! test_episodes: 5
+//! algorithms:                 # named algorithm configs: kind + every hyperparameter
+//!   abq: {kind: abq, lr: 1.0e-4}
+//!   td3: {kind: td3}
+//! envs:
+//!   - id: HalfCheetah-v4
+//!     kwargs: {ctrl_cost_weight: 0.1}   # Gymnasium constructor kwargs
+//!     train_episodes: 50                # ... with per-env overrides
+//!     algorithms: [abq, td3]            # subset (default: all)
+//!     overrides:                        # per-env hyperparameter overrides
+//!       abq: {lr: 5.0e-5}
+//! ```
+//! Algorithm mappings may use YAML anchors and merge keys (`<<: *name`), with the shared
+//! blocks kept under the top-level `shared:` key.
+
+use crate::agent::AgentConfig;
+use crate::env::{self, ModelSource};
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// An experiment file that cannot be used; the message names file, line, column and key.
+#[derive(Debug, thiserror::Error)]
+#[error("{file}{}: {message}", location.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default())]
+pub struct ConfigError {
+    /// The experiment file.
+    pub file: String,
+    /// 1-based line and column, when known.
+    pub location: Option<(usize, usize)>,
+    /// What is wrong, naming the key.
+    pub message: String,
+}
+
+fn default_test_episodes() -> usize {
+    100
+}
+
+/// One environment of a sweep.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvEntry {
+    /// Gymnasium id, e.g. `Ant-v4`.
+    pub id: String,
+    /// Gymnasium constructor kwargs.
+    #[serde(default)]
+    pub kwargs: Option<serde_yaml::Value>,
+    /// Overrides the file's `train_episodes` for this env.
+    #[serde(default)]
+    pub train_episodes: Option<usize>,
+    /// Overrides the file's `test_episodes` for this env.
+    #[serde(default)]
+    pub test_episodes: Option<usize>,
+    /// Only these algorithm names (default: all of the file's).
+    #[serde(default)]
+    pub algorithms: Option<Vec<String>>,
+    /// Per-algorithm hyperparameter overrides for this env (merged over the shared config).
+    #[serde(default)]
+    pub overrides: BTreeMap<String, serde_yaml::Value>,
+}
+
+/// The top level of an experiment file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExperimentFile {
+    /// Name of the sweep (used for the default output folder).
+    pub name: String,
+    /// Free text, e.g. where the protocol comes from.
+    #[serde(default)]
+    pub description: Option<String>,
+    /// Seeds; one job per (env, algorithm, seed).
+    pub seeds: Vec<u64>,
+    /// Training episodes per job (paper: 2000).
+    pub train_episodes: usize,
+    /// Greedy test episodes per job after training (paper: 100).
+    #[serde(default = "default_test_episodes")]
+    pub test_episodes: usize,
+    /// Shared hyperparameter blocks, to be pulled into algorithms with YAML anchors and
+    /// merge keys (`<<: *name`); not used otherwise.
+    #[serde(default)]
+    pub shared: Option<serde_yaml::Value>,
+    /// Named algorithm configs (`kind` + hyperparameters; defaults fill the rest).
+    pub algorithms: BTreeMap<String, serde_yaml::Value>,
+    /// Environments, in order.
+    pub envs: Vec<EnvEntry>,
+}
+
+/// One (env, algorithm, seed) job, fully resolved: everything its result depends on.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct JobConfig {
+    /// The sweep's name.
+    pub experiment: String,
+    /// Gymnasium env id.
+    pub env: String,
+    /// Gymnasium constructor kwargs (JSON object, or null for the defaults).
+    pub env_kwargs: serde_json::Value,
+    /// The algorithm's name in the experiment file.
+    pub algo: String,
+    /// Every hyperparameter of the agent, defaults included.
+    pub agent: AgentConfig,
+    /// Seed of the agent, the env resets and the exploration.
+    pub seed: u64,
+    /// Training episodes.
+    pub train_episodes: usize,
+    /// Greedy test episodes.
+    pub test_episodes: usize,
+}
+
+impl JobConfig {
+    /// `<env>/<algo>/seed-<k>`, the job's folder under the results root and its name.
+    pub fn key(&self) -> String {
+        format!("{}/{}/seed-{}", self.env, self.algo, self.seed)
+    }
+
+    /// sha256 of the canonical JSON of the config (first 16 hex digits).
+    pub fn hash(&self) -> String {
+        // serde_json writes struct fields in declaration order and map keys sorted, so the
+        // text, and the hash, depend only on the values.
+        let json = serde_json::to_string(self).expect("job config serialises");
+        Sha256::digest(json.as_bytes())
+            .iter()
+            .take(8)
+            .map(|b| format!("{b:02x}"))
+            .collect()
+    }
+}
+
+/// A validated sweep: its jobs in run order.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    /// The file's name field.
+    pub name: String,
+    /// The jobs, env-major then algorithm then seed.
+    pub jobs: Vec<JobConfig>,
+}
+
+/// Where a key is defined: searches for each path element in turn, each after the
+/// previous one (block or flow style); an element `@text` matches a value such as an env
+/// id. None unless the whole path is found. Good enough to point a user at the line.
+fn locate(text: &str, path: &[&str]) -> Option<(usize, usize)> {
+    let mut from = 0;
+    let mut found = None;
+    for key in path {
+        let hit = text.lines().enumerate().skip(from).find_map(|(i, line)| {
+            let code = line.split(" #").next().unwrap_or(line);
+            if let Some(value) = key.strip_prefix('@') {
+                return code.find(value).map(|pos| (i + 1, pos + 1));
+            }
+            code.match_indices(key).find_map(|(pos, _)| {
+                let before = code[..pos].chars().last();
+                let after = code[pos + key.len()..]
+                    .trim_start_matches(['"', '\''])
+                    .trim_start();
+                let starts_ok = matches!(before, None | Some(' ' | '{' | ',' | '-' | '"' | '\''));
+                (starts_ok && after.starts_with(':')).then_some((i + 1, pos + 1))
+            })
+        })?;
+        from = hit.0 - 1;
+        found = Some(hit);
+    }
+    found
+}
+
+/// Pulls the field name out of serde messages like "unknown field `lrr`, expected ...".
+fn field_in(message: &str) -> Option<String> {
+    let start = message.find('`')? + 1;
+    let end = start + message[start..].find('`')?;
+    Some(message[start..end].to_string())
+}
+
+fn yaml_to_json(v: &serde_yaml::Value) -> Result<serde_json::Value, String> {
+    serde_json::to_value(v).map_err(|e| e.to_string())
+}
+
+/// Merges `over` into `base` (mapping keys of `over` win; nested mappings merge).
+fn merge(base: &mut serde_yaml::Value, over: &serde_yaml::Value) {
+    match (base, over) {
+        (serde_yaml::Value::Mapping(b), serde_yaml::Value::Mapping(o)) => {
+            for (k, v) in o {
+                match b.get_mut(k) {
+                    Some(bv) if bv.is_mapping() && v.is_mapping() => merge(bv, v),
+                    _ => {
+                        b.insert(k.clone(), v.clone());
+                    }
+                }
+            }
+        }
+        (b, o) => *b = o.clone(),
+    }
+}
+
+impl Sweep {
+    /// Reads, validates and expands the experiment file at `path`.
+    pub fn load(path: &Path) -> Result<Sweep, ConfigError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+            file: file.clone(),
+            location: None,
+            message: format!("cannot read: {e}"),
+        })?;
+        Sweep::parse(&text, &file)
+    }
+
+    /// Validates and expands experiment text; `file` names it in errors.
+    pub fn parse(text: &str, file: &str) -> Result<Sweep, ConfigError> {
+        let err = |location: Option<(usize, usize)>, message: String| ConfigError {
+            file: file.to_string(),
+            location,
+            message,
+        };
+        let exp: ExperimentFile = serde_yaml::from_str(text).map_err(|e| {
+            let loc = e.location().map(|l| (l.line(), l.column()));
+            let loc = loc.or_else(|| field_in(&e.to_string()).and_then(|k| locate(text, &[&k])));
+            err(loc, e.to_string())
+        })?;
+        let at = |path: &[&str]| locate(text, path);
+        if exp.seeds.is_empty() {
+            return Err(err(
+                at(&["seeds"]),
+                "seeds: at least one seed is needed".into(),
+            ));
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        for s in &exp.seeds {
+            if !seen.insert(s) {
+                return Err(err(
+                    at(&["seeds"]),
+                    format!("seeds: seed {s} is listed twice"),
+                ));
+            }
+        }
+        if exp.train_episodes == 0 {
+            return Err(err(
+                at(&["train_episodes"]),
+                "train_episodes must be at least 1, found 0".into(),
+            ));
+        }
+        if exp.test_episodes == 0 {
+            return Err(err(
+                at(&["test_episodes"]),
+                "test_episodes must be at least 1, found 0".into(),
+            ));
+        }
+        if exp.algorithms.is_empty() {
+            return Err(err(
+                at(&["algorithms"]),
+                "algorithms: at least one algorithm is needed".into(),
+            ));
+        }
+        if exp.envs.is_empty() {
+            return Err(err(
+                at(&["envs"]),
+                "envs: at least one environment is needed".into(),
+            ));
+        }
+        for name in exp.algorithms.keys() {
+            if name.is_empty() || name.contains(['/', '\\', '*', '?']) || name.starts_with('.') {
+                return Err(err(
+                    at(&["algorithms", name]),
+                    format!("algorithm name '{name}' cannot be used as a folder name"),
+                ));
+            }
+        }
+
+        // Resolve one algorithm config (shared + per-env override) into a typed AgentConfig.
+        let resolve = |algo: &str,
+                       over: Option<&serde_yaml::Value>,
+                       env_id: &str|
+         -> Result<AgentConfig, ConfigError> {
+            let env_key = format!("@{env_id}");
+            let env_at_key = env_key.as_str();
+            let mut v = exp.algorithms[algo].clone();
+            v.apply_merge()
+                .map_err(|e| err(at(&["algorithms", algo]), format!("algorithms.{algo}: {e}")))?;
+            let (origin, path): (String, Vec<&str>) = match over {
+                Some(o) => {
+                    let mut o = o.clone();
+                    o.apply_merge().map_err(|e| {
+                        err(
+                            at(&["envs", &format!("@{env_id}"), "overrides", algo]),
+                            e.to_string(),
+                        )
+                    })?;
+                    merge(&mut v, &o);
+                    (
+                        format!("envs[{env_id}].overrides.{algo} over algorithms.{algo}"),
+                        vec!["envs", env_at_key, "overrides", algo],
+                    )
+                }
+                None => (format!("algorithms.{algo}"), vec!["algorithms", algo]),
+            };
+            let cfg: AgentConfig = serde_yaml::from_value(v).map_err(|e| {
+                let msg = e.to_string();
+                let loc = field_in(&msg).and_then(|k| {
+                    let mut p = path.clone();
+                    p.push(&k);
+                    // The key may sit in the override or in the shared config.
+                    at(&p).or_else(|| at(&["algorithms", algo, &k]))
+                });
+                err(loc.or_else(|| at(&path)), format!("{origin}: {msg}"))
+            })?;
+            cfg.validate().map_err(|m| {
+                let key = m
+                    .split_whitespace()
+                    .next()
+                    .unwrap_or("")
+                    .rsplit('.')
+                    .next()
+                    .unwrap_or("")
+                    .to_string();
+                let mut p = path.clone();
+                p.push(&key);
+                err(
+                    at(&p)
+                        .or_else(|| at(&["algorithms", algo, &key]))
+                        .or_else(|| at(&path)),
+                    format!("{origin}: {m}"),
+                )
+            })?;
+            Ok(cfg)
+        };
+
+        let mut jobs = Vec::new();
+        let mut env_ids = std::collections::BTreeSet::new();
+        for e in &exp.envs {
+            let env_key = format!("@{}", e.id);
+            let env_at = at(&["envs", &env_key]);
+            if !env::ENV_IDS.contains(&e.id.as_str()) {
+                return Err(err(
+                    env_at,
+                    format!(
+                        "envs: unknown environment '{}'; known: {}",
+                        e.id,
+                        env::ENV_IDS.join(", ")
+                    ),
+                ));
+            }
+            if !env_ids.insert(e.id.clone()) {
+                return Err(err(env_at, format!("envs: '{}' is listed twice", e.id)));
+            }
+            let kwargs = match &e.kwargs {
+                None => serde_json::Value::Null,
+                Some(v) => yaml_to_json(v).map_err(|m| {
+                    err(
+                        at(&["envs", &env_key, "kwargs"]),
+                        format!("envs[{}].kwargs: {m}", e.id),
+                    )
+                })?,
+            };
+            let kwargs = if kwargs.as_object().is_some_and(|o| o.is_empty()) {
+                serde_json::Value::Null
+            } else {
+                kwargs
+            };
+            // Make the env once: unknown or ill-typed kwargs fail here, not hours later.
+            env::make(&e.id, &kwargs, &ModelSource::Embedded).map_err(|x| {
+                let msg = x.to_string();
+                let key_at = field_in(&msg).and_then(|k| at(&["envs", &env_key, "kwargs", &k]));
+                err(
+                    key_at
+                        .or_else(|| at(&["envs", &env_key, "kwargs"]))
+                        .or(env_at),
+                    format!("envs[{}]: {msg}", e.id),
+                )
+            })?;
+            let train_episodes = e.train_episodes.unwrap_or(exp.train_episodes);
+            let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
+            if train_episodes == 0 || test_episodes == 0 {
+                return Err(err(
+                    env_at,
+                    format!(
+                        "envs[{}]: train_episodes and test_episodes must be at least 1",
+                        e.id
+                    ),
+                ));
+            }
+            let algos: Vec<String> = match &e.algorithms {
+                Some(list) => list.clone(),
+                None => exp.algorithms.keys().cloned().collect(),
+            };
+            for a in algos.iter().chain(e.overrides.keys()) {
+                if !exp.algorithms.contains_key(a) {
+                    return Err(err(
+                        at(&["envs", &env_key, &format!("@{a}")]).or(env_at),
+                        format!(
+                            "envs[{}]: unknown algorithm '{a}'; the file defines: {}",
+                            e.id,
+                            exp.algorithms
+                                .keys()
+                                .cloned()
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    ));
+                }
+            }
+            for algo in &algos {
+                let agent = resolve(algo, e.overrides.get(algo), &e.id)?;
+                for &seed in &exp.seeds {
+                    jobs.push(JobConfig {
+                        experiment: exp.name.clone(),
+                        env: e.id.clone(),
+                        env_kwargs: kwargs.clone(),
+                        algo: algo.clone(),
+                        agent: agent.clone(),
+                        seed,
+                        train_episodes,
+                        test_episodes,
+                    });
+                }
+            }
+        }
+        Ok(Sweep {
+            name: exp.name,
+            jobs,
+        })
+    }
+
+    /// The jobs whose key (`env/algo/seed-k`) matches `pattern` (`*` matches any run of
+    /// characters; without `*` a substring match).
+    pub fn filter(&self, pattern: &str) -> Vec<JobConfig> {
+        self.jobs
+            .iter()
+            .filter(|j| matches_pattern(&j.key(), pattern))
+            .cloned()
+            .collect()
+    }
+}
+
+/// Glob-style match with `*`, or substring match when there is no `*`.
+pub fn matches_pattern(text: &str, pattern: &str) -> bool {
+    if !pattern.contains('*') {
+        return text.contains(pattern);
+    }
+    let parts: Vec<&str> = pattern.split('*').collect();
+    let mut rest = text;
+    for (i, p) in parts.iter().enumerate() {
+        if i == 0 {
+            if !rest.starts_with(p) {
+                return false;
+            }
+            rest = &rest[p.len()..];
+        } else if i == parts.len() - 1 {
+            return rest.ends_with(p);
+        } else {
+            match rest.find(p) {
+                Some(k) => rest = &rest[k + p.len()..],
+                None => return false,
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = "name: t
+seeds: [0, 1]
+train_episodes: 3
+test_episodes: 2
+algorithms:
+  abq: {kind: abq, lr: 1.0e-3}
+  td3:
+    kind: td3
+envs:
+  - id: Pendulum-v1
+    kwargs: {g: 9.81}
+    overrides:
+      abq: {gamma: 0.9}
+  - id: HalfCheetah-v4
+    algorithms: [td3]
+    train_episodes: 1
+";
+
+    #[test]
+    fn expands_into_jobs_with_overrides() {
+        let s = Sweep::parse(GOOD, "good.yaml").unwrap();
+        let keys: Vec<String> = s.jobs.iter().map(|j| j.key()).collect();
+        assert_eq!(
+            keys,
+            [
+                "Pendulum-v1/abq/seed-0",
+                "Pendulum-v1/abq/seed-1",
+                "Pendulum-v1/td3/seed-0",
+                "Pendulum-v1/td3/seed-1",
+                "HalfCheetah-v4/td3/seed-0",
+                "HalfCheetah-v4/td3/seed-1"
+            ]
+        );
+        match &s.jobs[0].agent {
+            AgentConfig::Abq(c) => {
+                assert_eq!(c.lr, 1e-3);
+                assert_eq!(c.gamma, 0.9);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(s.jobs[0].env_kwargs["g"], 9.81);
+        assert_eq!(s.jobs[4].train_episodes, 1);
+        assert_ne!(s.jobs[0].hash(), s.jobs[1].hash());
+        assert_eq!(
+            s.jobs[0].hash(),
+            Sweep::parse(GOOD, "x").unwrap().jobs[0].hash()
+        );
+        assert_eq!(s.filter("HalfCheetah*").len(), 2);
+        assert_eq!(s.filter("*/td3/seed-1").len(), 2);
+    }
+
+    fn bad(text: &str) -> String {
+        Sweep::parse(text, "bad.yaml").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn errors_name_file_line_and_key() {
+        let e = bad(&GOOD.replace("test_episodes: 2", "test_episodez: 2"));
+        assert!(
+            e.starts_with("bad.yaml:4:") && e.contains("test_episodez"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace("lr: 1.0e-3", "lrr: 1.0e-3"));
+        assert!(e.starts_with("bad.yaml:6:") && e.contains("lrr"), "{e}");
+        let e = bad(&GOOD.replace("lr: 1.0e-3", "lr: -1.0"));
+        assert!(
+            e.starts_with("bad.yaml:6:") && e.contains("lr must be"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace("gamma: 0.9", "gama: 0.9"));
+        assert!(e.starts_with("bad.yaml:13:") && e.contains("gama"), "{e}");
+        let e = bad(&GOOD.replace("train_episodes: 3", "train_episodes: 0"));
+        assert!(
+            e.starts_with("bad.yaml:3:") && e.contains("train_episodes"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace("train_episodes: 3", "train_episodes: many"));
+        assert!(
+            e.starts_with("bad.yaml:3:") && e.contains("invalid type"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace("id: HalfCheetah-v4", "id: Walker-v9"));
+        assert!(
+            e.starts_with("bad.yaml:14:") && e.contains("unknown environment 'Walker-v9'"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace("kind: td3", "kind: sac"));
+        assert!(e.contains("sac"), "{e}");
+        let e = bad(&GOOD.replace("algorithms: [td3]", "algorithms: [sac]"));
+        assert!(e.contains("unknown algorithm 'sac'"), "{e}");
+        let e = bad(&GOOD.replace("{g: 9.81}", "{gravity: 9.81}"));
+        assert!(
+            e.starts_with("bad.yaml:11:") && e.contains("gravity"),
+            "{e}"
+        );
+        let e = bad("name: [unclosed\n");
+        assert!(e.starts_with("bad.yaml:"), "{e}");
+        let e = bad(&GOOD.replace("kind: abq, lr: 1.0e-3", "kind: abq, bins: 1"));
+        assert!(e.contains("bins"), "{e}");
+    }
+
+    #[test]
+    fn merge_keys_share_hyperparameters() {
+        let text = "name: m
+seeds: [0]
+train_episodes: 1
+algorithms:
+  shared: &shared {kind: bdq, lr: 0.002}
+  abq: {<<: *shared, kind: abq}
+envs: [{id: Pendulum-v1, algorithms: [abq]}]
+";
+        let s = Sweep::parse(text, "m.yaml").unwrap();
+        assert!(matches!(&s.jobs[0].agent, AgentConfig::Abq(c) if c.lr == 0.002));
+    }
+
+    #[test]
+    fn patterns() {
+        assert!(matches_pattern("Ant-v4/abq/seed-0", "Ant"));
+        assert!(matches_pattern("Ant-v4/abq/seed-0", "*abq*"));
+        assert!(!matches_pattern("Ant-v4/abq/seed-0", "*bdq*"));
+        assert!(matches_pattern("Ant-v4/abq/seed-0", "Ant-v4/*/seed-0"));
+    }
+}
