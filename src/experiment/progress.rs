@@ -14,7 +14,7 @@ pub enum Mode {
     Bars,
     /// A log line per job start/end and every `interval` per running job.
     Lines,
-    /// Nothing but failures.
+    /// Nothing (the CLI's final summary lists failures).
     Quiet,
 }
 
@@ -148,7 +148,7 @@ impl Progress for CliProgress {
                 let _ = self.multi.println(text);
             }
             (Mode::Lines, _) => self.line(text),
-            (Mode::Quiet, JobOutcome::Failed(_)) => eprintln!("{text}"),
+            // Quiet: the CLI lists failures once at the end.
             (Mode::Quiet, _) => {}
         }
     }

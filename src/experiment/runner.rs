@@ -266,6 +266,15 @@ fn run_job(
     for stale in ["summary.json", "failure.json", "test.csv"] {
         let _ = std::fs::remove_file(dir.join(stale));
     }
+    // Temp files of a writer killed mid-write (kill -9) are never results; drop them.
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries.flatten() {
+            let name = e.file_name().to_string_lossy().to_string();
+            if name.starts_with('.') && name.ends_with(".tmp") {
+                let _ = std::fs::remove_file(e.path());
+            }
+        }
+    }
     let yaml = match serde_yaml::to_string(cfg) {
         Ok(y) => y,
         Err(e) => return fail_job(cfg, dir, None, format!("cannot serialise the config: {e}")),
