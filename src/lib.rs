@@ -5,4 +5,5 @@
 
 pub mod env;
 pub mod mujoco;
+pub mod report;
 pub mod results;

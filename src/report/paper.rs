@@ -1,0 +1,54 @@
+//! The paper's published Table 2, printed beside ours with `--paper`. These are the
+//! numbers as published (mean return of 100 greedy test episodes), not results of ours.
+
+use serde::{Deserialize, Serialize};
+
+/// Where the numbers come from.
+pub const PAPER_CITATION: &str =
+    "Lin, Huang, Chen, \"An Advantage-based Optimization Method for Reinforcement Learning \
+     in Large Action Space\", Table 2 (published numbers)";
+
+/// (env base name, ABQ, BDQ, DDPG, TD3), from the paper's Table 2.
+const TABLE2: [(&str, [f64; 4]); 3] = [
+    ("HalfCheetah", [7476.495, 7225.685, 5479.486, 2327.695]),
+    ("Ant", [2616.607, 964.881, 169.724, 4702.530]),
+    ("Humanoid", [415.080, 225.523, 66.003, 61.178]),
+];
+
+/// The algorithms of the paper's Table 2, in its column order.
+pub(crate) const PAPER_ALGOS: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
+
+/// The paper's published test returns for one environment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperRow {
+    /// The paper's environment name (no version: the paper gives none).
+    pub env: String,
+    /// (algorithm, published mean test return), in the paper's column order.
+    pub values: Vec<(String, f64)>,
+}
+
+impl PaperRow {
+    /// The published value of `algo`, if the paper has one.
+    pub fn value(&self, algo: &str) -> Option<f64> {
+        self.values
+            .iter()
+            .find(|(a, _)| a.eq_ignore_ascii_case(algo))
+            .map(|(_, v)| *v)
+    }
+}
+
+/// The paper's row for a Gymnasium env id, matched on the name before `-v<version>`.
+pub fn paper_row(env_id: &str) -> Option<PaperRow> {
+    let base = env_id.split("-v").next().unwrap_or(env_id);
+    TABLE2
+        .iter()
+        .find(|(name, _)| *name == base)
+        .map(|(name, v)| PaperRow {
+            env: name.to_string(),
+            values: PAPER_ALGOS
+                .iter()
+                .zip(v)
+                .map(|(a, x)| (a.to_string(), *x))
+                .collect(),
+        })
+}

@@ -1,0 +1,585 @@
+//! Report, plots and check over synthetic result folders written with `results`' writers.
+
+use abq_bench::report::{
+    self, baseline_from, build_table, check, render, write_plots, Baseline, BaselineEntry,
+    CellState, CheckOptions, Format, ReportError, ReportOptions, Table, Verdict,
+};
+use abq_bench::results::{
+    job_dir, scan, to_csv, write_atomic, Failure, JobEntry, JobStatus, Summary, TrainRow,
+};
+use std::path::Path;
+
+fn summary(env: &str, algo: &str, seed: u64, test_mean: f64) -> Summary {
+    Summary {
+        env: env.into(),
+        algo: algo.into(),
+        seed,
+        train_episodes: 3,
+        env_steps: 30,
+        test_returns: vec![test_mean - 1.0, test_mean + 1.0],
+        test_mean,
+        test_std: 1.0,
+        wall_seconds: 1.0,
+        abq_bench_version: "0.1.0".into(),
+        mujoco_version: "2.2.2".into(),
+        config_hash: "abc".into(),
+    }
+}
+
+/// A training curve rising from `start` by `slope` per episode, with a deterministic wiggle.
+fn curve(episodes: usize, start: f64, slope: f64, seed: u64) -> Vec<TrainRow> {
+    let mut steps = 0;
+    (0..episodes)
+        .map(|i| {
+            let length = 50 + ((i as u64 * 7 + seed * 13) % 50) as usize;
+            steps += length as u64;
+            let wiggle =
+                (((i as u64 * 2654435761 + seed * 97) % 1000) as f64 / 1000.0 - 0.5) * 40.0;
+            TrainRow {
+                episode: i,
+                env_steps: steps,
+                ret: start + slope * i as f64 + wiggle,
+                length,
+                exploration: 1.0 / (1.0 + i as f64),
+                loss: (i > 0).then_some(0.5),
+                wall_seconds: i as f64 * 0.01,
+            }
+        })
+        .collect()
+}
+
+fn write_done(root: &Path, env: &str, algo: &str, seed: u64, test_mean: f64, train: &[TrainRow]) {
+    let dir = job_dir(root, env, algo, seed);
+    write_atomic(&dir.join("train.csv"), &to_csv(train)).unwrap();
+    let s = summary(env, algo, seed, test_mean);
+    write_atomic(
+        &dir.join("summary.json"),
+        &serde_json::to_vec_pretty(&s).unwrap(),
+    )
+    .unwrap();
+}
+
+fn write_failed(root: &Path, env: &str, algo: &str, seed: u64, error: &str) {
+    let dir = job_dir(root, env, algo, seed);
+    let f = Failure {
+        env: env.into(),
+        algo: algo.into(),
+        seed,
+        error: error.into(),
+        episode: Some(12),
+        config_hash: "abc".into(),
+    };
+    write_atomic(
+        &dir.join("failure.json"),
+        &serde_json::to_vec_pretty(&f).unwrap(),
+    )
+    .unwrap();
+}
+
+fn write_unfinished(root: &Path, env: &str, algo: &str, seed: u64) {
+    let dir = job_dir(root, env, algo, seed);
+    write_atomic(&dir.join("train.csv"), &to_csv(&curve(2, 0.0, 1.0, seed))).unwrap();
+}
+
+/// HalfCheetah: abq 100/110/120, bdq 90/100, ddpg 50, td3 failed, sac 60.
+/// Ant: abq 10, bdq unfinished, td3 200. Pendulum: abq -150, bdq -160.
+fn sample_results(root: &Path) {
+    let c = curve(5, 0.0, 1.0, 0);
+    for (seed, m) in [(0, 100.0), (1, 110.0), (2, 120.0)] {
+        write_done(root, "HalfCheetah-v4", "abq", seed, m, &c);
+    }
+    for (seed, m) in [(0, 90.0), (1, 100.0)] {
+        write_done(root, "HalfCheetah-v4", "bdq", seed, m, &c);
+    }
+    write_done(root, "HalfCheetah-v4", "ddpg", 0, 50.0, &c);
+    write_failed(root, "HalfCheetah-v4", "td3", 0, "NaN in the critic");
+    write_done(root, "HalfCheetah-v4", "sac", 0, 60.0, &c);
+    write_done(root, "Ant-v4", "abq", 0, 10.0, &c);
+    write_unfinished(root, "Ant-v4", "bdq", 0);
+    write_done(root, "Ant-v4", "td3", 0, 200.0, &c);
+    write_done(root, "Pendulum-v1", "abq", 0, -150.0, &c);
+    write_done(root, "Pendulum-v1", "bdq", 0, -160.0, &c);
+}
+
+fn opts(format: Format, paper: bool) -> ReportOptions {
+    ReportOptions {
+        format,
+        paper,
+        plots: None,
+        window: 100,
+    }
+}
+
+fn sample_table() -> (tempfile::TempDir, Vec<JobEntry>, Table) {
+    let dir = tempfile::tempdir().unwrap();
+    sample_results(dir.path());
+    let jobs = scan(dir.path()).unwrap();
+    let table = build_table(&jobs);
+    (dir, jobs, table)
+}
+
+#[test]
+fn table_layout_statistics_and_ranks() {
+    let (_dir, _jobs, t) = sample_table();
+    assert_eq!(t.algos, ["abq", "bdq", "ddpg", "td3", "sac"]);
+    let envs: Vec<&str> = t.rows.iter().map(|r| r.env.as_str()).collect();
+    assert_eq!(envs, ["Pendulum-v1", "HalfCheetah-v4", "Ant-v4"]);
+
+    let abq = t.cell("HalfCheetah-v4", "abq").unwrap();
+    assert_eq!(abq.seeds, [0, 1, 2]);
+    assert_eq!(abq.mean, Some(110.0));
+    assert!((abq.std.unwrap() - 10.0).abs() < 1e-12);
+    let [lo, hi] = abq.ci95.unwrap();
+    assert!(
+        (100.0..110.0).contains(&lo) && hi > 110.0 && hi <= 120.0,
+        "{lo} {hi}"
+    );
+    assert_eq!(abq.rank, Some(1));
+    let bdq = t.cell("HalfCheetah-v4", "bdq").unwrap();
+    assert_eq!((bdq.mean, bdq.rank), (Some(95.0), Some(2)));
+    // One seed: no spread, no interval.
+    let ddpg = t.cell("HalfCheetah-v4", "ddpg").unwrap();
+    assert_eq!((ddpg.std, ddpg.ci95, ddpg.rank), (None, None, None));
+    assert_eq!(
+        t.cell("HalfCheetah-v4", "td3").unwrap().state(),
+        CellState::Failed
+    );
+    assert_eq!(t.cell("Ant-v4", "bdq").unwrap().state(), CellState::Missing);
+    assert_eq!(t.cell("Ant-v4", "bdq").unwrap().unfinished, 1);
+    assert_eq!(t.cell("Ant-v4", "td3").unwrap().rank, Some(1));
+    assert_eq!(t.cell("Ant-v4", "abq").unwrap().rank, Some(2));
+
+    let hc = t.row("HalfCheetah-v4").unwrap();
+    let p = hc.abq_vs_bdq_percent.unwrap();
+    assert!((p - 15.0 / 95.0 * 100.0).abs() < 1e-9, "{p}");
+    assert_eq!(t.row("Ant-v4").unwrap().abq_vs_bdq_percent, None);
+    // Negative returns: -150 vs -160 is ABQ better by 6.25%.
+    assert_eq!(t.row("Pendulum-v1").unwrap().abq_vs_bdq_percent, Some(6.25));
+    assert_eq!(t.failed.len(), 1);
+    assert_eq!(t.unfinished.len(), 1);
+}
+
+#[test]
+fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
+    let (_dir, _jobs, t) = sample_table();
+    let md = render(&t, &opts(Format::Md, false));
+    let line = |env: &str| {
+        md.lines()
+            .find(|l| l.starts_with(&format!("| {env} |")))
+            .unwrap_or_else(|| panic!("no row {env} in\n{md}"))
+            .to_string()
+    };
+    assert!(md.starts_with("| Environment | ABQ | BDQ | DDPG | TD3 | sac | ABQ vs BDQ |\n"));
+    let hc: Vec<String> = line("HalfCheetah-v4")
+        .split(" | ")
+        .map(str::to_string)
+        .collect();
+    assert!(hc[1].starts_with("**110.000** ± 10.0 ["), "{}", hc[1]);
+    assert!(hc[2].starts_with("<u>95.000</u> ± 7.1 ["), "{}", hc[2]);
+    assert_eq!(hc[3], "50.000");
+    assert_eq!(hc[4], "failed");
+    assert_eq!(hc[5], "60.000");
+    assert_eq!(hc[6], "+15.8% |");
+    let ant: Vec<String> = line("Ant-v4").split(" | ").map(str::to_string).collect();
+    assert_eq!(ant[1], "<u>10.000</u>");
+    assert_eq!(ant[2], "—");
+    assert_eq!(ant[4], "**200.000**");
+    assert!(line("Pendulum-v1").contains("**-150.000**"));
+    assert!(line("Pendulum-v1").contains("<u>-160.000</u>"));
+    assert!(md.contains("Failed jobs (1):\n- HalfCheetah-v4/td3/seed-0 (training episode 12): NaN in the critic"), "{md}");
+    assert!(
+        md.contains("Unfinished jobs (1):\n- Ant-v4/bdq/seed-0"),
+        "{md}"
+    );
+    assert!(!md.contains("7476.495"), "paper numbers only with --paper");
+    // Deterministic, bootstrap included.
+    assert_eq!(
+        md,
+        render(
+            &build_table(&scan(_dir.path()).unwrap()),
+            &opts(Format::Md, false)
+        )
+    );
+}
+
+#[test]
+fn latex_csv_and_json() {
+    let (_dir, _jobs, t) = sample_table();
+    let tex = render(&t, &opts(Format::Latex, false));
+    assert!(tex.contains("\\begin{tabular}{lrrrrrr}"), "{tex}");
+    assert!(tex.contains("\\toprule\nEnvironment & ABQ & BDQ & DDPG & TD3 & sac & ABQ vs BDQ \\\\"));
+    let hc = tex
+        .lines()
+        .find(|l| l.starts_with("HalfCheetah-v4 &"))
+        .unwrap();
+    assert!(
+        hc.contains("\\textbf{110.000} {\\scriptsize $\\pm$ 10.0 ["),
+        "{hc}"
+    );
+    assert!(hc.contains("\\underline{95.000}"), "{hc}");
+    assert!(hc.contains(" & failed & "), "{hc}");
+    assert!(hc.ends_with("+15.8\\% \\\\"), "{hc}");
+    assert!(tex.contains("\\bottomrule\n\\end{tabular}\n"));
+
+    let csv_text = render(&t, &opts(Format::Csv, false));
+    let mut r = csv::Reader::from_reader(csv_text.as_bytes());
+    let header = r.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 3);
+    let hc = rows.iter().find(|r| &r[0] == "HalfCheetah-v4").unwrap();
+    assert_eq!(&hc[col("abq_mean")], "110");
+    assert_eq!(&hc[col("abq_rank")], "1");
+    assert_eq!(&hc[col("abq_seeds")], "3");
+    assert_eq!(&hc[col("td3_mean")], "");
+    assert_eq!(&hc[col("td3_failed")], "1");
+    assert!(hc[col("abq_vs_bdq_percent")].starts_with("15.78"));
+
+    let json = render(&t, &opts(Format::Json, false));
+    let back: Table = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, t.clone().without_paper());
+    let with_paper: Table = serde_json::from_str(&render(&t, &opts(Format::Json, true))).unwrap();
+    assert_eq!(with_paper, t);
+}
+
+#[test]
+fn paper_numbers_beside_ours() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = curve(3, 0.0, 1.0, 0);
+    for env in ["HalfCheetah-v4", "Ant-v4", "Humanoid-v4"] {
+        for (algo, m) in [("abq", 1.0), ("bdq", 2.0), ("ddpg", 3.0), ("td3", 4.0)] {
+            write_done(dir.path(), env, algo, 0, m, &c);
+        }
+    }
+    let t = build_table(&scan(dir.path()).unwrap());
+    let md = render(&t, &opts(Format::Md, true));
+    assert!(md.starts_with(
+        "| Environment | ABQ | ABQ (paper) | BDQ | BDQ (paper) | DDPG | DDPG (paper) | TD3 | \
+         TD3 (paper) | ABQ vs BDQ | ABQ vs BDQ (paper) |\n"
+    ));
+    let row = |env: &str| {
+        md.lines()
+            .find(|l| l.starts_with(&format!("| {env} |")))
+            .unwrap()
+    };
+    assert_eq!(
+        row("HalfCheetah-v4"),
+        "| HalfCheetah-v4 | 1.000 | **7476.495** | 2.000 | <u>7225.685</u> | <u>3.000</u> | 5479.486 | \
+         **4.000** | 2327.695 | -50.0% | +3.5% |"
+    );
+    assert!(row("Ant-v4").contains("| <u>2616.607</u> |"));
+    assert!(row("Ant-v4").contains("| **4702.530** |"));
+    assert!(row("Ant-v4").ends_with("| +171.2% |"));
+    assert!(row("Humanoid-v4").contains("| **415.080** |"));
+    assert!(row("Humanoid-v4").ends_with("| +84.1% |"));
+    assert!(md.contains("Table 2 (published numbers)"));
+    let tex = render(&t, &opts(Format::Latex, true));
+    assert!(tex.contains("\\textbf{7476.495}") && tex.contains("\\underline{7225.685}"));
+    assert!(tex.contains("+171.2\\%"), "{tex}");
+}
+
+fn png_pixels(path: &Path) -> image::RgbImage {
+    let img = image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgb8();
+    assert_eq!(img.dimensions(), (1000, 620));
+    img
+}
+
+#[test]
+fn plots_are_written_decode_and_have_text_and_curves() {
+    let dir = tempfile::tempdir().unwrap();
+    for seed in 0..2 {
+        write_done(
+            dir.path(),
+            "Ant-v4",
+            "abq",
+            seed,
+            1.0,
+            &curve(400, 0.0, 2.0, seed),
+        );
+        write_done(
+            dir.path(),
+            "Ant-v4",
+            "bdq",
+            seed,
+            1.0,
+            &curve(400, 100.0, 1.0, seed),
+        );
+    }
+    write_failed(dir.path(), "Ant-v4", "td3", 0, "boom");
+    write_done(
+        dir.path(),
+        "Pendulum-v1",
+        "ddpg",
+        0,
+        1.0,
+        &curve(50, -1500.0, 20.0, 0),
+    );
+    let jobs = scan(dir.path()).unwrap();
+    let out = dir.path().join("plots");
+    let files = write_plots(dir.path(), &jobs, &out, 100).unwrap();
+    let names: Vec<String> = files
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "Pendulum-v1.png",
+            "Pendulum-v1_steps.png",
+            "Ant-v4.png",
+            "Ant-v4_steps.png"
+        ]
+    );
+    for f in &files {
+        assert!(
+            std::fs::metadata(f).unwrap().len() > 10_000,
+            "{}",
+            f.display()
+        );
+        let img = png_pixels(f);
+        // The title (text) is drawn: dark pixels in the top band.
+        let title_ink = (300..700)
+            .flat_map(|x| (0..45).map(move |y| (x, y)))
+            .filter(|&(x, y)| img.get_pixel(x, y).0.iter().all(|&c| c < 100))
+            .count();
+        assert!(
+            title_ink > 100,
+            "{}: no title text ({title_ink} px)",
+            f.display()
+        );
+    }
+    // Ant has ABQ's dark red and BDQ's dark blue moving averages, and their light colours.
+    let ant = png_pixels(&out.join("Ant-v4.png"));
+    let count = |rgb: [u8; 3]| ant.pixels().filter(|p| p.0 == rgb).count();
+    assert!(count([214, 39, 40]) > 200, "dark ABQ");
+    assert!(count([31, 119, 180]) > 200, "dark BDQ");
+    assert!(count([241, 179, 180]) > 200, "light ABQ");
+    assert_eq!(count([255, 127, 14]), 0, "failed TD3 is not drawn");
+}
+
+#[test]
+fn plot_errors_name_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    write_done(dir.path(), "Ant-v4", "abq", 0, 1.0, &curve(3, 0.0, 1.0, 0));
+    let train = job_dir(dir.path(), "Ant-v4", "abq", 0).join("train.csv");
+    std::fs::write(&train, "episode,env_steps,return\n0,x,1\n").unwrap();
+    let jobs = scan(dir.path()).unwrap();
+    let e = write_plots(dir.path(), &jobs, &dir.path().join("p"), 10)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("train.csv") && e.contains("corrupt"), "{e}");
+
+    let dir = tempfile::tempdir().unwrap();
+    write_failed(dir.path(), "Ant-v4", "abq", 0, "boom");
+    let jobs = scan(dir.path()).unwrap();
+    let e = write_plots(dir.path(), &jobs, &dir.path().join("p"), 10).unwrap_err();
+    assert!(matches!(e, ReportError::NothingToPlot { .. }), "{e}");
+}
+
+#[test]
+fn report_runs_end_to_end() {
+    let dir = tempfile::tempdir().unwrap();
+    sample_results(dir.path());
+    let plots = dir.path().join("plots");
+    let out = report::report(
+        dir.path(),
+        &ReportOptions {
+            plots: Some(plots.clone()),
+            ..opts(Format::Md, false)
+        },
+    )
+    .unwrap();
+    assert!(out.text.contains("**110.000**"));
+    assert_eq!(out.plots.len(), 6);
+    assert!(plots.join("HalfCheetah-v4_steps.png").is_file());
+    let e = report::report(&dir.path().join("nope"), &opts(Format::Md, false)).unwrap_err();
+    assert!(e.to_string().contains("nope"), "{e}");
+}
+
+#[test]
+fn check_passes_on_its_own_baseline_and_fails_on_a_higher_one() {
+    let (dir, jobs, _t) = sample_table();
+    let base = baseline_from(&jobs);
+    // Failed and unfinished jobs have no test mean.
+    assert_eq!(base.entries.len(), 11);
+    let path = dir.path().join("baseline.yaml");
+    base.save(&path).unwrap();
+    let loaded = Baseline::load(&path).unwrap();
+    assert_eq!(loaded, base);
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        text.contains("- env: Ant-v4\n  algo: abq\n  seed: 0\n  test_mean: 10.0\n"),
+        "{text}"
+    );
+
+    // Own baseline: the failed td3 job still fails the gate (it is not in the baseline).
+    let o = CheckOptions {
+        rel_tol: 0.05,
+        abs_tol: 1.0,
+    };
+    let r = check(&jobs, &base, &o);
+    assert_eq!(r.count(Verdict::Ok), 11);
+    assert_eq!(r.count(Verdict::Failed), 1);
+    assert_eq!(r.count(Verdict::New), 1); // the unfinished Ant/bdq
+    assert!(r.regressed());
+    let done_only: Vec<JobEntry> = jobs
+        .iter()
+        .filter(|j| !matches!(j.status, JobStatus::Failed(_)))
+        .cloned()
+        .collect();
+    let r = check(&done_only, &base, &o);
+    assert!(!r.regressed(), "{}", r.render_table());
+
+    // A baseline above ours by more than the tolerance regresses; within it, it does not.
+    let mut higher = base.clone();
+    for e in &mut higher.entries {
+        if e.env == "HalfCheetah-v4" && e.algo == "abq" && e.seed == 0 {
+            e.test_mean = 106.0; // ours 100, lowest ok 100.7
+        }
+        if e.env == "HalfCheetah-v4" && e.algo == "abq" && e.seed == 1 {
+            e.test_mean = 115.0; // ours 110, lowest ok 109.25
+        }
+    }
+    higher.entries.push(BaselineEntry {
+        env: "Humanoid-v4".into(),
+        algo: "abq".into(),
+        seed: 0,
+        test_mean: 5.0,
+    });
+    let r = check(&done_only, &higher, &o);
+    let verdict = |env: &str, algo: &str, seed: u64| {
+        r.rows
+            .iter()
+            .find(|row| row.env == env && row.algo == algo && row.seed == seed)
+            .unwrap()
+            .clone()
+    };
+    let row = verdict("HalfCheetah-v4", "abq", 0);
+    assert_eq!(row.verdict, Verdict::Regressed);
+    assert_eq!((row.ours, row.diff), (Some(100.0), Some(-6.0)));
+    assert_eq!(verdict("HalfCheetah-v4", "abq", 1).verdict, Verdict::Ok);
+    assert_eq!(verdict("Humanoid-v4", "abq", 0).verdict, Verdict::Missing);
+    assert!(r.regressed());
+    let table = r.render_table();
+    assert!(table.lines().next().unwrap().starts_with("env "), "{table}");
+    assert!(
+        table.contains("REGRESSED") && table.contains("missing"),
+        "{table}"
+    );
+    assert!(table.contains("-6.000"), "{table}");
+    assert!(table.contains("FAIL"), "{table}");
+    let json: serde_json::Value = serde_json::from_str(&r.to_json()).unwrap();
+    assert_eq!(json["regressed"], true);
+    assert_eq!(json["rows"][0]["verdict"], "ok");
+    assert!(json["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|row| row["verdict"] == "REGRESSED" && row["diff"] == -6.0));
+}
+
+#[test]
+fn tolerance_edges_and_non_finite_results() {
+    let o = CheckOptions {
+        rel_tol: 0.05,
+        abs_tol: 1.0,
+    };
+    assert_eq!(o.lowest_ok(100.0), 95.0);
+    assert_eq!(o.lowest_ok(-200.0), -210.0);
+    assert_eq!(o.lowest_ok(10.0), 9.0); // abs_tol wins
+    let job = |mean: f64| JobEntry {
+        env: "Ant-v4".into(),
+        algo: "abq".into(),
+        seed: 0,
+        dir: "unused".into(),
+        status: JobStatus::Done(summary("Ant-v4", "abq", 0, mean)),
+    };
+    let base = Baseline {
+        entries: vec![BaselineEntry {
+            env: "Ant-v4".into(),
+            algo: "abq".into(),
+            seed: 0,
+            test_mean: 100.0,
+        }],
+    };
+    let v = |mean: f64| check(&[job(mean)], &base, &o).rows[0].verdict;
+    assert_eq!(v(95.0), Verdict::Ok);
+    assert_eq!(v(94.999), Verdict::Regressed);
+    assert_eq!(v(500.0), Verdict::Ok);
+    assert_eq!(v(f64::NAN), Verdict::Regressed);
+    assert!(CheckOptions::new(-0.1, 0.0).is_err());
+    assert!(CheckOptions::new(0.1, f64::NAN).is_err());
+}
+
+#[test]
+fn malformed_baselines_name_file_line_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let err = |p: &Path| Baseline::load(p).unwrap_err().to_string();
+
+    let p = write(
+        "typo.yaml",
+        "- env: Ant-v4\n  algo: abq\n  seed: 0\n  test_mean: 1.5\n- env: Ant-v4\n  algo: bdq\n  seed: 0\n  tset_mean: 2\n",
+    );
+    let e = err(&p);
+    assert!(e.contains("typo.yaml:8:") && e.contains("tset_mean"), "{e}");
+
+    let p = write(
+        "type.yaml",
+        "- env: Ant-v4\n  algo: abq\n  seed: zero\n  test_mean: 1\n",
+    );
+    let e = err(&p);
+    assert!(e.contains("type.yaml:3:") && e.contains("seed"), "{e}");
+
+    let p = write("missing.yaml", "- env: Ant-v4\n  algo: abq\n  seed: 0\n");
+    let e = err(&p);
+    assert!(
+        e.contains("missing.yaml:1:") && e.contains("test_mean"),
+        "{e}"
+    );
+
+    let p = write("empty.yaml", "[]\n");
+    assert!(err(&p).contains("no entries"), "{}", err(&p));
+
+    let dup = "- {env: Ant-v4, algo: abq, seed: 0, test_mean: 1}\n";
+    let p = write("dup.yaml", &format!("{dup}{dup}"));
+    let e = err(&p);
+    assert!(
+        e.contains("dup.yaml") && e.contains("entry 2") && e.contains("duplicate"),
+        "{e}"
+    );
+
+    let p = write(
+        "nan.yaml",
+        "- {env: Ant-v4, algo: abq, seed: 0, test_mean: .nan}\n",
+    );
+    assert!(err(&p).contains("finite"), "{}", err(&p));
+
+    let e = err(&dir.path().join("absent.yaml"));
+    assert!(e.contains("absent.yaml"), "{e}");
+
+    // Integers are accepted as test means.
+    let p = write(
+        "int.yaml",
+        "- {env: Ant-v4, algo: abq, seed: 0, test_mean: 100}\n",
+    );
+    assert_eq!(Baseline::load(&p).unwrap().entries[0].test_mean, 100.0);
+}
+
+#[test]
+fn corrupt_result_folders_name_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let job = job_dir(dir.path(), "Ant-v4", "abq", 0);
+    std::fs::create_dir_all(&job).unwrap();
+    std::fs::write(job.join("failure.json"), b"{not json").unwrap();
+    let e = report::report(dir.path(), &opts(Format::Md, false))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("failure.json") && e.contains("corrupt"), "{e}");
+}
