@@ -182,7 +182,8 @@ fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
     assert_eq!(hc[6], "+15.8% |");
     let ant: Vec<String> = line("Ant-v4").split(" | ").map(str::to_string).collect();
     assert_eq!(ant[1], "<u>10.000</u>");
-    assert_eq!(ant[2], "—");
+    assert_eq!(ant[2], "— (1 unfinished)");
+    assert_eq!(ant[3], "—");
     assert_eq!(ant[4], "**200.000**");
     assert!(line("Pendulum-v1").contains("**-150.000**"));
     assert!(line("Pendulum-v1").contains("<u>-160.000</u>"));

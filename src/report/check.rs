@@ -38,6 +38,9 @@ fn yaml_error(origin: &str, e: &serde_yaml::Error) -> ReportError {
             message.truncate(message.len() - suffix.len());
         }
     }
+    if message.ends_with("expected a sequence") {
+        message.push_str(" (a baseline is a YAML list of {env, algo, seed, test_mean})");
+    }
     ReportError::BaselineParse {
         path: origin.to_string(),
         location,

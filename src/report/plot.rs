@@ -131,52 +131,61 @@ fn episode_curve(algo: &str, runs: &[Vec<TrainRow>], window: usize) -> Curve {
     }
 }
 
+/// One seed against env steps.
+struct SeedCurve {
+    x: Vec<f64>,
+    raw: Vec<f64>,
+    smooth: Vec<f64>,
+}
+
 /// Against env steps: each seed's curves (moving average over its own episodes)
 /// interpolated onto a common grid of steps, then averaged; one seed is drawn as is.
 fn steps_curve(algo: &str, runs: &[Vec<TrainRow>], window: usize) -> Curve {
-    let per_seed: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> = runs
+    let mut per_seed: Vec<SeedCurve> = runs
         .iter()
         .map(|r| {
-            let x: Vec<f64> = r.iter().map(|t| t.env_steps as f64).collect();
             let raw: Vec<f64> = r.iter().map(|t| t.ret).collect();
-            let smooth = moving_average(&raw, window);
-            (x, raw, smooth)
+            SeedCurve {
+                x: r.iter().map(|t| t.env_steps as f64).collect(),
+                smooth: moving_average(&raw, window),
+                raw,
+            }
         })
         .collect();
-    if per_seed.len() == 1 {
-        let (x, raw, smooth) = per_seed.into_iter().next().unwrap_or_default();
-        return Curve {
-            algo: algo.to_string(),
-            seeds: 1,
-            x,
-            raw,
-            smooth,
-        };
+    let seeds = per_seed.len();
+    if seeds == 1 {
+        if let Some(s) = per_seed.pop() {
+            return Curve {
+                algo: algo.to_string(),
+                seeds,
+                x: s.x,
+                raw: s.raw,
+                smooth: s.smooth,
+            };
+        }
     }
     let n = runs.iter().map(Vec::len).min().unwrap_or(0).max(2);
-    let lo = per_seed.iter().map(|s| s.0[0]).fold(f64::MIN, f64::max);
+    let lo = per_seed.iter().map(|s| s.x[0]).fold(f64::MIN, f64::max);
     let hi = per_seed
         .iter()
-        .map(|s| s.0[s.0.len() - 1])
+        .map(|s| s.x[s.x.len() - 1])
         .fold(f64::MAX, f64::min);
     let x: Vec<f64> = (0..n)
         .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
         .collect();
-    let mean_at = |pick: &dyn Fn(&(Vec<f64>, Vec<f64>, Vec<f64>)) -> &Vec<f64>, at: f64| {
+    let mean_at = |at: f64, smooth: bool| {
         per_seed
             .iter()
-            .map(|s| interp(&s.0, pick(s), at))
+            .map(|s| interp(&s.x, if smooth { &s.smooth } else { &s.raw }, at))
             .sum::<f64>()
-            / per_seed.len() as f64
+            / seeds as f64
     };
-    let raw = x.iter().map(|&at| mean_at(&|s| &s.1, at)).collect();
-    let smooth = x.iter().map(|&at| mean_at(&|s| &s.2, at)).collect();
     Curve {
         algo: algo.to_string(),
-        seeds: per_seed.len(),
+        seeds,
+        raw: x.iter().map(|&at| mean_at(at, false)).collect(),
+        smooth: x.iter().map(|&at| mean_at(at, true)).collect(),
         x,
-        raw,
-        smooth,
     }
 }
 
@@ -190,6 +199,30 @@ fn colour(algo: &str, others_index: &mut usize) -> RGBColor {
             *others_index += 1;
             c
         })
+}
+
+/// Tick label: no decimals once the axis spans more than 10 units, `k`/`M` past 10 000.
+fn tick_label(v: f64, span: f64) -> String {
+    let a = v.abs();
+    if a >= 1e6 && span >= 1e5 {
+        format!("{}M", trim(v / 1e6, 2))
+    } else if a >= 1e4 && span >= 1e3 {
+        format!("{}k", trim(v / 1e3, 1))
+    } else if span > 10.0 {
+        format!("{v:.0}")
+    } else {
+        trim(v, 3)
+    }
+}
+
+/// `x` with at most `decimals` decimals, trailing zeros dropped.
+fn trim(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -224,14 +257,24 @@ fn draw(
         .x_label_area_size(55)
         .y_label_area_size(85)
         .build_cartesian_2d(x0.max(0.0).min(x1)..x1, y0..y1)?;
+    let x_fmt = |v: &f64| tick_label(*v, x1 - x0);
+    let y_fmt = |v: &f64| tick_label(*v, y1 - y0);
     chart
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc("Return (mean over seeds)")
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
         .label_style((FAMILY, 16))
         .axis_desc_style((FAMILY, 18))
-        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(RGBColor(225, 225, 225))
+        .light_line_style(WHITE)
         .draw()?;
+    root.draw(&Text::new(
+        format!("light: every episode; dark: {window}-episode moving average"),
+        (20, SIZE.1 as i32 - 24),
+        (FAMILY, 15).into_font().color(&RGBColor(90, 90, 90)),
+    ))?;
     let mut others = 0;
     let colours: Vec<RGBColor> = curves
         .iter()
@@ -254,7 +297,7 @@ fn draw(
                 dark.stroke_width(2),
             ))?
             .label(format!(
-                "{} ({} {seeds}, {window}-episode moving average)",
+                "{} ({} {seeds})",
                 super::algo_label(&c.algo),
                 c.seeds
             ))

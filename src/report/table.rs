@@ -105,13 +105,11 @@ impl Cell {
         }
     }
 
-    /// "2 failed, 1 unfinished" when some jobs of a cell with a value did not finish.
+    /// What did not finish: "1 failed, 2 unfinished" beside a value, "2 unfinished" beside
+    /// "failed" or "—"; `None` when every job of the cell finished.
     pub fn note(&self) -> Option<String> {
-        if self.mean.is_none() {
-            return None;
-        }
         let mut parts = Vec::new();
-        if self.failed > 0 {
+        if self.failed > 0 && self.mean.is_some() {
             parts.push(format!("{} failed", self.failed));
         }
         if self.unfinished > 0 {
