@@ -377,6 +377,23 @@ fn plot_errors_name_the_file() {
     let jobs = scan(dir.path()).unwrap();
     let e = write_plots(dir.path(), &jobs, &dir.path().join("p"), 10).unwrap_err();
     assert!(matches!(e, ReportError::NothingToPlot { .. }), "{e}");
+    // The report still has its table.
+    let out = report::report(
+        dir.path(),
+        &ReportOptions {
+            plots: Some(dir.path().join("p")),
+            ..opts(Format::Md, false)
+        },
+    )
+    .unwrap();
+    assert!(out.plots.is_empty());
+    assert!(out.text.contains("| Ant-v4 | failed | —"), "{}", out.text);
+    // Nor is an empty baseline written.
+    let e = baseline_from(&jobs)
+        .save(&dir.path().join("b.yaml"))
+        .unwrap_err();
+    assert!(e.to_string().contains("empty baseline"), "{e}");
+    assert!(!dir.path().join("b.yaml").exists());
 }
 
 #[test]

@@ -20,7 +20,17 @@ pub struct BaselineEntry {
     pub test_mean: f64,
 }
 
-/// A baseline file: a YAML list of [`BaselineEntry`].
+/// A baseline file: a YAML list of [`BaselineEntry`], e.g.
+///
+/// ```yaml
+/// - env: HalfCheetah-v4
+///   algo: abq
+///   seed: 0
+///   test_mean: -12.5
+/// ```
+///
+/// Unknown keys, missing keys, wrong types, non-finite means, duplicate jobs and an
+/// empty list are errors.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(transparent)]
 pub struct Baseline {
@@ -96,8 +106,15 @@ impl Baseline {
         )
     }
 
-    /// Writes the baseline atomically.
+    /// Writes the baseline atomically; an empty one (no finished job) is refused, since
+    /// it would check nothing.
     pub fn save(&self, path: &Path) -> Result<(), ReportError> {
+        if self.entries.is_empty() {
+            return Err(ReportError::BaselineInvalid {
+                path: path.display().to_string(),
+                message: "refusing to write an empty baseline: no finished jobs".into(),
+            });
+        }
         Ok(results::write_atomic(path, self.to_yaml().as_bytes())?)
     }
 

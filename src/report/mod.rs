@@ -143,13 +143,18 @@ pub struct ReportOutput {
     pub plots: Vec<PathBuf>,
 }
 
-/// Scans `root`, builds the table, renders it and writes the plots `opts` asks for.
+/// Scans `root`, builds the table, renders it and writes the plots `opts` asks for
+/// (none when no job finished).
 pub fn report(root: &Path, opts: &ReportOptions) -> Result<ReportOutput, ReportError> {
     let jobs = results::scan(root)?;
     let table = build_table(&jobs);
     let text = render(&table, opts);
     let plots = match &opts.plots {
-        Some(dir) => write_plots(root, &jobs, dir, opts.window)?,
+        // A folder where nothing finished still has a table (of "failed" and "—").
+        Some(dir) => match write_plots(root, &jobs, dir, opts.window) {
+            Err(ReportError::NothingToPlot { .. }) => Vec::new(),
+            other => other?,
+        },
         None => Vec::new(),
     };
     Ok(ReportOutput { table, text, plots })
