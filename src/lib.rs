@@ -8,4 +8,5 @@ pub mod env;
 pub mod experiment;
 pub mod mujoco;
 pub mod nn;
+pub mod report;
 pub mod results;
