@@ -5,6 +5,7 @@ use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
 use abq_bench::experiment::config::Sweep;
 use abq_bench::experiment::progress::{CliProgress, Mode};
 use abq_bench::experiment::runner::{self, JobOutcome, RunOptions};
+use abq_bench::report::{self, CheckOptions, Format, ReportOptions};
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use std::io::IsTerminal;
@@ -42,6 +43,49 @@ enum Command {
         /// The experiment file.
         file: PathBuf,
     },
+    /// The paper's Table 2 from a results folder, and its learning-curve plots.
+    Report(ReportArgs),
+    /// Regression gate: compare final test returns with a stored baseline.
+    Check(CheckArgs),
+}
+
+#[derive(Args)]
+struct ReportArgs {
+    /// Results folder (as written by `abq-bench run`).
+    dir: PathBuf,
+    /// Table format.
+    #[arg(long, value_enum, default_value = "md")]
+    format: Format,
+    /// Also write one PNG per env (against episodes and against env steps) into DIR.
+    #[arg(long, value_name = "DIR")]
+    plots: Option<PathBuf>,
+    /// Print the paper's published Table 2 numbers beside ours.
+    #[arg(long)]
+    paper: bool,
+    /// Moving-average window of the plots, in episodes.
+    #[arg(long, default_value_t = 100)]
+    window: usize,
+}
+
+#[derive(Args)]
+struct CheckArgs {
+    /// Results folder.
+    dir: PathBuf,
+    /// Baseline file (YAML list of {env, algo, seed, test_mean}).
+    #[arg(long, required_unless_present = "write_baseline")]
+    baseline: Option<PathBuf>,
+    /// Allowed drop relative to |baseline|.
+    #[arg(long, default_value_t = 0.05)]
+    rel_tol: f64,
+    /// Allowed absolute drop (the larger of the two applies).
+    #[arg(long, default_value_t = 1.0)]
+    abs_tol: f64,
+    /// Write a baseline from DIR's finished jobs to FILE instead of checking.
+    #[arg(long, value_name = "FILE")]
+    write_baseline: Option<PathBuf>,
+    /// Print the verdicts as JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args)]
@@ -369,6 +413,83 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     })
 }
 
+fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
+    if a.window == 0 {
+        eprintln!("error: --window must be at least 1");
+        return Ok(ExitCode::from(2));
+    }
+    let opts = ReportOptions {
+        format: a.format,
+        paper: a.paper,
+        plots: a.plots.clone(),
+        window: a.window,
+    };
+    match report::report(&a.dir, &opts) {
+        Ok(out) => {
+            print!("{}", out.text);
+            for p in &out.plots {
+                eprintln!("plot: {}", p.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+    }
+}
+
+fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
+    if let Some(out) = &a.write_baseline {
+        let jobs = match abq_bench::results::scan(&a.dir) {
+            Ok(j) => j,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return Ok(ExitCode::from(2));
+            }
+        };
+        return match report::baseline_from(&jobs).save(out) {
+            Ok(()) => {
+                println!("wrote baseline {} from {}", out.display(), a.dir.display());
+                Ok(ExitCode::SUCCESS)
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                Ok(ExitCode::from(2))
+            }
+        };
+    }
+    let opts = match CheckOptions::new(a.rel_tol, a.abs_tol) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let Some(baseline) = &a.baseline else {
+        eprintln!("error: --baseline FILE is required");
+        return Ok(ExitCode::from(2));
+    };
+    match report::check_dir(&a.dir, baseline, &opts) {
+        Ok(r) => {
+            if a.json {
+                println!("{}", r.to_json());
+            } else {
+                print!("{}", r.render_table());
+            }
+            Ok(if r.regressed() {
+                ExitCode::from(1)
+            } else {
+                ExitCode::SUCCESS
+            })
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+    }
+}
+
 fn run(cli: Cli) -> Result<ExitCode> {
     let models = models(&cli.models);
     match cli.command {
@@ -381,6 +502,8 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
         Command::Run(a) => run_sweep(models, &a),
         Command::Validate { file } => validate(&file),
+        Command::Report(a) => report_cmd(&a),
+        Command::Check(a) => check_cmd(&a),
     }
 }
 

@@ -1,0 +1,180 @@
+//! `abq-bench report` and `abq-bench check` on a real (tiny) sweep: table, plots,
+//! baseline round trip, regression exit codes, unusable input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_abq-bench"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+fn tiny_results(dir: &Path) -> PathBuf {
+    let file = dir.join("tiny.yaml");
+    std::fs::write(
+        &file,
+        "name: tiny
+seeds: [0, 1]
+train_episodes: 3
+test_episodes: 2
+algorithms:
+  abq: {kind: abq, trunk: [32], value_hidden: 16, branch_hidden: 16, learning_starts: 100, batch_size: 16}
+  ddpg: {kind: ddpg, actor_hidden: [32], critic_hidden: [32], start_steps: 100, batch_size: 16}
+envs:
+  - id: Pendulum-v1
+",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = run(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    out
+}
+
+#[test]
+fn report_prints_table_2_and_writes_plots() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tiny_results(dir.path());
+    let plots = dir.path().join("plots");
+    let o = run(&[
+        "report",
+        out.to_str().unwrap(),
+        "--plots",
+        plots.to_str().unwrap(),
+        "--paper",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let t = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(t.contains("| Environment | ABQ"), "{t}");
+    assert!(t.contains("| Pendulum-v1 |"), "{t}");
+    assert!(
+        t.contains("ABQ (paper)"),
+        "--paper adds the published columns: {t}"
+    );
+    for f in ["Pendulum-v1.png", "Pendulum-v1_steps.png"] {
+        let bytes = std::fs::read(plots.join(f)).unwrap();
+        assert!(bytes.len() > 10_000 && bytes.starts_with(b"\x89PNG"), "{f}");
+    }
+    let o = run(&["report", out.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v.to_string().contains("Pendulum-v1"));
+    for fmt in ["csv", "latex"] {
+        let o = run(&["report", out.to_str().unwrap(), "--format", fmt]);
+        assert_eq!(o.status.code(), Some(0), "{fmt}: {}", text(&o));
+    }
+}
+
+#[test]
+fn check_passes_on_its_own_baseline_and_fails_on_a_higher_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tiny_results(dir.path());
+    let base = dir.path().join("baseline.yaml");
+    let o = run(&[
+        "check",
+        out.to_str().unwrap(),
+        "--write-baseline",
+        base.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let o = run(&[
+        "check",
+        out.to_str().unwrap(),
+        "--baseline",
+        base.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("4 ok"), "{}", text(&o));
+
+    // Raise one baseline value far above what the run reached: a regression, exit 1.
+    let yaml = std::fs::read_to_string(&base).unwrap();
+    let mut lines: Vec<String> = yaml.lines().map(String::from).collect();
+    let i = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with("test_mean:"))
+        .unwrap();
+    lines[i] = "  test_mean: 5000.0".into();
+    let high = dir.path().join("high.yaml");
+    std::fs::write(&high, lines.join("\n") + "\n").unwrap();
+    let o = run(&[
+        "check",
+        out.to_str().unwrap(),
+        "--baseline",
+        high.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(
+        text(&o).contains("REGRESSED") || text(&o).contains("regressed"),
+        "{}",
+        text(&o)
+    );
+
+    // Unusable input: exit 2 naming the file (and line for YAML).
+    let bad = dir.path().join("bad.yaml");
+    std::fs::write(
+        &bad,
+        "- env: Pendulum-v1\n  algo: abq\n  seed: 0\n  tset_mean: 1.0\n",
+    )
+    .unwrap();
+    let o = run(&[
+        "check",
+        out.to_str().unwrap(),
+        "--baseline",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(
+        text(&o).contains("bad.yaml:") && text(&o).contains("tset_mean"),
+        "{}",
+        text(&o)
+    );
+    let o = run(&[
+        "check",
+        out.to_str().unwrap(),
+        "--baseline",
+        base.to_str().unwrap(),
+        "--rel-tol",
+        "-1",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+}
+
+#[test]
+fn corrupt_or_missing_results_exit_2_naming_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tiny_results(dir.path());
+    let summary = out.join("Pendulum-v1/abq/seed-1/summary.json");
+    std::fs::write(&summary, b"{\"env\": \"Pendulum-v1\", \"algo\"").unwrap();
+    let o = run(&["report", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("seed-1/summary.json"), "{}", text(&o));
+    let o = run(&["report", dir.path().join("nothing").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    // A run into the corrupt folder refuses rather than overwriting silently.
+    let o = run(&[
+        "run",
+        dir.path().join("tiny.yaml").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("summary.json"), "{}", text(&o));
+}
