@@ -2,7 +2,7 @@
 //! sweep, one per running job), plain periodic log lines otherwise, or nothing.
 
 use super::config::JobConfig;
-use super::runner::{JobOutcome, Phase, Progress};
+use super::runner::{EpisodeEvent, JobOutcome, Phase, Progress};
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
@@ -93,16 +93,14 @@ impl Progress for CliProgress {
         self.line(format!("start {}", job.key()));
     }
 
-    fn episode_done(
-        &self,
-        slot: usize,
-        job: &JobConfig,
-        phase: Phase,
-        episode: usize,
-        ret: f64,
-        moving_avg: f64,
-        steps_per_s: f64,
-    ) {
+    fn episode_done(&self, slot: usize, job: &JobConfig, e: &EpisodeEvent) {
+        let EpisodeEvent {
+            phase,
+            episode,
+            ret,
+            moving_avg,
+            steps_per_s,
+        } = *e;
         self.sweep.inc(1);
         let phase_name = match phase {
             Phase::Train => "train",

@@ -66,6 +66,21 @@ pub enum Phase {
     Test,
 }
 
+/// One finished episode, as progress reports see it.
+#[derive(Debug, Clone, Copy)]
+pub struct EpisodeEvent {
+    /// Training or test.
+    pub phase: Phase,
+    /// Episode index within the phase.
+    pub episode: usize,
+    /// Its return.
+    pub ret: f64,
+    /// Mean return of the last 100 episodes of the phase.
+    pub moving_avg: f64,
+    /// Env steps per second of the job so far (in this phase).
+    pub steps_per_s: f64,
+}
+
 /// Receives progress events from the running jobs (implemented by the CLI).
 pub trait Progress: Sync {
     /// Before the first job: the jobs to run and the episodes they will take in all.
@@ -73,16 +88,7 @@ pub trait Progress: Sync {
     /// A job began on worker `slot`.
     fn job_started(&self, slot: usize, job: &JobConfig);
     /// An episode of a job ended.
-    fn episode_done(
-        &self,
-        slot: usize,
-        job: &JobConfig,
-        phase: Phase,
-        episode: usize,
-        ret: f64,
-        moving_avg: f64,
-        steps_per_s: f64,
-    );
+    fn episode_done(&self, slot: usize, job: &JobConfig, event: &EpisodeEvent);
     /// A job ended.
     fn job_finished(&self, slot: usize, job: &JobConfig, outcome: &JobOutcome);
 }
@@ -337,11 +343,13 @@ fn run_job(
         progress.episode_done(
             slot,
             cfg,
-            Phase::Train,
-            ep,
-            stats.ret,
-            moving_avg(&returns, 100),
-            env_steps as f64 / wall.max(1e-9),
+            &EpisodeEvent {
+                phase: Phase::Train,
+                episode: ep,
+                ret: stats.ret,
+                moving_avg: moving_avg(&returns, 100),
+                steps_per_s: env_steps as f64 / wall.max(1e-9),
+            },
         );
         // Flush the curve now and then, so an interrupted job still shows how far it got.
         if last_flush.elapsed() > Duration::from_secs(20) {
@@ -382,11 +390,14 @@ fn run_job(
                 progress.episode_done(
                     slot,
                     cfg,
-                    Phase::Test,
-                    ep,
-                    s.ret,
-                    moving_avg(&r, 100),
-                    test_steps as f64 / test_started.elapsed().as_secs_f64().max(1e-9),
+                    &EpisodeEvent {
+                        phase: Phase::Test,
+                        episode: ep,
+                        ret: s.ret,
+                        moving_avg: moving_avg(&r, 100),
+                        steps_per_s: test_steps as f64
+                            / test_started.elapsed().as_secs_f64().max(1e-9),
+                    },
                 );
             }
             Err(e) => {

@@ -469,10 +469,9 @@ mod tests {
             <body pos="0 0 0.3"><freejoint/><geom type="box" size=".1 .1 .1"/></body></worldbody></mujoco>"#;
         let model = Model::from_xml_bytes("tiny.xml", xml.as_bytes()).unwrap();
         let mut data = Data::new(&model).unwrap();
-        let err = data
-            .step(200)
-            .err()
-            .expect("stack overflow must be an error");
+        let Err(err) = data.step(200) else {
+            panic!("stack overflow must be an error")
+        };
         match &err {
             MjError::Fatal { call, message } => {
                 assert_eq!(*call, "mj_step");
@@ -492,7 +491,9 @@ mod tests {
         let model = Model::from_xml_bytes("box.xml", BOX.as_bytes()).unwrap();
         let mut data = Data::new(&model).unwrap();
         data.qvel_mut()[0] = f64::NAN;
-        let err = data.step(1).err().expect("NaN velocity must be reported");
+        let Err(err) = data.step(1) else {
+            panic!("NaN velocity must be reported")
+        };
         assert!(matches!(err, MjError::Unstable { .. }), "{err:?}");
         // After the report the data is usable again.
         data.reset().unwrap();
