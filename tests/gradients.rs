@@ -1,0 +1,466 @@
+//! Finite-difference gradient checks, in f64, of every layer and of each agent's full
+//! loss, plus a deliberately broken backward that the check must reject.
+//!
+//! Central differences with h = 1e-6 in f64 have truncation error ~h^2 and round-off
+//! ~1e-16/h = 1e-10, so analytic and numeric gradients agree to ~1e-8; the tolerance
+//! `1e-6 + 1e-5 |g|` leaves margin yet rejects any real bug (a missing term is O(|g|)).
+//! ReLU kinks and ABQ's max over branches are non-differentiable points: with random
+//! inputs the chance that a +-1e-6 perturbation crosses one is negligible.
+
+use abq_bench::agent::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
+use abq_bench::agent::branching_net::{
+    td_loss, Aggregation, BranchBatch, BranchingNet, BranchingShape, TargetMode, TdLossParams,
+    TdScratch,
+};
+use abq_bench::nn::loss::LossKind;
+use abq_bench::nn::{Activation, Mlp, Network};
+use ndarray::{Array2, Zip};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+const H: f64 = 1e-6;
+
+fn rand2(rng: &mut ChaCha8Rng, r: usize, c: usize) -> Array2<f64> {
+    Array2::from_shape_simple_fn((r, c), || rng.gen_range(-1.0..1.0))
+}
+
+/// The analytic gradients stored in `net`'s layers, flattened in visit order.
+fn analytic<N: Network<f64>>(net: &N) -> Vec<f64> {
+    net.linears()
+        .flat_map(|l| l.gw.iter().chain(l.gb.iter()).copied().collect::<Vec<_>>())
+        .collect()
+}
+
+/// Central differences of `loss` w.r.t. every parameter of the network `sel(obj)`.
+fn numeric<T, N: Network<f64>>(
+    obj: &mut T,
+    sel: impl Fn(&mut T) -> &mut N,
+    loss: impl Fn(&mut T) -> f64,
+) -> Vec<f64> {
+    let sizes: Vec<(usize, usize)> = sel(obj).linears().map(|l| (l.w.len(), l.b.len())).collect();
+    let mut out = Vec::new();
+    for (li, &(nw, nb)) in sizes.iter().enumerate() {
+        for k in 0..nw + nb {
+            let poke = |obj: &mut T, delta: f64| {
+                let lin = sel(obj).linears_mut().nth(li).expect("layer");
+                let p = if k < nw {
+                    &mut lin.w.as_slice_mut().expect("contiguous")[k]
+                } else {
+                    &mut lin.b.as_slice_mut().expect("contiguous")[k - nw]
+                };
+                *p += delta;
+            };
+            poke(obj, H);
+            let lp = loss(obj);
+            poke(obj, -2.0 * H);
+            let lm = loss(obj);
+            poke(obj, H);
+            out.push((lp - lm) / (2.0 * H));
+        }
+    }
+    out
+}
+
+/// Ok if every component agrees within `1e-6 + 1e-5 |g|`; Err names the worst one.
+fn compare(what: &str, analytic: &[f64], numeric: &[f64]) -> Result<(), String> {
+    assert_eq!(analytic.len(), numeric.len(), "{what}: gradient lengths");
+    assert!(
+        numeric.iter().any(|g| g.abs() > 1e-4),
+        "{what}: the loss does not depend on the parameters"
+    );
+    let mut worst = (0usize, 0.0f64);
+    for (i, (a, n)) in analytic.iter().zip(numeric).enumerate() {
+        let excess = (a - n).abs() - (1e-6 + 1e-5 * a.abs().max(n.abs()));
+        if excess > worst.1 {
+            worst = (i, excess);
+        }
+    }
+    if worst.1 > 0.0 {
+        let i = worst.0;
+        Err(format!(
+            "{what}: parameter {i}: analytic {} vs numeric {}",
+            analytic[i], numeric[i]
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// Loss `sum(C * mlp(X))` for a fixed random `C`: its output gradient is `C`.
+struct LinearProbe {
+    mlp: Mlp<f64>,
+    x: Array2<f64>,
+    c: Array2<f64>,
+}
+
+impl LinearProbe {
+    fn new(sizes: &[usize], hidden: Activation, out: Activation, seed: u64) -> LinearProbe {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mlp = Mlp::new(sizes, hidden, out, 7, &mut rng);
+        let x = rand2(&mut rng, 7, sizes[0]) * 2.0;
+        let c = rand2(&mut rng, 7, sizes[sizes.len() - 1]);
+        LinearProbe { mlp, x, c }
+    }
+    fn loss(&mut self) -> f64 {
+        let y = self.mlp.forward_from(&self.x.view());
+        (&y * &self.c).sum()
+    }
+    fn backward(&mut self) {
+        self.loss();
+        let c = self.c.clone();
+        self.mlp.output_grad_mut(7).assign(&c);
+        self.mlp.backward(7, true, true);
+    }
+}
+
+#[test]
+fn every_layer_type_and_the_input_gradient_match_finite_differences() {
+    for (name, act) in [
+        ("linear", Activation::Identity),
+        ("relu", Activation::Relu),
+        ("tanh", Activation::Tanh),
+    ] {
+        let mut p = LinearProbe::new(&[5, 4], act, act, 1);
+        p.backward();
+        let a = analytic(&p.mlp);
+        let n = numeric(&mut p, |p| &mut p.mlp, |p| p.loss());
+        compare(name, &a, &n).unwrap();
+        // Input gradient, by perturbing the input.
+        let dx = p.mlp.input_grad(7).to_owned();
+        let mut ndx = Array2::zeros(dx.dim());
+        for i in 0..7 {
+            for j in 0..5 {
+                p.x[[i, j]] += H;
+                let lp = p.loss();
+                p.x[[i, j]] -= 2.0 * H;
+                let lm = p.loss();
+                p.x[[i, j]] += H;
+                ndx[[i, j]] = (lp - lm) / (2.0 * H);
+            }
+        }
+        compare(
+            &format!("{name} input"),
+            dx.as_slice().unwrap(),
+            ndx.as_slice().unwrap(),
+        )
+        .unwrap();
+    }
+    let mut deep = LinearProbe::new(&[6, 9, 8, 3], Activation::Relu, Activation::Tanh, 2);
+    deep.backward();
+    let a = analytic(&deep.mlp);
+    compare("mlp", &a, &numeric(&mut deep, |p| &mut p.mlp, |p| p.loss())).unwrap();
+}
+
+/// A wrong ReLU backward (the mask forgotten: gw = x^T dy as for a linear layer), as a
+/// test helper: the check must reject it.
+fn broken_relu_gradients(p: &LinearProbe) -> Vec<f64> {
+    let gw = p.x.t().dot(&p.c);
+    let gb = p.c.sum_axis(ndarray::Axis(0));
+    gw.iter().chain(gb.iter()).copied().collect()
+}
+
+#[test]
+fn the_check_rejects_a_broken_backward() {
+    let mut p = LinearProbe::new(&[5, 4], Activation::Relu, Activation::Relu, 3);
+    let n = numeric(&mut p, |p| &mut p.mlp, |p| p.loss());
+    let broken = broken_relu_gradients(&p);
+    let err = compare("broken relu", &broken, &n)
+        .expect_err("a backward without the ReLU mask must fail");
+    assert!(err.contains("broken relu"));
+    // ...while the real backward passes on the very same probe.
+    p.backward();
+    compare("relu", &analytic(&p.mlp), &n).unwrap();
+}
+
+fn shape() -> BranchingShape {
+    BranchingShape {
+        obs_dim: 5,
+        trunk: vec![8, 7],
+        value_hidden: 4,
+        branch_hidden: 3,
+        branches: 3,
+        bins: 4,
+    }
+}
+
+/// Loss `sum(C * Q(X))`: checks the aggregation's backward for every (branch, bin).
+#[test]
+fn branching_aggregations_match_finite_differences() {
+    for agg in [Aggregation::Bdq, Aggregation::Abq] {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let net = BranchingNet::<f64>::new(&shape(), agg, 6, &mut rng);
+        let x = rand2(&mut rng, 6, 5) * 10.0;
+        let c = rand2(&mut rng, 6, 12);
+        let mut st = (net, x, c);
+        let loss = |st: &mut (BranchingNet<f64>, Array2<f64>, Array2<f64>)| {
+            st.0.input_mut(6).assign(&st.1);
+            st.0.forward(6);
+            (&st.0.q() * &st.2).sum()
+        };
+        loss(&mut st);
+        if agg == Aggregation::Abq {
+            // The max must pick different branches across rows, or the test is weak.
+            let b = st.0.baseline_branch().to_vec();
+            assert!(
+                b.iter().any(|&d| d != b[0]),
+                "baseline branch is the same in every row: {b:?}"
+            );
+        }
+        let c = st.2.clone();
+        st.0.q_grad_mut(6).assign(&c);
+        st.0.backward(6, 1.0);
+        let a = analytic(&st.0);
+        let n = numeric(&mut st, |s| &mut s.0, loss);
+        compare(&format!("{agg:?} aggregation"), &a, &n).unwrap();
+    }
+}
+
+struct TdCase {
+    online: BranchingNet<f64>,
+    target: BranchingNet<f64>,
+    batch: BranchBatch<f64>,
+    scratch: TdScratch<f64>,
+    p: TdLossParams,
+}
+
+impl TdCase {
+    fn new(agg: Aggregation, mode: TargetMode, loss: LossKind, seed: u64) -> TdCase {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let b = 8;
+        let s = shape();
+        let online = BranchingNet::<f64>::new(&s, agg, 2 * b, &mut rng);
+        let target = BranchingNet::<f64>::new(&s, agg, b, &mut rng);
+        let mut batch = BranchBatch::zeros(b, s.obs_dim, s.branches);
+        batch.obs = rand2(&mut rng, b, s.obs_dim) * 2.0;
+        batch.next_obs = rand2(&mut rng, b, s.obs_dim) * 2.0;
+        batch
+            .bins
+            .iter_mut()
+            .for_each(|x| *x = rng.gen_range(0..s.bins) as u8);
+        batch
+            .reward
+            .iter_mut()
+            .for_each(|r| *r = rng.gen_range(-2.0..2.0));
+        batch
+            .terminated
+            .iter_mut()
+            .enumerate()
+            .for_each(|(i, d)| *d = (i % 3 == 0) as u8 as f64);
+        TdCase {
+            online,
+            target,
+            batch,
+            scratch: TdScratch::new(b, s.branches),
+            p: TdLossParams {
+                gamma: 0.9,
+                target_mode: mode,
+                loss,
+                trunk_scale: 1.0,
+            },
+        }
+    }
+    fn loss(&mut self) -> f64 {
+        td_loss(
+            &mut self.online,
+            &mut self.target,
+            &self.batch,
+            &mut self.scratch,
+            &self.p,
+        )
+    }
+}
+
+#[test]
+fn branching_td_losses_match_finite_differences() {
+    for agg in [Aggregation::Abq, Aggregation::Bdq] {
+        for mode in [TargetMode::Mean, TargetMode::Independent] {
+            for loss in [LossKind::SquaredError, LossKind::Huber] {
+                let mut c = TdCase::new(agg, mode, loss, 5);
+                c.loss();
+                let a = analytic(&c.online);
+                let n = numeric(&mut c, |c| &mut c.online, |c| c.loss());
+                compare(&format!("{agg:?} {mode:?} {loss:?} TD loss"), &a, &n).unwrap();
+            }
+        }
+    }
+}
+
+#[test]
+fn trunk_scaling_scales_only_the_trunk_gradients() {
+    let mut c = TdCase::new(
+        Aggregation::Abq,
+        TargetMode::Mean,
+        LossKind::SquaredError,
+        6,
+    );
+    c.loss();
+    let full = analytic(&c.online);
+    c.p.trunk_scale = 0.25;
+    c.loss();
+    let scaled = analytic(&c.online);
+    let trunk: usize = c.online.body.layers[..2]
+        .iter()
+        .map(|l| l.w.len() + l.b.len())
+        .sum();
+    for (i, (f, s)) in full.iter().zip(&scaled).enumerate() {
+        let expect = if i < trunk { 0.25 * f } else { *f };
+        assert!(
+            (s - expect).abs() <= 1e-12 * (1.0 + f.abs()),
+            "param {i}: {s} vs {expect}"
+        );
+    }
+}
+
+#[test]
+fn td_target_uses_double_q_and_no_bootstrap_on_termination() {
+    // With gamma = 0 the loss is the regression to r alone, independent of the target net.
+    let mut c = TdCase::new(
+        Aggregation::Bdq,
+        TargetMode::Independent,
+        LossKind::SquaredError,
+        7,
+    );
+    c.p.gamma = 0.0;
+    let l0 = c.loss();
+    c.target.value.b[0] += 100.0;
+    assert_eq!(c.loss(), l0);
+    // With gamma > 0, shifting the target's value by 100 moves only bootstrapped rows.
+    c.p.gamma = 0.9;
+    c.target.value.b[0] -= 100.0;
+    let base = c.loss();
+    for d in c.batch.terminated.iter_mut() {
+        *d = 1.0;
+    }
+    let all_terminal = c.loss();
+    c.target.value.b[0] += 100.0;
+    assert_eq!(c.loss(), all_terminal, "terminated rows must not bootstrap");
+    assert_ne!(base, all_terminal);
+}
+
+struct AcCase {
+    nets: ActorCriticNets<f64>,
+    batch: AcBatch<f64>,
+    noise_clip: f64,
+}
+
+impl AcCase {
+    fn new(twin: bool, seed: u64) -> AcCase {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (b, od, ad) = (8, 5, 3);
+        let mut nets = ActorCriticNets::<f64>::new(od, ad, &[7, 6], &[9, 6], twin, b, &mut rng);
+        // Distinct targets, as after training, so the min of the twins matters.
+        for t in nets.critic_targets.iter_mut() {
+            *t = Mlp::new(
+                &[od + ad, 9, 6, 1],
+                Activation::Relu,
+                Activation::Identity,
+                b,
+                &mut rng,
+            );
+        }
+        nets.actor_target = Mlp::new(
+            &[od, 7, 6, ad],
+            Activation::Relu,
+            Activation::Tanh,
+            b,
+            &mut rng,
+        );
+        let mut batch = AcBatch::zeros(b, od, ad);
+        batch.obs = rand2(&mut rng, b, od) * 2.0;
+        batch.next_obs = rand2(&mut rng, b, od) * 2.0;
+        batch.action = rand2(&mut rng, b, ad);
+        batch
+            .reward
+            .iter_mut()
+            .for_each(|r| *r = rng.gen_range(-2.0..2.0));
+        batch
+            .terminated
+            .iter_mut()
+            .enumerate()
+            .for_each(|(i, d)| *d = (i % 4 == 0) as u8 as f64);
+        if twin {
+            batch.noise = rand2(&mut rng, b, ad) * 0.4;
+        }
+        AcCase {
+            nets,
+            batch,
+            noise_clip: 0.5,
+        }
+    }
+    fn critic(&mut self) -> f64 {
+        critic_loss(&mut self.nets, &self.batch, 0.95, self.noise_clip)
+    }
+    fn actor(&mut self) -> f64 {
+        actor_loss(&mut self.nets, &self.batch)
+    }
+}
+
+#[test]
+fn ddpg_and_td3_critic_losses_match_finite_differences() {
+    for twin in [false, true] {
+        let mut c = AcCase::new(twin, 8);
+        c.critic();
+        for k in 0..c.nets.num_critics() {
+            let a = analytic(&c.nets.critics[k]);
+            let n = numeric(&mut c, |c| &mut c.nets.critics[k], |c| c.critic());
+            compare(&format!("critic {k} (twin {twin})"), &a, &n).unwrap();
+        }
+    }
+}
+
+#[test]
+fn ddpg_and_td3_actor_losses_match_finite_differences() {
+    for twin in [false, true] {
+        let mut c = AcCase::new(twin, 9);
+        c.actor();
+        let a = analytic(&c.nets.actor);
+        let n = numeric(&mut c, |c| &mut c.nets.actor, |c| c.actor());
+        compare(&format!("actor (twin {twin})"), &a, &n).unwrap();
+    }
+}
+
+#[test]
+fn td3_target_is_the_clipped_double_q_with_clipped_smoothing_noise() {
+    let mut c = AcCase::new(true, 10);
+    let got = c.critic();
+    // The same loss written out with plain ndarray operations.
+    let (b, od) = (c.batch.obs.nrows(), 5);
+    let u = c
+        .nets
+        .actor_target
+        .forward_from(&c.batch.next_obs.view())
+        .to_owned();
+    let mut x = Array2::zeros((b, 8));
+    x.slice_mut(ndarray::s![.., ..od]).assign(&c.batch.next_obs);
+    Zip::from(x.slice_mut(ndarray::s![.., od..]))
+        .and(&u)
+        .and(&c.batch.noise)
+        .for_each(|x, &u, &e| *x = (u + e.clamp(-0.5, 0.5)).clamp(-1.0, 1.0));
+    let q1 = c.nets.critic_targets[0]
+        .forward_from(&x.view())
+        .column(0)
+        .to_owned();
+    let q2 = c.nets.critic_targets[1]
+        .forward_from(&x.view())
+        .column(0)
+        .to_owned();
+    assert!(q1.iter().zip(&q2).any(|(a, b)| a < b) && q1.iter().zip(&q2).any(|(a, b)| a > b));
+    let y: Vec<f64> = (0..b)
+        .map(|i| c.batch.reward[i] + 0.95 * (1.0 - c.batch.terminated[i]) * q1[i].min(q2[i]))
+        .collect();
+    let mut sa = Array2::zeros((b, 8));
+    sa.slice_mut(ndarray::s![.., ..od]).assign(&c.batch.obs);
+    sa.slice_mut(ndarray::s![.., od..]).assign(&c.batch.action);
+    let mut expect = 0.0;
+    for k in 0..2 {
+        let q = c.nets.critics[k]
+            .forward_from(&sa.view())
+            .column(0)
+            .to_owned();
+        expect += (0..b).map(|i| (q[i] - y[i]).powi(2)).sum::<f64>() / b as f64;
+    }
+    assert!(
+        (got - expect).abs() < 1e-12 * expect.abs().max(1.0),
+        "{got} vs {expect}"
+    );
+}
