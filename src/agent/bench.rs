@@ -30,6 +30,8 @@ pub struct AgentBenchOptions {
     pub gemm_size: usize,
     /// Env steps of TD3 training timed on HalfCheetah-v4 (0: skip).
     pub td3_train_steps: usize,
+    /// Agents to measure (`abq`, `bdq`, `ddpg`, `td3`; empty: all).
+    pub agents: Vec<String>,
 }
 
 impl Default for AgentBenchOptions {
@@ -40,6 +42,7 @@ impl Default for AgentBenchOptions {
             acts: 2000,
             gemm_size: 1024,
             td3_train_steps: 2000,
+            agents: Vec::new(),
         }
     }
 }
@@ -80,8 +83,11 @@ pub struct AgentBenchEntry {
     pub params: usize,
     /// Updates per second.
     pub updates_per_s: f64,
-    /// Milliseconds per update.
+    /// Milliseconds per update (wall clock).
     pub ms_per_update: f64,
+    /// Milliseconds per update the thread spent on a CPU (Linux schedstat; robust to
+    /// other processes sharing the cores, unlike the wall clock).
+    pub cpu_ms_per_update: Option<f64>,
     /// Mean greedy-action latency in microseconds (batch 1 forward + arg-max/scale).
     pub act_latency_us: f64,
     /// Matrix-product FLOPs per update, counted by the GEMM wrapper (TD3: mean over the
@@ -146,21 +152,44 @@ fn random_obs(rng: &mut ChaCha8Rng, out: &mut [f32]) {
     }
 }
 
-/// Times `step` after `warmup` calls; returns (seconds per call, FLOPs per call).
+/// Nanoseconds this thread has run on a CPU (first field of Linux's schedstat).
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// Per-call timing of the updates.
+struct UpdateTiming {
+    secs: f64,
+    cpu_secs: Option<f64>,
+    flops: f64,
+}
+
+/// Times `step` after `warmup` calls.
 fn time_updates(
     opts: &AgentBenchOptions,
     mut step: impl FnMut() -> Result<(), AgentError>,
-) -> Result<(f64, f64), AgentError> {
+) -> Result<UpdateTiming, AgentError> {
     for _ in 0..opts.warmup {
         step()?;
     }
     gemm::reset_flops();
+    let cpu0 = thread_cpu_ns();
     let t = Instant::now();
     for _ in 0..opts.updates {
         step()?;
     }
-    let secs = t.elapsed().as_secs_f64() / opts.updates as f64;
-    Ok((secs, gemm::flops() as f64 / opts.updates as f64))
+    let n = opts.updates as f64;
+    let secs = t.elapsed().as_secs_f64() / n;
+    let cpu_secs = match (cpu0, thread_cpu_ns()) {
+        (Some(a), Some(b)) => Some((b - a) as f64 * 1e-9 / n),
+        _ => None,
+    };
+    Ok(UpdateTiming {
+        secs,
+        cpu_secs,
+        flops: gemm::flops() as f64 / n,
+    })
 }
 
 fn time_acts(
@@ -195,7 +224,7 @@ fn bench_one(
     let fill = 5000;
     let mut obs = vec![0.0f32; obs_dim];
     let mut next = vec![0.0f32; obs_dim];
-    let (secs, flops, act_us, batch, bins, params) = match kind {
+    let (timing, act_us, batch, bins, params) = match kind {
         "abq" | "bdq" => {
             let cfg = BranchingConfig {
                 buffer_size: fill,
@@ -222,10 +251,10 @@ fn bench_one(
                 );
             }
             let mut r2 = ChaCha8Rng::seed_from_u64(2);
-            let (secs, flops) = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
+            let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
             let act = time_acts(opts, &mut a, obs_dim, action_dim);
             let params = crate::nn::Network::num_params(a.online());
-            (secs, flops, act, cfg.batch_size, Some(cfg.bins), params)
+            (timing, act, cfg.batch_size, Some(cfg.bins), params)
         }
         _ => {
             let p: ActorCriticParams = if kind == "td3" {
@@ -256,12 +285,13 @@ fn bench_one(
                 );
             }
             let mut r2 = ChaCha8Rng::seed_from_u64(2);
-            let (secs, flops) = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
+            let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
             let act_us = time_acts(opts, &mut a, obs_dim, action_dim);
             let params = a.nets().num_params();
-            (secs, flops, act_us, p.batch_size, None, params)
+            (timing, act_us, p.batch_size, None, params)
         }
     };
+    let (secs, flops) = (timing.secs, timing.flops);
     let gflops = flops / secs / 1e9;
     Ok(AgentBenchEntry {
         agent: kind.to_string(),
@@ -273,6 +303,7 @@ fn bench_one(
         params,
         updates_per_s: 1.0 / secs,
         ms_per_update: secs * 1e3,
+        cpu_ms_per_update: timing.cpu_secs.map(|s| s * 1e3),
         act_latency_us: act_us,
         flops_per_update: flops,
         gflops,
@@ -350,6 +381,9 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
     let mut entries = Vec::new();
     for (shape, obs_dim, action_dim) in [("HalfCheetah", 17, 6), ("Humanoid", 376, 17)] {
         for kind in ["abq", "bdq", "ddpg", "td3"] {
+            if !opts.agents.is_empty() && !opts.agents.iter().any(|a| a == kind) {
+                continue;
+            }
             entries.push(bench_one(opts, kind, shape, obs_dim, action_dim, large)?);
         }
     }
@@ -390,13 +424,13 @@ impl fmt::Display for AgentBenchReport {
         )?;
         writeln!(
             f,
-            "| agent | shape | batch | params | updates/s | ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM |"
+            "| agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM |"
         )?;
-        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|")?;
+        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|---|")?;
         for e in &self.entries {
             writeln!(
                 f,
-                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {:.1} | {:.1} | {:.1} | {:.0}% |",
+                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {} | {:.1} | {:.1} | {:.1} | {:.0}% |",
                 e.agent,
                 e.shape,
                 e.obs_dim,
@@ -406,6 +440,7 @@ impl fmt::Display for AgentBenchReport {
                 e.params,
                 e.updates_per_s,
                 e.ms_per_update,
+                e.cpu_ms_per_update.map(|c| format!("{c:.3}")).unwrap_or_else(|| "-".into()),
                 e.act_latency_us,
                 e.flops_per_update / 1e6,
                 e.gflops,

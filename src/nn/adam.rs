@@ -2,7 +2,7 @@
 //! norm clipping (BDQ's reference clips each variable's gradient to norm 10).
 
 use super::{Network, Scalar};
-use ndarray::{Array1, Array2, Zip};
+use ndarray::{Array1, Array2};
 
 /// Adam's constants.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,24 +89,53 @@ impl<F: Scalar> Adam<F> {
                 clip_scale(lin.gw.iter(), c.clip_norm).ok_or(NonFiniteGradient { layer })?;
             let scale_b =
                 clip_scale(lin.gb.iter(), c.clip_norm).ok_or(NonFiniteGradient { layer })?;
-            let update = |p: &mut F, g: &F, m: &mut F, v: &mut F, s: F| {
-                let g = *g * s;
-                *m = b1 * *m + one_b1 * g;
-                *v = b2 * *v + one_b2 * g * g;
-                *p = *p - step * *m / ((*v).sqrt() / bc2_sqrt + eps);
-            };
-            Zip::from(&mut lin.w)
-                .and(&lin.gw)
-                .and(&mut m.mw)
-                .and(&mut m.vw)
-                .for_each(|p, g, m, v| update(p, g, m, v, scale_w));
-            Zip::from(&mut lin.b)
-                .and(&lin.gb)
-                .and(&mut m.mb)
-                .and(&mut m.vb)
-                .for_each(|p, g, m, v| update(p, g, m, v, scale_b));
+            adam_slice(
+                as_slices(&mut lin.w, &lin.gw, &mut m.mw, &mut m.vw),
+                scale_w,
+                (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
+            );
+            adam_slice(
+                as_slices(&mut lin.b, &lin.gb, &mut m.mb, &mut m.vb),
+                scale_b,
+                (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
+            );
         }
         Ok(())
+    }
+}
+
+type Slices<'a, F> = (&'a mut [F], &'a [F], &'a mut [F], &'a mut [F]);
+
+/// Parameters, gradients and moments as plain slices (all are owned, contiguous arrays),
+/// so the update loop vectorises.
+fn as_slices<'a, F: Scalar, D: ndarray::Dimension>(
+    p: &'a mut ndarray::Array<F, D>,
+    g: &'a ndarray::Array<F, D>,
+    m: &'a mut ndarray::Array<F, D>,
+    v: &'a mut ndarray::Array<F, D>,
+) -> Slices<'a, F> {
+    const C: &str = "owned arrays are contiguous";
+    (
+        p.as_slice_mut().expect(C),
+        g.as_slice().expect(C),
+        m.as_slice_mut().expect(C),
+        v.as_slice_mut().expect(C),
+    )
+}
+
+/// `m <- b1 m + (1-b1) g; v <- b2 v + (1-b2) g^2; p <- p - step m / (sqrt(v)/sqrt(bc2) + eps)`
+/// with `g` scaled by the clip factor `s`.
+#[inline]
+fn adam_slice<F: Scalar>(
+    (p, g, m, v): Slices<'_, F>,
+    s: F,
+    (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps): (F, F, F, F, F, F, F),
+) {
+    for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
+        let g = g * s;
+        *m = b1 * *m + one_b1 * g;
+        *v = b2 * *v + one_b2 * g * g;
+        *p = *p - step * *m / ((*v).sqrt() / bc2_sqrt + eps);
     }
 }
 

@@ -67,7 +67,35 @@ pub fn gemm<F: Scalar>(
     let (m, k) = a.dim();
     let n = b.ncols();
     FLOPS.with(|f| f.set(f.get() + 2 * (m * k * n) as u64));
+    if m == 1 {
+        if let (Some(x), Some(y)) = (a.as_slice(), c.as_slice_mut()) {
+            if b.is_standard_layout() {
+                return row_times_matrix(alpha, x, b, beta, y);
+            }
+        }
+    }
     general_mat_mul(alpha, a, b, beta, c);
+}
+
+/// `y <- alpha x B + beta y` for one row `x` and a row-major `B`: a sum of scaled rows
+/// of B. Greedy actions are batch-1 forwards; both BLAS and matrixmultiply spend more
+/// on packing than on arithmetic there.
+fn row_times_matrix<F: Scalar>(alpha: F, x: &[F], b: &ArrayView2<F>, beta: F, y: &mut [F]) {
+    if beta == F::zero() {
+        y.fill(F::zero());
+    } else if beta != F::one() {
+        y.iter_mut().for_each(|v| *v = *v * beta);
+    }
+    for (&xi, row) in x.iter().zip(b.rows()) {
+        let s = alpha * xi;
+        if s == F::zero() {
+            continue; // ReLU zeros are common
+        }
+        let row = row.to_slice().expect("standard layout rows are contiguous");
+        for (v, &w) in y.iter_mut().zip(row) {
+            *v = *v + s * w;
+        }
+    }
 }
 
 /// FLOPs of matrix products issued by this thread since the last [`reset_flops`].

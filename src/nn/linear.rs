@@ -23,7 +23,12 @@ impl Activation {
     pub fn forward<F: Scalar>(self, y: &mut ArrayViewMut2<F>) {
         match self {
             Activation::Identity => {}
-            Activation::Relu => y.mapv_inplace(|v| v.max(F::zero())),
+            Activation::Relu => match y.as_slice_mut() {
+                Some(ys) => ys
+                    .iter_mut()
+                    .for_each(|v| *v = if *v > F::zero() { *v } else { F::zero() }),
+                None => y.mapv_inplace(|v| v.max(F::zero())),
+            },
             Activation::Tanh => y.mapv_inplace(|v| v.tanh()),
         }
     }
@@ -32,6 +37,24 @@ impl Activation {
     /// its input, in place. Written in terms of the output so only outputs are cached:
     /// relu' = [y > 0], tanh' = 1 - y^2.
     pub fn backward<F: Scalar>(self, y: &ArrayView2<F>, dy: &mut ArrayViewMut2<F>) {
+        // Batch views are row ranges of row-major buffers, hence contiguous: plain slices
+        // let the compiler vectorise the select (a Zip with a branch did not).
+        if let (Some(ys), Some(ds)) = (y.as_slice(), dy.as_slice_mut()) {
+            match self {
+                Activation::Identity => {}
+                Activation::Relu => {
+                    for (d, &y) in ds.iter_mut().zip(ys) {
+                        *d = if y > F::zero() { *d } else { F::zero() };
+                    }
+                }
+                Activation::Tanh => {
+                    for (d, &y) in ds.iter_mut().zip(ys) {
+                        *d = *d * (F::one() - y * y);
+                    }
+                }
+            }
+            return;
+        }
         match self {
             Activation::Identity => {}
             Activation::Relu => Zip::from(dy).and(y).for_each(|d, &y| {
@@ -97,8 +120,15 @@ impl<F: Scalar> Linear<F> {
     pub fn backward_params(&mut self, x: &ArrayView2<F>, dy: &ArrayView2<F>) {
         gemm(F::one(), &x.t(), dy, F::zero(), &mut self.gw.view_mut());
         self.gb.fill(F::zero());
+        let gb = self.gb.as_slice_mut().expect("owned bias is contiguous");
         for row in dy.rows() {
-            self.gb.zip_mut_with(&row, |g, &d| *g = *g + d);
+            match row.as_slice() {
+                Some(r) => gb.iter_mut().zip(r).for_each(|(g, &d)| *g = *g + d),
+                None => gb
+                    .iter_mut()
+                    .zip(row.iter())
+                    .for_each(|(g, &d)| *g = *g + d),
+            }
         }
     }
 

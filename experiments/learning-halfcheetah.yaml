@@ -1,0 +1,40 @@
+# Learning check on HalfCheetah-v4 (tests/learning.rs, issue 3): after 50 training
+# episodes (50k steps) every agent's mean greedy return over 10 test episodes must beat
+# the uniform random policy's (same test seeds) by at least 500.
+# Run: cargo test --release --test learning -- --ignored --test-threads 1 --nocapture halfcheetah
+#
+# ABQ/BDQ: the paper's network and BDQ's reference values, with lr 5e-4 and a 20-episode
+# epsilon decay for the short run. DDPG/TD3: TD3 author code with SB3-zoo MuJoCo lr 1e-3
+# and 5000 random start steps (instead of 25k, which would be half the run).
+env: HalfCheetah-v4
+test_episodes: 10
+seeds: [0]
+agents:
+  abq:
+    train_episodes: 50
+    config:
+      kind: abq
+      lr: 0.0005
+      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+      target_update: {every: 1, unit: episodes}
+  bdq:
+    train_episodes: 50
+    config:
+      kind: bdq
+      lr: 0.0005
+      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+      target_update: {every: 1, unit: episodes}
+  ddpg:
+    train_episodes: 50
+    config:
+      kind: ddpg
+      actor_lr: 0.001
+      critic_lr: 0.001
+      start_steps: 5000
+  td3:
+    train_episodes: 50
+    config:
+      kind: td3
+      actor_lr: 0.001
+      critic_lr: 0.001
+      start_steps: 5000

@@ -1,0 +1,49 @@
+# Learning check on Pendulum-v1 (tests/learning.rs, issue 3):
+# each agent's mean greedy return over 20 test episodes must be >= -250 in the mean of
+# seeds 0, 1, 2 (every seed >= -400) after at most 200 training episodes.
+# Run: cargo test --release --test learning -- --ignored --test-threads 1 --nocapture pendulum
+#
+# Starting points: ABQ/BDQ share the paper's network (256-128, value 64, branch 64, 25
+# bins) and BDQ's reference values; the short run takes a higher learning rate (1e-3
+# instead of BDQ's 1e-4) and a short epsilon decay. DDPG/TD3 follow the TD3 author code
+# with the SB3-zoo Pendulum choices (lr 1e-3, ~20k steps).
+env: Pendulum-v1
+test_episodes: 20
+seeds: [0, 1, 2]
+agents:
+  abq:
+    train_episodes: 100
+    config:
+      kind: abq
+      bins: 25
+      lr: 0.001
+      batch_size: 64
+      learning_starts: 1000
+      target_mode: mean
+      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+      target_update: {every: 1, unit: episodes}
+  bdq:
+    train_episodes: 100
+    config:
+      kind: bdq
+      bins: 25
+      lr: 0.001
+      batch_size: 64
+      learning_starts: 1000
+      target_mode: mean
+      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+      target_update: {every: 1, unit: episodes}
+  ddpg:
+    train_episodes: 100
+    config:
+      kind: ddpg
+      actor_lr: 0.001
+      critic_lr: 0.001
+      start_steps: 2000
+  td3:
+    train_episodes: 100
+    config:
+      kind: td3
+      actor_lr: 0.001
+      critic_lr: 0.001
+      start_steps: 2000
