@@ -135,3 +135,6 @@ pub fn make_agent(
         )),
     })
 }
+
+#[cfg(test)]
+mod tests;

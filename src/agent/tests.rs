@@ -1,0 +1,222 @@
+//! Behaviour tests of the agents on short Pendulum runs: reproducibility, save/load,
+//! schedules and TD3's delayed actor.
+
+use super::*;
+use crate::env::{self, ModelSource};
+use crate::experiment::rollout::run_episode;
+use crate::nn::Network;
+use rand::SeedableRng;
+
+/// Small, fast configs of each kind that do update within a few episodes.
+fn small(kind: &str) -> AgentConfig {
+    match kind {
+        "abq" | "bdq" => {
+            let c = BranchingConfig {
+                bins: 5,
+                trunk: vec![16, 8],
+                value_hidden: 8,
+                branch_hidden: 8,
+                batch_size: 16,
+                learning_starts: 50,
+                exploration: BranchExploration::EpsilonGreedy {
+                    start: 1.0,
+                    end: 0.1,
+                    decay_episodes: 2,
+                },
+                ..BranchingConfig::default()
+            };
+            if kind == "abq" {
+                AgentConfig::Abq(c)
+            } else {
+                AgentConfig::Bdq(c)
+            }
+        }
+        "ddpg" => AgentConfig::Ddpg(DdpgConfig {
+            actor_hidden: vec![16, 16],
+            critic_hidden: vec![16, 16],
+            batch_size: 16,
+            start_steps: 50,
+            ..DdpgConfig::default()
+        }),
+        _ => AgentConfig::Td3(Td3Config {
+            actor_hidden: vec![16, 16],
+            critic_hidden: vec![16, 16],
+            batch_size: 16,
+            start_steps: 50,
+            ..Td3Config::default()
+        }),
+    }
+}
+
+/// Two training episodes and one greedy test episode; returns all returns and losses.
+fn short_run(cfg: &AgentConfig, seed: u64) -> (Vec<f64>, Box<dyn Agent>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut env = env::make(
+        "Pendulum-v1",
+        &serde_json::Value::Null,
+        &ModelSource::Embedded,
+    )
+    .expect("env");
+    let spec = env.spec().clone();
+    let mut agent = make_agent(
+        cfg,
+        spec.obs_dim,
+        &spec.action_low,
+        &spec.action_high,
+        &mut rng,
+    )
+    .expect("agent");
+    let mut out = Vec::new();
+    for ep in 0..2 {
+        let s = run_episode(
+            env.as_mut(),
+            agent.as_mut(),
+            true,
+            (ep == 0).then_some(seed),
+            &mut rng,
+        )
+        .expect("train");
+        out.push(s.ret);
+        out.push(s.loss.unwrap_or(f64::NAN));
+    }
+    let s = run_episode(
+        env.as_mut(),
+        agent.as_mut(),
+        false,
+        Some(seed + 100),
+        &mut rng,
+    )
+    .expect("test");
+    out.push(s.ret);
+    (out, agent)
+}
+
+#[test]
+fn same_seed_same_returns_bit_for_bit_and_another_seed_differs() {
+    for kind in ["abq", "bdq", "ddpg", "td3"] {
+        let cfg = small(kind);
+        let (a, _) = short_run(&cfg, 3);
+        let (b, _) = short_run(&cfg, 3);
+        let (c, _) = short_run(&cfg, 4);
+        assert!(
+            a[3].is_finite(),
+            "{kind}: no update in the second episode: {a:?}"
+        );
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b), "{kind}: same seed, different results");
+        assert_ne!(
+            bits(&a),
+            bits(&c),
+            "{kind}: seeds 3 and 4 gave identical results"
+        );
+    }
+}
+
+#[test]
+fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for kind in ["abq", "ddpg", "td3"] {
+        let cfg = small(kind);
+        let (_, trained) = short_run(&cfg, 5);
+        let path = dir.path().join(format!("{kind}.safetensors"));
+        trained.save(&path).expect("save");
+        let mut rng = ChaCha8Rng::seed_from_u64(99);
+        let mut fresh = make_agent(&cfg, 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+        let mut trained = trained;
+        let obs = [0.3f32, -0.9, 1.7];
+        let (mut a1, mut a2) = ([0.0], [0.0]);
+        fresh.act(&obs, false, &mut rng, &mut a2);
+        trained.act(&obs, false, &mut rng, &mut a1);
+        let before = a2;
+        fresh.load(&path).expect("load");
+        fresh.act(&obs, false, &mut rng, &mut a2);
+        assert_eq!(a1, a2, "{kind}: greedy action differs after load");
+        assert!(
+            kind == "abq" || before != a2,
+            "{kind}: load changed nothing"
+        );
+        // A file of another network does not load.
+        let other =
+            make_agent(&small("bdq"), 4, &[-1.0, -1.0], &[1.0, 1.0], &mut rng).expect("agent");
+        let p2 = dir.path().join("other.safetensors");
+        other.save(&p2).expect("save");
+        assert!(
+            fresh.load(&p2).is_err(),
+            "{kind}: loaded weights of another shape"
+        );
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut a = make_agent(&small("td3"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    let err = a.load(&dir.path().join("missing.safetensors")).unwrap_err();
+    assert!(err.to_string().contains("missing.safetensors"), "{err}");
+}
+
+#[test]
+fn epsilon_decays_linearly_per_episode_and_greedy_acts_do_not_explore() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let cfg = small("abq");
+    let mut a = make_agent(&cfg, 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    assert_eq!(a.exploration(), 1.0);
+    a.end_episode(0);
+    assert!((a.exploration() - 0.55).abs() < 1e-12);
+    a.end_episode(1);
+    assert!((a.exploration() - 0.1).abs() < 1e-12);
+    a.end_episode(7);
+    assert!((a.exploration() - 0.1).abs() < 1e-12);
+    let obs = [0.1f32, 0.2, 0.3];
+    let mut first = [0.0];
+    a.act(&obs, false, &mut rng, &mut first);
+    for _ in 0..20 {
+        let mut x = [0.0];
+        a.act(&obs, false, &mut rng, &mut x);
+        assert_eq!(x, first);
+    }
+    // Bins map onto the 5-value grid of [-2, 2].
+    assert!([-2.0, -1.0, 0.0, 1.0, 2.0].contains(&first[0]));
+}
+
+#[test]
+fn td3_updates_the_actor_every_second_step_and_ddpg_every_step() {
+    for (cfg, delay) in [(small("td3"), 2usize), (small("ddpg"), 1)] {
+        let p = match &cfg {
+            AgentConfig::Td3(c) => config::ActorCriticParams::from(c),
+            AgentConfig::Ddpg(c) => config::ActorCriticParams::from(c),
+            _ => unreachable!("actor-critic configs only"),
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let mut a = actor_critic::ActorCriticAgent::new(&p, 3, &[-2.0], &[2.0], &mut rng);
+        for t in 0..64 {
+            let o = [t as f32 * 0.01, 0.5, -0.2];
+            a.buffer_mut().push_continuous(&o, &[0.1], -1.0, &o, false);
+        }
+        let snapshot = |a: &actor_critic::ActorCriticAgent| {
+            a.nets().actor.linears().next().map(|l| l.w.clone())
+        };
+        for step in 1..=6 {
+            let before = snapshot(&a);
+            a.train_step(&mut rng).expect("update");
+            let changed = before != snapshot(&a);
+            assert_eq!(
+                changed,
+                step % delay == 0,
+                "delay {delay}: actor change at update {step}"
+            );
+        }
+    }
+}
+
+#[test]
+fn make_agent_rejects_bad_spaces_and_configs() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let bad_cfg = AgentConfig::Abq(BranchingConfig {
+        bins: 1,
+        ..BranchingConfig::default()
+    });
+    assert!(
+        matches!(make_agent(&bad_cfg, 3, &[-1.0], &[1.0], &mut rng), Err(AgentError::InvalidConfig(m)) if m.contains("bins"))
+    );
+    let cfg = small("td3");
+    assert!(make_agent(&cfg, 3, &[1.0], &[1.0], &mut rng).is_err());
+    assert!(make_agent(&cfg, 3, &[-1.0, -1.0], &[1.0], &mut rng).is_err());
+    assert!(make_agent(&cfg, 3, &[f64::NEG_INFINITY], &[1.0], &mut rng).is_err());
+}
