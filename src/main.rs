@@ -141,6 +141,34 @@ enum EnvCommand {
 enum BenchCommand {
     /// Env steps per second with random actions, next to raw physics in the same process.
     Env(BenchEnvArgs),
+    /// Agent updates per second, greedy-action latency, FLOPs and GFLOP/s, next to a large
+    /// GEMM measured in the same process.
+    Agent(BenchAgentArgs),
+}
+
+#[derive(Args)]
+struct BenchAgentArgs {
+    /// Timed updates per (agent, shape).
+    #[arg(long, default_value_t = 300)]
+    updates: usize,
+    /// Untimed warm-up updates.
+    #[arg(long, default_value_t = 20)]
+    warmup: usize,
+    /// Timed greedy actions per (agent, shape).
+    #[arg(long, default_value_t = 2000)]
+    acts: usize,
+    /// Side of the square reference GEMM.
+    #[arg(long, default_value_t = 1024)]
+    gemm_size: usize,
+    /// Env steps of TD3 training timed on HalfCheetah-v4 (0 skips it).
+    #[arg(long, default_value_t = 2000)]
+    td3_train_steps: usize,
+    /// Only these agents (abq, bdq, ddpg, td3).
+    #[arg(long = "agent")]
+    agents: Vec<String>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args)]
@@ -490,6 +518,24 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
     }
 }
 
+fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
+    let opts = abq_bench::agent::bench::AgentBenchOptions {
+        updates: a.updates,
+        warmup: a.warmup,
+        acts: a.acts,
+        gemm_size: a.gemm_size,
+        td3_train_steps: a.td3_train_steps,
+        agents: a.agents.clone(),
+    };
+    let report = abq_bench::agent::bench::run_agent_bench(&opts)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{report}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 fn run(cli: Cli) -> Result<ExitCode> {
     let models = models(&cli.models);
     match cli.command {
@@ -500,6 +546,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             json,
         }) => env_replay(&models, &traces, tolerance, json),
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
+        Command::Bench(BenchCommand::Agent(a)) => bench_agents(&a),
         Command::Run(a) => run_sweep(models, &a),
         Command::Validate { file } => validate(&file),
         Command::Report(a) => report_cmd(&a),
