@@ -339,7 +339,7 @@ fn walk(p: &Path) -> Vec<PathBuf> {
 
 fn interrupted_then_resumed(signal: &str) {
     let dir = tempfile::tempdir().unwrap();
-    let file = write(dir.path(), "tiny.yaml", &sweep(6, "[0, 1, 2]"));
+    let file = write(dir.path(), "tiny.yaml", &sweep(40, "[0, 1, 2]"));
     let (full, cut) = (dir.path().join("full"), dir.path().join("cut"));
     let o = run(&[
         "run",

@@ -309,8 +309,11 @@ fn run_job(
     let mut returns = Vec::with_capacity(cfg.train_episodes);
     let mut env_steps: u64 = 0;
     let mut last_flush = Instant::now();
-    let write_train =
-        |rows: &[TrainRow]| write_atomic(&dir.join("train.csv"), &results::to_csv(rows));
+    // No rows yet: no file (a CSV without rows would not even have its header).
+    let write_train = |rows: &[TrainRow]| match rows.is_empty() {
+        true => Ok(()),
+        false => write_atomic(&dir.join("train.csv"), &results::to_csv(rows)),
+    };
     for ep in 0..cfg.train_episodes {
         if stop.load(Ordering::SeqCst) {
             let _ = write_train(&rows);
