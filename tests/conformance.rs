@@ -46,3 +46,43 @@ fn every_gymnasium_trace_replays_exactly() {
     }
     assert!(bad.is_empty(), "non-conformant traces:\n{}", bad.join("\n"));
 }
+
+#[cfg(feature = "box2d")]
+#[test]
+fn every_bipedal_trace_replays_exactly() {
+    let files = traces("box2d");
+    assert!(
+        files.len() >= 6,
+        "expected the 6 shipped BipedalWalker traces, found {}",
+        files.len()
+    );
+    let mut bad = Vec::new();
+    for f in &files {
+        let r = replay_file(f, &ModelSource::Embedded, Tolerance::default()).unwrap();
+        assert!(r.steps > 0);
+        eprintln!(
+            "{}: {} steps, max |dev| per field: {:?}",
+            r.file,
+            r.steps,
+            r.fields
+                .iter()
+                .filter(|(_, s)| s.max_abs > 0.0)
+                .map(|(k, s)| (k, s.max_abs, s.first_violation))
+                .collect::<Vec<_>>()
+        );
+        if !r.conforms() {
+            bad.push(format!(
+                "{}: first violation at step {:?}, error {:?}, fields {:?}",
+                r.file,
+                r.first_violation,
+                r.error,
+                r.fields
+                    .iter()
+                    .filter(|(_, s)| s.first_violation.is_some())
+                    .map(|(k, s)| (k, s.max_abs, s.first_violation))
+                    .collect::<Vec<_>>()
+            ));
+        }
+    }
+    assert!(bad.is_empty(), "non-conformant traces:\n{}", bad.join("\n"));
+}

@@ -1,6 +1,7 @@
-//! Gymnasium-shaped environments: the [`Env`] trait, the four v4/v1 tasks, the action
+//! Gymnasium-shaped environments: the [`Env`] trait, the v4/v1 tasks, BipedalWalker-v3, the action
 //! discretiser and the registry that makes an env from its Gymnasium id and kwargs.
 
+pub mod bipedal;
 pub mod discretise;
 pub mod mujoco_envs;
 pub mod pendulum;
@@ -55,6 +56,9 @@ pub enum EnvState {
     Mujoco { qpos: Vec<f64>, qvel: Vec<f64> },
     /// Pendulum's `[theta, thetadot]`.
     Pendulum { theta: f64, theta_dot: f64 },
+    /// BipedalWalker's episode start: terrain and hull force (Box2D's contact caches
+    /// cannot be captured mid-episode, so an episode is reset to from its start).
+    Bipedal(Box<bipedal::BipedalScenario>),
 }
 
 /// Errors of environment construction and stepping.

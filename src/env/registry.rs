@@ -8,6 +8,16 @@ use serde::de::DeserializeOwned;
 use std::path::PathBuf;
 
 /// Every env id the registry knows, in the order of the paper's Table 1.
+#[cfg(feature = "box2d")]
+pub const ENV_IDS: &[&str] = &[
+    "Pendulum-v1",
+    "HalfCheetah-v4",
+    "Ant-v4",
+    "Humanoid-v4",
+    "BipedalWalker-v3",
+];
+/// Every env id the registry knows, in the order of the paper's Table 1.
+#[cfg(not(feature = "box2d"))]
 pub const ENV_IDS: &[&str] = &["Pendulum-v1", "HalfCheetah-v4", "Ant-v4", "Humanoid-v4"];
 
 /// The Gymnasium v4 model files, embedded so the binary runs from any directory.
@@ -107,6 +117,13 @@ pub fn make(
             "humanoid.xml",
             Task::Humanoid(kwargs::<HumanoidKwargs>(id, kwargs_value)?),
         ),
+        #[cfg(feature = "box2d")]
+        super::bipedal::ID => Ok(Box::new(super::bipedal::BipedalWalker::new(kwargs::<
+            super::bipedal::BipedalKwargs,
+        >(
+            id,
+            kwargs_value,
+        )?))),
         _ => Err(EnvError::UnknownEnv { id: id.into() }),
     }
 }
@@ -152,6 +169,8 @@ mod tests {
             ("HalfCheetah-v4", 17, 6, "2.4e8"),
             ("Ant-v4", 27, 8, "1.5e11"),
             ("Humanoid-v4", 376, 17, "5.8e23"),
+            #[cfg(feature = "box2d")]
+            ("BipedalWalker-v3", 24, 4, "3.9e5"),
         ];
         for (id, obs, act, size) in expect {
             let env = make(id, &serde_json::Value::Null, &ModelSource::Embedded).unwrap();

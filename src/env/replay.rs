@@ -334,6 +334,8 @@ fn replay(
                     tol.state,
                 );
             }
+            // BipedalWalker traces have their own schema and replay (bipedal::replay).
+            EnvState::Bipedal(_) => {}
         }
         cmp.values("obs", i, env.obs(), &s.obs, tol.state);
         cmp.values("reward", i, &[out.reward], &[s.reward], tol.reward);

@@ -1,0 +1,38 @@
+//! BipedalWalker-v3 (Gymnasium 0.29.1 `gymnasium/envs/box2d/bipedal_walker.py`) on Box2D.
+//!
+//! `terrain` (the random episode setup as plain data) always builds; the env itself, its
+//! Box2D world and the trace replay need the `box2d` feature.
+
+pub mod terrain;
+
+#[cfg(feature = "box2d")]
+mod bench;
+#[cfg(feature = "box2d")]
+mod physics;
+#[cfg(feature = "box2d")]
+mod replay;
+#[cfg(feature = "box2d")]
+mod walker;
+
+#[cfg(feature = "box2d")]
+pub use bench::{bench_raw_box2d, raw_step_throughput};
+#[cfg(feature = "box2d")]
+pub use physics::{BodyState, MassProps};
+#[cfg(feature = "box2d")]
+pub use replay::replay_trace;
+pub use terrain::{BipedalScenario, TerrainBody};
+#[cfg(feature = "box2d")]
+pub use walker::{BipedalWalker, WalkerState};
+
+use serde::Deserialize;
+
+/// The Gymnasium id.
+pub const ID: &str = "BipedalWalker-v3";
+
+/// BipedalWalker-v3 constructor kwargs.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BipedalKwargs {
+    /// Stumps, stairs and pits in the terrain (Gymnasium's `hardcore`, default false).
+    pub hardcore: bool,
+}
