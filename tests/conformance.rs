@@ -12,7 +12,10 @@ fn traces(sub: &str) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .map(|e| e.unwrap().path())
-        .filter(|p| p.to_string_lossy().ends_with(".json") && !p.ends_with("manifest.json"))
+        .filter(|p| {
+            let name = p.to_string_lossy();
+            (name.ends_with(".json") || name.ends_with(".json.gz")) && !p.ends_with("manifest.json")
+        })
         .collect();
     v.sort();
     v
@@ -47,15 +50,21 @@ fn every_gymnasium_trace_replays_exactly() {
     assert!(bad.is_empty(), "non-conformant traces:\n{}", bad.join("\n"));
 }
 
+/// The 6 traces of ../shared/conformance/box2d, and (in `recorded/`) traces from other
+/// seeds and a walking policy made with scripts/record_bipedal_traces.py, which reach the
+/// end of the course and, in hardcore mode, touch the obstacles (polygon-polygon contacts).
 #[cfg(feature = "box2d")]
 #[test]
 fn every_bipedal_trace_replays_exactly() {
-    let files = traces("box2d");
+    let shipped = traces("box2d");
+    let recorded = traces("box2d/recorded");
     assert!(
-        files.len() >= 6,
-        "expected the 6 shipped BipedalWalker traces, found {}",
-        files.len()
+        shipped.len() >= 6 && recorded.len() >= 3,
+        "expected 6 shipped and 3 recorded BipedalWalker traces, found {} and {}",
+        shipped.len(),
+        recorded.len()
     );
+    let files: Vec<PathBuf> = shipped.into_iter().chain(recorded).collect();
     let mut bad = Vec::new();
     for f in &files {
         let r = replay_file(f, &ModelSource::Embedded, Tolerance::default()).unwrap();

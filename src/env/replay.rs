@@ -1,4 +1,4 @@
-//! Conformance: replays a trace recorded from Gymnasium as one episode and compares every
+//! Conformance: replays a trace recorded from Gymnasium (JSON, optionally gzipped) as one episode and compares every
 //! recorded field, step by step.
 //!
 //! A trace holds the state after reset (`init`), then per step the action and what
@@ -197,7 +197,14 @@ pub fn replay_file(
         file: file.clone(),
         message,
     };
-    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    let mut bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    // Long traces are stored gzipped (`*.json.gz`); the gzip magic decides, not the name.
+    if bytes.starts_with(&[0x1f, 0x8b]) {
+        let mut out = Vec::new();
+        std::io::Read::read_to_end(&mut flate2::read::GzDecoder::new(&bytes[..]), &mut out)
+            .map_err(|e| err(format!("cannot gunzip: {e}")))?;
+        bytes = out;
+    }
     let value: serde_json::Value =
         serde_json::from_slice(&bytes).map_err(|e| err(format!("not valid JSON: {e}")))?;
     let env_id = value
