@@ -431,3 +431,68 @@ pub fn replay_trace(
     }
     Ok(cmp.finish(done))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shipped(name: &str) -> serde_json::Value {
+        let path = format!(
+            "{}/tests/data/conformance/box2d/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap()
+    }
+
+    const SHORT: &str = "BipedalWalker-v3_seed0_uniform.json";
+
+    #[test]
+    fn the_unchanged_trace_conforms() {
+        let r = replay_trace(SHORT, shipped(SHORT), Tolerance::default()).unwrap();
+        assert!(r.conforms(), "{:?}", r.first_violation);
+        assert_eq!(r.steps, 59);
+    }
+
+    #[test]
+    fn a_one_ulp_hull_force_change_is_caught() {
+        let mut v = shipped(SHORT);
+        let f = v["scenario"]["hull_force"][0].as_f64().unwrap();
+        // The next f32 up: Box2D sees a different force, so the episode must diverge.
+        let bumped = f64::from(f32::from_bits((f as f32).to_bits() + 1));
+        v["scenario"]["hull_force"][0] = serde_json::json!(bumped);
+        let r = replay_trace(SHORT, v, Tolerance::default()).unwrap();
+        assert!(!r.conforms());
+        assert!(r.fields["scenario.hull_force"].first_violation.is_some());
+        assert!(r.fields["init.hull.linearVelocity"]
+            .first_violation
+            .is_some());
+    }
+
+    #[test]
+    fn recorded_draws_that_do_not_fit_the_generator_are_reported() {
+        let mut v = shipped(SHORT);
+        // The first draw is integers(5, 10) for the start pad's end; make it a uniform.
+        v["scenario"]["np_random_draws"][0][0] = serde_json::json!("uniform");
+        let r = replay_trace(SHORT, v, Tolerance::default()).unwrap();
+        assert!(
+            r.error.as_deref().unwrap_or("").contains("draw 0"),
+            "{:?}",
+            r.error
+        );
+    }
+
+    #[test]
+    fn malformed_traces_are_trace_errors() {
+        let mut v = shipped(SHORT);
+        v["steps"][3]["obs"] = serde_json::json!([0.0, 1.0]);
+        let e = replay_trace(SHORT, v, Tolerance::default()).unwrap_err();
+        assert!(e.message.contains("24 values"), "{e}");
+        let mut v = shipped(SHORT);
+        v["scenario"]["terrain_bodies"][0]["friction"] = serde_json::json!(1.0);
+        let e = replay_trace(SHORT, v, Tolerance::default()).unwrap_err();
+        assert!(e.message.contains("terrain body 0"), "{e}");
+        let e =
+            replay_trace(SHORT, serde_json::json!({"env": ID}), Tolerance::default()).unwrap_err();
+        assert!(e.message.contains("not a BipedalWalker-v3 trace"), "{e}");
+    }
+}

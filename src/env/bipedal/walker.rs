@@ -197,6 +197,11 @@ impl BipedalWalker {
 /// them, or the polygon would not be the one Gymnasium made).
 fn check_scenario(s: &BipedalScenario) -> Result<(), EnvError> {
     let bad = |message: String| EnvError::BadState { id: ID, message };
+    if s.terrain.is_empty() {
+        return Err(bad(
+            "the scenario has no terrain bodies (state() before reset?)".into(),
+        ));
+    }
     let finite = |p: &[f64; 2]| p.iter().all(|v| v.is_finite());
     for (k, body) in s.terrain.iter().enumerate() {
         let ok = match body {
@@ -262,7 +267,8 @@ impl Env for BipedalWalker {
 
     fn state(&self) -> EnvState {
         // Box2D's contact caches and warm-start impulses cannot be captured, so the state
-        // that can be reset to exactly is the episode's start.
+        // that can be reset to exactly is the episode's start. Before any reset there is
+        // none: an empty scenario, which reset_to rejects.
         match &self.scenario {
             Some(s) => EnvState::Bipedal(s.clone()),
             None => EnvState::Bipedal(Box::new(BipedalScenario {
@@ -321,18 +327,61 @@ mod tests {
     }
 
     #[test]
-    fn a_limp_walker_falls_and_gets_minus_100_or_times_out() {
-        let mut env = BipedalWalker::new(BipedalKwargs { hardcore: true });
-        env.reset(Some(1)).unwrap();
-        // Zero torque everywhere: the hull drops onto the ground (game over) or the
-        // walker rests on its legs until the time limit.
-        let (_, terminated, n) = run(&mut env, [0.0; 4], 2000);
-        let st = env.walker_state().unwrap();
-        if terminated {
-            assert!(st.game_over);
-        } else {
-            assert_eq!(n, TIME_LIMIT);
+    fn a_limp_walker_falls_on_its_hull_and_gets_minus_100() {
+        for hardcore in [false, true] {
+            let mut env = BipedalWalker::new(BipedalKwargs { hardcore });
+            env.reset(Some(1)).unwrap();
+            // Zero torque everywhere: the free joints fold and the hull hits the ground
+            // long before the obstacles or the time limit.
+            let mut last = None;
+            for _ in 0..400 {
+                let out = env.step(&[0.0; 4]).unwrap();
+                if out.terminated || out.truncated {
+                    last = Some(out);
+                    break;
+                }
+            }
+            let out = last.expect("a limp walker must fall within 400 steps");
+            assert_eq!(
+                (out.reward, out.terminated, out.truncated),
+                (-100.0, true, false)
+            );
+            assert!(env.walker_state().unwrap().game_over);
+            assert!(env.elapsed_steps() < 400);
         }
+    }
+
+    #[test]
+    fn registry_makes_it_with_gymnasiums_kwargs_only() {
+        use crate::env::{make, ModelSource};
+        let env = make(
+            ID,
+            &serde_json::json!({"hardcore": true}),
+            &ModelSource::Embedded,
+        )
+        .unwrap();
+        assert_eq!((env.spec().obs_dim, env.spec().action_dim()), (24, 4));
+        assert_eq!(env.spec().time_limit, 1600);
+        let e = make(
+            ID,
+            &serde_json::json!({"hardcor": true}),
+            &ModelSource::Embedded,
+        )
+        .err()
+        .unwrap();
+        assert!(e.to_string().contains("hardcor"), "{e}");
+        assert!(make(
+            ID,
+            &serde_json::json!({"hardcore": 1}),
+            &ModelSource::Embedded
+        )
+        .is_err());
+    }
+
+    #[test]
+    fn raw_box2d_bench_reports_a_rate() {
+        let rate = crate::env::bipedal::bench_raw_box2d(200);
+        assert!(rate.is_finite() && rate > 0.0, "{rate}");
     }
 
     #[test]
