@@ -203,13 +203,32 @@ fn check_scenario(s: &BipedalScenario) -> Result<(), EnvError> {
         ));
     }
     let finite = |p: &[f64; 2]| p.iter().all(|v| v.is_finite());
+    // In f32, as Box2D will see them.
+    let f32v = |p: &[f64; 2]| [f64::from(p[0] as f32), f64::from(p[1] as f32)];
+    let dist2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
     for (k, body) in s.terrain.iter().enumerate() {
-        let ok = match body {
-            terrain::TerrainBody::Polygon(p) => p.iter().all(finite),
-            terrain::TerrainBody::Edge(e) => e.iter().all(finite),
+        let problem = match body {
+            terrain::TerrainBody::Polygon(p) if !p.iter().all(finite) => {
+                Some("a non-finite vertex")
+            }
+            terrain::TerrainBody::Edge(e) if !e.iter().all(finite) => Some("a non-finite vertex"),
+            terrain::TerrainBody::Polygon(p) => {
+                let v = p.map(|q| f32v(&q));
+                // b2PolygonShape::Set welds vertices closer than sqrt(0.5 * linearSlop)
+                // and asserts on a hull without area: such a quad is not Gymnasium's.
+                let close = (0..4).any(|i| (i + 1..4).any(|j| dist2(v[i], v[j]) < 0.0025));
+                let area = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+                    ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])).abs() / 2.0
+                };
+                let flat = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
+                    .iter()
+                    .all(|&(a, b, c)| area(v[a], v[b], v[c]) < 1e-6);
+                (close || flat).then_some("vertices that Box2D would weld or a zero area")
+            }
+            terrain::TerrainBody::Edge(e) => (f32v(&e[0]) == f32v(&e[1])).then_some("zero length"),
         };
-        if !ok {
-            return Err(bad(format!("terrain body {k} has a non-finite vertex")));
+        if let Some(problem) = problem {
+            return Err(bad(format!("terrain body {k} has {problem}")));
         }
     }
     if !s.hull_force.iter().all(|v| v.is_finite()) {
@@ -285,6 +304,7 @@ impl Env for BipedalWalker {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::env::bipedal::TerrainBody;
 
     fn run(env: &mut BipedalWalker, action: [f64; 4], n: usize) -> (f64, bool, usize) {
         let mut ret = 0.0;
@@ -376,6 +396,30 @@ mod tests {
             &ModelSource::Embedded
         )
         .is_err());
+    }
+
+    #[test]
+    fn degenerate_scenarios_are_rejected_before_box2d_sees_them() {
+        let mut env = BipedalWalker::new(BipedalKwargs::default());
+        env.reset(Some(0)).unwrap();
+        let good = env.scenario().unwrap().clone();
+        let mut flat = good.clone();
+        flat.terrain.insert(
+            0,
+            TerrainBody::Polygon([[1.0, 1.0], [2.0, 1.0], [3.0, 1.0], [4.0, 1.0]]),
+        );
+        let e = env.reset_to_scenario(flat).unwrap_err();
+        assert!(e.to_string().contains("terrain body 0"), "{e}");
+        let mut nan = good.clone();
+        nan.hull_force[0] = f64::NAN;
+        assert!(env.reset_to_scenario(nan).is_err());
+        let start = env.state();
+        let mut fresh = BipedalWalker::new(BipedalKwargs::default());
+        assert!(fresh.reset_to(&fresh.state()).is_err());
+        // A state taken after reset restarts the same episode.
+        let o1 = env.reset_to(&start).unwrap().to_vec();
+        let o2 = env.reset_to_scenario(good).unwrap().to_vec();
+        assert_eq!(o1, o2);
     }
 
     #[test]
