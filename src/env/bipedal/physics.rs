@@ -116,9 +116,10 @@ pub(super) struct Walker {
 
 // SAFETY: `b2::World` holds raw pointers to a C++ world that this struct owns alone: no
 // pointer into it escapes, the listener's state is behind an `Arc` of atomics, and Box2D
-// keeps no per-thread state. Moving the whole world to another thread is therefore sound.
-// (Box2D's global GJK/TOI statistics counters are written unsynchronised by concurrent
-// worlds; they are never read and do not affect results.)
+// keeps no per-thread state, so moving the whole world to another thread is sound. Box2D's
+// only globals are statistics counters (GJK/TOI call counts, never read) and the block
+// allocator's size table, which every world fills with the same constants; worlds on
+// different threads do not otherwise share memory.
 unsafe impl Send for Walker {}
 
 fn v2(x: f64, y: f64) -> b2::Vec2 {
