@@ -27,7 +27,7 @@ pub struct EnvBench {
     pub raw_steps_per_s: Option<f64>,
     /// Raw physics plus Gymnasium's `mj_rnePostConstraint` per step.
     pub raw_rne_steps_per_s: Option<f64>,
-    /// env time / raw time - 1 (the wrapper's cost over `mj_step`).
+    /// env time / raw time - 1 (the wrapper's cost over `mj_step`, or over Box2D's step).
     pub overhead_vs_mj_step: Option<f64>,
     /// env time / (raw + rnePostConstraint) time - 1.
     pub overhead_vs_mj_step_rne: Option<f64>,
@@ -153,8 +153,28 @@ pub fn bench_env(
                 data, &init, &actions, steps, &ends, frame_skip, true,
             )?);
         }
+        #[cfg(feature = "box2d")]
+        if id == "BipedalWalker-v3" {
+            // Raw world.Step on random-motor walkers; the timed part excludes world building.
+            let t = super::bipedal::raw_step_throughput(steps, rep as u64);
+            best_raw = best_raw.min(t.as_secs_f64());
+        }
     }
     let rate = |t: f64| steps as f64 / t;
+    #[cfg(feature = "box2d")]
+    if id == "BipedalWalker-v3" {
+        return Ok(EnvBench {
+            env: id.to_string(),
+            steps,
+            episodes,
+            env_steps_per_s: rate(best_env),
+            raw_steps_per_s: Some(rate(best_raw)),
+            raw_rne_steps_per_s: None,
+            overhead_vs_mj_step: Some(best_env / best_raw - 1.0),
+            overhead_vs_mj_step_rne: None,
+            raw_kind: "Box2D world.Step(0.02, 180, 60)".into(),
+        });
+    }
     let has_raw = raw.is_some();
     Ok(EnvBench {
         env: id.to_string(),
