@@ -1,6 +1,6 @@
 # The paper's protocol (Lin, Huang, Chen, "An Advantage-based Optimization Method for
 # Reinforcement Learning in Large Action Space", Sec. 4): ABQ, BDQ, DDPG and TD3 on
-# Pendulum-v1, HalfCheetah-v4, Ant-v4 and Humanoid-v4, each action dimension cut into
+# Pendulum-v1, BipedalWalker-v3, HalfCheetah-v4, Ant-v4 and Humanoid-v4, each action dimension cut into
 # 25 bins for the branching agents, 2000 training episodes, then 100 greedy test episodes.
 #
 # The paper gives only the network sizes, the bins, epsilon-greedy exploration, the hard
@@ -13,7 +13,7 @@
 # "ABQ and BDQ share identical network structures and hyperparameters; DDPG and TD3 have
 # similar sizes of neural networks; the hyperparameters are not fine-tuned." [paper]
 name: paper
-description: ABQ paper, Table 2 and Figs. 3-7 (BipedalWalker-v3 is added when available)
+description: ABQ paper, Table 2 and Figs. 3-7
 # [ours] the paper reports one run per cell; three seeds give a spread and a bootstrap interval.
 seeds: [0, 1, 2]
 train_episodes: 2000          # [paper] Sec. 4
@@ -77,6 +77,7 @@ algorithms:
 
 envs:
   - id: Pendulum-v1
+  - id: BipedalWalker-v3      # [paper] Fig. 4; Gymnasium's default (normal terrain)
   - id: HalfCheetah-v4
   - id: Ant-v4
   - id: Humanoid-v4

@@ -1,7 +1,7 @@
-# A few minutes on two cores: the shape of the paper's sweep (all four algorithms, the
-# 25-bin branching agents, greedy test episodes after training) on Pendulum-v1 and
-# HalfCheetah-v4, with short training. Numbers from it are a smoke test, not results:
-# use experiments/paper.yaml for those.
+# About two minutes on two cores: the shape of the paper's sweep (all four algorithms,
+# the 25-bin branching agents, greedy test episodes after training) on Pendulum-v1,
+# BipedalWalker-v3 and HalfCheetah-v4, with short training. Its numbers are a smoke test,
+# not results: use experiments/paper.yaml for those.
 name: quick
 description: smoke-test sweep, same shape as paper.yaml
 seeds: [0]
@@ -41,6 +41,9 @@ algorithms:
 
 envs:
   - id: Pendulum-v1
+  - id: BipedalWalker-v3
+    train_episodes: 30
+    test_episodes: 3
   - id: HalfCheetah-v4
-    train_episodes: 4
+    train_episodes: 10
     test_episodes: 2
