@@ -43,6 +43,18 @@ fn run(args: &[&str]) -> Output {
     bin().args(args).output().unwrap()
 }
 
+/// `abq-bench run FILE --out OUT EXTRA...`
+fn run_into(file: &Path, out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
 fn summary(root: &Path, algo: &str, seed: u64) -> serde_json::Value {
     let p = root
         .join("Pendulum-v1")
@@ -72,13 +84,7 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
     let dir = tempfile::tempdir().unwrap();
     let file = write(dir.path(), "tiny.yaml", &sweep(3, "[0]"));
     let out = dir.path().join("out");
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let o = run_into(&file, &out, &["--quiet"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     for algo in ["abq", "td3"] {
         let s = summary(&out, algo, 0);
@@ -95,13 +101,7 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
     let before = std::fs::read(out.join("Pendulum-v1/abq/seed-0/summary.json")).unwrap();
 
     // Same config: everything is skipped and nothing is rewritten.
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let o = run_into(&file, &out, &["--quiet"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert!(text(&o).contains("0 done, 2 skipped"), "{}", text(&o));
     assert_eq!(
@@ -115,13 +115,7 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
         "other.yaml",
         &sweep(3, "[0]").replace("lr: 1.0e-3", "lr: 2.0e-3"),
     );
-    let o = run(&[
-        "run",
-        other.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let o = run_into(&other, &out, &["--quiet"]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(
         text(&o).contains("abq/seed-0: made by a different config"),
@@ -133,16 +127,7 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
         before,
         "refusal must not touch results"
     );
-    let o = run(&[
-        "run",
-        other.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-        "--force",
-        "--only",
-        "abq",
-    ]);
+    let o = run_into(&other, &out, &["--quiet", "--force", "--only", "abq"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert!(text(&o).contains("1 done"), "{}", text(&o));
 }
@@ -152,25 +137,9 @@ fn results_depend_only_on_config_and_seed() {
     let dir = tempfile::tempdir().unwrap();
     let file = write(dir.path(), "tiny.yaml", &sweep(3, "[0, 1]"));
     let (a, b) = (dir.path().join("a"), dir.path().join("b"));
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        a.to_str().unwrap(),
-        "--quiet",
-        "--jobs",
-        "1",
-    ]);
+    let o = run_into(&file, &a, &["--quiet", "--jobs", "1"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        b.to_str().unwrap(),
-        "--quiet",
-        "--jobs",
-        "2",
-    ]);
+    let o = run_into(&file, &b, &["--quiet", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     for algo in ["abq", "td3"] {
         for seed in [0, 1] {
@@ -263,13 +232,7 @@ fn nan_in_training_fails_the_job_and_the_sweep_goes_on() {
     let body = sweep(2, "[0]").replace("lr: 1.0e-3}", "lr: 1.0e+30, grad_clip_norm: null}");
     let file = write(dir.path(), "nan.yaml", &body);
     let out = dir.path().join("out");
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let o = run_into(&file, &out, &["--quiet"]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
     let f: serde_json::Value = serde_json::from_slice(
         &std::fs::read(out.join("Pendulum-v1/abq/seed-0/failure.json")).unwrap(),
@@ -341,15 +304,7 @@ fn interrupted_then_resumed(signal: &str) {
     let dir = tempfile::tempdir().unwrap();
     let file = write(dir.path(), "tiny.yaml", &sweep(40, "[0, 1, 2]"));
     let (full, cut) = (dir.path().join("full"), dir.path().join("cut"));
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        full.to_str().unwrap(),
-        "--quiet",
-        "--jobs",
-        "1",
-    ]);
+    let o = run_into(&file, &full, &["--quiet", "--jobs", "1"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
 
     let mut child = bin()
@@ -393,15 +348,7 @@ fn interrupted_then_resumed(signal: &str) {
         .count();
     assert!((1..6).contains(&done), "{done} jobs done at the interrupt");
 
-    let o = run(&[
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        cut.to_str().unwrap(),
-        "--quiet",
-        "--jobs",
-        "2",
-    ]);
+    let o = run_into(&file, &cut, &["--quiet", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert!(
         text(&o).contains(&format!("{} skipped", done)),
