@@ -34,7 +34,9 @@ fn main() {
     }
     println!("cargo:rerun-if-changed={}", header.display());
 
-    let bindings = bindgen::Builder::default()
+    // bindgen panics (instead of returning an error) when it cannot load libclang.
+    let generated = std::panic::catch_unwind(|| {
+        bindgen::Builder::default()
         .header(header.to_string_lossy())
         .clang_arg(format!("-I{include_dir}"))
         .allowlist_function("mj_(version|loadXML|makeData|deleteData|deleteModel|resetData|step|forward|rnePostConstraint|defaultVFS|makeEmptyFileVFS|findFileVFS|deleteVFS|name2id)")
@@ -44,13 +46,13 @@ fn main() {
         .derive_default(false)
         .generate_comments(false)
         .parse_callbacks(Box::new(bindgen::CargoCallbacks::new()))
-        .generate()
-        .unwrap_or_else(|e| {
-            fail(&format!(
-                "bindgen could not process {} ({e}); if libclang is missing install Debian's libclang-dev (or run scripts/setup.sh)",
-                header.display()
-            ))
-        });
+            .generate()
+    });
+    let bindings = match generated {
+        Ok(Ok(b)) => b,
+        Ok(Err(e)) => fail(&format!("bindgen could not process {} ({e}); if libclang is missing install Debian's libclang-dev (or run scripts/setup.sh)", header.display())),
+        Err(_) => fail("bindgen could not load libclang: install Debian's libclang-dev (or run scripts/setup.sh), or set LIBCLANG_PATH"),
+    };
     let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
     bindings
         .write_to_file(out.join("mujoco_bindings.rs"))
