@@ -452,3 +452,48 @@ pub fn td_loss<F: Scalar>(
     online.backward(b, F::of(p.trunk_scale));
     total * scale
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    fn q_of(agg: Aggregation, branches: usize, x: &Array2<f64>) -> (Array2<f64>, BranchingNet<f64>) {
+        let shape = BranchingShape {
+            obs_dim: 4,
+            trunk: vec![8],
+            value_hidden: 4,
+            branch_hidden: 4,
+            branches,
+            bins: 5,
+        };
+        let mut net = BranchingNet::<f64>::new(&shape, agg, x.nrows(), &mut ChaCha8Rng::seed_from_u64(1));
+        net.input_mut(x.nrows()).assign(x);
+        net.forward(x.nrows());
+        (net.q().to_owned(), net)
+    }
+
+    #[test]
+    fn abq_subtracts_the_largest_branch_mean_and_equals_bdq_with_one_branch() {
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let x = Array2::from_shape_simple_fn((6, 4), || rng.gen_range(-3.0..3.0));
+        let (qa, net) = q_of(Aggregation::Abq, 3, &x);
+        let (qb, _) = q_of(Aggregation::Bdq, 3, &x);
+        for i in 0..6 {
+            // Q_d,a - Q_d',a' differences: BDQ centres each branch, ABQ shares one B.
+            let adv = net.adv.row(i);
+            let means: Vec<f64> = (0..3).map(|d| adv.slice(s![d * 5..(d + 1) * 5]).mean().unwrap()).collect();
+            let b = means.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let v = net.values()[i];
+            for a in 0..15 {
+                assert!((qa[[i, a]] - (v + adv[a] - b)).abs() < 1e-12);
+                assert!((qb[[i, a]] - (v + adv[a] - means[a / 5])).abs() < 1e-12);
+            }
+        }
+        assert_ne!(qa, qb);
+        // One branch: max over one mean is that mean, so the two agents coincide.
+        let (qa1, _) = q_of(Aggregation::Abq, 1, &x);
+        let (qb1, _) = q_of(Aggregation::Bdq, 1, &x);
+        assert_eq!(qa1, qb1);
+    }
+}
