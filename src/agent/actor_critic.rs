@@ -201,7 +201,7 @@ impl Agent for ActorCriticAgent {
     fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
         // TD3.py trains from step start_timesteps on, one iteration per env step.
         if self.env_steps >= self.p.start_steps.max(1)
-            && self.buffer.len() >= 1
+            && !self.buffer.is_empty()
             && self.env_steps % self.p.train_every == 0
         {
             return self.train_step(rng).map(Some);

@@ -187,13 +187,12 @@ impl Agent for BranchingAgent {
             }
             BranchExploration::Gaussian { sigma } => {
                 self.greedy(obs);
-                for d in 0..action.len() {
+                for (d, a) in action.iter_mut().enumerate() {
                     let half = 0.5 * (self.high[d] - self.low[d]);
                     let z: f64 = StandardNormal.sample(rng);
-                    let a = (self.disc.value(d, self.last_bins[d] as usize) + sigma * half * z)
+                    *a = (self.disc.value(d, self.last_bins[d] as usize) + sigma * half * z)
                         .clamp(self.low[d], self.high[d]);
-                    action[d] = a;
-                    self.last_bins[d] = self.disc.nearest(d, a) as u8;
+                    self.last_bins[d] = self.disc.nearest(d, *a) as u8;
                 }
             }
         }

@@ -458,7 +458,11 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
-    fn q_of(agg: Aggregation, branches: usize, x: &Array2<f64>) -> (Array2<f64>, BranchingNet<f64>) {
+    fn q_of(
+        agg: Aggregation,
+        branches: usize,
+        x: &Array2<f64>,
+    ) -> (Array2<f64>, BranchingNet<f64>) {
         let shape = BranchingShape {
             obs_dim: 4,
             trunk: vec![8],
@@ -467,7 +471,8 @@ mod tests {
             branches,
             bins: 5,
         };
-        let mut net = BranchingNet::<f64>::new(&shape, agg, x.nrows(), &mut ChaCha8Rng::seed_from_u64(1));
+        let mut net =
+            BranchingNet::<f64>::new(&shape, agg, x.nrows(), &mut ChaCha8Rng::seed_from_u64(1));
         net.input_mut(x.nrows()).assign(x);
         net.forward(x.nrows());
         (net.q().to_owned(), net)
@@ -482,7 +487,9 @@ mod tests {
         for i in 0..6 {
             // Q_d,a - Q_d',a' differences: BDQ centres each branch, ABQ shares one B.
             let adv = net.adv.row(i);
-            let means: Vec<f64> = (0..3).map(|d| adv.slice(s![d * 5..(d + 1) * 5]).mean().unwrap()).collect();
+            let means: Vec<f64> = (0..3)
+                .map(|d| adv.slice(s![d * 5..(d + 1) * 5]).mean().unwrap())
+                .collect();
             let b = means.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
             let v = net.values()[i];
             for a in 0..15 {

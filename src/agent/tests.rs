@@ -220,3 +220,63 @@ fn make_agent_rejects_bad_spaces_and_configs() {
     assert!(make_agent(&cfg, 3, &[-1.0, -1.0], &[1.0], &mut rng).is_err());
     assert!(make_agent(&cfg, 3, &[f64::NEG_INFINITY], &[1.0], &mut rng).is_err());
 }
+
+#[test]
+fn gaussian_exploration_stays_in_bounds_and_stores_the_nearest_bin() {
+    let cfg = BranchingConfig {
+        bins: 5,
+        trunk: vec![8],
+        exploration: BranchExploration::Gaussian { sigma: 0.5 },
+        ..BranchingConfig::default()
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let mut a = branching::BranchingAgent::new(
+        &cfg,
+        Aggregation::Bdq,
+        3,
+        &[-2.0, 0.0],
+        &[2.0, 1.0],
+        &mut rng,
+    );
+    assert_eq!(a.exploration(), 0.5);
+    let obs = [0.1f32, 0.2, 0.3];
+    let mut greedy = [0.0; 2];
+    a.act(&obs, false, &mut rng, &mut greedy);
+    let mut off_grid = 0;
+    for _ in 0..200 {
+        let mut x = [0.0; 2];
+        a.act(&obs, true, &mut rng, &mut x);
+        assert!(
+            (-2.0..=2.0).contains(&x[0]) && (0.0..=1.0).contains(&x[1]),
+            "{x:?}"
+        );
+        off_grid += (x != greedy) as usize;
+        a.observe(&obs, &x, 0.0, &obs, false);
+    }
+    assert!(
+        off_grid > 100,
+        "the noise rarely moved the action: {off_grid}"
+    );
+    // Stored bins are the nearest grid points of the continuous actions.
+    let mut bins = vec![0u8; 2 * 200];
+    let idx: Vec<usize> = (0..200).collect();
+    let (mut o, mut n) = (
+        ndarray::Array2::zeros((200, 3)),
+        ndarray::Array2::zeros((200, 3)),
+    );
+    let (mut r, mut d) = (ndarray::Array1::zeros(200), ndarray::Array1::zeros(200));
+    a.buffer().gather(
+        &idx,
+        o.view_mut(),
+        n.view_mut(),
+        r.view_mut(),
+        d.view_mut(),
+        Some(&mut bins),
+        None,
+    );
+    assert!(bins.iter().all(|&b| b < 5));
+    assert!(
+        bins.chunks(2).any(|c| c[0] != bins[0]),
+        "all stored bins equal"
+    );
+}
