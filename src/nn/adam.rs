@@ -85,10 +85,10 @@ impl<F: Scalar> Adam<F> {
         let bc2_sqrt = F::of(bc2.sqrt());
         let eps = F::of(c.eps);
         for (layer, (lin, m)) in net.linears_mut().zip(self.moments.iter_mut()).enumerate() {
-            let scale_w =
-                clip_scale(lin.gw.iter(), c.clip_norm).ok_or(NonFiniteGradient { layer })?;
-            let scale_b =
-                clip_scale(lin.gb.iter(), c.clip_norm).ok_or(NonFiniteGradient { layer })?;
+            let scale_w = clip_scale(lin.gw.as_slice().expect(CONTIGUOUS), c.clip_norm)
+                .ok_or(NonFiniteGradient { layer })?;
+            let scale_b = clip_scale(lin.gb.as_slice().expect(CONTIGUOUS), c.clip_norm)
+                .ok_or(NonFiniteGradient { layer })?;
             adam_slice(
                 as_slices(&mut lin.w, &lin.gw, &mut m.mw, &mut m.vw),
                 scale_w,
@@ -103,6 +103,8 @@ impl<F: Scalar> Adam<F> {
         Ok(())
     }
 }
+
+const CONTIGUOUS: &str = "owned arrays are contiguous";
 
 type Slices<'a, F> = (&'a mut [F], &'a [F], &'a mut [F], &'a mut [F]);
 
@@ -131,23 +133,32 @@ fn adam_slice<F: Scalar>(
     s: F,
     (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps): (F, F, F, F, F, F, F),
 ) {
-    for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
-        let g = g * s;
-        *m = b1 * *m + one_b1 * g;
-        *v = b2 * *v + one_b2 * g * g;
-        *p = *p - step * *m / ((*v).sqrt() / bc2_sqrt + eps);
+    let n = p.len();
+    let (g, m, v) = (&g[..n], &mut m[..n], &mut v[..n]);
+    // Indexed over equal-length slices: no bounds checks, so the loop vectorises.
+    for i in 0..n {
+        let g = g[i] * s;
+        m[i] = b1 * m[i] + one_b1 * g;
+        v[i] = b2 * v[i] + one_b2 * g * g;
+        p[i] = p[i] - step * m[i] / (v[i].sqrt() / bc2_sqrt + eps);
     }
 }
 
 /// The factor that brings the gradient to at most `clip` in L2 norm (1 without clipping);
 /// None if the gradient is not finite.
-fn clip_scale<'a, F: Scalar>(g: impl Iterator<Item = &'a F>, clip: Option<f64>) -> Option<F> {
-    let sq: f64 = g
-        .map(|x| {
-            let x = x.f64();
-            x * x
-        })
-        .sum();
+fn clip_scale<F: Scalar>(g: &[F], clip: Option<f64>) -> Option<F> {
+    // 16 independent partial sums: a single running sum is a serial dependency chain
+    // that cost more than the whole Adam update.
+    let mut acc = [F::zero(); 16];
+    let chunks = g.chunks_exact(16);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for k in 0..16 {
+            acc[k] = acc[k] + c[k] * c[k];
+        }
+    }
+    let sq = acc.iter().fold(0.0, |s, a| s + a.f64())
+        + rest.iter().map(|x| x.f64() * x.f64()).sum::<f64>();
     if !sq.is_finite() {
         return None;
     }

@@ -111,7 +111,13 @@ impl<F: Scalar> Linear<F> {
 
     /// `y <- x W + b` for a batch `x` (rows are samples).
     pub fn forward(&self, x: &ArrayView2<F>, y: &mut ArrayViewMut2<F>) {
-        y.assign(&self.b);
+        let b = self.b.as_slice().expect("owned bias is contiguous");
+        for mut row in y.rows_mut() {
+            match row.as_slice_mut() {
+                Some(r) => r.copy_from_slice(b),
+                None => row.assign(&self.b),
+            }
+        }
         gemm(F::one(), x, &self.w.view(), F::one(), y);
     }
 
