@@ -6,6 +6,13 @@
 # ABQ/BDQ: the paper's network and BDQ's reference values, with lr 5e-4 and a 20-episode
 # epsilon decay for the short run. DDPG/TD3: TD3 author code with SB3-zoo MuJoCo lr 1e-3
 # and 5000 random start steps (instead of 25k, which would be half the run).
+#
+# Recorded on the 2-core dev machine (seed 0, greedy mean of 10 test episodes; the
+# random policy gets -241.3 on the same test seeds):
+#   abq   354.9  (margin  596)   63 s
+#   bdq   364.3  (margin  606)   63 s
+#   ddpg 1286.4  (margin 1528)  239 s
+#   td3  3532.3  (margin 3774)  287 s
 env: HalfCheetah-v4
 test_episodes: 10
 seeds: [0]

@@ -7,6 +7,15 @@
 # bins) and BDQ's reference values; the short run takes a higher learning rate (1e-3
 # instead of BDQ's 1e-4) and a short epsilon decay. DDPG/TD3 follow the TD3 author code
 # with the SB3-zoo Pendulum choices (lr 1e-3, ~20k steps).
+# Pendulum has one action dimension, so ABQ's B = max over one branch mean is BDQ's
+# per-branch mean: the two agents are the same function here and give identical returns
+# (a check of the shared implementation, not a result about ABQ).
+#
+# Recorded on the 2-core dev machine (greedy mean of 20 test episodes, seeds 0/1/2):
+#   abq  -154.2 -157.7 -129.9  mean -147.3   (~20 s per seed)
+#   bdq  -154.2 -157.7 -129.9  mean -147.3
+#   ddpg -155.5 -146.1 -135.5  mean -145.7   (~100 s per seed)
+#   td3  -149.7 -147.2 -122.4  mean -139.8   (~115 s per seed)
 env: Pendulum-v1
 test_episodes: 20
 seeds: [0, 1, 2]

@@ -2,10 +2,19 @@
 //! single-thread setting and the FLOP count live in one place.
 //!
 //! Backend: with the default `openblas` feature ndarray's `general_mat_mul` calls the
-//! system OpenBLAS `cblas_sgemm` (Debian `libopenblas-dev`); without it, ndarray's
-//! built-in matrixmultiply. On this machine kind OpenBLAS is 1.3-2x faster on the small
-//! shapes of our updates (see `abq-bench bench agent`, which prints both the backend and
-//! a large-GEMM rate measured in the same process).
+//! system OpenBLAS `cblas_sgemm` (Debian `libopenblas-dev`), forced to one thread; build
+//! with `--no-default-features` for ndarray's built-in matrixmultiply. Measured with
+//! `bench agent` on the 2-core dev machine (AMD EPYC with AVX-512; OpenBLAS 0.3.21 runs
+//! its COOPERLAKE kernel), same process, shared cores:
+//!
+//! | | OpenBLAS | matrixmultiply |
+//! |---|---|---|
+//! | 1024^3 SGEMM | 91-95 GFLOP/s | 87 GFLOP/s |
+//! | ABQ update, HalfCheetah shape | 1.07-1.09 ms | 1.27 ms |
+//! | ABQ update, Humanoid shape | 3.4-3.5 ms | 3.78 ms |
+//! | TD3 update, HalfCheetah shape | 5.8 ms | 6.4 ms |
+//!
+//! Batch-1 products (greedy actions) bypass both: see [`gemm`].
 
 use super::Scalar;
 use ndarray::linalg::general_mat_mul;
