@@ -13,6 +13,10 @@
 #   bdq   364.3  (margin  606)   63 s
 #   ddpg 1286.4  (margin 1528)  239 s
 #   td3  3532.3  (margin 3774)  287 s
+# Single-seed 50-episode results vary a lot with the settings; ABQ variants tried (seed 0,
+# greedy return): epsilon decay over 10 episodes 287.8 (margin 529); lr 1e-3 54.0
+# (fails); BDQ-style Gaussian exploration sigma 0.2 72.0 (fails). The values below
+# (lr 5e-4, 20-episode decay) were the first tried and are kept.
 env: HalfCheetah-v4
 test_episodes: 10
 seeds: [0]
