@@ -214,6 +214,7 @@ impl Agent for ActorCriticAgent {
     }
 
     fn exploration(&self) -> f64 {
+        // 1.0 while actions are uniformly random (the start steps), then the noise sigma.
         if self.env_steps < self.p.start_steps {
             1.0
         } else {
