@@ -337,7 +337,7 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn validate(file: &PathBuf) -> Result<ExitCode> {
+fn validate(file: &std::path::Path) -> Result<ExitCode> {
     match Sweep::load(file) {
         Ok(s) => {
             let envs: std::collections::BTreeSet<&str> =
