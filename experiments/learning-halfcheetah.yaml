@@ -2,6 +2,7 @@
 # episodes (50k steps) every agent's mean greedy return over 10 test episodes must beat
 # the uniform random policy's (same test seeds) by at least 500.
 # Run: cargo test --release --test learning -- --ignored --test-threads 1 --nocapture halfcheetah
+#   or as a sweep: abq-bench run experiments/learning-halfcheetah.yaml
 #
 # ABQ/BDQ: the paper's network and BDQ's reference values, with lr 5e-4 and a 20-episode
 # epsilon decay for the short run. DDPG/TD3: TD3 author code with SB3-zoo MuJoCo lr 1e-3
@@ -17,35 +18,30 @@
 # greedy return): epsilon decay over 10 episodes 287.8 (margin 529); lr 1e-3 54.0
 # (fails); BDQ-style Gaussian exploration sigma 0.2 72.0 (fails). The values below
 # (lr 5e-4, 20-episode decay) were the first tried and are kept.
-env: HalfCheetah-v4
-test_episodes: 10
+name: learning-halfcheetah
 seeds: [0]
-agents:
+train_episodes: 50
+test_episodes: 10
+algorithms:
   abq:
-    train_episodes: 50
-    config:
-      kind: abq
-      lr: 0.0005
-      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
-      target_update: {every: 1, unit: episodes}
+    kind: abq
+    lr: 0.0005
+    exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+    target_update: {every: 1, unit: episodes}
   bdq:
-    train_episodes: 50
-    config:
-      kind: bdq
-      lr: 0.0005
-      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
-      target_update: {every: 1, unit: episodes}
+    kind: bdq
+    lr: 0.0005
+    exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+    target_update: {every: 1, unit: episodes}
   ddpg:
-    train_episodes: 50
-    config:
-      kind: ddpg
-      actor_lr: 0.001
-      critic_lr: 0.001
-      start_steps: 5000
+    kind: ddpg
+    actor_lr: 0.001
+    critic_lr: 0.001
+    start_steps: 5000
   td3:
-    train_episodes: 50
-    config:
-      kind: td3
-      actor_lr: 0.001
-      critic_lr: 0.001
-      start_steps: 5000
+    kind: td3
+    actor_lr: 0.001
+    critic_lr: 0.001
+    start_steps: 5000
+envs:
+  - id: HalfCheetah-v4

@@ -2,6 +2,7 @@
 # each agent's mean greedy return over 20 test episodes must be >= -250 in the mean of
 # seeds 0, 1, 2 (every seed >= -400) after at most 200 training episodes.
 # Run: cargo test --release --test learning -- --ignored --test-threads 1 --nocapture pendulum
+#   or as a sweep: abq-bench run experiments/learning-pendulum.yaml
 #
 # Starting points: ABQ/BDQ share the paper's network (256-128, value 64, branch 64, 25
 # bins) and BDQ's reference values; the short run takes a higher learning rate (1e-3
@@ -16,43 +17,38 @@
 #   bdq  -154.2 -157.7 -129.9  mean -147.3
 #   ddpg -155.5 -146.1 -135.5  mean -145.7   (~100 s per seed)
 #   td3  -149.7 -147.2 -122.4  mean -139.8   (~115 s per seed)
-env: Pendulum-v1
-test_episodes: 20
+name: learning-pendulum
 seeds: [0, 1, 2]
-agents:
+train_episodes: 100
+test_episodes: 20
+algorithms:
   abq:
-    train_episodes: 100
-    config:
-      kind: abq
-      bins: 25
-      lr: 0.001
-      batch_size: 64
-      learning_starts: 1000
-      target_mode: mean
-      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
-      target_update: {every: 1, unit: episodes}
+    kind: abq
+    bins: 25
+    lr: 0.001
+    batch_size: 64
+    learning_starts: 1000
+    target_mode: mean
+    exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+    target_update: {every: 1, unit: episodes}
   bdq:
-    train_episodes: 100
-    config:
-      kind: bdq
-      bins: 25
-      lr: 0.001
-      batch_size: 64
-      learning_starts: 1000
-      target_mode: mean
-      exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
-      target_update: {every: 1, unit: episodes}
+    kind: bdq
+    bins: 25
+    lr: 0.001
+    batch_size: 64
+    learning_starts: 1000
+    target_mode: mean
+    exploration: {kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 20}
+    target_update: {every: 1, unit: episodes}
   ddpg:
-    train_episodes: 100
-    config:
-      kind: ddpg
-      actor_lr: 0.001
-      critic_lr: 0.001
-      start_steps: 2000
+    kind: ddpg
+    actor_lr: 0.001
+    critic_lr: 0.001
+    start_steps: 2000
   td3:
-    train_episodes: 100
-    config:
-      kind: td3
-      actor_lr: 0.001
-      critic_lr: 0.001
-      start_steps: 2000
+    kind: td3
+    actor_lr: 0.001
+    critic_lr: 0.001
+    start_steps: 2000
+envs:
+  - id: Pendulum-v1

@@ -1,110 +1,67 @@
-//! Learning checks (slow, `#[ignore]`d), with hyperparameters from
-//! `experiments/learning-*.yaml`. Run all, one at a time:
+//! Learning checks (slow, `#[ignore]`d). Each runs one algorithm of the sweep files
+//! `experiments/learning-pendulum.yaml` / `learning-halfcheetah.yaml` through the same
+//! runner as `abq-bench run` (train, then greedy test episodes), and asserts a return
+//! threshold. Run all, one at a time:
 //!
 //! `cargo test --release --test learning -- --ignored --test-threads 1 --nocapture`
 //!
 //! or a subset by name filter (`pendulum`, `halfcheetah`, `pendulum_abq`, ...). Each test
 //! prints the greedy return per seed.
 
-use abq_bench::agent::{make_agent, run_agent_bench, AgentBenchOptions, AgentConfig};
+use abq_bench::agent::{run_agent_bench, AgentBenchOptions};
 use abq_bench::env::{self, ModelSource};
-use abq_bench::experiment::rollout::run_episode;
+use abq_bench::experiment::config::{JobConfig, Sweep};
+use abq_bench::experiment::runner::{self, JobOutcome, RunOptions, Silent, TEST_SEED_OFFSET};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::Deserialize;
-use std::collections::BTreeMap;
-use std::time::Instant;
+use std::sync::atomic::AtomicBool;
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct LearningFile {
-    env: String,
-    test_episodes: usize,
-    seeds: Vec<u64>,
-    agents: BTreeMap<String, AgentEntry>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct AgentEntry {
-    train_episodes: usize,
-    config: AgentConfig,
-}
-
-fn load(file: &str) -> LearningFile {
+fn load(file: &str) -> Sweep {
     let path = format!("{}/experiments/{file}", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    serde_yaml::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+    Sweep::load(std::path::Path::new(&path)).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Seeds of the test episodes: disjoint from training (whose env starts at `seed`).
-fn test_seed(seed: u64) -> u64 {
-    1_000_000 + seed
+/// Runs the jobs of `algo` in `sweep` (one at a time) and returns (seed, test mean) pairs.
+fn run_algo(sweep: &Sweep, algo: &str) -> Vec<(u64, f64)> {
+    let jobs: Vec<JobConfig> = sweep
+        .jobs
+        .iter()
+        .filter(|j| j.algo == algo)
+        .cloned()
+        .collect();
+    assert!(!jobs.is_empty(), "{algo} is not in {}", sweep.name);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let opts = RunOptions {
+        out: dir.path().to_path_buf(),
+        jobs: 1,
+        force: false,
+        models: ModelSource::Embedded,
+        save_weights: false,
+    };
+    let planned = runner::plan(&jobs, &opts).expect("plan");
+    let outcome = runner::run(&planned, &opts, &Silent, &AtomicBool::new(false));
+    outcome
+        .jobs
+        .iter()
+        .map(|(key, o)| match o {
+            JobOutcome::Done(s) => {
+                println!("{key}: greedy test return {:.1} over {} episodes ({} training episodes, {:.0} s)", s.test_mean, s.test_returns.len(), s.train_episodes, s.wall_seconds);
+                (s.seed, s.test_mean)
+            }
+            other => panic!("{key}: {other:?}"),
+        })
+        .collect()
 }
 
-/// Trains `agent` of `file` with `seed`, then returns the mean greedy test return.
-fn train_and_test(file: &LearningFile, name: &str, seed: u64) -> f64 {
-    let entry = &file.agents[name];
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut env =
-        env::make(&file.env, &serde_json::Value::Null, &ModelSource::Embedded).expect("env");
+/// The uniform random policy's mean return on the test episodes of `seed`.
+fn random_policy_return(job: &JobConfig) -> f64 {
+    let mut env = env::make(&job.env, &job.env_kwargs, &ModelSource::Embedded).expect("env");
     let spec = env.spec().clone();
-    let mut agent = make_agent(
-        &entry.config,
-        spec.obs_dim,
-        &spec.action_low,
-        &spec.action_high,
-        &mut rng,
-    )
-    .expect("agent");
-    let t = Instant::now();
-    let mut last = Vec::new();
-    for ep in 0..entry.train_episodes {
-        let s = run_episode(
-            env.as_mut(),
-            agent.as_mut(),
-            true,
-            (ep == 0).then_some(seed),
-            &mut rng,
-        )
-        .expect("train");
-        last.push(s.ret);
-    }
-    let tail = &last[last.len().saturating_sub(10)..];
-    let train_tail = tail.iter().sum::<f64>() / tail.len() as f64;
-    let mut test_env =
-        env::make(&file.env, &serde_json::Value::Null, &ModelSource::Embedded).expect("env");
-    let mut sum = 0.0;
-    for i in 0..file.test_episodes {
-        let s = run_episode(
-            test_env.as_mut(),
-            agent.as_mut(),
-            false,
-            (i == 0).then_some(test_seed(seed)),
-            &mut rng,
-        )
-        .expect("test");
-        sum += s.ret;
-    }
-    let mean = sum / file.test_episodes as f64;
-    println!(
-        "{} {name} seed {seed}: greedy test return {mean:.1} (train last-10 {train_tail:.1}, {} episodes, {:.0} s)",
-        file.env,
-        entry.train_episodes,
-        t.elapsed().as_secs_f64()
-    );
-    mean
-}
-
-fn random_policy_return(file: &LearningFile, seed: u64) -> f64 {
-    let mut env =
-        env::make(&file.env, &serde_json::Value::Null, &ModelSource::Embedded).expect("env");
-    let spec = env.spec().clone();
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
     let mut action = vec![0.0; spec.action_dim()];
     let mut sum = 0.0;
-    for i in 0..file.test_episodes {
-        env.reset((i == 0).then_some(test_seed(seed)))
+    for i in 0..job.test_episodes {
+        env.reset((i == 0).then_some(job.seed + TEST_SEED_OFFSET))
             .expect("reset");
         loop {
             for (a, (l, h)) in action
@@ -120,43 +77,45 @@ fn random_policy_return(file: &LearningFile, seed: u64) -> f64 {
             }
         }
     }
-    sum / file.test_episodes as f64
+    sum / job.test_episodes as f64
 }
 
-fn pendulum(name: &str) {
-    let file = load("learning-pendulum.yaml");
-    assert!(file.agents[name].train_episodes <= 200 && file.test_episodes == 20);
-    assert_eq!(file.seeds, vec![0, 1, 2]);
-    let returns: Vec<f64> = file
-        .seeds
-        .iter()
-        .map(|&s| train_and_test(&file, name, s))
-        .collect();
+fn pendulum(algo: &str) {
+    let sweep = load("learning-pendulum.yaml");
+    let job = sweep.jobs.iter().find(|j| j.algo == algo).expect("job");
+    assert!(job.train_episodes <= 200 && job.test_episodes == 20);
+    let returns: Vec<f64> = run_algo(&sweep, algo).into_iter().map(|(_, r)| r).collect();
+    assert_eq!(returns.len(), 3, "seeds 0, 1, 2");
     let mean = returns.iter().sum::<f64>() / returns.len() as f64;
-    println!("Pendulum-v1 {name}: per seed {returns:.1?}, mean {mean:.1}");
+    println!("Pendulum-v1 {algo}: per seed {returns:.1?}, mean {mean:.1}");
     assert!(
         mean >= -250.0,
-        "{name}: mean greedy return {mean:.1} < -250 ({returns:?})"
+        "{algo}: mean greedy return {mean:.1} < -250 ({returns:?})"
     );
     assert!(
         returns.iter().all(|&r| r >= -400.0),
-        "{name}: a seed below -400: {returns:?}"
+        "{algo}: a seed below -400: {returns:?}"
     );
 }
 
-fn halfcheetah(name: &str) {
-    let file = load("learning-halfcheetah.yaml");
-    assert!(file.agents[name].train_episodes <= 50 && file.test_episodes == 10);
-    for &seed in &file.seeds {
-        let random = random_policy_return(&file, seed);
-        let ret = train_and_test(&file, name, seed);
+fn halfcheetah(algo: &str) {
+    let sweep = load("learning-halfcheetah.yaml");
+    let job = sweep.jobs.iter().find(|j| j.algo == algo).expect("job");
+    assert!(job.train_episodes <= 50 && job.test_episodes == 10);
+    for (seed, ret) in run_algo(&sweep, algo) {
+        let job = sweep
+            .jobs
+            .iter()
+            .find(|j| j.algo == algo && j.seed == seed)
+            .expect("job");
+        let random = random_policy_return(job);
         println!(
-            "HalfCheetah-v4 {name} seed {seed}: {ret:.1} vs random {random:.1} (margin {:.1})",
+            "HalfCheetah-v4 {algo} seed {seed}: {ret:.1} vs random {random:.1} (margin {:.1})",
             ret - random
         );
         assert!(
             ret >= random + 500.0,
-            "{name} seed {seed}: {ret:.1} does not beat random {random:.1} by 500"
+            "{algo} seed {seed}: {ret:.1} does not beat random {random:.1} by 500"
         );
     }
 }
@@ -210,21 +169,21 @@ fn halfcheetah_td3() {
 }
 
 #[test]
-fn learning_files_parse_and_validate() {
+fn learning_files_are_valid_sweeps_with_every_agent() {
     for f in ["learning-pendulum.yaml", "learning-halfcheetah.yaml"] {
-        let file = load(f);
-        for (name, e) in &file.agents {
-            e.config
-                .validate()
-                .unwrap_or_else(|m| panic!("{f} {name}: {m}"));
+        let sweep = load(f);
+        let mut algos: Vec<&str> = sweep.jobs.iter().map(|j| j.algo.as_str()).collect();
+        algos.dedup();
+        assert_eq!(algos, ["abq", "bdq", "ddpg", "td3"], "{f}");
+        for j in &sweep.jobs {
             assert_eq!(
-                e.config.kind_name(),
-                name,
-                "{f}: entry {name} has kind {}",
-                e.config.kind_name()
+                j.agent.kind_name(),
+                j.algo,
+                "{f}: {} has kind {}",
+                j.algo,
+                j.agent.kind_name()
             );
         }
-        assert_eq!(file.agents.len(), 4, "{f}: one entry per agent");
     }
 }
 
@@ -244,7 +203,6 @@ fn agent_bench_report() {
     }
     let r = run_agent_bench(&opts).expect("bench runs");
     println!("{r}");
-    println!("{}", serde_json::to_string_pretty(&r).expect("serialises"));
     assert!(r
         .entries
         .iter()

@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 
 /// Offset between a job's seed and the seed of its test env, so that test episodes start
 /// from states the training never saw and the test stream is its own.
-pub const TEST_SEED_OFFSET: u64 = 1_000_003;
+pub const TEST_SEED_OFFSET: u64 = 1_000_000;
 
 /// How to run.
 #[derive(Debug, Clone)]
@@ -81,17 +81,23 @@ pub struct EpisodeEvent {
     pub steps_per_s: f64,
 }
 
-/// Receives progress events from the running jobs (implemented by the CLI).
+/// Receives progress events from the running jobs (implemented by the CLI; every
+/// method defaults to doing nothing).
 pub trait Progress: Sync {
     /// Before the first job: the jobs to run and the episodes they will take in all.
-    fn sweep_started(&self, to_run: &[JobConfig], skipped: usize, total_episodes: u64);
+    fn sweep_started(&self, _to_run: &[JobConfig], _skipped: usize, _total_episodes: u64) {}
     /// A job began on worker `slot`.
-    fn job_started(&self, slot: usize, job: &JobConfig);
+    fn job_started(&self, _slot: usize, _job: &JobConfig) {}
     /// An episode of a job ended.
-    fn episode_done(&self, slot: usize, job: &JobConfig, event: &EpisodeEvent);
+    fn episode_done(&self, _slot: usize, _job: &JobConfig, _event: &EpisodeEvent) {}
     /// A job ended.
-    fn job_finished(&self, slot: usize, job: &JobConfig, outcome: &JobOutcome);
+    fn job_finished(&self, _slot: usize, _job: &JobConfig, _outcome: &JobOutcome) {}
 }
+
+/// Progress that shows nothing (tests, library use).
+pub struct Silent;
+
+impl Progress for Silent {}
 
 /// A job of the plan with what was found in its folder.
 #[derive(Debug, Clone)]
