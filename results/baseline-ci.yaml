@@ -3,16 +3,16 @@
 - env: Pendulum-v1
   algo: abq
   seed: 0
-  test_mean: -121.01346083169283
+  test_mean: -170.46223531003474
 - env: Pendulum-v1
   algo: bdq
   seed: 0
-  test_mean: -121.01346083169283
+  test_mean: -170.46223531003474
 - env: Pendulum-v1
   algo: ddpg
   seed: 0
-  test_mean: -134.64101721800708
+  test_mean: -170.70488050440628
 - env: Pendulum-v1
   algo: td3
   seed: 0
-  test_mean: -150.1348566037327
+  test_mean: -290.60439220784815
