@@ -137,10 +137,11 @@ pub fn bench_env(
         best_env = best_env.min(t);
         episodes = ends.len() + 1;
         if let Some(data) = raw.as_mut() {
-            // The raw loop starts its episodes from the env's own reset states.
+            // The raw loop starts every episode from the env's own reset state, so both
+            // loops simulate the same trajectories.
             let mut init = Vec::new();
             env.reset(Some(rep as u64))?;
-            for _ in 0..=ends.len().min(64) {
+            for _ in 0..=ends.len() {
                 if let super::EnvState::Mujoco { qpos, qvel } = env.state() {
                     init.push((qpos, qvel));
                 }
