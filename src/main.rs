@@ -519,7 +519,7 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
 }
 
 fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
-    let opts = abq_bench::agent::bench::AgentBenchOptions {
+    let opts = abq_bench::experiment::agent_bench::AgentBenchOptions {
         updates: a.updates,
         warmup: a.warmup,
         acts: a.acts,
@@ -527,7 +527,7 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
         td3_train_steps: a.td3_train_steps,
         agents: a.agents.clone(),
     };
-    let report = abq_bench::agent::bench::run_agent_bench(&opts)?;
+    let report = abq_bench::experiment::agent_bench::run_agent_bench(&opts)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {

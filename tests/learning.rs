@@ -8,8 +8,8 @@
 //! or a subset by name filter (`pendulum`, `halfcheetah`, `pendulum_abq`, ...). Each test
 //! prints the greedy return per seed.
 
-use abq_bench::agent::{run_agent_bench, AgentBenchOptions};
 use abq_bench::env::{self, ModelSource};
+use abq_bench::experiment::agent_bench::{run_agent_bench, AgentBenchOptions};
 use abq_bench::experiment::config::{JobConfig, Sweep};
 use abq_bench::experiment::runner::{self, JobOutcome, RunOptions, Silent, TEST_SEED_OFFSET};
 use rand::{Rng, SeedableRng};

@@ -1,16 +1,13 @@
 //! The agents the run loop drives: ABQ and BDQ (one branching type), DDPG and TD3 (one
-//! actor-critic type), behind the [`Agent`] trait, plus the replay buffer and the
-//! `bench agent` measurement.
+//! actor-critic type), behind the [`Agent`] trait, plus the replay buffer.
 
 pub mod actor_critic;
 pub mod actor_critic_net;
-pub mod bench;
 pub mod branching;
 pub mod branching_net;
 pub mod config;
 pub mod replay;
 
-pub use bench::{run_agent_bench, AgentBenchOptions, AgentBenchReport};
 pub use branching_net::{Aggregation, TargetMode};
 pub use config::{
     AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, TargetUnit, TargetUpdate,

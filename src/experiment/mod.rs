@@ -1,5 +1,6 @@
 //! Experiments: YAML sweeps, their expansion into jobs, the run loop and the result store.
 
+pub mod agent_bench;
 pub mod config;
 pub mod progress;
 pub mod rollout;

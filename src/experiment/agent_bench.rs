@@ -1,14 +1,15 @@
 //! `abq-bench bench agent`: update throughput, greedy-action latency and FLOP rate of
 //! each agent on the HalfCheetah (17 -> 6 x 25) and Humanoid (376 -> 17 x 25) shapes,
 //! next to a large GEMM measured in the same process (the machine's practical limit),
-//! and TD3's end-to-end training rate on HalfCheetah-v4.
+//! and TD3's end-to-end training rate on HalfCheetah-v4. It lives in `experiment` because
+//! that last part drives an env and an agent together.
 
-use super::actor_critic::ActorCriticAgent;
-use super::branching::BranchingAgent;
-use super::config::{ActorCriticParams, BranchingConfig, DdpgConfig, Td3Config};
-use super::{Agent, AgentConfig, AgentError, Aggregation};
+use super::rollout::{run_episode, RolloutError};
+use crate::agent::actor_critic::ActorCriticAgent;
+use crate::agent::branching::BranchingAgent;
+use crate::agent::config::{ActorCriticParams, BranchingConfig, DdpgConfig, Td3Config};
+use crate::agent::{make_agent, Agent, AgentConfig, AgentError, Aggregation};
 use crate::env::{self, EnvError, ModelSource};
-use crate::experiment::rollout::{run_episode, RolloutError};
 use crate::nn::gemm;
 use ndarray::Array2;
 use rand::{Rng, SeedableRng};
@@ -327,7 +328,7 @@ fn td3_training(hidden: &[usize], label: &str, steps: usize) -> Result<TrainRate
         ..Td3Config::default()
     });
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let mut agent = super::make_agent(
+    let mut agent = make_agent(
         &cfg,
         spec.obs_dim,
         &spec.action_low,
