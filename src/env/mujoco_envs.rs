@@ -130,38 +130,41 @@ const HUMANOID_INFO: [&str; 9] = [
 /// numpy's `np.sum` of a contiguous f64 vector (pairwise summation, 8 accumulators),
 /// so reward terms agree with Gymnasium to the bit, not only to round-off.
 pub(crate) fn np_sum(a: &[f64]) -> f64 {
+    np_sum_of(a, |x| x)
+}
+
+/// `np.sum(np.square(a))`: numpy's summation order over the squares, without a buffer.
+fn sum_sq(a: &[f64]) -> f64 {
+    np_sum_of(a, |x| x * x)
+}
+
+/// numpy's pairwise sum of `f(a[i])`.
+fn np_sum_of(a: &[f64], f: impl Fn(f64) -> f64 + Copy) -> f64 {
     let n = a.len();
     if n < 8 {
-        return a.iter().fold(0.0, |s, x| s + x);
+        return a.iter().fold(0.0, |s, &x| s + f(x));
     }
     if n <= 128 {
         let mut r = [0.0f64; 8];
-        r.copy_from_slice(&a[..8]);
+        for (r, &x) in r.iter_mut().zip(&a[..8]) {
+            *r = f(x);
+        }
         let mut i = 8;
         while i < n - (n % 8) {
             for j in 0..8 {
-                r[j] += a[i + j];
+                r[j] += f(a[i + j]);
             }
             i += 8;
         }
         let mut res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
         while i < n {
-            res += a[i];
+            res += f(a[i]);
             i += 1;
         }
         return res;
     }
     let half = (n / 2) - (n / 2) % 8;
-    np_sum(&a[..half]) + np_sum(&a[half..])
-}
-
-fn sum_sq(a: &[f64]) -> f64 {
-    let mut sq = [0.0f64; 32];
-    debug_assert!(a.len() <= sq.len());
-    for (s, x) in sq.iter_mut().zip(a) {
-        *s = x * x;
-    }
-    np_sum(&sq[..a.len()])
+    np_sum_of(&a[..half], f) + np_sum_of(&a[half..], f)
 }
 
 /// One of the Gymnasium v4 MuJoCo tasks, with its TimeLimit (1000 steps).
@@ -413,14 +416,9 @@ impl Env for MujocoEnv {
                 let mut costs = ctrl_cost;
                 let mut reward_ctrl = -ctrl_cost;
                 if k.use_contact_forces {
-                    let (lo, hi) = k.contact_force_range;
-                    let sq: Vec<f64> = self
-                        .data
-                        .cfrc_ext()
-                        .iter()
-                        .map(|v| v.clamp(lo, hi).powi(2))
-                        .collect();
-                    let contact_cost = k.contact_cost_weight * np_sum(&sq);
+                    // The obs ends with the clipped contact forces (written above).
+                    let clipped = &self.obs[self.obs.len() - self.data.cfrc_ext().len()..];
+                    let contact_cost = k.contact_cost_weight * sum_sq(clipped);
                     costs += contact_cost;
                     // Gymnasium 0.29.1 overwrites reward_ctrl with the contact cost here.
                     reward_ctrl = -contact_cost;
