@@ -10,3 +10,4 @@ pub mod mujoco;
 pub mod nn;
 pub mod report;
 pub mod results;
+pub mod rng;

@@ -1,18 +1,20 @@
 //! The abq-bench command line: parses arguments, calls the library, maps outcomes to
-//! exit codes (0 ok, 1 a check failed, 2 unusable input, 130 interrupted).
+//! exit codes (0 ok, 1 a check or job failed, 2 unusable input, 3 stopped and resumable
+//! (time budget, SIGTERM, --max-episodes), 130 interrupted by Ctrl-C).
 
 use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
-use abq_bench::experiment::config::Sweep;
+use abq_bench::experiment::config::{parse_duration, Sweep};
 use abq_bench::experiment::progress::{CliProgress, Mode};
-use abq_bench::experiment::runner::{self, JobOutcome, RunOptions};
+use abq_bench::experiment::runner::{self, JobOutcome, RunOptions, StopReason, StopSignal};
+use abq_bench::experiment::status;
 use abq_bench::report::{self, CheckOptions, Format, ReportOptions};
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
+use std::time::Duration;
 
 #[derive(Parser)]
 #[command(
@@ -42,11 +44,28 @@ enum Command {
     Validate {
         /// The experiment file.
         file: PathBuf,
+        /// Also list every job with its index (for `run --job-index`).
+        #[arg(long)]
+        jobs: bool,
     },
     /// The paper's Table 2 from a results folder, and its learning-curve plots.
     Report(ReportArgs),
     /// Regression gate: compare final test returns with a stored baseline.
     Check(CheckArgs),
+    /// What every job of a results folder is doing, and what is left of the sweep.
+    Status(StatusArgs),
+}
+
+#[derive(Args)]
+struct StatusArgs {
+    /// Results folder (as written by `abq-bench run`).
+    dir: PathBuf,
+    /// Where the checkpoints are, if `run --checkpoint-dir` put them elsewhere.
+    #[arg(long, value_name = "DIR")]
+    checkpoint_dir: Option<PathBuf>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args)]
@@ -110,6 +129,24 @@ struct RunArgs {
     /// Do not save the trained agents' weights (agent.safetensors).
     #[arg(long)]
     no_weights: bool,
+    /// Stop every job at its next episode boundary once this much wall time is spent
+    /// (`90s`, `45m`, `2h30m`), write checkpoints, exit 3; the next run resumes.
+    #[arg(long, value_name = "DURATION", value_parser = parse_duration)]
+    max_time: Option<Duration>,
+    /// Wall time between checkpoints of a running job (default: the file's
+    /// `checkpoint_every`, else 10m; `0`: only when stopping).
+    #[arg(long, value_name = "DURATION", value_parser = parse_duration)]
+    checkpoint_every: Option<Duration>,
+    /// Keep checkpoints under DIR/<env>/<algo>/seed-<k> instead of inside each job's folder.
+    #[arg(long, value_name = "DIR")]
+    checkpoint_dir: Option<PathBuf>,
+    /// Train at most N episodes of each job in this run, then checkpoint and exit 3.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    max_episodes: Option<u64>,
+    /// Run only job K of the file (0-based, in `validate --jobs` order: env, then
+    /// algorithm, then seed; --only does not renumber); a done job exits 0 at once.
+    #[arg(long, value_name = "K", conflicts_with = "only")]
+    job_index: Option<usize>,
 }
 
 #[derive(Subcommand)]
@@ -337,9 +374,14 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn validate(file: &std::path::Path) -> Result<ExitCode> {
+fn validate(file: &std::path::Path, list: bool) -> Result<ExitCode> {
     match Sweep::load(file) {
         Ok(s) => {
+            if list {
+                for (i, j) in s.jobs.iter().enumerate() {
+                    println!("{i}\t{}\t{}", j.key(), j.hash());
+                }
+            }
             let envs: std::collections::BTreeSet<&str> =
                 s.jobs.iter().map(|j| j.env.as_str()).collect();
             let algos: std::collections::BTreeSet<&str> =
@@ -367,9 +409,21 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
             return Ok(ExitCode::from(2));
         }
     };
-    let jobs = match &a.only {
-        Some(p) => sweep.filter(p),
-        None => sweep.jobs.clone(),
+    let jobs = match (&a.only, a.job_index) {
+        (Some(p), _) => sweep.filter(p),
+        (None, Some(k)) => match sweep.jobs.get(k) {
+            Some(j) => vec![j.clone()],
+            None => {
+                eprintln!(
+                    "error: --job-index {k}: {} has {} jobs (0..{})",
+                    a.file.display(),
+                    sweep.jobs.len(),
+                    sweep.jobs.len().saturating_sub(1)
+                );
+                return Ok(ExitCode::from(2));
+            }
+        },
+        (None, None) => sweep.jobs.clone(),
     };
     if jobs.is_empty() {
         eprintln!(
@@ -382,15 +436,21 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     let cores = std::thread::available_parallelism()
         .map(|n| n.get())
         .unwrap_or(1);
-    let opts = RunOptions {
-        out: a
-            .out
+    let mut opts = RunOptions::new(
+        a.out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results").join(&sweep.name)),
-        jobs: a.jobs.unwrap_or(cores).max(1),
-        force: a.force,
         models,
-        save_weights: !a.no_weights,
+    );
+    opts.jobs = a.jobs.unwrap_or(cores).max(1);
+    opts.force = a.force;
+    opts.save_weights = !a.no_weights;
+    opts.checkpoint_dir = a.checkpoint_dir.clone();
+    opts.max_episodes = a.max_episodes.map(|n| n as usize);
+    opts.checkpoint_every = match (a.checkpoint_every, sweep.checkpoint_every) {
+        (Some(d), _) => (!d.is_zero()).then_some(d),
+        (None, Some(from_file)) => from_file,
+        (None, None) => Some(runner::DEFAULT_CHECKPOINT_EVERY),
     };
     let planned = match runner::plan(&jobs, &opts) {
         Ok(p) => p,
@@ -399,17 +459,15 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
             return Ok(ExitCode::from(2));
         }
     };
-    let stop = Arc::new(AtomicBool::new(false));
-    let handler_stop = stop.clone();
-    // First Ctrl-C: finish the current episodes and stop cleanly; second: leave at once
-    // (every file is written atomically, so nothing is torn either way).
-    ctrlc::set_handler(move || {
-        if handler_stop.swap(true, Ordering::SeqCst) {
-            std::process::exit(130);
-        }
-        eprintln!("\ninterrupt: stopping after the current episodes (Ctrl-C again to quit now)");
-    })
-    .context("installing the Ctrl-C handler")?;
+    if let Err(e) = status::record_jobs(&opts.out, &sweep.jobs) {
+        eprintln!("error: cannot write into {}: {e}", opts.out.display());
+        return Ok(ExitCode::from(2));
+    }
+    let stop = Arc::new(match a.max_time {
+        Some(t) => StopSignal::with_budget(t),
+        None => StopSignal::new(),
+    });
+    watch_signals(stop.clone())?;
     let mode = if a.quiet {
         Mode::Quiet
     } else if std::io::stderr().is_terminal() {
@@ -417,28 +475,110 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     } else {
         Mode::Lines
     };
-    let progress = CliProgress::new(mode, opts.jobs, std::time::Duration::from_secs(10));
+    let progress = CliProgress::new(mode, opts.jobs, Duration::from_secs(10));
     let outcome = runner::run(&planned, &opts, &progress, &stop);
     progress.finish();
-    let done = outcome.count(|o| matches!(o, JobOutcome::Done(_)));
-    let skipped = outcome.count(|o| matches!(o, JobOutcome::Skipped(_)));
-    let failed = outcome.count(|o| matches!(o, JobOutcome::Failed(_)));
-    let unfinished = outcome.count(|o| matches!(o, JobOutcome::Interrupted));
+    Ok(summarise(&sweep.name, &opts, &outcome))
+}
+
+/// SIGTERM: stop at the next episode boundary with checkpoints (exit 3). Ctrl-C: the
+/// same, exit 130; a second Ctrl-C leaves at once (every file is written atomically, so
+/// nothing is torn either way; the jobs resume from their last checkpoints).
+fn watch_signals(stop: Arc<StopSignal>) -> Result<()> {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM])
+        .context("installing the signal handlers")?;
+    std::thread::spawn(move || {
+        let mut interrupts = 0;
+        for sig in signals.forever() {
+            if sig == SIGTERM {
+                eprintln!("\nSIGTERM: stopping every job at its next episode boundary, writing checkpoints");
+                stop.request(StopReason::Terminated);
+                continue;
+            }
+            interrupts += 1;
+            if interrupts > 1 {
+                std::process::exit(130);
+            }
+            eprintln!("\ninterrupt: stopping after the current episodes, writing checkpoints (Ctrl-C again to quit now)");
+            stop.request(StopReason::Interrupted);
+        }
+    });
+    Ok(())
+}
+
+/// Prints what happened and picks the exit code: 130 interrupted, 1 a job failed, 3
+/// stopped with work left, 2 nothing could run (every job busy or conflicting), else 0.
+fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> ExitCode {
+    let count = |f: fn(&JobOutcome) -> bool| outcome.count(f);
+    let done = count(|o| matches!(o, JobOutcome::Done(_)));
+    let skipped = count(|o| matches!(o, JobOutcome::Skipped(_)));
+    let failed = count(|o| matches!(o, JobOutcome::Failed(_)));
+    let stopped = count(|o| matches!(o, JobOutcome::Stopped { .. }));
+    let not_started = count(|o| matches!(o, JobOutcome::NotStarted));
+    let busy = count(|o| matches!(o, JobOutcome::Busy(_) | JobOutcome::Conflict(_)));
     for (key, o) in &outcome.jobs {
-        if let JobOutcome::Failed(f) = o {
-            eprintln!("failed: {key}: {}", f.error);
+        match o {
+            JobOutcome::Failed(f) => eprintln!("failed: {key}: {}", f.error),
+            JobOutcome::Busy(who) => eprintln!("busy: {key}: being run by {who}; skipped"),
+            JobOutcome::Conflict(e) => eprintln!("skipped: {key}: {e}"),
+            JobOutcome::Stopped {
+                episode,
+                of,
+                checkpoint: false,
+                ..
+            } => eprintln!("stopped: {key} at episode {episode} of {of} WITHOUT a checkpoint: it starts over next time"),
+            _ => {}
         }
     }
-    println!("{}: {done} done, {skipped} skipped (already done), {failed} failed, {unfinished} unfinished; results in {}", sweep.name, opts.out.display());
-    if outcome.interrupted {
-        println!("interrupted: re-run the same command to finish the remaining jobs");
-        return Ok(ExitCode::from(130));
+    println!("{name}: {done} done, {skipped} skipped (already done), {failed} failed, {stopped} stopped, {not_started} not started, {busy} busy; results in {}", opts.out.display());
+    let left = stopped + not_started;
+    if outcome.stopped == Some(StopReason::Interrupted) {
+        println!("interrupted: re-run the same command to resume the {left} unfinished jobs");
+        return ExitCode::from(130);
     }
-    Ok(if failed > 0 {
-        ExitCode::from(1)
-    } else {
-        ExitCode::SUCCESS
-    })
+    if failed > 0 {
+        return ExitCode::from(1);
+    }
+    if left > 0 {
+        let why = match outcome.stopped {
+            Some(StopReason::TimeBudget) => "time budget spent",
+            Some(StopReason::Terminated) => "SIGTERM",
+            _ => "episode budget reached",
+        };
+        let eps: usize = outcome
+            .jobs
+            .iter()
+            .map(|(_, o)| match o {
+                JobOutcome::Stopped { episode, of, .. } => of - episode,
+                _ => 0,
+            })
+            .sum();
+        println!("stopped ({why}), resumable: {stopped} jobs stopped with {eps} training episodes left, {not_started} not started; re-run the same command to continue (`abq-bench status {}` shows where each is)", opts.out.display());
+        return ExitCode::from(3);
+    }
+    if busy > 0 && done + skipped == 0 {
+        eprintln!("error: none of the jobs could run: all are busy or conflicting");
+        return ExitCode::from(2);
+    }
+    ExitCode::SUCCESS
+}
+
+fn status_cmd(a: &StatusArgs) -> Result<ExitCode> {
+    match status::status(&a.dir, a.checkpoint_dir.as_deref()) {
+        Ok(r) => {
+            if a.json {
+                println!("{}", serde_json::to_string_pretty(&r)?);
+            } else {
+                print!("{}", r.render());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+    }
 }
 
 fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
@@ -548,9 +688,10 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
         Command::Bench(BenchCommand::Agent(a)) => bench_agents(&a),
         Command::Run(a) => run_sweep(models, &a),
-        Command::Validate { file } => validate(&file),
+        Command::Validate { file, jobs } => validate(&file, jobs),
         Command::Report(a) => report_cmd(&a),
         Command::Check(a) => check_cmd(&a),
+        Command::Status(a) => status_cmd(&a),
     }
 }
 

@@ -11,10 +11,11 @@
 use abq_bench::env::{self, ModelSource};
 use abq_bench::experiment::agent_bench::{run_agent_bench, AgentBenchOptions};
 use abq_bench::experiment::config::{JobConfig, Sweep};
-use abq_bench::experiment::runner::{self, JobOutcome, RunOptions, Silent, TEST_SEED_OFFSET};
+use abq_bench::experiment::runner::{
+    self, JobOutcome, RunOptions, Silent, StopSignal, TEST_SEED_OFFSET,
+};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::sync::atomic::AtomicBool;
 
 fn load(file: &str) -> Sweep {
     let path = format!("{}/experiments/{file}", env!("CARGO_MANIFEST_DIR"));
@@ -31,15 +32,10 @@ fn run_algo(sweep: &Sweep, algo: &str) -> Vec<(u64, f64)> {
         .collect();
     assert!(!jobs.is_empty(), "{algo} is not in {}", sweep.name);
     let dir = tempfile::tempdir().expect("tempdir");
-    let opts = RunOptions {
-        out: dir.path().to_path_buf(),
-        jobs: 1,
-        force: false,
-        models: ModelSource::Embedded,
-        save_weights: false,
-    };
+    let mut opts = RunOptions::new(dir.path().to_path_buf(), ModelSource::Embedded);
+    opts.save_weights = false;
     let planned = runner::plan(&jobs, &opts).expect("plan");
-    let outcome = runner::run(&planned, &opts, &Silent, &AtomicBool::new(false));
+    let outcome = runner::run(&planned, &opts, &Silent, &StopSignal::new());
     outcome
         .jobs
         .iter()

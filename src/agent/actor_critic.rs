@@ -4,6 +4,7 @@
 use super::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
 use super::config::ActorCriticParams;
 use super::replay::{ActionStorage, ReplayBuffer};
+use super::state::{ReadMeta, StateMeta};
 use super::{Agent, AgentError};
 use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Network};
 use rand::Rng;
@@ -135,7 +136,7 @@ impl ActorCriticAgent {
         self.updates += 1;
         // Delayed policy update: every d critic updates, the actor ascends Q_1(s, pi(s))
         // and all targets move by Polyak averaging.
-        if self.updates % self.p.policy_delay == 0 {
+        if self.updates.is_multiple_of(self.p.policy_delay) {
             let a = actor_loss(&mut self.nets, &self.batch);
             if !a.is_finite() {
                 return Err(nonfinite("actor loss", self.updates));
@@ -202,7 +203,7 @@ impl Agent for ActorCriticAgent {
         // TD3.py trains from step start_timesteps on, one iteration per env step.
         if self.env_steps >= self.p.start_steps.max(1)
             && !self.buffer.is_empty()
-            && self.env_steps % self.p.train_every == 0
+            && self.env_steps.is_multiple_of(self.p.train_every)
         {
             return self.train_step(rng).map(Some);
         }
@@ -241,10 +242,7 @@ impl Agent for ActorCriticAgent {
             io::collect(&format!("critic{}_target", i + 1), ct, &mut t);
         }
         let meta = HashMap::from([
-            (
-                "agent".to_string(),
-                if self.p.twin { "td3" } else { "ddpg" }.to_string(),
-            ),
+            ("agent".to_string(), self.kind().to_string()),
             (
                 "layout".to_string(),
                 "w is in x out; actions normalised to [-1, 1]; critic input [s, u]".to_string(),
@@ -279,5 +277,83 @@ impl Agent for ActorCriticAgent {
             });
         }
         Ok(())
+    }
+
+    fn save_state(&self) -> Result<Vec<u8>, AgentError> {
+        let mut t = Vec::new();
+        io::collect("actor", &self.nets.actor, &mut t);
+        io::collect("actor_target", &self.nets.actor_target, &mut t);
+        self.actor_adam.collect("actor_adam", &mut t);
+        let mut m = StateMeta::new(self.kind());
+        m.put_u64("actor_adam_t", self.actor_adam.steps() as u64);
+        for (i, c) in self.nets.critics.iter().enumerate() {
+            io::collect(&format!("critic{}", i + 1), c, &mut t);
+            io::collect(
+                &format!("critic{}_target", i + 1),
+                &self.nets.critic_targets[i],
+                &mut t,
+            );
+            let adam = &self.critic_adams[i];
+            adam.collect(&format!("critic{}_adam", i + 1), &mut t);
+            m.put_u64(&format!("critic{}_adam_t", i + 1), adam.steps() as u64);
+        }
+        m.put_u64("env_steps", self.env_steps as u64);
+        m.put_u64("updates", self.updates as u64);
+        m.put_u64("episodes", self.episodes as u64);
+        m.put_f64("last_actor_loss", self.last_actor_loss as f64);
+        Ok(io::to_bytes::<f32>(Path::new("agent state"), &t, m.0)?)
+    }
+
+    fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
+        let meta = ReadMeta {
+            path,
+            map: io::metadata(path, bytes)?,
+        };
+        meta.expect_kind(self.kind())?;
+        let st = io::parse(path, bytes)?;
+        let steps = |key: &str| {
+            i32::try_from(meta.u64(key)?)
+                .map_err(|_| AgentError::State(format!("{}: {key} out of range", path.display())))
+        };
+        io::load_into(path, &st, "actor", &mut self.nets.actor)?;
+        io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
+        self.actor_adam
+            .load(path, &st, "actor_adam", steps("actor_adam_t")?)?;
+        for i in 0..self.nets.critics.len() {
+            let c = format!("critic{}", i + 1);
+            io::load_into(path, &st, &c, &mut self.nets.critics[i])?;
+            io::load_into(
+                path,
+                &st,
+                &format!("{c}_target"),
+                &mut self.nets.critic_targets[i],
+            )?;
+            let t = steps(&format!("{c}_adam_t"))?;
+            self.critic_adams[i].load(path, &st, &format!("{c}_adam"), t)?;
+        }
+        self.env_steps = meta.usize("env_steps")?;
+        self.updates = meta.usize("updates")?;
+        self.episodes = meta.usize("episodes")?;
+        self.last_actor_loss = meta.f64("last_actor_loss")? as f32;
+        Ok(())
+    }
+
+    fn replay(&self) -> &ReplayBuffer {
+        &self.buffer
+    }
+
+    fn replay_mut(&mut self) -> &mut ReplayBuffer {
+        &mut self.buffer
+    }
+}
+
+impl ActorCriticAgent {
+    /// `td3` or `ddpg`: the tag of saved weights and states.
+    fn kind(&self) -> &'static str {
+        if self.p.twin {
+            "td3"
+        } else {
+            "ddpg"
+        }
     }
 }

@@ -6,6 +6,7 @@ use super::branching_net::{
 };
 use super::config::{BranchExploration, BranchingConfig, TargetUnit};
 use super::replay::{ActionStorage, ReplayBuffer};
+use super::state::{ReadMeta, StateMeta};
 use super::{Agent, AgentError};
 use crate::env::Discretiser;
 use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
@@ -215,12 +216,12 @@ impl Agent for BranchingAgent {
     fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
         let mut loss = None;
         if self.buffer.len() >= self.cfg.learning_starts.max(1)
-            && self.env_steps % self.cfg.train_every == 0
+            && self.env_steps.is_multiple_of(self.cfg.train_every)
         {
             loss = Some(self.train_step(rng)?);
         }
         if self.cfg.target_update.unit == TargetUnit::Steps
-            && self.env_steps % self.cfg.target_update.every == 0
+            && self.env_steps.is_multiple_of(self.cfg.target_update.every)
         {
             hard_update(&mut self.target, &self.online);
         }
@@ -231,7 +232,7 @@ impl Agent for BranchingAgent {
         self.episodes = episode + 1;
         // Line 28: every T episodes Q- <- Q.
         let tu = self.cfg.target_update;
-        if tu.unit == TargetUnit::Episodes && self.episodes % tu.every == 0 {
+        if tu.unit == TargetUnit::Episodes && self.episodes.is_multiple_of(tu.every) {
             hard_update(&mut self.target, &self.online);
         }
         if let BranchExploration::EpsilonGreedy {
@@ -265,10 +266,7 @@ impl Agent for BranchingAgent {
         io::collect("online", &self.online, &mut t);
         io::collect("target", &self.target, &mut t);
         let meta = HashMap::from([
-            (
-                "agent".to_string(),
-                format!("{:?}", self.online.aggregation).to_lowercase(),
-            ),
+            ("agent".to_string(), self.kind()),
             ("bins".to_string(), self.cfg.bins.to_string()),
             (
                 "layout".to_string(),
@@ -291,5 +289,53 @@ impl Agent for BranchingAgent {
             });
         }
         Ok(())
+    }
+
+    fn save_state(&self) -> Result<Vec<u8>, AgentError> {
+        let mut t = Vec::new();
+        io::collect("online", &self.online, &mut t);
+        io::collect("target", &self.target, &mut t);
+        self.adam.collect("adam", &mut t);
+        let mut m = StateMeta::new(&self.kind());
+        m.put_u64("env_steps", self.env_steps as u64);
+        m.put_u64("updates", self.updates as u64);
+        m.put_u64("episodes", self.episodes as u64);
+        m.put_f64("epsilon", self.epsilon);
+        m.put_u64("adam_t", self.adam.steps() as u64);
+        Ok(io::to_bytes::<f32>(Path::new("agent state"), &t, m.0)?)
+    }
+
+    fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
+        let meta = ReadMeta {
+            path,
+            map: io::metadata(path, bytes)?,
+        };
+        meta.expect_kind(&self.kind())?;
+        let st = io::parse(path, bytes)?;
+        io::load_into(path, &st, "online", &mut self.online)?;
+        io::load_into(path, &st, "target", &mut self.target)?;
+        let t = i32::try_from(meta.u64("adam_t")?)
+            .map_err(|_| AgentError::State(format!("{}: adam_t out of range", path.display())))?;
+        self.adam.load(path, &st, "adam", t)?;
+        self.env_steps = meta.usize("env_steps")?;
+        self.updates = meta.usize("updates")?;
+        self.episodes = meta.usize("episodes")?;
+        self.epsilon = meta.f64("epsilon")?;
+        Ok(())
+    }
+
+    fn replay(&self) -> &ReplayBuffer {
+        &self.buffer
+    }
+
+    fn replay_mut(&mut self) -> &mut ReplayBuffer {
+        &mut self.buffer
+    }
+}
+
+impl BranchingAgent {
+    /// `abq` or `bdq`: the tag of saved weights and states.
+    fn kind(&self) -> String {
+        format!("{:?}", self.online.aggregation).to_lowercase()
     }
 }

@@ -7,6 +7,7 @@ pub mod branching;
 pub mod branching_net;
 pub mod config;
 pub mod replay;
+pub mod state;
 
 pub use branching_net::{Aggregation, TargetMode};
 pub use config::{
@@ -37,6 +38,9 @@ pub enum AgentError {
     /// Saving or loading weights failed.
     #[error(transparent)]
     Weights(#[from] crate::nn::io::WeightsError),
+    /// A saved training state does not fit this agent.
+    #[error("agent state {0}")]
+    State(String),
 }
 
 /// What the run loop (paper Algorithm 1) drives.
@@ -69,6 +73,17 @@ pub trait Agent: Send {
     fn save(&self, path: &Path) -> Result<(), AgentError>;
     /// Reads networks written by [`Agent::save`] for the same config and env.
     fn load(&mut self, path: &Path) -> Result<(), AgentError>;
+    /// Everything of the training state but the replay buffer (online and target
+    /// networks, optimiser moments and step counts, counters, schedule positions) as
+    /// safetensors bytes, for checkpoints.
+    fn save_state(&self) -> Result<Vec<u8>, AgentError>;
+    /// Puts back a state written by [`Agent::save_state`] of the same kind and config;
+    /// `path` names the file in errors.
+    fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError>;
+    /// The replay buffer.
+    fn replay(&self) -> &replay::ReplayBuffer;
+    /// The replay buffer, to restore it.
+    fn replay_mut(&mut self) -> &mut replay::ReplayBuffer;
 }
 
 /// Builds the agent of `cfg` for an env with `obs_dim` observations and the given action

@@ -9,6 +9,10 @@
 use ndarray::{ArrayViewMut1, ArrayViewMut2};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use std::io::{Read, Write};
+
+/// First bytes of a saved buffer (checkpoint layout, version 1).
+const MAGIC: &[u8; 8] = b"ABQRPL01";
 
 /// How actions are stored.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -203,6 +207,132 @@ impl ReplayBuffer {
     }
 }
 
+/// Values staged per write or read call when (de)serialising.
+const CHUNK: usize = 16 * 1024;
+
+fn write_f32s(w: &mut impl Write, xs: &[f32]) -> std::io::Result<()> {
+    let mut buf = Vec::with_capacity(CHUNK * 4);
+    for c in xs.chunks(CHUNK) {
+        buf.clear();
+        c.iter()
+            .for_each(|x| buf.extend_from_slice(&x.to_le_bytes()));
+        w.write_all(&buf)?;
+    }
+    Ok(())
+}
+
+fn read_f32s(r: &mut impl Read, xs: &mut [f32]) -> std::io::Result<()> {
+    let mut buf = vec![0u8; CHUNK * 4];
+    for c in xs.chunks_mut(CHUNK) {
+        let b = &mut buf[..c.len() * 4];
+        r.read_exact(b)?;
+        for (x, q) in c.iter_mut().zip(b.chunks_exact(4)) {
+            *x = f32::from_le_bytes([q[0], q[1], q[2], q[3]]);
+        }
+    }
+    Ok(())
+}
+
+impl ReplayBuffer {
+    /// Ring position: the slot the next push writes.
+    pub fn position(&self) -> usize {
+        self.pos
+    }
+
+    /// Writes the filled part (slots `0..len`) and the ring position in a compact binary
+    /// layout: magic, six little-endian u64 (capacity, obs_dim, action_dim, storage,
+    /// len, pos), then obs, next obs, actions (u8 bins or f32), rewards (f32) and
+    /// termination flags (u8), each `len` rows, little-endian.
+    pub fn write_to(&self, w: &mut impl Write) -> std::io::Result<()> {
+        w.write_all(MAGIC)?;
+        let storage = match self.storage {
+            ActionStorage::Bins => 0u64,
+            ActionStorage::Continuous => 1,
+        };
+        for v in [
+            self.capacity as u64,
+            self.obs_dim as u64,
+            self.action_dim as u64,
+            storage,
+            self.len as u64,
+            self.pos as u64,
+        ] {
+            w.write_all(&v.to_le_bytes())?;
+        }
+        let (n, od, ad) = (self.len, self.obs_dim, self.action_dim);
+        write_f32s(w, &self.obs[..n * od])?;
+        write_f32s(w, &self.next_obs[..n * od])?;
+        match self.storage {
+            ActionStorage::Bins => w.write_all(&self.bins[..n * ad])?,
+            ActionStorage::Continuous => write_f32s(w, &self.actions[..n * ad])?,
+        }
+        write_f32s(w, &self.rewards[..n])?;
+        w.write_all(&self.terminated[..n])
+    }
+
+    /// Reads a buffer written by [`ReplayBuffer::write_to`] into this one, which must
+    /// have the same capacity, dimensions and action storage (the job's config).
+    pub fn read_from(&mut self, r: &mut impl Read) -> Result<(), String> {
+        let io = |e: std::io::Error| format!("replay buffer: {e}");
+        let mut magic = [0u8; 8];
+        r.read_exact(&mut magic).map_err(io)?;
+        if &magic != MAGIC {
+            return Err("replay buffer: not an abq-bench replay file (bad magic)".into());
+        }
+        let mut head = [0u64; 6];
+        for h in head.iter_mut() {
+            let mut b = [0u8; 8];
+            r.read_exact(&mut b).map_err(io)?;
+            *h = u64::from_le_bytes(b);
+        }
+        let storage = match self.storage {
+            ActionStorage::Bins => 0u64,
+            ActionStorage::Continuous => 1,
+        };
+        let expect = [
+            self.capacity as u64,
+            self.obs_dim as u64,
+            self.action_dim as u64,
+            storage,
+        ];
+        if head[..4] != expect {
+            return Err(format!(
+                "replay buffer: shape (capacity, obs, action, storage) {:?} does not fit the job's {:?}",
+                &head[..4],
+                expect
+            ));
+        }
+        let (len, pos) = (head[4] as usize, head[5] as usize);
+        let ring_ok = if len < self.capacity {
+            pos == len
+        } else {
+            pos < self.capacity
+        };
+        if len > self.capacity || !ring_ok {
+            return Err(format!(
+                "replay buffer: len {len} and position {pos} impossible for capacity {}",
+                self.capacity
+            ));
+        }
+        let (od, ad) = (self.obs_dim, self.action_dim);
+        read_f32s(r, &mut self.obs[..len * od]).map_err(io)?;
+        read_f32s(r, &mut self.next_obs[..len * od]).map_err(io)?;
+        match self.storage {
+            ActionStorage::Bins => r.read_exact(&mut self.bins[..len * ad]).map_err(io)?,
+            ActionStorage::Continuous => read_f32s(r, &mut self.actions[..len * ad]).map_err(io)?,
+        }
+        read_f32s(r, &mut self.rewards[..len]).map_err(io)?;
+        r.read_exact(&mut self.terminated[..len]).map_err(io)?;
+        let mut extra = [0u8; 1];
+        if r.read(&mut extra).map_err(io)? != 0 {
+            return Err("replay buffer: trailing bytes after the last row".into());
+        }
+        self.len = len;
+        self.pos = pos;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -242,6 +372,33 @@ mod tests {
         b.sample_indices(&mut rng, &mut ix);
         assert!(ix.iter().all(|&i| i < 3));
         assert!((0..3).all(|k| ix.contains(&k)));
+    }
+
+    #[test]
+    fn a_saved_buffer_reads_back_identically_and_refuses_other_shapes() {
+        for storage in [ActionStorage::Bins, ActionStorage::Continuous] {
+            let mut b = ReplayBuffer::new(4, 3, 2, storage);
+            for t in 0..6u8 {
+                let (o, n) = ([t as f32, 0.25, -1.0], [t as f32 + 0.5, 1.0, 2.0]);
+                match storage {
+                    ActionStorage::Bins => b.push_bins(&o, &[t, 2 * t], t as f64, &n, t % 2 == 0),
+                    ActionStorage::Continuous => {
+                        b.push_continuous(&o, &[0.5, -0.5], t as f64, &n, t % 2 == 0)
+                    }
+                }
+            }
+            let mut bytes = Vec::new();
+            b.write_to(&mut bytes).unwrap();
+            let mut c = ReplayBuffer::new(4, 3, 2, storage);
+            c.read_from(&mut bytes.as_slice()).unwrap();
+            assert_eq!((c.len(), c.position()), (4, 2));
+            assert_eq!(format!("{b:?}"), format!("{c:?}"));
+            let mut other = ReplayBuffer::new(5, 3, 2, storage);
+            let e = other.read_from(&mut bytes.as_slice()).unwrap_err();
+            assert!(e.contains("does not fit"), "{e}");
+            let e = c.read_from(&mut &bytes[..bytes.len() - 1]).unwrap_err();
+            assert!(e.contains("replay buffer"), "{e}");
+        }
     }
 
     #[test]

@@ -13,6 +13,7 @@ pub use discretise::Discretiser;
 pub use registry::{make, EnvInfo, ModelSource, ENV_IDS};
 
 use crate::mujoco::MjError;
+use rand_chacha::ChaCha8Rng;
 
 /// Static facts about an environment (Gymnasium's spaces, `dt` and the TimeLimit).
 #[derive(Debug, Clone, PartialEq)]
@@ -128,6 +129,11 @@ pub trait Env: Send {
     fn reset_to(&mut self, state: &EnvState) -> Result<&[f64], EnvError>;
     /// The current simulator state.
     fn state(&self) -> EnvState;
+    /// The RNG of the reset noise (all the state that carries from one episode into the
+    /// next: every reset rebuilds the simulation), for checkpoints.
+    fn reset_rng(&self) -> &ChaCha8Rng;
+    /// Puts the reset-noise RNG back (resume from a checkpoint).
+    fn set_reset_rng(&mut self, rng: ChaCha8Rng);
 }
 
 /// Checks the length and finiteness of an action.

@@ -495,6 +495,14 @@ impl Env for MujocoEnv {
             qvel: self.data.qvel().to_vec(),
         }
     }
+
+    fn reset_rng(&self) -> &ChaCha8Rng {
+        &self.rng
+    }
+
+    fn set_reset_rng(&mut self, rng: ChaCha8Rng) {
+        self.rng = rng;
+    }
 }
 
 /// Whether a state comes from our own reset noise or from a recording.

@@ -158,6 +158,14 @@ impl Env for Pendulum {
             theta_dot: self.theta_dot,
         }
     }
+
+    fn reset_rng(&self) -> &ChaCha8Rng {
+        &self.rng
+    }
+
+    fn set_reset_rng(&mut self, rng: ChaCha8Rng) {
+        self.rng = rng;
+    }
 }
 
 #[cfg(test)]

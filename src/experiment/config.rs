@@ -26,6 +26,7 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::path::Path;
+use std::time::Duration;
 
 /// An experiment file that cannot be used; the message names file, line, column and key.
 #[derive(Debug, thiserror::Error)]
@@ -90,6 +91,9 @@ pub struct ExperimentFile {
     pub algorithms: BTreeMap<String, serde_yaml::Value>,
     /// Environments, in order.
     pub envs: Vec<EnvEntry>,
+    /// Wall time between mid-job checkpoints (`10m` by default, `0` turns them off).
+    #[serde(default)]
+    pub checkpoint_every: Option<String>,
 }
 
 /// One (env, algorithm, seed) job, fully resolved: everything its result depends on.
@@ -140,6 +144,20 @@ pub struct Sweep {
     pub name: String,
     /// The jobs, env-major then algorithm then seed.
     pub jobs: Vec<JobConfig>,
+    /// `checkpoint_every`: wall time between checkpoints of a running job; `Some(None)`
+    /// turns periodic checkpoints off, `None` leaves the default. Not part of any job's
+    /// config (it does not change results).
+    pub checkpoint_every: Option<Option<Duration>>,
+}
+
+/// Parses `90s`, `45m`, `2h30m`, `1h 5m` (humantime's units); `0` alone means zero.
+pub fn parse_duration(text: &str) -> Result<Duration, String> {
+    let t = text.trim();
+    if t == "0" {
+        return Ok(Duration::ZERO);
+    }
+    humantime::parse_duration(t)
+        .map_err(|e| format!("expected a duration such as 90s, 45m or 2h30m, found {text:?} ({e})"))
 }
 
 /// Where a key is defined: searches for each path element in turn, each after the
@@ -418,9 +436,19 @@ impl Sweep {
                 }
             }
         }
+        let checkpoint_every = match &exp.checkpoint_every {
+            None => None,
+            Some(t) => {
+                let d = parse_duration(t).map_err(|m| {
+                    err(at(&["checkpoint_every"]), format!("checkpoint_every: {m}"))
+                })?;
+                Some((!d.is_zero()).then_some(d))
+            }
+        };
         Ok(Sweep {
             name: exp.name,
             jobs,
+            checkpoint_every,
         })
     }
 

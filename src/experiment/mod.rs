@@ -1,7 +1,10 @@
 //! Experiments: YAML sweeps, their expansion into jobs, the run loop and the result store.
 
 pub mod agent_bench;
+pub mod checkpoint;
 pub mod config;
+pub mod lock;
 pub mod progress;
 pub mod rollout;
 pub mod runner;
+pub mod status;

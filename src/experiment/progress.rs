@@ -138,8 +138,23 @@ impl Progress for CliProgress {
                 s.wall_seconds
             ),
             JobOutcome::Failed(f) => format!("FAILED {}: {}", job.key(), f.error),
-            JobOutcome::Interrupted => format!("interrupted {}", job.key()),
-            JobOutcome::Skipped(_) => return,
+            JobOutcome::Stopped {
+                episode,
+                of,
+                checkpoint,
+                ..
+            } => format!(
+                "stopped {} at episode {episode} of {of}{}",
+                job.key(),
+                if *checkpoint {
+                    ", checkpoint written"
+                } else {
+                    ", NO checkpoint (it will start over)"
+                }
+            ),
+            JobOutcome::Busy(who) => format!("busy {}: being run by {who}; skipped", job.key()),
+            JobOutcome::Conflict(e) => format!("skipped {}: {e}", job.key()),
+            JobOutcome::Skipped(_) | JobOutcome::NotStarted => return,
         };
         match (self.mode, outcome) {
             (Mode::Bars, _) => {
@@ -148,6 +163,18 @@ impl Progress for CliProgress {
             (Mode::Lines, _) => self.line(text),
             // Quiet: the CLI lists failures once at the end.
             (Mode::Quiet, _) => {}
+        }
+    }
+
+    fn note(&self, job: &JobConfig, text: &str) {
+        let text = format!("{}: {text}", job.key());
+        match self.mode {
+            Mode::Bars => {
+                let _ = self.multi.println(text);
+            }
+            Mode::Lines => self.line(text),
+            // Even quiet runs say when a checkpoint is refused or a lock taken over.
+            Mode::Quiet => eprintln!("note: {text}"),
         }
     }
 }

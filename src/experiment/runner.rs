@@ -2,17 +2,19 @@
 //! every result file written atomically, `summary.json` last; done jobs are skipped,
 //! unfinished and failed ones redone; a folder made by another config is refused.
 
+use super::checkpoint;
 use super::config::JobConfig;
+use super::lock::{JobLock, LockError};
 use super::rollout::{run_episode, RolloutError};
-use crate::agent::make_agent;
-use crate::env::{self, ModelSource};
+use crate::agent::{make_agent, Agent};
+use crate::env::{self, Env, ModelSource};
 use crate::results::{
     self, job_dir, mean_std, write_atomic, Failure, JobStatus, Summary, TestRow, TrainRow,
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -33,6 +35,89 @@ pub struct RunOptions {
     pub models: ModelSource,
     /// Save the trained agent's weights next to the summary.
     pub save_weights: bool,
+    /// Wall time between checkpoints of a training job (None: only when stopping).
+    pub checkpoint_every: Option<Duration>,
+    /// Root of the checkpoint folders (None: `checkpoint/` inside each job's folder).
+    pub checkpoint_dir: Option<PathBuf>,
+    /// Train at most this many episodes per job in this run, then checkpoint and stop.
+    pub max_episodes: Option<usize>,
+}
+
+impl RunOptions {
+    /// Options for `out` with the defaults of `abq-bench run` (one job at a time).
+    pub fn new(out: PathBuf, models: ModelSource) -> RunOptions {
+        RunOptions {
+            out,
+            jobs: 1,
+            force: false,
+            models,
+            save_weights: true,
+            checkpoint_every: Some(DEFAULT_CHECKPOINT_EVERY),
+            checkpoint_dir: None,
+            max_episodes: None,
+        }
+    }
+}
+
+/// Checkpoint interval when neither the YAML nor the CLI sets one.
+pub const DEFAULT_CHECKPOINT_EVERY: Duration = Duration::from_secs(600);
+
+/// Why jobs stop before they finish.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum StopReason {
+    /// `--max-episodes` reached (per job).
+    EpisodeBudget,
+    /// `--max-time` spent.
+    TimeBudget,
+    /// SIGTERM (schedulers send it before a kill).
+    Terminated,
+    /// Ctrl-C (SIGINT).
+    Interrupted,
+}
+
+/// The stop request shared by the CLI's signal handlers and the running jobs; jobs poll
+/// it at episode boundaries.
+#[derive(Debug, Default)]
+pub struct StopSignal {
+    reason: AtomicU8,
+    deadline: Option<Instant>,
+}
+
+impl StopSignal {
+    /// No deadline.
+    pub fn new() -> StopSignal {
+        StopSignal::default()
+    }
+
+    /// Stops once `budget` from now has passed.
+    pub fn with_budget(budget: Duration) -> StopSignal {
+        StopSignal {
+            reason: AtomicU8::new(0),
+            deadline: Some(Instant::now() + budget),
+        }
+    }
+
+    /// Asks every job to stop; the strongest reason asked for wins (Ctrl-C over SIGTERM
+    /// over the time budget).
+    pub fn request(&self, r: StopReason) {
+        self.reason.fetch_max(r as u8 + 1, Ordering::SeqCst);
+    }
+
+    /// The reason to stop, if any.
+    pub fn requested(&self) -> Option<StopReason> {
+        let r = match self.reason.load(Ordering::SeqCst) {
+            0 => None,
+            1 => Some(StopReason::EpisodeBudget),
+            2 => Some(StopReason::TimeBudget),
+            3 => Some(StopReason::Terminated),
+            _ => Some(StopReason::Interrupted),
+        };
+        r.or_else(|| {
+            self.deadline
+                .filter(|d| Instant::now() >= *d)
+                .map(|_| StopReason::TimeBudget)
+        })
+    }
 }
 
 /// Why a sweep cannot start.
@@ -55,8 +140,23 @@ pub enum JobOutcome {
     Skipped(Summary),
     /// Failed; failure.json written.
     Failed(Failure),
-    /// Stopped by an interrupt before it finished.
-    Interrupted,
+    /// Stopped at an episode boundary; resumable from its checkpoint.
+    Stopped {
+        /// Why.
+        reason: StopReason,
+        /// Training episodes done.
+        episode: usize,
+        /// Training episodes of the job.
+        of: usize,
+        /// A checkpoint was written (false: the next run starts the job over).
+        checkpoint: bool,
+    },
+    /// Not started: the sweep was stopped first.
+    NotStarted,
+    /// Another run holds the job's lock.
+    Busy(String),
+    /// After the lock was taken the folder turned out to hold another config's job.
+    Conflict(String),
 }
 
 /// Train or test phase, for progress reports.
@@ -92,6 +192,9 @@ pub trait Progress: Sync {
     fn episode_done(&self, _slot: usize, _job: &JobConfig, _event: &EpisodeEvent) {}
     /// A job ended.
     fn job_finished(&self, _slot: usize, _job: &JobConfig, _outcome: &JobOutcome) {}
+    /// Something the user should know about a job (resumed, checkpoint refused, lock
+    /// taken over).
+    fn note(&self, _job: &JobConfig, _text: &str) {}
 }
 
 /// Progress that shows nothing (tests, library use).
@@ -163,8 +266,8 @@ pub fn plan(jobs: &[JobConfig], opts: &RunOptions) -> Result<Vec<PlannedJob>, Ru
 pub struct SweepOutcome {
     /// Per job: its key and outcome.
     pub jobs: Vec<(String, JobOutcome)>,
-    /// An interrupt stopped the sweep.
-    pub interrupted: bool,
+    /// Why the sweep stopped early, if it did.
+    pub stopped: Option<StopReason>,
 }
 
 impl SweepOutcome {
@@ -174,12 +277,12 @@ impl SweepOutcome {
     }
 }
 
-/// Runs the planned jobs, `opts.jobs` at a time. `stop` is polled between episodes.
+/// Runs the planned jobs, `opts.jobs` at a time; `stop` is polled between episodes.
 pub fn run(
     planned: &[PlannedJob],
     opts: &RunOptions,
     progress: &dyn Progress,
-    stop: &AtomicBool,
+    stop: &StopSignal,
 ) -> SweepOutcome {
     let to_run: Vec<&PlannedJob> = planned.iter().filter(|p| p.done.is_none()).collect();
     let configs: Vec<JobConfig> = to_run.iter().map(|p| p.config.clone()).collect();
@@ -196,27 +299,16 @@ pub fn run(
             let (next, results, to_run) = (&next, &results, &to_run);
             s.spawn(move || loop {
                 let i = next.fetch_add(1, Ordering::SeqCst);
-                if i >= to_run.len() || stop.load(Ordering::SeqCst) {
+                // An episode budget is per job; every other stop ends the sweep.
+                let sweep_stopped = stop
+                    .requested()
+                    .is_some_and(|r| r != StopReason::EpisodeBudget);
+                if i >= to_run.len() || sweep_stopped {
                     break;
                 }
                 let job = to_run[i];
                 progress.job_started(slot, &job.config);
-                let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    run_job(&job.config, &job.dir, opts, slot, progress, stop)
-                }))
-                .unwrap_or_else(|panic| {
-                    let what = panic
-                        .downcast_ref::<String>()
-                        .cloned()
-                        .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-                        .unwrap_or_default();
-                    fail_job(
-                        &job.config,
-                        &job.dir,
-                        None,
-                        format!("internal error (panic): {what}"),
-                    )
-                });
+                let outcome = run_locked(job, opts, slot, progress, stop);
                 progress.job_finished(slot, &job.config, &outcome);
                 if let Ok(mut r) = results.lock() {
                     r[i] = Some(outcome);
@@ -225,20 +317,75 @@ pub fn run(
         }
     });
     let mut ran = results.into_inner().unwrap_or_default().into_iter();
-    let jobs = planned
+    let jobs: Vec<(String, JobOutcome)> = planned
         .iter()
         .map(|p| {
             let o = match &p.done {
                 Some(s) => JobOutcome::Skipped(s.clone()),
-                None => ran.next().flatten().unwrap_or(JobOutcome::Interrupted),
+                None => ran.next().flatten().unwrap_or(JobOutcome::NotStarted),
             };
             (p.config.key(), o)
         })
         .collect();
-    SweepOutcome {
-        jobs,
-        interrupted: stop.load(Ordering::SeqCst),
+    let stopped = jobs
+        .iter()
+        .filter_map(|(_, o)| match o {
+            JobOutcome::Stopped { reason, .. } => Some(*reason),
+            _ => None,
+        })
+        .chain(stop.requested())
+        .max();
+    SweepOutcome { jobs, stopped }
+}
+
+/// Takes the job's lock, checks the folder again (another run may have finished it or
+/// written another config meanwhile), then runs it; a panic becomes a failure.
+fn run_locked(
+    job: &PlannedJob,
+    opts: &RunOptions,
+    slot: usize,
+    progress: &dyn Progress,
+    stop: &StopSignal,
+) -> JobOutcome {
+    let lock = match JobLock::acquire(&job.dir) {
+        Ok(l) => l,
+        Err(LockError::Busy(h)) => {
+            return JobOutcome::Busy(h.map_or("another process".into(), |h| h.to_string()))
+        }
+        Err(e) => return fail_job(&job.config, &job.dir, None, e.to_string()),
+    };
+    if let Some(h) = &lock.stale {
+        progress.note(
+            &job.config,
+            &format!("took over the lock of a run that is gone ({h})"),
+        );
     }
+    match plan(std::slice::from_ref(&job.config), opts) {
+        Ok(p) => {
+            if let Some(s) = p.into_iter().next().and_then(|p| p.done) {
+                return JobOutcome::Skipped(s);
+            }
+        }
+        Err(e) => return JobOutcome::Conflict(e.to_string()),
+    }
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        run_job(&job.config, &job.dir, opts, slot, progress, stop)
+    }))
+    .unwrap_or_else(|panic| {
+        let what = panic
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_default();
+        fail_job(
+            &job.config,
+            &job.dir,
+            None,
+            format!("internal error (panic): {what}"),
+        )
+    });
+    drop(lock);
+    outcome
 }
 
 fn fail_job(cfg: &JobConfig, dir: &Path, episode: Option<usize>, error: String) -> JobOutcome {
@@ -262,19 +409,9 @@ fn moving_avg(rows: &[f64], w: usize) -> f64 {
     tail.iter().sum::<f64>() / tail.len().max(1) as f64
 }
 
-/// One job: the paper's Algorithm 1 for `train_episodes`, then greedy test episodes with
-/// no updates and an RNG stream of their own.
-fn run_job(
-    cfg: &JobConfig,
-    dir: &Path,
-    opts: &RunOptions,
-    slot: usize,
-    progress: &dyn Progress,
-    stop: &AtomicBool,
-) -> JobOutcome {
-    let started = Instant::now();
-    let hash = cfg.hash();
-    // A redo starts clean: the old summary/failure must not outlive the new attempt.
+/// Clears what a previous attempt left that must not outlive this one, and writes
+/// `config.yaml`.
+fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), String> {
     for stale in ["summary.json", "failure.json", "test.csv"] {
         let _ = std::fs::remove_file(dir.join(stale));
     }
@@ -287,49 +424,177 @@ fn run_job(
             }
         }
     }
-    let yaml = match serde_yaml::to_string(cfg) {
-        Ok(y) => y,
-        Err(e) => return fail_job(cfg, dir, None, format!("cannot serialise the config: {e}")),
-    };
-    if let Err(e) = write_atomic(&dir.join("config.yaml"), yaml.as_bytes()) {
-        return fail_job(cfg, dir, None, e.to_string());
+    let yaml =
+        serde_yaml::to_string(cfg).map_err(|e| format!("cannot serialise the config: {e}"))?;
+    write_atomic(&dir.join("config.yaml"), yaml.as_bytes()).map_err(|e| e.to_string())
+}
+
+/// A job's training state between episodes: what a checkpoint holds.
+struct Training {
+    train_env: Box<dyn Env>,
+    agent: Box<dyn Agent>,
+    rng: ChaCha8Rng,
+    rows: Vec<TrainRow>,
+    env_steps: u64,
+    /// Wall seconds of earlier runs of this job (resumed from a checkpoint).
+    wall_before: f64,
+}
+
+impl Training {
+    /// Fresh envs, RNG and agent from the job's seed.
+    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Training, String> {
+        let train_env =
+            env::make(&cfg.env, &cfg.env_kwargs, &opts.models).map_err(|e| e.to_string())?;
+        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let spec = train_env.spec().clone();
+        let agent = make_agent(
+            &cfg.agent,
+            spec.obs_dim,
+            &spec.action_low,
+            &spec.action_high,
+            &mut rng,
+        )
+        .map_err(|e| e.to_string())?;
+        Ok(Training {
+            train_env,
+            agent,
+            rng,
+            rows: Vec::with_capacity(cfg.train_episodes),
+            env_steps: 0,
+            wall_before: 0.0,
+        })
     }
-    let make = || env::make(&cfg.env, &cfg.env_kwargs, &opts.models);
-    let (mut train_env, mut test_env) = match (make(), make()) {
-        (Ok(a), Ok(b)) => (a, b),
-        (Err(e), _) | (_, Err(e)) => return fail_job(cfg, dir, None, e.to_string()),
+
+    /// The job's state from its checkpoint when there is a good one, else fresh; a
+    /// refused checkpoint is reported and the job starts over.
+    fn start(
+        cfg: &JobConfig,
+        opts: &RunOptions,
+        ckpt_dir: &Path,
+        progress: &dyn Progress,
+    ) -> Result<Training, String> {
+        let mut t = Training::fresh(cfg, opts)?;
+        match checkpoint::read(ckpt_dir, cfg, t.agent.as_mut()) {
+            Ok(None) => Ok(t),
+            Ok(Some(r)) => {
+                let m = &r.manifest;
+                progress.note(
+                    cfg,
+                    &format!(
+                        "resuming at episode {} of {} (checkpoint written {})",
+                        m.episode,
+                        cfg.train_episodes,
+                        super::status::ago(m.written_unix)
+                    ),
+                );
+                t.train_env.set_reset_rng(r.env_rng);
+                t.rng = r.rng;
+                t.env_steps = m.env_steps;
+                t.wall_before = m.wall_seconds;
+                t.rows = r.rows;
+                Ok(t)
+            }
+            Err(e) => {
+                progress.note(cfg, &format!("checkpoint refused, starting over: {e}"));
+                Training::fresh(cfg, opts)
+            }
+        }
+    }
+
+    fn episode(&self) -> usize {
+        self.rows.len()
+    }
+
+    fn checkpoint(
+        &self,
+        cfg: &JobConfig,
+        dir: &Path,
+        wall: f64,
+    ) -> Result<checkpoint::Written, checkpoint::CheckpointError> {
+        checkpoint::write(
+            dir,
+            cfg,
+            &checkpoint::JobState {
+                episode: self.episode(),
+                env_steps: self.env_steps,
+                wall_seconds: wall,
+                rows: &self.rows,
+                rng: &self.rng,
+                env_rng: self.train_env.reset_rng(),
+            },
+            self.agent.as_ref(),
+        )
+    }
+}
+
+/// One job: the paper's Algorithm 1 for `train_episodes` (resumed from a checkpoint when
+/// there is one), then greedy test episodes with no updates and an RNG stream of their
+/// own.
+fn run_job(
+    cfg: &JobConfig,
+    dir: &Path,
+    opts: &RunOptions,
+    slot: usize,
+    progress: &dyn Progress,
+    stop: &StopSignal,
+) -> JobOutcome {
+    let started = Instant::now();
+    if let Err(e) = prepare_dir(cfg, dir) {
+        return fail_job(cfg, dir, None, e);
+    }
+    let ckpt_dir = checkpoint::dir_for(dir, opts.checkpoint_dir.as_deref(), cfg);
+    let mut t = match Training::start(cfg, opts, &ckpt_dir, progress) {
+        Ok(t) => t,
+        Err(e) => return fail_job(cfg, dir, None, e),
     };
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    let spec = train_env.spec().clone();
-    let mut agent = match make_agent(
-        &cfg.agent,
-        spec.obs_dim,
-        &spec.action_low,
-        &spec.action_high,
-        &mut rng,
-    ) {
-        Ok(a) => a,
-        Err(e) => return fail_job(cfg, dir, None, e.to_string()),
-    };
-    let mut rows: Vec<TrainRow> = Vec::with_capacity(cfg.train_episodes);
-    let mut returns = Vec::with_capacity(cfg.train_episodes);
-    let mut env_steps: u64 = 0;
-    let mut last_flush = Instant::now();
-    // No rows yet: no file (a CSV without rows would not even have its header).
+    let wall = |t: &Training| t.wall_before + started.elapsed().as_secs_f64();
     let write_train = |rows: &[TrainRow]| match rows.is_empty() {
+        // No rows yet: no file (a CSV without rows would not even have its header).
         true => Ok(()),
         false => write_atomic(&dir.join("train.csv"), &results::to_csv(rows)),
     };
-    for ep in 0..cfg.train_episodes {
-        if stop.load(Ordering::SeqCst) {
-            let _ = write_train(&rows);
-            return JobOutcome::Interrupted;
+    // A resumed curve replaces whatever a killed run flushed after its checkpoint.
+    if let Err(e) = write_train(&t.rows) {
+        return fail_job(cfg, dir, Some(t.episode()), e.to_string());
+    }
+    let first = t.episode();
+    let mut returns: Vec<f64> = t.rows.iter().map(|r| r.ret).collect();
+    let (mut last_flush, mut last_ckpt) = (Instant::now(), Instant::now());
+    let stopped = |t: &Training, reason: StopReason| {
+        let _ = write_train(&t.rows);
+        let checkpoint = match t.checkpoint(cfg, &ckpt_dir, wall(t)) {
+            Ok(_) => true,
+            Err(e) => {
+                progress.note(cfg, &format!("could not write the checkpoint: {e}"));
+                false
+            }
+        };
+        JobOutcome::Stopped {
+            reason,
+            episode: t.episode(),
+            of: cfg.train_episodes,
+            checkpoint,
+        }
+    };
+    while t.episode() < cfg.train_episodes {
+        let ep = t.episode();
+        if let Some(reason) = stop.requested() {
+            return stopped(&t, reason);
+        }
+        if opts.max_episodes.is_some_and(|n| ep - first >= n) {
+            return stopped(&t, StopReason::EpisodeBudget);
         }
         let seed = (ep == 0).then_some(cfg.seed);
-        let stats = match run_episode(train_env.as_mut(), agent.as_mut(), true, seed, &mut rng) {
+        let stats = match run_episode(
+            t.train_env.as_mut(),
+            t.agent.as_mut(),
+            true,
+            seed,
+            &mut t.rng,
+        ) {
             Ok(s) => s,
             Err(e) => {
-                let _ = write_train(&rows);
+                let _ = write_train(&t.rows);
                 let what = match e {
                     RolloutError::Env(e) => format!("env error: {e}"),
                     RolloutError::Agent(e) => format!("agent error: {e}"),
@@ -337,17 +602,17 @@ fn run_job(
                 return fail_job(cfg, dir, Some(ep), what);
             }
         };
-        env_steps += stats.length as u64;
+        t.env_steps += stats.length as u64;
         returns.push(stats.ret);
-        let wall = started.elapsed().as_secs_f64();
-        rows.push(TrainRow {
+        let w = wall(&t);
+        t.rows.push(TrainRow {
             episode: ep,
-            env_steps,
+            env_steps: t.env_steps,
             ret: stats.ret,
             length: stats.length,
             exploration: stats.exploration,
             loss: stats.loss,
-            wall_seconds: wall,
+            wall_seconds: w,
         });
         progress.episode_done(
             slot,
@@ -357,69 +622,112 @@ fn run_job(
                 episode: ep,
                 ret: stats.ret,
                 moving_avg: moving_avg(&returns, 100),
-                steps_per_s: env_steps as f64 / wall.max(1e-9),
+                steps_per_s: t.env_steps as f64 / w.max(1e-9),
             },
         );
         // Flush the curve now and then, so an interrupted job still shows how far it got.
         if last_flush.elapsed() > Duration::from_secs(20) {
-            if let Err(e) = write_train(&rows) {
+            if let Err(e) = write_train(&t.rows) {
                 return fail_job(cfg, dir, Some(ep), e.to_string());
             }
             last_flush = Instant::now();
         }
+        let due = opts
+            .checkpoint_every
+            .is_some_and(|every| last_ckpt.elapsed() >= every);
+        if due && t.episode() < cfg.train_episodes {
+            if let Err(e) = t.checkpoint(cfg, &ckpt_dir, wall(&t)) {
+                progress.note(cfg, &format!("could not write the checkpoint: {e}"));
+            }
+            last_ckpt = Instant::now();
+        }
     }
-    if let Err(e) = write_train(&rows) {
+    if let Err(e) = write_train(&t.rows) {
         return fail_job(cfg, dir, None, e.to_string());
     }
+    let tests = match test_phase(cfg, opts, t.agent.as_mut(), slot, progress, stop) {
+        Ok(Some(tests)) => tests,
+        // Stopped among the test episodes: the agent is as training left it, so the
+        // checkpoint is the trained state and a resume runs the tests again.
+        Ok(None) => return stopped(&t, stop.requested().unwrap_or(StopReason::Interrupted)),
+        Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
+    };
+    let outcome = finish_job(
+        cfg,
+        dir,
+        opts,
+        t.agent.as_ref(),
+        t.env_steps,
+        &tests,
+        wall(&t),
+    );
+    if matches!(outcome, JobOutcome::Done(_)) {
+        checkpoint::remove(&ckpt_dir);
+    }
+    outcome
+}
+
+/// The greedy test episodes on their own env seed and RNG stream; `Ok(None)` when a stop
+/// came first.
+fn test_phase(
+    cfg: &JobConfig,
+    opts: &RunOptions,
+    agent: &mut dyn Agent,
+    slot: usize,
+    progress: &dyn Progress,
+    stop: &StopSignal,
+) -> Result<Option<Vec<TestRow>>, String> {
+    let mut test_env =
+        env::make(&cfg.env, &cfg.env_kwargs, &opts.models).map_err(|e| e.to_string())?;
     let mut test_rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     test_rng.set_stream(1);
     let mut tests = Vec::with_capacity(cfg.test_episodes);
     let test_started = Instant::now();
     let mut test_steps = 0u64;
+    let mut returns = Vec::with_capacity(cfg.test_episodes);
     for ep in 0..cfg.test_episodes {
-        if stop.load(Ordering::SeqCst) {
-            return JobOutcome::Interrupted;
+        if stop
+            .requested()
+            .is_some_and(|r| r != StopReason::EpisodeBudget)
+        {
+            return Ok(None);
         }
         let seed = (ep == 0).then_some(cfg.seed + TEST_SEED_OFFSET);
-        match run_episode(
-            test_env.as_mut(),
-            agent.as_mut(),
-            false,
-            seed,
-            &mut test_rng,
-        ) {
-            Ok(s) => {
-                test_steps += s.length as u64;
-                tests.push(TestRow {
-                    episode: ep,
-                    ret: s.ret,
-                    length: s.length,
-                });
-                let r: Vec<f64> = tests.iter().map(|t| t.ret).collect();
-                progress.episode_done(
-                    slot,
-                    cfg,
-                    &EpisodeEvent {
-                        phase: Phase::Test,
-                        episode: ep,
-                        ret: s.ret,
-                        moving_avg: moving_avg(&r, 100),
-                        steps_per_s: test_steps as f64
-                            / test_started.elapsed().as_secs_f64().max(1e-9),
-                    },
-                );
-            }
-            Err(e) => {
-                return fail_job(
-                    cfg,
-                    dir,
-                    Some(cfg.train_episodes),
-                    format!("test episode {ep}: {e}"),
-                )
-            }
-        }
+        let s = run_episode(test_env.as_mut(), agent, false, seed, &mut test_rng)
+            .map_err(|e| format!("test episode {ep}: {e}"))?;
+        test_steps += s.length as u64;
+        tests.push(TestRow {
+            episode: ep,
+            ret: s.ret,
+            length: s.length,
+        });
+        returns.push(s.ret);
+        progress.episode_done(
+            slot,
+            cfg,
+            &EpisodeEvent {
+                phase: Phase::Test,
+                episode: ep,
+                ret: s.ret,
+                moving_avg: moving_avg(&returns, 100),
+                steps_per_s: test_steps as f64 / test_started.elapsed().as_secs_f64().max(1e-9),
+            },
+        );
     }
-    if let Err(e) = write_atomic(&dir.join("test.csv"), &results::to_csv(&tests)) {
+    Ok(Some(tests))
+}
+
+/// Writes test.csv, the weights and, last, summary.json.
+fn finish_job(
+    cfg: &JobConfig,
+    dir: &Path,
+    opts: &RunOptions,
+    agent: &dyn Agent,
+    env_steps: u64,
+    tests: &[TestRow],
+    wall_seconds: f64,
+) -> JobOutcome {
+    if let Err(e) = write_atomic(&dir.join("test.csv"), &results::to_csv(tests)) {
         return fail_job(cfg, dir, None, e.to_string());
     }
     if opts.save_weights {
@@ -438,10 +746,10 @@ fn run_job(
         test_returns,
         test_mean,
         test_std,
-        wall_seconds: started.elapsed().as_secs_f64(),
+        wall_seconds,
         abq_bench_version: env!("CARGO_PKG_VERSION").to_string(),
         mujoco_version: crate::mujoco::version_string(),
-        config_hash: hash,
+        config_hash: cfg.hash(),
     };
     let json = serde_json::to_vec_pretty(&summary).unwrap_or_default();
     if let Err(e) = write_atomic(&dir.join("summary.json"), &json) {

@@ -1,8 +1,11 @@
 //! Adam (Kingma & Ba 2015, PyTorch's formulation) with optional per-parameter gradient
 //! norm clipping (BDQ's reference clips each variable's gradient to norm 10).
 
+use super::io::{self, Tensor, WeightsError};
 use super::{Network, Scalar};
 use ndarray::{Array1, Array2};
+use safetensors::SafeTensors;
+use std::path::Path;
 
 /// Adam's constants.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -100,6 +103,39 @@ impl<F: Scalar> Adam<F> {
                 (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
             );
         }
+        Ok(())
+    }
+
+    /// Steps taken so far (Adam's `t`).
+    pub fn steps(&self) -> i32 {
+        self.t
+    }
+
+    /// Appends the moments as `{prefix}.{layer}.{m_w,v_w,m_b,v_b}` (checkpoints).
+    pub fn collect(&self, prefix: &str, out: &mut Vec<Tensor>) {
+        for (i, m) in self.moments.iter().enumerate() {
+            io::push_tensor(format!("{prefix}.{i}.m_w"), &m.mw, out);
+            io::push_tensor(format!("{prefix}.{i}.v_w"), &m.vw, out);
+            io::push_tensor(format!("{prefix}.{i}.m_b"), &m.mb, out);
+            io::push_tensor(format!("{prefix}.{i}.v_b"), &m.vb, out);
+        }
+    }
+
+    /// Puts back moments written by [`Adam::collect`] and the step count `t`.
+    pub fn load(
+        &mut self,
+        path: &Path,
+        st: &SafeTensors,
+        prefix: &str,
+        t: i32,
+    ) -> Result<(), WeightsError> {
+        for (i, m) in self.moments.iter_mut().enumerate() {
+            io::load_tensor(path, st, &format!("{prefix}.{i}.m_w"), &mut m.mw)?;
+            io::load_tensor(path, st, &format!("{prefix}.{i}.v_w"), &mut m.vw)?;
+            io::load_tensor(path, st, &format!("{prefix}.{i}.m_b"), &mut m.mb)?;
+            io::load_tensor(path, st, &format!("{prefix}.{i}.v_b"), &mut m.vb)?;
+        }
+        self.t = t;
         Ok(())
     }
 }

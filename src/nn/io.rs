@@ -37,44 +37,37 @@ fn names(prefix: &str, layer: usize) -> (String, String) {
     )
 }
 
-/// Collects the tensors of `net` under `prefix` (name, shape, bytes).
-pub fn collect<F: Scalar, N: Network<F>>(
-    prefix: &str,
-    net: &N,
-    out: &mut Vec<(String, Vec<usize>, Vec<u8>)>,
+/// One tensor as [`write`] takes it: name, shape, little-endian bytes.
+pub type Tensor = (String, Vec<usize>, Vec<u8>);
+
+/// Appends `a` as the tensor `name`.
+pub fn push_tensor<F: Scalar, D: ndarray::Dimension>(
+    name: String,
+    a: &ndarray::Array<F, D>,
+    out: &mut Vec<Tensor>,
 ) {
+    let mut bytes = Vec::with_capacity(a.len() * std::mem::size_of::<F>());
+    a.iter().for_each(|&x| x.push_le(&mut bytes));
+    out.push((name, a.shape().to_vec(), bytes));
+}
+
+/// Collects the tensors of `net` under `prefix` (name, shape, bytes).
+pub fn collect<F: Scalar, N: Network<F>>(prefix: &str, net: &N, out: &mut Vec<Tensor>) {
     for (i, l) in net.linears().enumerate() {
         let (wn, bn) = names(prefix, i);
-        let mut w = Vec::with_capacity(l.w.len() * 8);
-        l.w.iter().for_each(|&x| x.push_le(&mut w));
-        let mut b = Vec::with_capacity(l.b.len() * 8);
-        l.b.iter().for_each(|&x| x.push_le(&mut b));
-        out.push((wn, l.w.shape().to_vec(), w));
-        out.push((bn, l.b.shape().to_vec(), b));
+        push_tensor(wn, &l.w, out);
+        push_tensor(bn, &l.b, out);
     }
 }
 
 /// Writes the collected tensors (atomically: temp file + rename) with `metadata`.
 pub fn write<F: Scalar>(
     path: &Path,
-    tensors: &[(String, Vec<usize>, Vec<u8>)],
+    tensors: &[Tensor],
     metadata: HashMap<String, String>,
 ) -> Result<(), WeightsError> {
+    let bytes = to_bytes::<F>(path, tensors, metadata)?;
     let p = path.display().to_string();
-    let fmt = |e: safetensors::SafeTensorError| WeightsError::Format {
-        path: p.clone(),
-        message: e.to_string(),
-    };
-    let views = tensors
-        .iter()
-        .map(|(n, shape, data)| {
-            Ok((
-                n.clone(),
-                TensorView::new(F::DTYPE, shape.clone(), data).map_err(fmt)?,
-            ))
-        })
-        .collect::<Result<Vec<_>, WeightsError>>()?;
-    let bytes = safetensors::serialize(views, &Some(metadata)).map_err(fmt)?;
     let tmp = path.with_extension("safetensors.tmp");
     let io = |e| WeightsError::Io {
         path: p.clone(),
@@ -92,6 +85,36 @@ pub fn read(path: &Path) -> Result<Vec<u8>, WeightsError> {
     })
 }
 
+/// Reads the tensor `name` into `dst`; dtype and shape must match exactly.
+pub fn load_tensor<F: Scalar, D: ndarray::Dimension>(
+    path: &Path,
+    st: &SafeTensors,
+    name: &str,
+    dst: &mut ndarray::Array<F, D>,
+) -> Result<(), WeightsError> {
+    let err = |message: String| WeightsError::Format {
+        path: path.display().to_string(),
+        message,
+    };
+    let t = st
+        .tensor(name)
+        .map_err(|e| err(format!("tensor {name}: {e}")))?;
+    if t.dtype() != F::DTYPE || t.shape() != dst.shape() {
+        return Err(err(format!(
+            "tensor {name}: expected {:?} {:?}, found {:?} {:?}",
+            F::DTYPE,
+            dst.shape(),
+            t.dtype(),
+            t.shape()
+        )));
+    }
+    let size = std::mem::size_of::<F>();
+    for (d, chunk) in dst.iter_mut().zip(t.data().chunks_exact(size)) {
+        *d = F::from_le(chunk);
+    }
+    Ok(())
+}
+
 /// Loads the tensors of `net` under `prefix` from parsed safetensors; shapes and dtype
 /// must match exactly.
 pub fn load_into<F: Scalar, N: Network<F>>(
@@ -100,36 +123,82 @@ pub fn load_into<F: Scalar, N: Network<F>>(
     prefix: &str,
     net: &mut N,
 ) -> Result<(), WeightsError> {
-    let err = |message: String| WeightsError::Format {
-        path: path.display().to_string(),
-        message,
-    };
     for (i, l) in net.linears_mut().enumerate() {
         let (wn, bn) = names(prefix, i);
-        for (name, shape, dst) in [
-            (&wn, l.w.shape().to_vec(), l.w.as_slice_mut()),
-            (&bn, l.b.shape().to_vec(), l.b.as_slice_mut()),
-        ] {
-            let t = st
-                .tensor(name)
-                .map_err(|e| err(format!("tensor {name}: {e}")))?;
-            if t.dtype() != F::DTYPE || t.shape() != shape.as_slice() {
-                return Err(err(format!(
-                    "tensor {name}: expected {:?} {:?}, found {:?} {:?}",
-                    F::DTYPE,
-                    shape,
-                    t.dtype(),
-                    t.shape()
-                )));
-            }
-            let dst = dst.ok_or_else(|| err(format!("tensor {name}: non-contiguous layer")))?;
-            let size = std::mem::size_of::<F>();
-            for (d, chunk) in dst.iter_mut().zip(t.data().chunks_exact(size)) {
-                *d = F::from_le(chunk);
-            }
-        }
+        load_tensor(path, st, &wn, &mut l.w)?;
+        load_tensor(path, st, &bn, &mut l.b)?;
     }
     Ok(())
+}
+
+/// Serialises tensors and metadata to safetensors bytes in memory.
+pub fn to_bytes<F: Scalar>(
+    path: &Path,
+    tensors: &[Tensor],
+    metadata: HashMap<String, String>,
+) -> Result<Vec<u8>, WeightsError> {
+    let fmt = |e: safetensors::SafeTensorError| WeightsError::Format {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    };
+    let views = tensors
+        .iter()
+        .map(|(n, shape, data)| {
+            Ok((
+                n.clone(),
+                TensorView::new(F::DTYPE, shape.clone(), data).map_err(fmt)?,
+            ))
+        })
+        .collect::<Result<Vec<_>, WeightsError>>()?;
+    let bytes = safetensors::serialize(views, &Some(metadata)).map_err(fmt)?;
+    canonical_header(bytes).map_err(|message| WeightsError::Format {
+        path: path.display().to_string(),
+        message,
+    })
+}
+
+/// Rewrites the JSON header with sorted keys: safetensors serialises the metadata from a
+/// `HashMap`, whose order changes from process to process, and the same weights must
+/// give the same bytes. The header keeps its length (same text, reordered; the padding
+/// to 8 bytes is spaces), so the data offsets stay valid.
+fn canonical_header(mut bytes: Vec<u8>) -> Result<Vec<u8>, String> {
+    use std::collections::BTreeMap;
+    let n = bytes
+        .get(..8)
+        .map(|b| u64::from_le_bytes(b.try_into().unwrap_or_default()) as usize)
+        .ok_or("safetensors output too short")?;
+    let header = bytes
+        .get(8..8 + n)
+        .ok_or("safetensors header length out of range")?;
+    let mut map: BTreeMap<String, serde_json::Value> =
+        serde_json::from_slice(header).map_err(|e| format!("safetensors header: {e}"))?;
+    if let Some(meta) = map.remove("__metadata__") {
+        let sorted: BTreeMap<String, String> =
+            serde_json::from_value(meta).map_err(|e| format!("safetensors metadata: {e}"))?;
+        map.insert(
+            "__metadata__".into(),
+            serde_json::to_value(sorted).unwrap_or_default(),
+        );
+    }
+    let mut text = serde_json::to_vec(&map).map_err(|e| e.to_string())?;
+    if text.len() > n {
+        return Err(format!(
+            "canonical header of {} bytes exceeds {n}",
+            text.len()
+        ));
+    }
+    text.resize(n, b' ');
+    bytes[8..8 + n].copy_from_slice(&text);
+    Ok(bytes)
+}
+
+/// The metadata of parsed safetensors bytes (empty when there is none).
+pub fn metadata(path: &Path, bytes: &[u8]) -> Result<HashMap<String, String>, WeightsError> {
+    let (_, meta) = SafeTensors::read_metadata(bytes).map_err(|e| WeightsError::Format {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    Ok(meta.metadata().clone().unwrap_or_default())
 }
 
 /// Parses safetensors bytes.
@@ -138,4 +207,35 @@ pub fn parse<'a>(path: &Path, bytes: &'a [u8]) -> Result<SafeTensors<'a>, Weight
         path: path.display().to_string(),
         message: e.to_string(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_same_tensors_and_metadata_give_the_same_bytes() {
+        let t: Vec<Tensor> = vec![
+            (
+                "b".into(),
+                vec![2],
+                [1.0f32, 2.0].iter().flat_map(|x| x.to_le_bytes()).collect(),
+            ),
+            ("a".into(), vec![1], 3.0f32.to_le_bytes().to_vec()),
+        ];
+        let meta = || -> HashMap<String, String> {
+            (0..20)
+                .map(|i| (format!("key{i}"), format!("value {i}")))
+                .collect()
+        };
+        let p = Path::new("x.safetensors");
+        let first = to_bytes::<f32>(p, &t, meta()).unwrap();
+        for _ in 0..5 {
+            // A new HashMap each time: a new random iteration order.
+            assert_eq!(to_bytes::<f32>(p, &t, meta()).unwrap(), first);
+        }
+        let st = parse(p, &first).unwrap();
+        assert_eq!(st.tensor("b").unwrap().data(), &t[0].2[..]);
+        assert_eq!(metadata(p, &first).unwrap(), meta());
+    }
 }

@@ -299,6 +299,14 @@ impl Env for BipedalWalker {
             })),
         }
     }
+
+    fn reset_rng(&self) -> &ChaCha8Rng {
+        &self.rng
+    }
+
+    fn set_reset_rng(&mut self, rng: ChaCha8Rng) {
+        self.rng = rng;
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,83 @@
+//! The scalar part of an agent's checkpoint state: counters and schedule positions kept
+//! in the safetensors metadata (strings), floats by their bits so they come back exactly.
+
+use super::AgentError;
+use std::collections::HashMap;
+use std::path::Path;
+
+/// Metadata key of the agent kind, checked on load.
+pub const KIND_KEY: &str = "agent";
+
+/// Scalars being written.
+#[derive(Debug, Default)]
+pub struct StateMeta(pub HashMap<String, String>);
+
+impl StateMeta {
+    /// Metadata for an agent of `kind`.
+    pub fn new(kind: &str) -> StateMeta {
+        let mut m = StateMeta::default();
+        m.0.insert(KIND_KEY.into(), kind.into());
+        m.0.insert("format".into(), "abq-bench agent state 1".into());
+        m
+    }
+
+    /// An integer.
+    pub fn put_u64(&mut self, key: &str, v: u64) {
+        self.0.insert(key.into(), v.to_string());
+    }
+
+    /// A float, exactly (its bits in hex).
+    pub fn put_f64(&mut self, key: &str, v: f64) {
+        self.0.insert(key.into(), format!("{:016x}", v.to_bits()));
+    }
+}
+
+/// Scalars being read back; every miss names the key and the file.
+pub struct ReadMeta<'a> {
+    /// The file, for messages.
+    pub path: &'a Path,
+    /// The metadata read.
+    pub map: HashMap<String, String>,
+}
+
+impl ReadMeta<'_> {
+    fn bad(&self, key: &str, what: &str) -> AgentError {
+        AgentError::State(format!("{}: {key}: {what}", self.path.display()))
+    }
+
+    fn get(&self, key: &str) -> Result<&str, AgentError> {
+        self.map
+            .get(key)
+            .map(|s| s.as_str())
+            .ok_or_else(|| self.bad(key, "missing"))
+    }
+
+    /// Refuses a state written by another kind of agent.
+    pub fn expect_kind(&self, kind: &str) -> Result<(), AgentError> {
+        match self.get(KIND_KEY)? {
+            k if k == kind => Ok(()),
+            k => Err(self.bad(KIND_KEY, &format!("written by a {k} agent, this is {kind}"))),
+        }
+    }
+
+    /// An integer written by [`StateMeta::put_u64`].
+    pub fn u64(&self, key: &str) -> Result<u64, AgentError> {
+        let s = self.get(key)?;
+        s.parse()
+            .map_err(|_| self.bad(key, &format!("expected an integer, found {s:?}")))
+    }
+
+    /// An integer that must fit a usize.
+    pub fn usize(&self, key: &str) -> Result<usize, AgentError> {
+        let v = self.u64(key)?;
+        usize::try_from(v).map_err(|_| self.bad(key, "out of range"))
+    }
+
+    /// A float written by [`StateMeta::put_f64`].
+    pub fn f64(&self, key: &str) -> Result<f64, AgentError> {
+        let s = self.get(key)?;
+        u64::from_str_radix(s, 16)
+            .map(f64::from_bits)
+            .map_err(|_| self.bad(key, &format!("expected 16 hex digits, found {s:?}")))
+    }
+}

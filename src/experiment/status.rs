@@ -1,0 +1,425 @@
+//! `abq-bench status DIR`: what each job of a results folder is doing (done, running,
+//! resumable, failed, not started) and what is left of the sweep, with the remaining
+//! core-hours projected from the per-step times measured so far.
+//!
+//! The sweep's job list comes from `DIR/jobs.json`, which `run` writes (every job of
+//! the experiment file, whatever `--only` selected), so jobs not yet started are listed.
+
+use super::checkpoint;
+use super::config::JobConfig;
+use super::lock::{Holder, JobLock};
+use crate::results::{self, write_atomic, JobStatus, TrainRow};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::time::{SystemTime, UNIX_EPOCH};
+
+/// File name of the sweep's job list in a results root.
+pub const INDEX: &str = "jobs.json";
+
+/// One job of the sweep's list.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IndexEntry {
+    /// `env/algo/seed-k`.
+    pub key: String,
+    /// Env id.
+    pub env: String,
+    /// Algorithm name.
+    pub algo: String,
+    /// Seed.
+    pub seed: u64,
+    /// Training episodes.
+    pub train_episodes: usize,
+    /// Test episodes.
+    pub test_episodes: usize,
+    /// Config hash.
+    pub config_hash: String,
+}
+
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Index {
+    jobs: Vec<IndexEntry>,
+}
+
+/// Adds `jobs` to the root's job list (same key: the new entry wins).
+pub fn record_jobs(root: &Path, jobs: &[JobConfig]) -> Result<(), results::ResultsError> {
+    let path = root.join(INDEX);
+    let mut index: Index = if path.exists() {
+        results::read_json(&path).unwrap_or_default()
+    } else {
+        Index::default()
+    };
+    for j in jobs {
+        let e = IndexEntry {
+            key: j.key(),
+            env: j.env.clone(),
+            algo: j.algo.clone(),
+            seed: j.seed,
+            train_episodes: j.train_episodes,
+            test_episodes: j.test_episodes,
+            config_hash: j.hash(),
+        };
+        match index.jobs.iter_mut().find(|x| x.key == e.key) {
+            Some(x) => *x = e,
+            None => index.jobs.push(e),
+        }
+    }
+    let json = serde_json::to_vec_pretty(&index).unwrap_or_default();
+    write_atomic(&path, &json)
+}
+
+/// "3m 12s ago" for a Unix time.
+pub fn ago(unix: u64) -> String {
+    let now = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    format!("{} ago", duration(now.saturating_sub(unix) as f64))
+}
+
+/// "2h 05m", "3m 12s", "45s".
+pub fn duration(secs: f64) -> String {
+    let s = secs.max(0.0).round() as u64;
+    match s {
+        0..=59 => format!("{s}s"),
+        60..=3599 => format!("{}m {:02}s", s / 60, s % 60),
+        _ => format!("{}h {:02}m", s / 3600, (s % 3600) / 60),
+    }
+}
+
+/// Where a job is.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "state", rename_all = "snake_case")]
+pub enum JobState {
+    /// summary.json written.
+    Done {
+        /// Mean test return.
+        test_mean: f64,
+        /// Wall seconds of the job.
+        wall_seconds: f64,
+    },
+    /// A run holds its lock.
+    Running {
+        /// Training episodes done (train.csv rows flushed so far).
+        episode: usize,
+        /// Who runs it.
+        holder: Option<Holder>,
+    },
+    /// Stopped with a checkpoint: the next run continues from it.
+    Resumable {
+        /// Training episodes in the checkpoint.
+        episode: usize,
+        /// When the checkpoint was written (Unix seconds).
+        checkpoint_unix: u64,
+    },
+    /// failure.json written.
+    Failed {
+        /// Why.
+        reason: String,
+    },
+    /// Started before but without a checkpoint: the next run starts it over.
+    Interrupted {
+        /// Training episodes that will be redone.
+        episode: usize,
+    },
+    /// Nothing yet.
+    NotStarted,
+}
+
+/// One job's line.
+#[derive(Debug, Clone, Serialize)]
+pub struct JobLine {
+    /// `env/algo/seed-k`.
+    pub key: String,
+    /// Training episodes of the job.
+    pub train_episodes: usize,
+    /// Env steps trained so far.
+    pub env_steps: u64,
+    /// Estimated env steps left (None: nothing measured for this env).
+    pub steps_left: Option<u64>,
+    /// Projected seconds left on one core (None: nothing measured).
+    pub seconds_left: Option<f64>,
+    /// Its state.
+    #[serde(flatten)]
+    pub state: JobState,
+}
+
+/// The whole folder.
+#[derive(Debug, Clone, Serialize)]
+pub struct StatusReport {
+    /// The results root.
+    pub dir: String,
+    /// Every job.
+    pub jobs: Vec<JobLine>,
+    /// Training episodes done / in all.
+    pub episodes_done: usize,
+    /// Training episodes in all.
+    pub episodes_total: usize,
+    /// Env steps trained so far.
+    pub env_steps_done: u64,
+    /// Estimated env steps left (jobs with a measurement only).
+    pub env_steps_left: u64,
+    /// Projected core-hours left (jobs with a measurement only).
+    pub core_hours_left: f64,
+    /// Jobs whose remaining time could not be projected (no finished episode of their env).
+    pub unprojected: usize,
+}
+
+struct Measured {
+    rows: Vec<TrainRow>,
+}
+
+impl Measured {
+    fn steps(&self) -> u64 {
+        self.rows.last().map_or(0, |r| r.env_steps)
+    }
+    fn wall(&self) -> f64 {
+        self.rows.last().map_or(0.0, |r| r.wall_seconds)
+    }
+}
+
+/// Reads the state of every job under `dir` (checkpoints under `checkpoint_dir` when
+/// given, else inside the job folders).
+pub fn status(
+    dir: &Path,
+    checkpoint_dir: Option<&Path>,
+) -> Result<StatusReport, results::ResultsError> {
+    let index_path = dir.join(INDEX);
+    let mut entries: Vec<IndexEntry> = if index_path.exists() {
+        results::read_json::<Index>(&index_path)?.jobs
+    } else {
+        Vec::new()
+    };
+    // Job folders not in the index (older runs) are listed from their config.yaml.
+    if let Ok(found) = results::scan(dir) {
+        for j in found {
+            let key = format!("{}/{}/seed-{}", j.env, j.algo, j.seed);
+            if entries.iter().any(|e| e.key == key) {
+                continue;
+            }
+            let cfg: Option<JobConfig> = std::fs::read_to_string(j.dir.join("config.yaml"))
+                .ok()
+                .and_then(|t| serde_yaml::from_str(&t).ok());
+            let Some(cfg) = cfg else { continue };
+            entries.push(IndexEntry {
+                key,
+                env: j.env,
+                algo: j.algo,
+                seed: j.seed,
+                train_episodes: cfg.train_episodes,
+                test_episodes: cfg.test_episodes,
+                config_hash: cfg.hash(),
+            });
+        }
+    } else if entries.is_empty() {
+        return Err(results::ResultsError::Empty {
+            path: dir.display().to_string(),
+        });
+    }
+    let mut states = Vec::new();
+    let mut measured: Vec<Option<Measured>> = Vec::new();
+    for e in &entries {
+        let jd = results::job_dir(dir, &e.env, &e.algo, e.seed);
+        let rows: Vec<TrainRow> = results::read_csv(&jd.join("train.csv")).unwrap_or_default();
+        let ckpt = match checkpoint_dir {
+            Some(r) => results::job_dir(r, &e.env, &e.algo, e.seed),
+            None => jd.join("checkpoint"),
+        };
+        let state = job_state(&jd, &ckpt, rows.len())?;
+        measured.push((!rows.is_empty()).then_some(Measured { rows }));
+        states.push(state);
+    }
+    Ok(project(dir, &entries, states, measured))
+}
+
+fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::ResultsError> {
+    if let Some(holder) = JobLock::holder(jd) {
+        return Ok(JobState::Running {
+            episode: rows,
+            holder,
+        });
+    }
+    Ok(match results::job_status(jd)? {
+        JobStatus::Done(s) => JobState::Done {
+            test_mean: s.test_mean,
+            wall_seconds: s.wall_seconds,
+        },
+        JobStatus::Failed(f) => JobState::Failed { reason: f.error },
+        JobStatus::Unfinished => match checkpoint::read_manifest(ckpt) {
+            Ok(Some(m)) => JobState::Resumable {
+                episode: m.episode,
+                checkpoint_unix: m.written_unix,
+            },
+            _ if rows > 0 => JobState::Interrupted { episode: rows },
+            _ => JobState::NotStarted,
+        },
+    })
+}
+
+/// Seconds per env step and steps per episode, per (env, algo) and per env.
+fn project(
+    dir: &Path,
+    entries: &[IndexEntry],
+    states: Vec<JobState>,
+    measured: Vec<Option<Measured>>,
+) -> StatusReport {
+    let mut by_algo: BTreeMap<(&str, &str), (f64, u64, usize)> = BTreeMap::new();
+    let mut by_env: BTreeMap<&str, (f64, u64, usize)> = BTreeMap::new();
+    for (e, m) in entries.iter().zip(&measured) {
+        let Some(m) = m else { continue };
+        for acc in [
+            by_algo
+                .entry((e.env.as_str(), e.algo.as_str()))
+                .or_default(),
+            by_env.entry(e.env.as_str()).or_default(),
+        ] {
+            acc.0 += m.wall();
+            acc.1 += m.steps();
+            acc.2 += m.rows.len();
+        }
+    }
+    let rate = |e: &IndexEntry| -> Option<(f64, f64)> {
+        let (w, s, n) = by_algo
+            .get(&(e.env.as_str(), e.algo.as_str()))
+            .or_else(|| by_env.get(e.env.as_str()))
+            .copied()?;
+        (s > 0 && n > 0).then(|| (w / s as f64, s as f64 / n as f64))
+    };
+    let mut report = StatusReport {
+        dir: dir.display().to_string(),
+        jobs: Vec::new(),
+        episodes_done: 0,
+        episodes_total: 0,
+        env_steps_done: 0,
+        env_steps_left: 0,
+        core_hours_left: 0.0,
+        unprojected: 0,
+    };
+    for ((e, state), m) in entries.iter().zip(states).zip(measured) {
+        let (done_eps, steps) = match &state {
+            JobState::Done { .. } => (e.train_episodes, m.as_ref().map_or(0, |m| m.steps())),
+            JobState::Resumable { episode, .. } => (
+                *episode,
+                m.as_ref()
+                    .and_then(|m| m.rows.get(episode.wrapping_sub(1)))
+                    .map_or(0, |r| r.env_steps),
+            ),
+            JobState::Running { episode, .. } => (*episode, m.as_ref().map_or(0, |m| m.steps())),
+            _ => (0, 0),
+        };
+        let left_eps = e.train_episodes.saturating_sub(done_eps);
+        let (steps_left, seconds_left) = match (left_eps, rate(e)) {
+            (0, _) => (Some(0), Some(0.0)),
+            (_, Some((sps, len))) => {
+                let s = (left_eps as f64 * len).round() as u64;
+                (Some(s), Some(s as f64 * sps))
+            }
+            (_, None) => (None, None),
+        };
+        report.episodes_done += done_eps;
+        report.episodes_total += e.train_episodes;
+        report.env_steps_done += steps;
+        match (steps_left, seconds_left) {
+            (Some(s), Some(t)) => {
+                report.env_steps_left += s;
+                report.core_hours_left += t / 3600.0;
+            }
+            _ => report.unprojected += 1,
+        }
+        report.jobs.push(JobLine {
+            key: e.key.clone(),
+            train_episodes: e.train_episodes,
+            env_steps: steps,
+            steps_left,
+            seconds_left,
+            state,
+        });
+    }
+    report
+}
+
+impl StatusReport {
+    /// The table `abq-bench status` prints.
+    pub fn render(&self) -> String {
+        let mut out = String::new();
+        let w = self
+            .jobs
+            .iter()
+            .map(|j| j.key.len())
+            .max()
+            .unwrap_or(3)
+            .max(3);
+        out.push_str(&format!(
+            "{:<w$}  {:<10}  {:>13}  {:>10}  detail\n",
+            "job", "state", "episodes", "left"
+        ));
+        for j in &self.jobs {
+            let (name, eps, detail) = match &j.state {
+                JobState::Done {
+                    test_mean,
+                    wall_seconds,
+                } => (
+                    "done",
+                    j.train_episodes,
+                    format!("test mean {test_mean:.1}, {}", duration(*wall_seconds)),
+                ),
+                JobState::Running { episode, holder } => (
+                    "running",
+                    *episode,
+                    holder
+                        .as_ref()
+                        .map_or("by another process".into(), |h| format!("by {h}")),
+                ),
+                JobState::Resumable {
+                    episode,
+                    checkpoint_unix,
+                } => (
+                    "resumable",
+                    *episode,
+                    format!("checkpoint written {}", ago(*checkpoint_unix)),
+                ),
+                JobState::Failed { reason } => ("failed", 0, reason.clone()),
+                JobState::Interrupted { episode } => (
+                    "restart",
+                    *episode,
+                    "interrupted without a checkpoint: starts over".into(),
+                ),
+                JobState::NotStarted => ("not started", 0, String::new()),
+            };
+            let left = j.seconds_left.map_or("?".into(), duration);
+            out.push_str(&format!(
+                "{:<w$}  {:<10}  {:>6}/{:<6}  {:>10}  {detail}\n",
+                j.key, name, eps, j.train_episodes, left
+            ));
+        }
+        let count = |f: fn(&JobState) -> bool| self.jobs.iter().filter(|j| f(&j.state)).count();
+        out.push_str(&format!(
+            "\n{} jobs: {} done, {} running, {} resumable, {} failed, {} to (re)start\n",
+            self.jobs.len(),
+            count(|s| matches!(s, JobState::Done { .. })),
+            count(|s| matches!(s, JobState::Running { .. })),
+            count(|s| matches!(s, JobState::Resumable { .. })),
+            count(|s| matches!(s, JobState::Failed { .. })),
+            count(|s| matches!(s, JobState::NotStarted | JobState::Interrupted { .. })),
+        ));
+        out.push_str(&format!(
+            "training episodes: {} of {} done; env steps: {} done, about {} left\n",
+            self.episodes_done, self.episodes_total, self.env_steps_done, self.env_steps_left
+        ));
+        out.push_str(&format!(
+            "projected: {:.2} core-hours left (from the seconds per env step measured so far{})\n",
+            self.core_hours_left,
+            if self.unprojected > 0 {
+                format!(
+                    "; {} jobs of envs not measured yet are not counted",
+                    self.unprojected
+                )
+            } else {
+                String::new()
+            }
+        ));
+        out
+    }
+}
