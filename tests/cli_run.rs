@@ -1,21 +1,12 @@
 //! `abq-bench run` / `validate`: exit codes, result files, skip/redo/refuse, determinism,
 //! and interruption (SIGINT and SIGKILL) followed by a resume.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_abq-bench"))
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
-}
+use common::{bin, run, run_into, text, wait_for, walk, write};
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Duration;
 
 /// A small but real sweep: tiny networks, a handful of Pendulum episodes.
 fn sweep(train: usize, seeds: &str) -> String {
@@ -31,28 +22,6 @@ envs:
   - id: Pendulum-v1
 "
     )
-}
-
-fn write(dir: &Path, name: &str, body: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, body).unwrap();
-    p
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().unwrap()
-}
-
-/// `abq-bench run FILE --out OUT EXTRA...`
-fn run_into(file: &Path, out: &Path, extra: &[&str]) -> Output {
-    let mut args = vec![
-        "run",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    run(&args)
 }
 
 fn summary(root: &Path, algo: &str, seed: u64) -> serde_json::Value {
@@ -244,14 +213,6 @@ fn nan_in_training_fails_the_job_and_the_sweep_goes_on() {
     assert_eq!(summary(&out, "td3", 0)["train_episodes"], 2);
 }
 
-fn wait_for(pred: impl Fn() -> bool, limit: Duration) {
-    let t = Instant::now();
-    while !pred() {
-        assert!(t.elapsed() < limit, "timed out");
-        std::thread::sleep(Duration::from_millis(50));
-    }
-}
-
 /// Every result file parses and no CSV row is torn. `after_kill`: a writer killed mid-write
 /// may leave its hidden temp file (never read as a result; the redo removes it).
 fn all_files_consistent(root: &Path, after_kill: bool) {
@@ -283,21 +244,6 @@ fn all_files_consistent(root: &Path, after_kill: bool) {
             }
         }
     }
-}
-
-fn walk(p: &Path) -> Vec<PathBuf> {
-    let mut v = Vec::new();
-    if let Ok(rd) = std::fs::read_dir(p) {
-        for e in rd.flatten() {
-            let q = e.path();
-            if q.is_dir() {
-                v.extend(walk(&q));
-            } else {
-                v.push(q);
-            }
-        }
-    }
-    v
 }
 
 fn interrupted_then_resumed(signal: &str) {
