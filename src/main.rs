@@ -181,6 +181,25 @@ enum BenchCommand {
     /// Agent updates per second, greedy-action latency, FLOPs and GFLOP/s, next to a large
     /// GEMM measured in the same process.
     Agent(BenchAgentArgs),
+    /// Checkpoint size, write and read time per job of an experiment file (seed 0),
+    /// with the replay buffer as full as the job can make it.
+    Checkpoint(BenchCheckpointArgs),
+}
+
+#[derive(Args)]
+struct BenchCheckpointArgs {
+    /// The experiment file (its seed-0 jobs are measured).
+    #[arg(default_value = "experiments/paper.yaml")]
+    file: PathBuf,
+    /// Only jobs whose `env/algo/seed-k` matches.
+    #[arg(long)]
+    only: Option<String>,
+    /// Scratch folder for the checkpoints (on the disk the results go to).
+    #[arg(long, default_value = "target/bench-checkpoint")]
+    scratch: PathBuf,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args)]
@@ -676,6 +695,53 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<ExitCode> {
+    let sweep = match Sweep::load(&a.file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let min_seed = sweep.jobs.iter().map(|j| j.seed).min().unwrap_or(0);
+    let jobs: Vec<_> = sweep
+        .jobs
+        .iter()
+        .filter(|j| j.seed == min_seed)
+        .filter(|j| {
+            a.only
+                .as_deref()
+                .is_none_or(|p| abq_bench::experiment::config::matches_pattern(&j.key(), p))
+        })
+        .collect();
+    let every = sweep
+        .checkpoint_every
+        .unwrap_or(Some(runner::DEFAULT_CHECKPOINT_EVERY));
+    let mut out = Vec::new();
+    for j in jobs {
+        let b = abq_bench::experiment::checkpoint_bench::bench_checkpoint(j, models, &a.scratch)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", j.key()))?;
+        if !a.json {
+            let share = every.map_or("-".into(), |e| {
+                format!("{:.2}%", 100.0 * b.write_seconds / e.as_secs_f64())
+            });
+            println!(
+                "{:<28} {:>9} transitions {:>9.1} MB  write {:>6.2} s  read {:>6.2} s  {share} of the checkpoint interval",
+                b.job,
+                b.transitions,
+                b.bytes as f64 / 1e6,
+                b.write_seconds,
+                b.read_seconds
+            );
+        }
+        out.push(b);
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 fn run(cli: Cli) -> Result<ExitCode> {
     let models = models(&cli.models);
     match cli.command {
@@ -687,6 +753,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         }) => env_replay(&models, &traces, tolerance, json),
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
         Command::Bench(BenchCommand::Agent(a)) => bench_agents(&a),
+        Command::Bench(BenchCommand::Checkpoint(a)) => bench_checkpoints(&models, &a),
         Command::Run(a) => run_sweep(models, &a),
         Command::Validate { file, jobs } => validate(&file, jobs),
         Command::Report(a) => report_cmd(&a),

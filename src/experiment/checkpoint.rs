@@ -11,7 +11,7 @@
 //! - `checkpoint.json`: the manifest, written last (temp file, fsync, rename), so it is the
 //!   commit point: the job's config hash, the binary's version and build id, the episode
 //!   and step counters, both RNG streams (the run loop's: exploration, sampling, target
-//!   noise; the env's: reset noise), and each file's size and sha256.
+//!   noise; the env's: reset noise), and each file's size and CRC-32.
 //!
 //! A manifest that does not parse, names another config, job or binary, or whose files do
 //! not match their sizes and checksums is refused with the file and the reason; the job
@@ -60,8 +60,9 @@ pub struct FileEntry {
     pub name: String,
     /// Its size in bytes.
     pub bytes: u64,
-    /// sha256 of its content, hex.
-    pub sha256: String,
+    /// CRC-32 of its content, hex (a checksum against torn or corrupted files; SHA-256
+    /// at this machine's ~300 MB/s would add 10 s to a 3 GB Humanoid buffer).
+    pub crc32: String,
 }
 
 /// The manifest (`checkpoint.json`).
@@ -163,7 +164,7 @@ pub fn dir_for(job_dir: &Path, root: Option<&Path>, cfg: &JobConfig) -> PathBuf 
 /// Counts and hashes what passes through.
 struct Hashing<T> {
     inner: T,
-    hash: Sha256,
+    hash: crc32fast::Hasher,
     bytes: u64,
 }
 
@@ -171,10 +172,14 @@ impl<T> Hashing<T> {
     fn new(inner: T) -> Self {
         Hashing {
             inner,
-            hash: Sha256::new(),
+            hash: crc32fast::Hasher::new(),
             bytes: 0,
         }
     }
+}
+
+fn crc_hex(h: crc32fast::Hasher) -> String {
+    format!("{:08x}", h.finalize())
 }
 
 impl<W: Write> Write for Hashing<W> {
@@ -219,7 +224,7 @@ fn write_file(
     Ok(FileEntry {
         name,
         bytes,
-        sha256: hex(&hash.finalize()),
+        crc32: crc_hex(hash),
     })
 }
 
@@ -336,13 +341,14 @@ fn read_verified<T>(
     let value = f(&mut r).map_err(|m| err(path, m))?;
     // Whatever `f` left unread still counts.
     std::io::copy(&mut r, &mut std::io::sink()).map_err(|e| err(path, e.to_string()))?;
-    let sum = hex(&r.hash.finalize());
-    if r.bytes != entry.bytes || sum != entry.sha256 {
+    let bytes = r.bytes;
+    let sum = crc_hex(r.hash);
+    if bytes != entry.bytes || sum != entry.crc32 {
         return Err(err(
             path,
             format!(
-                "checksum mismatch (sha256 {sum}, the manifest says {}): corrupt",
-                entry.sha256
+                "checksum mismatch (crc32 {sum}, the manifest says {}): corrupt",
+                entry.crc32
             ),
         ));
     }

@@ -2,6 +2,7 @@
 
 pub mod agent_bench;
 pub mod checkpoint;
+pub mod checkpoint_bench;
 pub mod config;
 pub mod lock;
 pub mod progress;

@@ -1,0 +1,110 @@
+//! `abq-bench bench checkpoint`: size, write time and read time of a job's checkpoint
+//! at an experiment file's settings, with the replay buffer as full as the job can make
+//! it (its capacity, or every step of `train_episodes` at the time limit if fewer), so
+//! the cost of checkpointing every `checkpoint_every` can be read off per env.
+
+use super::checkpoint::{self, JobState};
+use super::config::JobConfig;
+use crate::agent::make_agent;
+use crate::env::{self, ModelSource};
+use crate::results::TrainRow;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::path::Path;
+use std::time::Instant;
+
+/// One measured checkpoint.
+#[derive(Debug, Clone, Serialize)]
+pub struct CheckpointBench {
+    /// `env/algo`.
+    pub job: String,
+    /// Transitions in the buffer.
+    pub transitions: usize,
+    /// Bytes of the checkpoint (all files).
+    pub bytes: u64,
+    /// Seconds to write it (fsyncs included).
+    pub write_seconds: f64,
+    /// Seconds to read and verify it into a fresh agent.
+    pub read_seconds: f64,
+}
+
+/// Measures the checkpoint of `cfg` in a folder under `scratch` (removed afterwards).
+pub fn bench_checkpoint(
+    cfg: &JobConfig,
+    models: &ModelSource,
+    scratch: &Path,
+) -> Result<CheckpointBench, String> {
+    let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(|e| e.to_string())?;
+    let spec = env.spec().clone();
+    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let make = |rng: &mut ChaCha8Rng| {
+        make_agent(
+            &cfg.agent,
+            spec.obs_dim,
+            &spec.action_low,
+            &spec.action_high,
+            rng,
+        )
+        .map_err(|e| e.to_string())
+    };
+    let mut agent = make(&mut rng)?;
+    let reachable = cfg.train_episodes.saturating_mul(spec.time_limit);
+    let n = agent.replay().capacity().min(reachable);
+    // Random transitions: what the bytes are does not change their cost.
+    let mut obs: Vec<f32> = (0..spec.obs_dim).map(|_| rng.gen()).collect();
+    let mut next = obs.clone();
+    let mut action = vec![0.0; spec.action_dim()];
+    for i in 0..n {
+        for (a, (lo, hi)) in action
+            .iter_mut()
+            .zip(spec.action_low.iter().zip(&spec.action_high))
+        {
+            *a = rng.gen_range(*lo..=*hi);
+        }
+        next[i % spec.obs_dim] = rng.gen();
+        agent.observe(&obs, &action, rng.gen(), &next, i % 997 == 0);
+        std::mem::swap(&mut obs, &mut next);
+    }
+    let rows: Vec<TrainRow> = (0..cfg.train_episodes / 2)
+        .map(|e| TrainRow {
+            episode: e,
+            env_steps: (e * spec.time_limit) as u64,
+            ret: 0.0,
+            length: spec.time_limit,
+            exploration: 0.0,
+            loss: Some(0.0),
+            wall_seconds: 0.0,
+        })
+        .collect();
+    let dir = scratch.join(format!("{}-{}", cfg.env, cfg.algo));
+    let w = checkpoint::write(
+        &dir,
+        cfg,
+        &JobState {
+            episode: 0,
+            env_steps: 0,
+            wall_seconds: 0.0,
+            rows: &rows,
+            rng: &rng,
+            env_rng: env.reset_rng(),
+        },
+        agent.as_ref(),
+    )
+    .map_err(|e| e.to_string())?;
+    drop(agent);
+    let mut fresh = make(&mut ChaCha8Rng::seed_from_u64(cfg.seed))?;
+    let t = Instant::now();
+    // The rows do not match the episode counter on purpose (no training happened): the
+    // read is complete, checksums included, before that last check refuses it.
+    let _ = checkpoint::read(&dir, cfg, fresh.as_mut());
+    let read_seconds = t.elapsed().as_secs_f64();
+    checkpoint::remove(&dir);
+    Ok(CheckpointBench {
+        job: format!("{}/{}", cfg.env, cfg.algo),
+        transitions: n,
+        bytes: w.bytes,
+        write_seconds: w.seconds,
+        read_seconds,
+    })
+}
