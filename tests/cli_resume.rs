@@ -410,3 +410,27 @@ fn two_runs_with_different_configs_never_overwrite_each_other() {
     }
     assert_eq!(finished, done, "{}\n{}", text(&a), text(&b));
 }
+
+#[test]
+fn bad_durations_are_refused_with_the_key_and_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(
+        dir.path(),
+        "bad.yaml",
+        &sweep(2).replace(
+            "train_episodes: 2\n",
+            "train_episodes: 2\ncheckpoint_every: soon\n",
+        ),
+    );
+    let o = common::run(&["validate", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o).contains("bad.yaml:4:") && text(&o).contains("checkpoint_every"),
+        "{}",
+        text(&o)
+    );
+    let ok = write(dir.path(), "ok.yaml", &sweep(2));
+    let o = run_into(&ok, &dir.path().join("o"), &["--max-time", "ten minutes"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).contains("--max-time"), "{}", text(&o));
+}
