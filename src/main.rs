@@ -110,6 +110,9 @@ struct RunArgs {
     /// Do not save the trained agents' weights (agent.safetensors).
     #[arg(long)]
     no_weights: bool,
+    /// Only job K (0-based, in the file's job order, ignoring --only): one Slurm task.
+    #[arg(long, value_name = "K", conflicts_with = "only")]
+    job_index: Option<usize>,
 }
 
 #[derive(Subcommand)]
@@ -367,9 +370,31 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
             return Ok(ExitCode::from(2));
         }
     };
-    let jobs = match &a.only {
-        Some(p) => sweep.filter(p),
-        None => sweep.jobs.clone(),
+    // STAND-IN for issue 8's `run --job-index` (replace at merge): job K of the file,
+    // selected by its exact key through the --only path.
+    let jobs = match (a.job_index, &a.only) {
+        (Some(k), _) => match sweep.jobs.get(k) {
+            Some(job) => {
+                let key = job.key();
+                sweep
+                    .jobs
+                    .iter()
+                    .filter(|j| j.key() == key)
+                    .cloned()
+                    .collect()
+            }
+            None => {
+                eprintln!(
+                    "error: --job-index {k}: {} has {} jobs (0 to {})",
+                    a.file.display(),
+                    sweep.jobs.len(),
+                    sweep.jobs.len().saturating_sub(1)
+                );
+                return Ok(ExitCode::from(2));
+            }
+        },
+        (None, Some(p)) => sweep.filter(p),
+        (None, None) => sweep.jobs.clone(),
     };
     if jobs.is_empty() {
         eprintln!(
