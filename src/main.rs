@@ -5,6 +5,7 @@ use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
 use abq_bench::experiment::config::Sweep;
 use abq_bench::experiment::progress::{CliProgress, Mode};
 use abq_bench::experiment::runner::{self, JobOutcome, RunOptions};
+use abq_bench::experiment::slurm::{self, SlurmOptions, SubmitError};
 use abq_bench::report::{self, CheckOptions, Format, ReportOptions};
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
@@ -47,6 +48,51 @@ enum Command {
     Report(ReportArgs),
     /// Regression gate: compare final test returns with a stored baseline.
     Check(CheckArgs),
+    /// Write (and with --submit, submit) a Slurm job array running the sweep's jobs not
+    /// done yet, one job per task, into the same results folder as `run`.
+    Slurm(SlurmArgs),
+}
+
+#[derive(Args)]
+struct SlurmArgs {
+    /// The experiment file.
+    file: PathBuf,
+    /// Results folder (default: results/<name of the sweep>); the array is written to
+    /// DIR/slurm/.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Slurm partition.
+    #[arg(long, value_name = "P")]
+    partition: Option<String>,
+    /// Wall-time limit per task, HH:MM:SS or D-HH:MM:SS (default: the partition's).
+    #[arg(long, value_name = "HH:MM:SS")]
+    time: Option<String>,
+    /// Memory per task, e.g. 4G (default: estimated from the largest job's replay buffer
+    /// and networks).
+    #[arg(long, value_name = "SIZE")]
+    mem: Option<String>,
+    /// CPUs reserved per task (each job runs on one thread).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    cpus_per_task: usize,
+    /// At most N tasks at a time.
+    #[arg(long, value_name = "N")]
+    max_parallel: Option<usize>,
+    /// Slurm account to charge.
+    #[arg(long, value_name = "A")]
+    account: Option<String>,
+    /// One more #SBATCH line (repeatable), e.g. --sbatch-arg=--qos=long.
+    #[arg(long = "sbatch-arg", value_name = "ARG", allow_hyphen_values = true)]
+    sbatch_args: Vec<String>,
+    /// Only jobs whose `env/algo/seed-k` matches (as `run --only`).
+    #[arg(long, value_name = "PATTERN")]
+    only: Option<String>,
+    /// Seconds before the time limit at which a task gets SIGTERM to checkpoint and
+    /// requeue itself.
+    #[arg(long, value_name = "SECONDS", default_value_t = slurm::DEFAULT_GRACE_SECONDS)]
+    grace: u64,
+    /// Submit the array with sbatch and print its job id.
+    #[arg(long)]
+    submit: bool,
 }
 
 #[derive(Args)]
@@ -543,6 +589,133 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
     }
 }
 
+/// `3.08 GB`, `30.0 MB`.
+fn human_bytes(b: u64) -> String {
+    if b >= 1_000_000_000 {
+        format!("{:.2} GB", b as f64 / 1e9)
+    } else {
+        format!("{:.1} MB", b as f64 / 1e6)
+    }
+}
+
+/// An absolute form of `p` (made absolute against the working directory; not resolved).
+fn absolute(p: &std::path::Path) -> Result<PathBuf> {
+    std::path::absolute(p).with_context(|| format!("making {} absolute", p.display()))
+}
+
+fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
+    let bytes = match std::fs::read(&a.file) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!("error: {}: cannot read: {e}", a.file.display());
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let sweep = match Sweep::load(&a.file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let mem_mib = match a.mem.as_deref().map(slurm::parse_mem).transpose() {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("results").join(&sweep.name));
+    let opts = SlurmOptions {
+        file: std::fs::canonicalize(&a.file)
+            .with_context(|| format!("resolving {}", a.file.display()))?,
+        out: absolute(&out)?,
+        binary: std::env::current_exe().context("finding the abq-bench binary")?,
+        models_dir: cli_models.as_deref().map(absolute).transpose()?,
+        partition: a.partition.clone(),
+        time: a.time.clone(),
+        mem_mib,
+        cpus_per_task: a.cpus_per_task,
+        max_parallel: a.max_parallel,
+        account: a.account.clone(),
+        sbatch_args: a.sbatch_args.clone(),
+        only: a.only.clone(),
+        grace_seconds: a.grace,
+    };
+    let plan = match slurm::plan(&sweep, &bytes, &opts) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let written = match slurm::write(&plan, &opts) {
+        Ok(w) => w,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let queued = plan.queued().count();
+    let done = plan
+        .rows
+        .iter()
+        .filter(|r| r.state == slurm::TaskState::Done)
+        .count();
+    println!(
+        "{}: {} jobs in the file, {done} done, {queued} to run; task index -> job in {}",
+        sweep.name,
+        plan.rows.len(),
+        written.jobs_tsv.display()
+    );
+    let Some(script) = written.script else {
+        println!("nothing to submit: every selected job is done");
+        return Ok(ExitCode::SUCCESS);
+    };
+    if let Some(big) = plan.largest() {
+        let explained = if a.mem.is_some() {
+            "as given".to_string()
+        } else {
+            format!(
+                "the largest job, {}: {} replay buffer + {} networks + base and margin",
+                big.config.key(),
+                human_bytes(big.memory.buffer_bytes),
+                human_bytes(big.memory.nets_bytes)
+            )
+        };
+        println!("memory per task: {}M ({explained})", plan.mem_mib);
+    }
+    println!("wrote {}", script.display());
+    if !a.submit {
+        println!("submit with: sbatch {}", script.display());
+        return Ok(ExitCode::SUCCESS);
+    }
+    match slurm::submit(&script) {
+        Ok(id) => {
+            println!(
+                "submitted array {id} ({queued} tasks); logs in {}",
+                written.logs.display()
+            );
+            println!(
+                "watch with: squeue -j {id}   or   abq-bench status {}",
+                opts.out.display()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e @ SubmitError::Missing) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(2))
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(1))
+        }
+    }
+}
+
 fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
     let opts = abq_bench::experiment::agent_bench::AgentBenchOptions {
         updates: a.updates,
@@ -576,6 +749,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Validate { file } => validate(&file),
         Command::Report(a) => report_cmd(&a),
         Command::Check(a) => check_cmd(&a),
+        Command::Slurm(a) => slurm_cmd(&cli.models, &a),
     }
 }
 

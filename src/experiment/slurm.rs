@@ -1,0 +1,802 @@
+//! A sweep handed to Slurm as one job array (`abq-bench slurm`).
+//!
+//! Task `i` of the array runs job `i` of the sweep file (`Sweep::jobs` order: env, then
+//! algorithm, then seed; `--only` never renumbers) with `abq-bench run FILE --out DIR
+//! --job-index i`, so a task writes exactly the files a local `run` writes and `report`,
+//! `check` and `status` read the folder as they would any other. The array lists only
+//! the jobs not done yet, so a resubmit skips finished ones.
+//!
+//! Written under `DIR/slurm/`: `sweep.sbatch` (the array), `jobs.tsv` (every job of the
+//! file: index, key, env, algo, seed, config hash, memory, state) and `logs/`
+//! (`%A_%a.out`, appended to across requeues).
+//!
+//! Stopping and resuming: `--signal=B:TERM@grace` makes Slurm send SIGTERM to the batch
+//! shell `grace` seconds before the time limit. bash does not pass signals on to a child
+//! it waits for, so the script runs abq-bench in the background, traps TERM and forwards
+//! it, waits again for the real exit code, and when abq-bench says "stopped, resumable"
+//! (exit 3: checkpoint written) requeues its own task with `scontrol requeue`: Slurm
+//! requeues preempted jobs (`--requeue`) but never one that reached its time limit. On
+//! `scancel`, `scontrol requeue` and preemption Slurm signals every process of the job
+//! itself, so the trap forwards only while the job is still RUNNING (the time-limit
+//! warning), and the script requeues only then: a cancelled task stays cancelled.
+
+use super::config::{JobConfig, Sweep};
+use super::runner::{self, RunError, RunOptions};
+use crate::agent::replay::{ActionStorage, ReplayBuffer};
+use crate::agent::AgentConfig;
+use crate::env::{self, ModelSource};
+use crate::results::{write_atomic, ResultsError};
+use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Seconds before the time limit at which a task is told to stop (default of `--grace`):
+/// the current episode, a checkpoint of up to a few GB, and Slurm's up to 60 s early
+/// signal all have to fit.
+pub const DEFAULT_GRACE_SECONDS: u64 = 300;
+
+/// What a task needs besides its replay buffer and networks: the binary, MuJoCo, the
+/// OpenBLAS buffers, allocator slack.
+const BASE_BYTES: u64 = 256 << 20;
+
+/// Head-room over the estimate, in percent (allocator fragmentation, page cache of the
+/// checkpoint files charged to the job).
+const MARGIN_PERCENT: u64 = 10;
+
+/// Copies of the parameters an agent keeps: online, target, gradient, Adam's two moments.
+const PARAM_COPIES: u64 = 5;
+
+/// How to hand a sweep to Slurm.
+#[derive(Debug, Clone)]
+pub struct SlurmOptions {
+    /// The experiment file (absolute).
+    pub file: PathBuf,
+    /// Results root (absolute).
+    pub out: PathBuf,
+    /// The abq-bench binary every task runs (absolute).
+    pub binary: PathBuf,
+    /// `--models DIR` to pass on to the tasks (absolute), if any.
+    pub models_dir: Option<PathBuf>,
+    /// Slurm partition.
+    pub partition: Option<String>,
+    /// Wall-time limit per task, as given (`[D-]HH:MM:SS`).
+    pub time: Option<String>,
+    /// Memory per task in MiB; None: estimated from the jobs.
+    pub mem_mib: Option<u64>,
+    /// CPUs reserved per task (a job runs on one thread whatever this says).
+    pub cpus_per_task: usize,
+    /// At most this many tasks at a time (`--array=...%N`).
+    pub max_parallel: Option<usize>,
+    /// Slurm account to charge.
+    pub account: Option<String>,
+    /// More `#SBATCH` lines, verbatim.
+    pub sbatch_args: Vec<String>,
+    /// Only jobs whose key matches (as `run --only`).
+    pub only: Option<String>,
+    /// Seconds before the time limit at which SIGTERM is sent.
+    pub grace_seconds: u64,
+}
+
+/// Why no array can be written.
+#[derive(Debug, thiserror::Error)]
+pub enum SlurmError {
+    /// A value of an option is not usable; the message names the option.
+    #[error("{0}")]
+    Option(String),
+    /// `--only` selects nothing.
+    #[error("no job of {file} matches --only {pattern:?}")]
+    NoMatch {
+        /// The experiment file.
+        file: String,
+        /// The pattern.
+        pattern: String,
+    },
+    /// The results folder holds jobs of another config (as `run` refuses them).
+    #[error("cannot run into {dir}:\n{source}")]
+    Plan {
+        /// The results root.
+        dir: String,
+        /// The conflicts.
+        source: RunError,
+    },
+    /// An env of the sweep cannot be made (to size its buffer).
+    #[error("{env}: {message}")]
+    Env {
+        /// Env id.
+        env: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// Writing a file under `DIR/slurm/` failed.
+    #[error(transparent)]
+    Write(#[from] ResultsError),
+}
+
+/// Why `sbatch` did not take the array.
+#[derive(Debug, thiserror::Error)]
+pub enum SubmitError {
+    /// No `sbatch` on PATH.
+    #[error("`sbatch` was not found on PATH; run this on a machine with Slurm's client tools (a cluster's login node; Debian: apt-get install slurm-client), or start a local one-node cluster with scripts/slurm-local.sh start")]
+    Missing,
+    /// sbatch could not be started.
+    #[error("cannot run sbatch: {0}")]
+    Spawn(std::io::Error),
+    /// sbatch ran and refused.
+    #[error("sbatch refused {script} (exit {code}):\n{stderr}")]
+    Refused {
+        /// The script submitted.
+        script: String,
+        /// sbatch's exit code (-1: killed by a signal).
+        code: i32,
+        /// What sbatch said.
+        stderr: String,
+    },
+    /// sbatch succeeded but printed no job id.
+    #[error("sbatch printed no job id (stdout {stdout:?})")]
+    NoId {
+        /// What it printed.
+        stdout: String,
+    },
+}
+
+/// Where a job of the file stands for this submission.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TaskState {
+    /// Not done: a task of the array.
+    Queued,
+    /// Done already (summary.json with the same config hash): skipped.
+    Done,
+    /// Left out by `--only`.
+    NotSelected,
+}
+
+impl TaskState {
+    fn name(self) -> &'static str {
+        match self {
+            TaskState::Queued => "queued",
+            TaskState::Done => "done",
+            TaskState::NotSelected => "not-selected",
+        }
+    }
+}
+
+/// Memory one job needs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MemoryEstimate {
+    /// The replay buffer at full capacity.
+    pub buffer_bytes: u64,
+    /// Networks with their targets, gradients, Adam moments and batch activations.
+    pub nets_bytes: u64,
+    /// What to ask Slurm for: buffer + nets + base, plus the margin, in MiB (rounded up).
+    pub request_mib: u64,
+}
+
+/// One job of the sweep file, as the array sees it.
+#[derive(Debug, Clone)]
+pub struct JobRow {
+    /// Index in the file's job list: the array task id.
+    pub index: usize,
+    /// The job.
+    pub config: JobConfig,
+    /// Its memory.
+    pub memory: MemoryEstimate,
+    /// Queued, done or not selected.
+    pub state: TaskState,
+}
+
+/// A planned array.
+#[derive(Debug, Clone)]
+pub struct SlurmPlan {
+    /// The sweep's name.
+    pub sweep_name: String,
+    /// sha256 of the experiment file's bytes: a task refuses to run if the file changed
+    /// (its job indices could point elsewhere).
+    pub file_sha256: String,
+    /// Every job of the file, in index order.
+    pub rows: Vec<JobRow>,
+    /// The array's `--mem` in MiB: the option if given, else the largest queued job's.
+    pub mem_mib: u64,
+}
+
+impl SlurmPlan {
+    /// The jobs the array runs.
+    pub fn queued(&self) -> impl Iterator<Item = &JobRow> {
+        self.rows.iter().filter(|r| r.state == TaskState::Queued)
+    }
+
+    /// The queued job that needs the most memory.
+    pub fn largest(&self) -> Option<&JobRow> {
+        self.queued().max_by_key(|r| r.memory.request_mib)
+    }
+}
+
+/// Files written for a plan.
+#[derive(Debug, Clone)]
+pub struct Written {
+    /// `DIR/slurm/sweep.sbatch`, or None when nothing is left to run.
+    pub script: Option<PathBuf>,
+    /// `DIR/slurm/jobs.tsv`.
+    pub jobs_tsv: PathBuf,
+    /// `DIR/slurm/logs/`.
+    pub logs: PathBuf,
+}
+
+/// `DIR/slurm`.
+pub fn slurm_dir(out: &Path) -> PathBuf {
+    out.join("slurm")
+}
+
+/// Parameters of a dense layer.
+fn dense(inp: usize, out: usize) -> u64 {
+    (inp * out + out) as u64
+}
+
+/// Parameters of an MLP `inp -> hidden... -> out`.
+fn mlp(inp: usize, hidden: &[usize], out: usize) -> u64 {
+    let mut widths = vec![inp];
+    widths.extend_from_slice(hidden);
+    widths.push(out);
+    widths.windows(2).map(|w| dense(w[0], w[1])).sum()
+}
+
+/// Memory of one job of `cfg` on an env with `obs_dim` observations and `action_dim`
+/// action dimensions.
+pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> MemoryEstimate {
+    let (capacity, storage, params, batch, widths) = match cfg {
+        AgentConfig::Abq(c) | AgentConfig::Bdq(c) => {
+            let (trunk, features) = match c.trunk.split_last() {
+                Some((&last, hidden)) => (mlp(obs_dim, hidden, last), last),
+                None => (0, obs_dim),
+            };
+            let params = trunk
+                + mlp(features, &[c.value_hidden], 1)
+                + action_dim as u64 * mlp(features, &[c.branch_hidden], c.bins);
+            let widths = c.trunk.iter().sum::<usize>()
+                + c.value_hidden
+                + action_dim * (c.branch_hidden + c.bins);
+            (
+                c.buffer_size,
+                ActionStorage::Bins,
+                params,
+                c.batch_size,
+                widths,
+            )
+        }
+        AgentConfig::Ddpg(c) => {
+            let params = mlp(obs_dim, &c.actor_hidden, action_dim)
+                + mlp(obs_dim + action_dim, &c.critic_hidden, 1);
+            let widths = c.actor_hidden.iter().chain(&c.critic_hidden).sum::<usize>();
+            (
+                c.buffer_size,
+                ActionStorage::Continuous,
+                params,
+                c.batch_size,
+                widths,
+            )
+        }
+        AgentConfig::Td3(c) => {
+            let params = mlp(obs_dim, &c.actor_hidden, action_dim)
+                + 2 * mlp(obs_dim + action_dim, &c.critic_hidden, 1);
+            let widths =
+                c.actor_hidden.iter().sum::<usize>() + 2 * c.critic_hidden.iter().sum::<usize>();
+            (
+                c.buffer_size,
+                ActionStorage::Continuous,
+                params,
+                c.batch_size,
+                widths,
+            )
+        }
+    };
+    let buffer_bytes =
+        capacity as u64 * ReplayBuffer::bytes_per_transition(obs_dim, action_dim, storage) as u64;
+    // Activations and their gradients for a minibatch, online and target nets.
+    let activations = 4 * 4 * (batch * (obs_dim + widths)) as u64;
+    let nets_bytes = PARAM_COPIES * 4 * params + activations;
+    let total = (buffer_bytes + nets_bytes + BASE_BYTES) * (100 + MARGIN_PERCENT) / 100;
+    MemoryEstimate {
+        buffer_bytes,
+        nets_bytes,
+        request_mib: total.div_ceil(1 << 20),
+    }
+}
+
+/// `--mem SIZE` in MiB: a number with an optional unit K, M, G or T (Slurm's: powers of
+/// 1024; no unit is M).
+pub fn parse_mem(s: &str) -> Result<u64, SlurmError> {
+    let bad = || {
+        SlurmError::Option(format!(
+            "--mem {s:?}: expected a size such as 4G, 3500M or 3500 (MiB), at least 1M"
+        ))
+    };
+    let t = s.trim();
+    let (num, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
+        Some((i, _)) => (&t[..i], t[i..].to_ascii_uppercase()),
+        None => (t, String::new()),
+    };
+    let n: u64 = num.parse().map_err(|_| bad())?;
+    let mib = match unit.trim_end_matches('B') {
+        "K" => n.div_ceil(1024),
+        "" | "M" => n,
+        "G" => n.checked_mul(1024).ok_or_else(bad)?,
+        "T" => n.checked_mul(1 << 20).ok_or_else(bad)?,
+        _ => return Err(bad()),
+    };
+    if mib == 0 {
+        return Err(bad());
+    }
+    Ok(mib)
+}
+
+/// `--time [D-]HH:MM:SS` in seconds.
+pub fn parse_time(s: &str) -> Result<u64, SlurmError> {
+    let bad = || {
+        SlurmError::Option(format!(
+            "--time {s:?}: expected HH:MM:SS or D-HH:MM:SS (e.g. 12:00:00 or 1-00:00:00)"
+        ))
+    };
+    let (days, hms) = match s.split_once('-') {
+        Some((d, rest)) => (d.parse::<u64>().map_err(|_| bad())?, rest),
+        None => (0, s),
+    };
+    let parts: Vec<&str> = hms.split(':').collect();
+    if parts.len() != 3
+        || parts
+            .iter()
+            .any(|p| p.is_empty() || !p.bytes().all(|b| b.is_ascii_digit()))
+    {
+        return Err(bad());
+    }
+    let v: Vec<u64> = parts
+        .iter()
+        .map(|p| p.parse::<u64>().map_err(|_| bad()))
+        .collect::<Result<_, _>>()?;
+    if v[1] >= 60 || v[2] >= 60 || (days > 0 && v[0] >= 24) {
+        return Err(bad());
+    }
+    Ok(days * 86_400 + v[0] * 3600 + v[1] * 60 + v[2])
+}
+
+/// Slurm's `--array` list for sorted task ids: runs of consecutive ids as ranges
+/// (`0-3,7,9-11`), then `%N` for at most N at a time.
+pub fn array_spec(indices: &[usize], max_parallel: Option<usize>) -> String {
+    let mut parts = Vec::new();
+    let mut i = 0;
+    while i < indices.len() {
+        let mut j = i;
+        while j + 1 < indices.len() && indices[j + 1] == indices[j] + 1 {
+            j += 1;
+        }
+        parts.push(if i == j {
+            indices[i].to_string()
+        } else {
+            format!("{}-{}", indices[i], indices[j])
+        });
+        i = j + 1;
+    }
+    let mut s = parts.join(",");
+    if let Some(n) = max_parallel {
+        s.push_str(&format!("%{n}"));
+    }
+    s
+}
+
+/// A word for a POSIX shell, single-quoted when it needs quoting.
+fn sh_quote(s: &str) -> String {
+    if !s.is_empty()
+        && s.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"/._-+=:,@%".contains(&b))
+    {
+        return s.to_string();
+    }
+    format!("'{}'", s.replace('\'', r"'\''"))
+}
+
+fn no_space(what: &str, v: &str) -> Result<(), SlurmError> {
+    if v.is_empty() || v.chars().any(char::is_whitespace) {
+        return Err(SlurmError::Option(format!(
+            "{what} {v:?}: must be non-empty and without whitespace (#SBATCH lines split on it)"
+        )));
+    }
+    Ok(())
+}
+
+fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
+    if let Some(p) = &opts.partition {
+        no_space("--partition", p)?;
+    }
+    if let Some(a) = &opts.account {
+        no_space("--account", a)?;
+    }
+    no_space("--out", &opts.out.display().to_string())?;
+    if opts.cpus_per_task == 0 {
+        return Err(SlurmError::Option(
+            "--cpus-per-task must be at least 1".into(),
+        ));
+    }
+    if opts.max_parallel == Some(0) {
+        return Err(SlurmError::Option(
+            "--max-parallel must be at least 1".into(),
+        ));
+    }
+    if opts.grace_seconds == 0 {
+        return Err(SlurmError::Option(
+            "--grace must be at least 1 second (time to write a checkpoint)".into(),
+        ));
+    }
+    if let Some(t) = &opts.time {
+        let secs = parse_time(t)?;
+        if secs <= opts.grace_seconds {
+            return Err(SlurmError::Option(format!(
+                "--time {t} is not longer than --grace {}s: every task would be told to stop as it starts",
+                opts.grace_seconds
+            )));
+        }
+    }
+    for a in &opts.sbatch_args {
+        if a.contains(['\n', '\r']) || !a.starts_with('-') {
+            return Err(SlurmError::Option(format!(
+                "--sbatch-arg {a:?}: expected one sbatch option on one line, e.g. --sbatch-arg=--qos=long"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Decides which jobs of `sweep` the array runs: those selected by `--only` and not done
+/// in `opts.out` (a folder made by another config is refused, as `run` refuses it).
+pub fn plan(
+    sweep: &Sweep,
+    file_bytes: &[u8],
+    opts: &SlurmOptions,
+) -> Result<SlurmPlan, SlurmError> {
+    check_options(opts)?;
+    let selected: Vec<bool> = sweep
+        .jobs
+        .iter()
+        .map(|j| {
+            opts.only
+                .as_deref()
+                .map_or(true, |p| super::config::matches_pattern(&j.key(), p))
+        })
+        .collect();
+    if !selected.iter().any(|&s| s) {
+        return Err(SlurmError::NoMatch {
+            file: opts.file.display().to_string(),
+            pattern: opts.only.clone().unwrap_or_default(),
+        });
+    }
+    let models = opts
+        .models_dir
+        .clone()
+        .map(ModelSource::Dir)
+        .unwrap_or_default();
+    let run_opts = RunOptions {
+        out: opts.out.clone(),
+        jobs: 1,
+        force: false,
+        models: models.clone(),
+        save_weights: true,
+    };
+    let chosen: Vec<JobConfig> = sweep
+        .jobs
+        .iter()
+        .zip(&selected)
+        .filter(|(_, &s)| s)
+        .map(|(j, _)| j.clone())
+        .collect();
+    let planned = runner::plan(&chosen, &run_opts).map_err(|source| SlurmError::Plan {
+        dir: opts.out.display().to_string(),
+        source,
+    })?;
+    let mut done = planned.iter().map(|p| p.done.is_some());
+    let mut dims: BTreeMap<(String, String), (usize, usize)> = BTreeMap::new();
+    let mut rows = Vec::with_capacity(sweep.jobs.len());
+    for (index, (job, &sel)) in sweep.jobs.iter().zip(&selected).enumerate() {
+        let dkey = (job.env.clone(), job.env_kwargs.to_string());
+        let (obs_dim, action_dim) = match dims.get(&dkey) {
+            Some(&d) => d,
+            None => {
+                let e =
+                    env::make(&job.env, &job.env_kwargs, &models).map_err(|e| SlurmError::Env {
+                        env: job.env.clone(),
+                        message: e.to_string(),
+                    })?;
+                let d = (e.spec().obs_dim, e.spec().action_dim());
+                dims.insert(dkey, d);
+                d
+            }
+        };
+        // `planned` holds the selected jobs only, in the same order.
+        let state = if !sel {
+            TaskState::NotSelected
+        } else if done.next().unwrap_or(false) {
+            TaskState::Done
+        } else {
+            TaskState::Queued
+        };
+        rows.push(JobRow {
+            index,
+            config: job.clone(),
+            memory: job_memory(&job.agent, obs_dim, action_dim),
+            state,
+        });
+    }
+    let largest = rows
+        .iter()
+        .filter(|r| r.state == TaskState::Queued)
+        .map(|r| r.memory.request_mib)
+        .max()
+        .unwrap_or(0);
+    Ok(SlurmPlan {
+        sweep_name: sweep.name.clone(),
+        file_sha256: Sha256::digest(file_bytes)
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect(),
+        rows,
+        mem_mib: opts.mem_mib.unwrap_or(largest),
+    })
+}
+
+/// `jobs.tsv`: every job of the file with its array index.
+pub fn render_jobs_tsv(plan: &SlurmPlan) -> String {
+    let mut s = String::from("index\tkey\tenv\talgo\tseed\tconfig_hash\tmem_mib\tstate\n");
+    for r in &plan.rows {
+        let c = &r.config;
+        s.push_str(&format!(
+            "{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n",
+            r.index,
+            c.key(),
+            c.env,
+            c.algo,
+            c.seed,
+            c.hash(),
+            r.memory.request_mib,
+            r.state.name()
+        ));
+    }
+    s
+}
+
+/// The array script (`sweep.sbatch`); None when no job is left to run.
+pub fn render_script(plan: &SlurmPlan, opts: &SlurmOptions) -> Option<String> {
+    let ids: Vec<usize> = plan.queued().map(|r| r.index).collect();
+    if ids.is_empty() {
+        return None;
+    }
+    let logs = slurm_dir(&opts.out).join("logs");
+    let mut s = String::new();
+    let mut line = |l: &str| {
+        s.push_str(l);
+        s.push('\n');
+    };
+    line("#!/bin/bash");
+    line(&format!(
+        "# abq-bench sweep '{}' ({}) as a Slurm job array, written by `abq-bench slurm` {}.",
+        plan.sweep_name,
+        opts.file.display(),
+        env!("CARGO_PKG_VERSION")
+    ));
+    line("# Task i runs job i of the sweep file (jobs.tsv beside this script lists them);");
+    line(&format!(
+        "# {} of its {} jobs are left to run. Submit: sbatch {}",
+        ids.len(),
+        plan.rows.len(),
+        sh_quote(
+            &slurm_dir(&opts.out)
+                .join("sweep.sbatch")
+                .display()
+                .to_string()
+        )
+    ));
+    line(&format!("#SBATCH --job-name=abq-{}", plan.sweep_name));
+    line(&format!(
+        "#SBATCH --array={}",
+        array_spec(&ids, opts.max_parallel)
+    ));
+    line("#SBATCH --ntasks=1");
+    line(&format!("#SBATCH --cpus-per-task={}", opts.cpus_per_task));
+    line(&format!("#SBATCH --mem={}M", plan.mem_mib));
+    if let Some(t) = &opts.time {
+        line(&format!("#SBATCH --time={t}"));
+    }
+    if let Some(p) = &opts.partition {
+        line(&format!("#SBATCH --partition={p}"));
+    }
+    if let Some(a) = &opts.account {
+        line(&format!("#SBATCH --account={a}"));
+    }
+    line(&format!("#SBATCH --output={}/%A_%a.out", logs.display()));
+    line("#SBATCH --open-mode=append");
+    line("#SBATCH --requeue");
+    line(&format!("#SBATCH --signal=B:TERM@{}", opts.grace_seconds));
+    for a in &opts.sbatch_args {
+        line(&format!("#SBATCH {a}"));
+    }
+    let mut cmd = vec![
+        "\"$BIN\"".to_string(),
+        "run".into(),
+        "\"$FILE\"".into(),
+        "--out".into(),
+        "\"$OUT\"".into(),
+        "--job-index".into(),
+        "\"$task\"".into(),
+    ];
+    if let Some(m) = &opts.models_dir {
+        cmd.insert(1, sh_quote(&m.display().to_string()));
+        cmd.insert(1, "--models".into());
+    }
+    let body = format!(
+        r#"
+set -u
+BIN={bin}
+FILE={file}
+OUT={out}
+FILE_SHA256={sha}
+# One thread per job: results are reproducible from the seed, parallelism is across tasks.
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+
+task=${{SLURM_ARRAY_TASK_ID:?submit this script with sbatch: it is a job array}}
+echo "abq-bench slurm: task $task, job ${{SLURM_JOB_ID:-?}}, restart ${{SLURM_RESTART_COUNT:-0}}, on $(hostname) at $(date '+%F %T')"
+[ -x "$BIN" ] || {{ echo "abq-bench slurm: $BIN is missing or not executable" >&2; exit 2; }}
+# Task ids are indices into FILE's job list: an edited file could map them elsewhere.
+if [ "$(sha256sum < "$FILE" | cut -d' ' -f1)" != "$FILE_SHA256" ]; then
+  echo "abq-bench slurm: $FILE changed since this script was written; run abq-bench slurm again" >&2
+  exit 2
+fi
+
+job_running() {{ scontrol show job "$SLURM_JOB_ID" 2>/dev/null | grep -q 'JobState=RUNNING'; }}
+# --signal=B:TERM reaches this shell only, near the time limit; bash does not pass it on
+# to the child it waits for, so forward it. scancel, requeue and preemption signal every
+# process of the job already (and the job is no longer RUNNING then).
+forward_term() {{ job_running && kill -TERM "$child" 2>/dev/null; }}
+
+{cmd} &
+child=$!
+trap forward_term TERM
+# A trapped TERM ends `wait` early while the child still runs (writing its checkpoint):
+# wait until it is gone; then `wait` gives its exit code (bash keeps it for the pid).
+wait "$child"
+while kill -0 "$child" 2>/dev/null; do
+  wait "$child"
+done
+wait "$child"
+rc=$?
+echo "abq-bench slurm: task $task: abq-bench exited $rc at $(date '+%F %T')"
+if [ "$rc" -eq 3 ] && job_running; then
+  # Stopped on purpose with a checkpoint (time limit near): resume in a new allocation.
+  # Slurm requeues preempted jobs itself, but never one that ran out of time.
+  echo "abq-bench slurm: task $task: requeueing to resume from the checkpoint"
+  scontrol requeue "$SLURM_JOB_ID" && exit 0
+fi
+exit "$rc"
+"#,
+        bin = sh_quote(&opts.binary.display().to_string()),
+        file = sh_quote(&opts.file.display().to_string()),
+        out = sh_quote(&opts.out.display().to_string()),
+        sha = plan.file_sha256,
+        cmd = cmd.join(" "),
+    );
+    s.push_str(&body);
+    Some(s)
+}
+
+/// Writes `DIR/slurm/jobs.tsv`, `DIR/slurm/logs/` and `DIR/slurm/sweep.sbatch` (removed
+/// when nothing is left to run, so that a stale array is not submitted by mistake).
+pub fn write(plan: &SlurmPlan, opts: &SlurmOptions) -> Result<Written, SlurmError> {
+    let dir = slurm_dir(&opts.out);
+    let logs = dir.join("logs");
+    std::fs::create_dir_all(&logs).map_err(|source| ResultsError::Io {
+        path: logs.display().to_string(),
+        source,
+    })?;
+    let jobs_tsv = dir.join("jobs.tsv");
+    write_atomic(&jobs_tsv, render_jobs_tsv(plan).as_bytes())?;
+    let path = dir.join("sweep.sbatch");
+    let script = match render_script(plan, opts) {
+        Some(text) => {
+            write_atomic(&path, text.as_bytes())?;
+            Some(path)
+        }
+        None => {
+            let _ = std::fs::remove_file(&path);
+            None
+        }
+    };
+    Ok(Written {
+        script,
+        jobs_tsv,
+        logs,
+    })
+}
+
+/// Submits `script` with `sbatch --parsable`; returns the array's job id.
+pub fn submit(script: &Path) -> Result<String, SubmitError> {
+    let out = std::process::Command::new("sbatch")
+        .arg("--parsable")
+        .arg(script)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => SubmitError::Missing,
+            _ => SubmitError::Spawn(e),
+        })?;
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    if !out.status.success() {
+        return Err(SubmitError::Refused {
+            script: script.display().to_string(),
+            code: out.status.code().unwrap_or(-1),
+            stderr: String::from_utf8_lossy(&out.stderr).trim_end().to_string(),
+        });
+    }
+    // --parsable prints `jobid` or `jobid;cluster`.
+    let id = stdout
+        .lines()
+        .last()
+        .unwrap_or("")
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_string();
+    if id.is_empty() || !id.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(SubmitError::NoId { stdout });
+    }
+    Ok(id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn array_specs_compress_runs() {
+        assert_eq!(array_spec(&[0, 1, 2, 3], None), "0-3");
+        assert_eq!(
+            array_spec(&[0, 1, 2, 3, 7, 9, 10, 11], Some(4)),
+            "0-3,7,9-11%4"
+        );
+        assert_eq!(array_spec(&[5], None), "5");
+    }
+
+    #[test]
+    fn sizes_and_times() {
+        assert_eq!(parse_mem("4G").unwrap(), 4096);
+        assert_eq!(parse_mem("3500").unwrap(), 3500);
+        assert_eq!(parse_mem("3500M").unwrap(), 3500);
+        assert_eq!(parse_mem("2048k").unwrap(), 2);
+        assert_eq!(parse_mem("1T").unwrap(), 1 << 20);
+        for bad in ["", "G", "4X", "-1G", "0", "1.5G"] {
+            assert!(parse_mem(bad).is_err(), "{bad}");
+        }
+        assert_eq!(parse_time("12:00:00").unwrap(), 43_200);
+        assert_eq!(parse_time("1-02:03:04").unwrap(), 93_784);
+        assert_eq!(parse_time("100:00:00").unwrap(), 360_000);
+        for bad in ["12:00", "60", "1:60:00", "1-24:00:00", "a:b:c", "1::00"] {
+            assert!(parse_time(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn humanoid_buffer_is_about_3_1_gb() {
+        // Humanoid-v4: 376 observations, 17 action dimensions.
+        let td3 = AgentConfig::default_for("td3").unwrap();
+        let m = job_memory(&td3, 376, 17);
+        assert_eq!(m.buffer_bytes, 1_000_000 * 3081);
+        assert!(m.nets_bytes < 50 << 20, "{m:?}");
+        let gib = m.request_mib as f64 / 1024.0;
+        assert!((3.0..4.0).contains(&gib), "{m:?}");
+        let abq = job_memory(&AgentConfig::default_for("abq").unwrap(), 376, 17);
+        assert_eq!(abq.buffer_bytes, 1_000_000 * 3030);
+        // Pendulum: 3 observations, 1 action: the buffer is small, the base dominates.
+        let p = job_memory(&td3, 3, 1);
+        assert!(p.request_mib < 400, "{p:?}");
+    }
+
+    #[test]
+    fn quoting() {
+        assert_eq!(sh_quote("/a/b-c_d.yaml"), "/a/b-c_d.yaml");
+        assert_eq!(sh_quote("/a b/it's"), r"'/a b/it'\''s'");
+    }
+}
