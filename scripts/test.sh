@@ -4,6 +4,19 @@
 # checked against the committed baseline (the regression gate).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The Slurm test (tests/slurm.rs) brings up a one-node cluster with scripts/slurm-local.sh,
+# which needs root; ABQ_SLURM_TEST=0 leaves it out.
+if [ "$(id -u)" -eq 0 ] && [ "${ABQ_SLURM_TEST:-1}" = "1" ]; then
+  export ABQ_SLURM_TEST=1 ABQ_WITH_SLURM=1
+  # The test stops the cluster itself, pass or fail; this covers a test process that was
+  # killed. A cluster that was up before is left as it was.
+  if ! scripts/slurm-local.sh status >/dev/null 2>&1; then
+    trap 'scripts/slurm-local.sh stop >/dev/null 2>&1 || true' EXIT
+  fi
+else
+  export ABQ_SLURM_TEST=0
+  echo "test.sh: not root (or ABQ_SLURM_TEST=0): the local Slurm cluster test is skipped"
+fi
 scripts/setup.sh
 cargo build --release --locked
 cargo test --release --locked
