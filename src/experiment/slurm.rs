@@ -206,7 +206,8 @@ impl SlurmPlan {
 
     /// The queued job that needs the most memory.
     pub fn largest(&self) -> Option<&JobRow> {
-        self.queued().max_by_key(|r| r.memory.request_mib)
+        // The first of equals, so the message names seed 0 rather than the last seed.
+        self.queued().rev().max_by_key(|r| r.memory.request_mib)
     }
 }
 
