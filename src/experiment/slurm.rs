@@ -207,7 +207,11 @@ impl SlurmPlan {
     /// The queued job that needs the most memory.
     pub fn largest(&self) -> Option<&JobRow> {
         // The first of equals, so the message names seed 0 rather than the last seed.
-        self.queued().rev().max_by_key(|r| r.memory.request_mib)
+        self.queued()
+            .fold(None, |best: Option<&JobRow>, r| match best {
+                Some(b) if b.memory.request_mib >= r.memory.request_mib => Some(b),
+                _ => Some(r),
+            })
     }
 }
 
