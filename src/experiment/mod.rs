@@ -8,4 +8,5 @@ pub mod lock;
 pub mod progress;
 pub mod rollout;
 pub mod runner;
+pub mod slurm;
 pub mod status;
