@@ -434,3 +434,40 @@ fn bad_durations_are_refused_with_the_key_and_line() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o).contains("--max-time"), "{}", text(&o));
 }
+
+#[test]
+fn checkpoint_dir_keeps_checkpoints_outside_the_results_and_cleans_up() {
+    let c = case(3);
+    let ck = c.out.with_file_name("ckpts");
+    let args = [
+        "--quiet",
+        "--jobs",
+        "2",
+        "--max-episodes",
+        "2",
+        "--checkpoint-dir",
+        ck.to_str().unwrap(),
+    ];
+    let o = run_into(&c.file, &c.out, &args);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    assert!(ck
+        .join("HalfCheetah-v4/td3/seed-0/checkpoint.json")
+        .exists());
+    assert_eq!(checkpoints(&c.out), 0, "nothing inside the results folder");
+    let s = common::run(&[
+        "status",
+        c.out.to_str().unwrap(),
+        "--checkpoint-dir",
+        ck.to_str().unwrap(),
+    ]);
+    assert!(text(&s).contains("8 resumable"), "{}", text(&s));
+    let o = run_into(&c.file, &c.out, &args);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("8 done"), "{}", text(&o));
+    assert_same_results(&c.reference, &c.out);
+    assert!(
+        walk(&ck).is_empty(),
+        "finished jobs leave no checkpoint: {:?}",
+        walk(&ck)
+    );
+}
