@@ -517,6 +517,10 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
         (None, Some(from_file)) => from_file,
         (None, None) => Some(runner::DEFAULT_CHECKPOINT_EVERY),
     };
+    if let Err(e) = abq_bench::experiment::config::check_memory(&jobs, opts.jobs) {
+        eprintln!("error: {}: {e}", a.file.display());
+        return Ok(ExitCode::from(2));
+    }
     let planned = match runner::plan(&jobs, &opts) {
         Ok(p) => p,
         Err(e) => {

@@ -6,6 +6,7 @@ pub mod actor_critic_net;
 pub mod branching;
 pub mod branching_net;
 pub mod config;
+pub mod memory;
 pub mod replay;
 pub mod state;
 

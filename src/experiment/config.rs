@@ -20,7 +20,7 @@
 //! Algorithm mappings may use YAML anchors and merge keys (`<<: *name`), with the shared
 //! blocks kept under the top-level `shared:` key.
 
-use crate::agent::AgentConfig;
+use crate::agent::{memory, AgentConfig};
 use crate::env::{self, ModelSource};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -187,6 +187,100 @@ fn locate(text: &str, path: &[&str]) -> Option<(usize, usize)> {
     found
 }
 
+/// Whether one job of `agent` fits this machine's memory; else the key that makes it
+/// big and the message.
+fn fits_in_memory(
+    agent: &AgentConfig,
+    obs_dim: usize,
+    action_dim: usize,
+    env: &str,
+    algo: &str,
+) -> Result<(), (&'static str, String)> {
+    let Some(have) = memory::machine_memory() else {
+        return Ok(());
+    };
+    let m = memory::job_memory(agent, obs_dim, action_dim);
+    if m.bytes() <= have {
+        return Ok(());
+    }
+    let key = if m.buffer_bytes >= m.nets_bytes {
+        "buffer_size"
+    } else {
+        match agent {
+            AgentConfig::Abq(_) | AgentConfig::Bdq(_) => "trunk",
+            _ => "critic_hidden",
+        }
+    };
+    Err((
+        key,
+        format!(
+            "algorithms.{algo}.{key}: a job on {env} needs about {} (replay buffer {}, networks and batches {}), this machine has {}",
+            memory::human_bytes(m.bytes()),
+            memory::human_bytes(m.buffer_bytes),
+            memory::human_bytes(m.nets_bytes),
+            memory::human_bytes(have)
+        ),
+    ))
+}
+
+/// Refuses to run `in_flight` jobs at a time when the largest of them together exceed
+/// this machine's memory (each fits alone: [`Sweep::parse`] checked that).
+pub fn check_memory(jobs: &[JobConfig], in_flight: usize) -> Result<(), String> {
+    let Some(have) = memory::machine_memory() else {
+        return Ok(());
+    };
+    let mut need: Vec<(u64, String)> = Vec::new();
+    for j in jobs {
+        let e =
+            env::make(&j.env, &j.env_kwargs, &ModelSource::Embedded).map_err(|e| e.to_string())?;
+        let m = memory::job_memory(&j.agent, e.spec().obs_dim, e.spec().action_dim());
+        need.push((m.bytes(), j.key()));
+    }
+    need.sort_by_key(|n| std::cmp::Reverse(n.0));
+    let top = &need[..in_flight.min(need.len())];
+    let sum = top.iter().fold(0u64, |s, (b, _)| s.saturating_add(*b));
+    if top.len() > 1 && sum > have {
+        return Err(format!(
+            "--jobs {in_flight}: the {} largest jobs ({}) need about {} together, this machine has {}; run fewer at a time (--jobs) or with smaller buffer_size",
+            top.len(),
+            top.iter().map(|(_, k)| k.as_str()).collect::<Vec<_>>().join(", "),
+            memory::human_bytes(sum),
+            memory::human_bytes(have)
+        ));
+    }
+    Ok(())
+}
+
+/// 1-based lines where `key` is written as a mapping key, the first two of the
+/// indentation at which it occurs more than once (where a duplicate can be).
+fn duplicate_lines(text: &str, key: &str) -> Vec<usize> {
+    let mut by_col: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for (i, line) in text.lines().enumerate() {
+        let code = line.split(" #").next().unwrap_or(line);
+        let mut on_line = 0;
+        for (pos, _) in code.match_indices(key) {
+            let before = code[..pos].chars().last();
+            let after = code[pos + key.len()..]
+                .trim_start_matches(['"', '\''])
+                .trim_start();
+            if matches!(before, None | Some(' ' | '{' | ',' | '"' | '\'')) && after.starts_with(':')
+            {
+                by_col.entry(pos).or_default().push(i + 1);
+                on_line += 1;
+            }
+        }
+        // Twice in one flow mapping (`{a: 1, a: 2}`).
+        if on_line > 1 {
+            return vec![i + 1, i + 1];
+        }
+    }
+    by_col
+        .into_values()
+        .find(|v| v.len() > 1)
+        .map(|v| v[..2].to_vec())
+        .unwrap_or_default()
+}
+
 /// Pulls the field name out of serde messages like "unknown field `lrr`, expected ...".
 fn field_in(message: &str) -> Option<String> {
     let start = message.find('`')? + 1;
@@ -234,12 +328,51 @@ impl Sweep {
             location,
             message,
         };
+        // A key given twice would otherwise be last-one-wins (serde maps); YAML's own value
+        // type refuses duplicates, so parse into it first.
+        if let Err(e) = serde_yaml::from_str::<serde_yaml::Value>(text) {
+            let msg = e.to_string();
+            let key = msg
+                .split_once("duplicate entry with key \"")
+                .and_then(|(_, rest)| rest.split_once('"'))
+                .map(|(k, _)| k.to_string());
+            if let Some(key) = key {
+                let lines = duplicate_lines(text, &key);
+                let where_ = match lines.as_slice() {
+                    [a, b, ..] if a == b => format!(" (twice on line {a})"),
+                    [a, b, ..] => format!(" (lines {a} and {b})"),
+                    _ => String::new(),
+                };
+                let loc = lines.first().map(|&l| (l, 1));
+                return Err(err(
+                    loc,
+                    format!("key '{key}' is given twice in one mapping{where_}; the first would be silently lost"),
+                ));
+            }
+        }
         let exp: ExperimentFile = serde_yaml::from_str(text).map_err(|e| {
             let loc = e.location().map(|l| (l.line(), l.column()));
             let loc = loc.or_else(|| field_in(&e.to_string()).and_then(|k| locate(text, &[&k])));
             err(loc, e.to_string())
         })?;
         let at = |path: &[&str]| locate(text, path);
+        // The name is the default results folder `results/<name>`: a path would write
+        // outside it.
+        let name_ok = !exp.name.is_empty()
+            && !exp.name.starts_with('.')
+            && exp
+                .name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+        if !name_ok {
+            return Err(err(
+                at(&["name"]),
+                format!(
+                    "name: {:?} must be a plain folder name (letters, digits, '-', '_', '.'; not starting with '.'), since results go to results/<name>",
+                    exp.name
+                ),
+            ));
+        }
         if exp.seeds.is_empty() {
             return Err(err(
                 at(&["seeds"]),
@@ -379,7 +512,7 @@ impl Sweep {
                 kwargs
             };
             // Make the env once: unknown or ill-typed kwargs fail here, not hours later.
-            env::make(&e.id, &kwargs, &ModelSource::Embedded).map_err(|x| {
+            let made = env::make(&e.id, &kwargs, &ModelSource::Embedded).map_err(|x| {
                 let msg = x.to_string();
                 let key_at = field_in(&msg).and_then(|k| at(&["envs", &env_key, "kwargs", &k]));
                 err(
@@ -420,8 +553,15 @@ impl Sweep {
                     ));
                 }
             }
+            let (obs_dim, action_dim) = (made.spec().obs_dim, made.spec().action_dim());
             for algo in &algos {
                 let agent = resolve(algo, e.overrides.get(algo), &e.id)?;
+                // Sizes a job cannot allocate fail here, naming the key, not as an abort
+                // that takes every running job down.
+                if let Err((key, m)) = fits_in_memory(&agent, obs_dim, action_dim, &e.id, algo) {
+                    let loc = at(&["algorithms", algo, key]).or_else(|| at(&["algorithms", algo]));
+                    return Err(err(loc, m));
+                }
                 for &seed in &exp.seeds {
                     jobs.push(JobConfig {
                         experiment: exp.name.clone(),

@@ -22,8 +22,7 @@
 
 use super::config::{JobConfig, Sweep};
 use super::runner::{self, RunError, RunOptions};
-use crate::agent::replay::{ActionStorage, ReplayBuffer};
-use crate::agent::AgentConfig;
+use crate::agent::memory::{job_memory, MemoryEstimate};
 use crate::env::{self, ModelSource};
 use crate::results::{write_atomic, ResultsError};
 use sha2::{Digest, Sha256};
@@ -34,17 +33,6 @@ use std::path::{Path, PathBuf};
 /// the current episode, a checkpoint of up to a few GB, and Slurm's up to 60 s early
 /// signal all have to fit.
 pub const DEFAULT_GRACE_SECONDS: u64 = 300;
-
-/// What a task needs besides its replay buffer and networks: the binary, MuJoCo, the
-/// OpenBLAS buffers, allocator slack.
-const BASE_BYTES: u64 = 256 << 20;
-
-/// Head-room over the estimate, in percent (allocator fragmentation, page cache of the
-/// checkpoint files charged to the job).
-const MARGIN_PERCENT: u64 = 10;
-
-/// Copies of the parameters an agent keeps: online, target, gradient, Adam's two moments.
-const PARAM_COPIES: u64 = 5;
 
 /// How to hand a sweep to Slurm.
 #[derive(Debug, Clone)]
@@ -160,17 +148,6 @@ impl TaskState {
     }
 }
 
-/// Memory one job needs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct MemoryEstimate {
-    /// The replay buffer at full capacity.
-    pub buffer_bytes: u64,
-    /// Networks with their targets, gradients, Adam moments and batch activations.
-    pub nets_bytes: u64,
-    /// What to ask Slurm for: buffer + nets + base, plus the margin, in MiB (rounded up).
-    pub request_mib: u64,
-}
-
 /// One job of the sweep file, as the array sees it.
 #[derive(Debug, Clone)]
 pub struct JobRow {
@@ -229,81 +206,6 @@ pub struct Written {
 /// `DIR/slurm`.
 pub fn slurm_dir(out: &Path) -> PathBuf {
     out.join("slurm")
-}
-
-/// Parameters of a dense layer.
-fn dense(inp: usize, out: usize) -> u64 {
-    (inp * out + out) as u64
-}
-
-/// Parameters of an MLP `inp -> hidden... -> out`.
-fn mlp(inp: usize, hidden: &[usize], out: usize) -> u64 {
-    let mut widths = vec![inp];
-    widths.extend_from_slice(hidden);
-    widths.push(out);
-    widths.windows(2).map(|w| dense(w[0], w[1])).sum()
-}
-
-/// Memory of one job of `cfg` on an env with `obs_dim` observations and `action_dim`
-/// action dimensions.
-pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> MemoryEstimate {
-    let (capacity, storage, params, batch, widths) = match cfg {
-        AgentConfig::Abq(c) | AgentConfig::Bdq(c) => {
-            let (trunk, features) = match c.trunk.split_last() {
-                Some((&last, hidden)) => (mlp(obs_dim, hidden, last), last),
-                None => (0, obs_dim),
-            };
-            let params = trunk
-                + mlp(features, &[c.value_hidden], 1)
-                + action_dim as u64 * mlp(features, &[c.branch_hidden], c.bins);
-            let widths = c.trunk.iter().sum::<usize>()
-                + c.value_hidden
-                + action_dim * (c.branch_hidden + c.bins);
-            (
-                c.buffer_size,
-                ActionStorage::Bins,
-                params,
-                c.batch_size,
-                widths,
-            )
-        }
-        AgentConfig::Ddpg(c) => {
-            let params = mlp(obs_dim, &c.actor_hidden, action_dim)
-                + mlp(obs_dim + action_dim, &c.critic_hidden, 1);
-            let widths = c.actor_hidden.iter().chain(&c.critic_hidden).sum::<usize>();
-            (
-                c.buffer_size,
-                ActionStorage::Continuous,
-                params,
-                c.batch_size,
-                widths,
-            )
-        }
-        AgentConfig::Td3(c) => {
-            let params = mlp(obs_dim, &c.actor_hidden, action_dim)
-                + 2 * mlp(obs_dim + action_dim, &c.critic_hidden, 1);
-            let widths =
-                c.actor_hidden.iter().sum::<usize>() + 2 * c.critic_hidden.iter().sum::<usize>();
-            (
-                c.buffer_size,
-                ActionStorage::Continuous,
-                params,
-                c.batch_size,
-                widths,
-            )
-        }
-    };
-    let buffer_bytes =
-        capacity as u64 * ReplayBuffer::bytes_per_transition(obs_dim, action_dim, storage) as u64;
-    // Activations and their gradients for a minibatch, online and target nets.
-    let activations = 4 * 4 * (batch * (obs_dim + widths)) as u64;
-    let nets_bytes = PARAM_COPIES * 4 * params + activations;
-    let total = (buffer_bytes + nets_bytes + BASE_BYTES) * (100 + MARGIN_PERCENT) / 100;
-    MemoryEstimate {
-        buffer_bytes,
-        nets_bytes,
-        request_mib: total.div_ceil(1 << 20),
-    }
 }
 
 /// `--mem SIZE` in MiB: a number with an optional unit K, M, G or T (Slurm's: powers of
@@ -775,22 +677,6 @@ mod tests {
         for bad in ["12:00", "60", "1:60:00", "1-24:00:00", "a:b:c", "1::00"] {
             assert!(parse_time(bad).is_err(), "{bad}");
         }
-    }
-
-    #[test]
-    fn humanoid_buffer_is_about_3_1_gb() {
-        // Humanoid-v4: 376 observations, 17 action dimensions.
-        let td3 = AgentConfig::default_for("td3").unwrap();
-        let m = job_memory(&td3, 376, 17);
-        assert_eq!(m.buffer_bytes, 1_000_000 * 3081);
-        assert!(m.nets_bytes < 50 << 20, "{m:?}");
-        let gib = m.request_mib as f64 / 1024.0;
-        assert!((3.0..4.0).contains(&gib), "{m:?}");
-        let abq = job_memory(&AgentConfig::default_for("abq").unwrap(), 376, 17);
-        assert_eq!(abq.buffer_bytes, 1_000_000 * 3030);
-        // Pendulum: 3 observations, 1 action: the buffer is small, the base dominates.
-        let p = job_memory(&td3, 3, 1);
-        assert!(p.request_mib < 400, "{p:?}");
     }
 
     #[test]

@@ -1,0 +1,159 @@
+//! Bad input refused up front, as classes: each case runs the binary and asserts the exit
+//! code, a message naming the cause and the place, and that an earlier result is intact.
+
+mod common;
+
+use common::{run, text, walk, write};
+use std::path::Path;
+
+const GOOD: &str = "name: hard
+seeds: [0]
+train_episodes: 2
+test_episodes: 1
+algorithms:
+  abq: {kind: abq, trunk: [8], value_hidden: 4, branch_hidden: 4, learning_starts: 50, batch_size: 4, buffer_size: 500}
+envs:
+  - id: Pendulum-v1
+";
+
+fn snapshot(root: &Path) -> Vec<(String, Vec<u8>)> {
+    walk(root)
+        .into_iter()
+        .map(|p| (p.display().to_string(), std::fs::read(&p).unwrap()))
+        .collect()
+}
+
+#[test]
+fn bad_sweeps_exit_2_naming_cause_and_place_and_change_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let good = write(dir.path(), "good.yaml", GOOD);
+    let o = run(&[
+        "run",
+        good.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let before = snapshot(&out);
+    // (what is changed in GOOD, the words the message must hold)
+    let cases: &[(&str, &str, &[&str])] = &[
+        // Duplicate keys: an error with both lines, never last-one-wins.
+        (
+            "  abq: {kind: abq, trunk",
+            "  abq: {kind: bdq}\n  abq: {kind: abq, trunk",
+            &["bad.yaml:6:", "'abq' is given twice", "lines 6 and 7"],
+        ),
+        (
+            "learning_starts: 50",
+            "learning_starts: 50, batch_size: 8",
+            &["bad.yaml:6:", "'batch_size' is given twice", "line 6"],
+        ),
+        // Sizes no machine has: refused with the key and the figure, before running.
+        (
+            "buffer_size: 500",
+            "buffer_size: 900000000000",
+            &[
+                "bad.yaml:6:",
+                "algorithms.abq.buffer_size",
+                "needs about",
+                "this machine has",
+            ],
+        ),
+        (
+            "trunk: [8]",
+            "trunk: [9000000000]",
+            &["bad.yaml:6:", "algorithms.abq.trunk", "needs about"],
+        ),
+        // A sweep name that is a path would write outside results/.
+        (
+            "name: hard",
+            "name: ../../etc",
+            &["bad.yaml:1:", "name:", "plain folder name"],
+        ),
+        (
+            "name: hard",
+            "name: /tmp/x",
+            &["bad.yaml:1:", "plain folder name"],
+        ),
+    ];
+    for (from, to, words) in cases {
+        let body = GOOD.replacen(from, to, 1);
+        assert_ne!(body, GOOD, "case {to} changes the file");
+        let bad = write(dir.path(), "bad.yaml", &body);
+        for cmd in [
+            &["validate", bad.to_str().unwrap()][..],
+            &["run", bad.to_str().unwrap(), "--out", out.to_str().unwrap()][..],
+        ] {
+            let o = run(cmd);
+            assert_eq!(o.status.code(), Some(2), "{cmd:?} {to}: {}", text(&o));
+            for w in *words {
+                assert!(
+                    text(&o).contains(w),
+                    "{cmd:?} {to}: no {w:?} in {}",
+                    text(&o)
+                );
+            }
+        }
+        assert_eq!(snapshot(&out), before, "{to}: an earlier result changed");
+    }
+}
+
+#[test]
+fn jobs_that_fit_alone_but_not_together_are_refused_for_that_jobs_count() {
+    let Some(mem) = std::fs::read_to_string("/proc/meminfo").ok().and_then(|t| {
+        t.lines()
+            .find(|l| l.starts_with("MemTotal:"))
+            .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
+    }) else {
+        return;
+    };
+    // Each Humanoid job's buffer takes 60% of the machine: one fits, two do not.
+    let per = (mem * 1024) * 6 / 10 / 3030;
+    let dir = tempfile::tempdir().unwrap();
+    let body = GOOD
+        .replace("buffer_size: 500", &format!("buffer_size: {per}"))
+        .replace("seeds: [0]", "seeds: [0, 1]")
+        .replace("Pendulum-v1", "Humanoid-v4");
+    let f = write(dir.path(), "two.yaml", &body);
+    let v = run(&["validate", f.to_str().unwrap()]);
+    assert_eq!(v.status.code(), Some(0), "{}", text(&v));
+    let out = dir.path().join("out");
+    let o = run(&[
+        "run",
+        f.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--jobs",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(
+        text(&o).contains("--jobs 2: the 2 largest jobs"),
+        "{}",
+        text(&o)
+    );
+    assert!(!out.exists(), "nothing written");
+}
+
+#[test]
+fn an_unwritable_results_folder_is_one_error_up_front() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = write(dir.path(), "good.yaml", GOOD);
+    let file_as_out = write(dir.path(), "not-a-dir", "x");
+    let o = run(&[
+        "run",
+        good.to_str().unwrap(),
+        "--out",
+        file_as_out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("not-a-dir"), "{}", text(&o));
+    assert_eq!(
+        text(&o).matches("error:").count(),
+        1,
+        "one error, not one per job: {}",
+        text(&o)
+    );
+}
