@@ -351,13 +351,15 @@ fn env_replay(
         Some(t) => replay::Tolerance::loosened(t),
         None => replay::Tolerance::default(),
     };
+    // A trace that cannot be replayed is reported, and the others still are.
     let mut reports = Vec::new();
+    let mut unusable = 0;
     for path in traces {
         match replay::replay_file(path, models, tol) {
             Ok(r) => reports.push(r),
             Err(e) => {
                 eprintln!("error: {e}");
-                return Ok(ExitCode::from(2));
+                unusable += 1;
             }
         }
     }
@@ -399,7 +401,13 @@ fn env_replay(
             tol.reward
         );
     }
-    Ok(if all_ok {
+    Ok(if unusable > 0 {
+        eprintln!(
+            "{unusable} of {} traces could not be replayed",
+            traces.len()
+        );
+        ExitCode::from(2)
+    } else if all_ok {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
@@ -439,8 +447,8 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn validate(file: &std::path::Path, list: bool) -> Result<ExitCode> {
-    match Sweep::load(file) {
+fn validate(models: &ModelSource, file: &std::path::Path, list: bool) -> Result<ExitCode> {
+    match Sweep::load_with(file, models) {
         Ok(s) => {
             if list {
                 for (i, j) in s.jobs.iter().enumerate() {
@@ -467,7 +475,7 @@ fn validate(file: &std::path::Path, list: bool) -> Result<ExitCode> {
 }
 
 fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
-    let sweep = match Sweep::load(&a.file) {
+    let sweep = match Sweep::load_with(&a.file, &models) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("error: {e}");
@@ -517,7 +525,7 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
         (None, Some(from_file)) => from_file,
         (None, None) => Some(runner::DEFAULT_CHECKPOINT_EVERY),
     };
-    if let Err(e) = abq_bench::experiment::config::check_memory(&jobs, opts.jobs) {
+    if let Err(e) = abq_bench::experiment::config::check_memory(&jobs, opts.jobs, &opts.models) {
         eprintln!("error: {}: {e}", a.file.display());
         return Ok(ExitCode::from(2));
     }
@@ -749,7 +757,7 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
             return Ok(ExitCode::from(2));
         }
     };
-    let sweep = match Sweep::load(&a.file) {
+    let sweep = match Sweep::load_with(&a.file, &models(cli_models)) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("error: {e}");
@@ -873,7 +881,7 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
 }
 
 fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<ExitCode> {
-    let sweep = match Sweep::load(&a.file) {
+    let sweep = match Sweep::load_with(&a.file, models) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("error: {e}");
@@ -932,7 +940,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Bench(BenchCommand::Agent(a)) => bench_agents(&a),
         Command::Bench(BenchCommand::Checkpoint(a)) => bench_checkpoints(&models, &a),
         Command::Run(a) => run_sweep(models, &a),
-        Command::Validate { file, jobs } => validate(&file, jobs),
+        Command::Validate { file, jobs } => validate(&models, &file, jobs),
         Command::Report(a) => report_cmd(&a),
         Command::Check(a) => check_cmd(&a),
         Command::Status(a) => status_cmd(&a),

@@ -216,6 +216,25 @@ pub fn replay_file(
     }
     let value: serde_json::Value =
         serde_json::from_slice(&bytes).map_err(|e| err(format!("not valid JSON: {e}")))?;
+    // The count the recorder wrote guards against a truncated or spliced trace.
+    let steps = value
+        .get("steps")
+        .and_then(|v| v.as_array())
+        .map(|a| a.len());
+    match (value.get("n_steps").and_then(|v| v.as_u64()), steps) {
+        (_, None) => return Err(err("missing array field 'steps'".into())),
+        (None, _) => {
+            return Err(err(
+                "missing integer field 'n_steps' (the recorded step count)".into(),
+            ))
+        }
+        (Some(n), Some(k)) if n as usize != k => {
+            return Err(err(format!(
+                "n_steps is {n} but 'steps' holds {k} steps: truncated or edited trace"
+            )))
+        }
+        _ => {}
+    }
     let env_id = value
         .get("env")
         .and_then(|v| v.as_str())
@@ -303,7 +322,27 @@ fn replay(
             spec.obs_dim
         )));
     }
+    // Recorded state lengths: what the init state has (checked by reset_to below).
+    let (nq, nv) = match &init {
+        EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
+            (qpos.len(), qvel.len())
+        }
+        _ => (0, 0),
+    };
     for (i, s) in trace.steps.iter().enumerate() {
+        let lens = [
+            ("qpos", s.qpos.as_ref().map(|v| v.len()), nq),
+            ("qvel", s.qvel.as_ref().map(|v| v.len()), nv),
+            ("state", s.state.as_ref().map(|v| v.len()), 2),
+        ];
+        for (name, found, want) in lens {
+            if let Some(n) = found.filter(|&n| n != want) {
+                return Err(err(format!(
+                    "step {i}: {name} has {n} values, {} has {want}",
+                    spec.id
+                )));
+            }
+        }
         if s.action.len() != spec.action_dim() {
             return Err(err(format!(
                 "step {i}: action has {} values, {} takes {}",

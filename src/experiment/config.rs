@@ -225,14 +225,17 @@ fn fits_in_memory(
 
 /// Refuses to run `in_flight` jobs at a time when the largest of them together exceed
 /// this machine's memory (each fits alone: [`Sweep::parse`] checked that).
-pub fn check_memory(jobs: &[JobConfig], in_flight: usize) -> Result<(), String> {
+pub fn check_memory(
+    jobs: &[JobConfig],
+    in_flight: usize,
+    models: &ModelSource,
+) -> Result<(), String> {
     let Some(have) = memory::machine_memory() else {
         return Ok(());
     };
     let mut need: Vec<(u64, String)> = Vec::new();
     for j in jobs {
-        let e =
-            env::make(&j.env, &j.env_kwargs, &ModelSource::Embedded).map_err(|e| e.to_string())?;
+        let e = env::make(&j.env, &j.env_kwargs, models).map_err(|e| e.to_string())?;
         let m = memory::job_memory(&j.agent, e.spec().obs_dim, e.spec().action_dim());
         need.push((m.bytes(), j.key()));
     }
@@ -289,6 +292,27 @@ fn field_in(message: &str) -> Option<String> {
 }
 
 fn yaml_to_json(v: &serde_yaml::Value) -> Result<serde_json::Value, String> {
+    // JSON has no NaN or infinity: serde_json would turn them into null silently.
+    fn finite(v: &serde_yaml::Value, path: &str) -> Result<(), String> {
+        match v {
+            serde_yaml::Value::Number(n) if n.as_f64().is_some_and(|x| !x.is_finite()) => {
+                Err(format!("{path}: {n} is not a finite number"))
+            }
+            serde_yaml::Value::Sequence(s) => s
+                .iter()
+                .enumerate()
+                .try_for_each(|(i, x)| finite(x, &format!("{path}[{i}]"))),
+            serde_yaml::Value::Mapping(m) => m.iter().try_for_each(|(k, x)| {
+                let k = k
+                    .as_str()
+                    .map(str::to_string)
+                    .unwrap_or_else(|| format!("{k:?}"));
+                finite(x, &format!("{path}.{k}"))
+            }),
+            _ => Ok(()),
+        }
+    }
+    finite(v, "kwargs")?;
     serde_json::to_value(v).map_err(|e| e.to_string())
 }
 
@@ -312,17 +336,28 @@ fn merge(base: &mut serde_yaml::Value, over: &serde_yaml::Value) {
 impl Sweep {
     /// Reads, validates and expands the experiment file at `path`.
     pub fn load(path: &Path) -> Result<Sweep, ConfigError> {
+        Sweep::load_with(path, &ModelSource::Embedded)
+    }
+
+    /// [`Sweep::load`] with the envs made from `models` (what `--models DIR` gives), so
+    /// kwargs are checked against the models the run will use.
+    pub fn load_with(path: &Path, models: &ModelSource) -> Result<Sweep, ConfigError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
             file: file.clone(),
             location: None,
             message: format!("cannot read: {e}"),
         })?;
-        Sweep::parse(&text, &file)
+        Sweep::parse_with(&text, &file, models)
     }
 
     /// Validates and expands experiment text; `file` names it in errors.
     pub fn parse(text: &str, file: &str) -> Result<Sweep, ConfigError> {
+        Sweep::parse_with(text, file, &ModelSource::Embedded)
+    }
+
+    /// [`Sweep::parse`] with the envs made from `models`.
+    pub fn parse_with(text: &str, file: &str, models: &ModelSource) -> Result<Sweep, ConfigError> {
         let err = |location: Option<(usize, usize)>, message: String| ConfigError {
             file: file.to_string(),
             location,
@@ -498,7 +533,21 @@ impl Sweep {
                 return Err(err(env_at, format!("envs: '{}' is listed twice", e.id)));
             }
             let kwargs = match &e.kwargs {
-                None => serde_json::Value::Null,
+                None | Some(serde_yaml::Value::Null) => serde_json::Value::Null,
+                Some(v) if !v.is_mapping() => {
+                    return Err(err(
+                        at(&["envs", &env_key, "kwargs"]),
+                        format!(
+                            "envs[{}].kwargs must be a mapping of Gymnasium constructor kwargs (name: value), found {}",
+                            e.id,
+                            match v {
+                                serde_yaml::Value::Sequence(_) => "a list",
+                                serde_yaml::Value::String(_) => "a string",
+                                _ => "a scalar",
+                            }
+                        ),
+                    ))
+                }
                 Some(v) => yaml_to_json(v).map_err(|m| {
                     err(
                         at(&["envs", &env_key, "kwargs"]),
@@ -512,7 +561,7 @@ impl Sweep {
                 kwargs
             };
             // Make the env once: unknown or ill-typed kwargs fail here, not hours later.
-            let made = env::make(&e.id, &kwargs, &ModelSource::Embedded).map_err(|x| {
+            let made = env::make(&e.id, &kwargs, models).map_err(|x| {
                 let msg = x.to_string();
                 let key_at = field_in(&msg).and_then(|k| at(&["envs", &env_key, "kwargs", &k]));
                 err(
