@@ -71,8 +71,12 @@ pub struct TestRow {
 pub struct Summary {
     /// Gymnasium env id.
     pub env: String,
-    /// Algorithm name as the experiment file names it (e.g. `abq`).
+    /// Algorithm name as the experiment file names it (e.g. `abq`, `abq-lr3e-4`).
     pub algo: String,
+    /// The algorithm's kind (`abq`, `bdq`, `ddpg`, `td3`); absent in summaries written
+    /// before it was recorded, whose kind comes from `config.yaml` (see [`scan`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<String>,
     /// The job's seed.
     pub seed: u64,
     /// Training episodes run.
@@ -201,6 +205,10 @@ pub struct JobEntry {
     pub algo: String,
     /// Seed (from `seed-<k>`).
     pub seed: u64,
+    /// The algorithm's kind (`abq`, `bdq`, `ddpg`, `td3`), when known; see [`scan`].
+    pub kind: Option<String>,
+    /// The job's env kwargs from `config.yaml` (null: the env's defaults, or no config).
+    pub env_kwargs: serde_json::Value,
     /// The folder.
     pub dir: PathBuf,
     /// Its state.
@@ -213,6 +221,32 @@ impl JobEntry {
         read_csv(&self.dir.join("train.csv"))
     }
 }
+
+/// What a job's `config.yaml` says about its algorithm kind and env kwargs; read as
+/// plain YAML so that `report` need not know the experiment schema. A missing or
+/// unreadable config gives nothing (the summary, if any, is what the report relies on).
+fn config_meta(dir: &Path) -> (Option<String>, serde_json::Value) {
+    let Ok(text) = std::fs::read_to_string(dir.join("config.yaml")) else {
+        return (None, serde_json::Value::Null);
+    };
+    let Ok(v) = serde_yaml::from_str::<serde_yaml::Value>(&text) else {
+        return (None, serde_json::Value::Null);
+    };
+    let kind = v
+        .get("agent")
+        .and_then(|a| a.get("kind"))
+        .and_then(|k| k.as_str())
+        .map(str::to_string);
+    let kwargs = v
+        .get("env_kwargs")
+        .and_then(|k| serde_json::to_value(k).ok())
+        .unwrap_or(serde_json::Value::Null);
+    (kind, kwargs)
+}
+
+/// The algorithm names that are also kinds: a job named like this with no recorded kind
+/// (a hand-made or very old folder) is taken to be of that kind.
+const KIND_NAMES: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
 
 /// Reads the state of one job folder.
 pub fn job_status(dir: &Path) -> Result<JobStatus, ResultsError> {
@@ -244,6 +278,10 @@ fn subdirs(dir: &Path) -> Result<Vec<PathBuf>, ResultsError> {
 }
 
 /// Every job folder under `root`, sorted by env, algo, seed.
+///
+/// A job's kind is the summary's `kind`, else `config.yaml`'s `agent.kind` (results
+/// written before summaries recorded it), else the algorithm name when it is one of
+/// `abq`, `bdq`, `ddpg`, `td3`, else unknown.
 pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
     if !root.is_dir() {
         return Err(ResultsError::Io {
@@ -271,10 +309,23 @@ pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
                         .map(|n| n.to_string_lossy().to_string())
                         .unwrap_or_default()
                 };
+                let algo = name_of(&algo_dir);
+                let (config_kind, env_kwargs) = config_meta(&seed_dir);
+                let summary_kind = match &status {
+                    JobStatus::Done(s) => s.kind.clone(),
+                    _ => None,
+                };
+                let kind = summary_kind.or(config_kind).or_else(|| {
+                    KIND_NAMES
+                        .contains(&algo.to_ascii_lowercase().as_str())
+                        .then(|| algo.to_ascii_lowercase())
+                });
                 jobs.push(JobEntry {
                     env: name_of(&env_dir),
-                    algo: name_of(&algo_dir),
+                    algo,
                     seed,
+                    kind,
+                    env_kwargs,
                     dir: seed_dir,
                     status,
                 });
@@ -337,6 +388,65 @@ mod tests {
         std::fs::write(job.join("summary.json"), b"{\"env\": ").unwrap();
         let e = scan(dir.path()).unwrap_err().to_string();
         assert!(e.contains("summary.json") && e.contains("corrupt"), "{e}");
+    }
+
+    fn summary_json(algo: &str, kind: Option<&str>) -> String {
+        let kind = kind
+            .map(|k| format!("\"kind\": \"{k}\", "))
+            .unwrap_or_default();
+        format!(
+            "{{\"env\": \"Pendulum-v1\", \"algo\": \"{algo}\", {kind}\"seed\": 0, \
+             \"train_episodes\": 1, \"env_steps\": 200, \"test_returns\": [-1.0], \
+             \"test_mean\": -1.0, \"test_std\": 0.0, \"wall_seconds\": 1.0, \
+             \"abq_bench_version\": \"0.1.0\", \"mujoco_version\": \"2.2.2\", \
+             \"config_hash\": \"abc\"}}"
+        )
+    }
+
+    #[test]
+    fn kind_from_summary_then_config_then_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let write = |algo: &str, kind: Option<&str>, config_kind: Option<&str>| {
+            let job = job_dir(dir.path(), "Pendulum-v1", algo, 0);
+            std::fs::create_dir_all(&job).unwrap();
+            std::fs::write(job.join("summary.json"), summary_json(algo, kind)).unwrap();
+            if let Some(k) = config_kind {
+                let yaml = format!(
+                    "experiment: x\nenv: Pendulum-v1\nenv_kwargs: {{g: 9.0}}\nalgo: {algo}\nagent:\n  kind: {k}\n  lr: 0.001\nseed: 0\n"
+                );
+                std::fs::write(job.join("config.yaml"), yaml).unwrap();
+            }
+        };
+        // New summaries carry the kind (it wins over a disagreeing config).
+        write("abq-lr3e-4", Some("abq"), Some("bdq"));
+        // Old summaries (no `kind` key) still load; the kind comes from config.yaml.
+        write("variant", None, Some("bdq"));
+        // No record at all: a kind name is its own kind, anything else is unknown.
+        write("td3", None, None);
+        write("mystery", None, None);
+        let jobs = scan(dir.path()).unwrap();
+        let kinds: Vec<(&str, Option<&str>)> = jobs
+            .iter()
+            .map(|j| (j.algo.as_str(), j.kind.as_deref()))
+            .collect();
+        assert_eq!(
+            kinds,
+            [
+                ("abq-lr3e-4", Some("abq")),
+                ("mystery", None),
+                ("td3", Some("td3")),
+                ("variant", Some("bdq")),
+            ]
+        );
+        assert_eq!(jobs[0].env_kwargs, serde_json::json!({"g": 9.0}));
+        assert_eq!(jobs[1].env_kwargs, serde_json::Value::Null);
+        let JobStatus::Done(s) = &jobs[3].status else {
+            panic!("{:?}", jobs[3].status)
+        };
+        assert_eq!(s.kind, None);
+        // A summary without a kind is written without the key (old readers keep working).
+        let text = serde_json::to_string(s).unwrap();
+        assert!(!text.contains("kind"), "{text}");
     }
 
     #[test]

@@ -13,6 +13,7 @@ fn summary(env: &str, algo: &str, seed: u64, test_mean: f64) -> Summary {
     Summary {
         env: env.into(),
         algo: algo.into(),
+        kind: None,
         seed,
         train_episodes: 3,
         env_steps: 30,
@@ -511,6 +512,8 @@ fn tolerance_edges_and_non_finite_results() {
         env: "Ant-v4".into(),
         algo: "abq".into(),
         seed: 0,
+        kind: Some("abq".into()),
+        env_kwargs: serde_json::Value::Null,
         dir: "unused".into(),
         status: JobStatus::Done(summary("Ant-v4", "abq", 0, mean)),
     };

@@ -432,6 +432,7 @@ fn run_job(
     let summary = Summary {
         env: cfg.env.clone(),
         algo: cfg.algo.clone(),
+        kind: Some(cfg.agent.kind_name().to_string()),
         seed: cfg.seed,
         train_episodes: cfg.train_episodes,
         env_steps,
