@@ -11,6 +11,7 @@ mod latex;
 mod markdown;
 mod paper;
 mod plot;
+pub mod stats;
 mod table;
 
 pub use check::{
