@@ -5,7 +5,7 @@ use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
 use abq_bench::experiment::config::Sweep;
 use abq_bench::experiment::progress::{CliProgress, Mode};
 use abq_bench::experiment::runner::{self, JobOutcome, RunOptions};
-use abq_bench::report::{self, CheckOptions, Format, ReportOptions};
+use abq_bench::report::{self, CheckOptions, Format, Normalization, ReportOptions};
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use std::io::IsTerminal;
@@ -30,7 +30,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Environments: list them, replay Gymnasium traces.
+    /// Environments: list them, replay Gymnasium traces, score the random policy.
     #[command(subcommand)]
     Env(EnvCommand),
     /// Throughput benchmarks.
@@ -135,6 +135,24 @@ enum EnvCommand {
         #[arg(long)]
         json: bool,
     },
+    /// The uniform random policy's mean return per env (the 0 of normalised scores).
+    RandomScore(RandomScoreArgs),
+}
+
+#[derive(Args)]
+struct RandomScoreArgs {
+    /// Episodes per env.
+    #[arg(long, default_value_t = 50)]
+    episodes: usize,
+    /// Seed of the first reset and of the actions.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Only these envs (default: all).
+    #[arg(long = "env")]
+    envs: Vec<String>,
+    /// Store the scores in this normalisation file (its references are kept).
+    #[arg(long, value_name = "FILE")]
+    write: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -302,6 +320,81 @@ fn env_replay(
     } else {
         ExitCode::from(1)
     })
+}
+
+fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
+    if a.episodes == 0 {
+        eprintln!("error: --episodes must be at least 1");
+        return Ok(ExitCode::from(2));
+    }
+    let ids: Vec<String> = if a.envs.is_empty() {
+        env::ENV_IDS.iter().map(|s| s.to_string()).collect()
+    } else {
+        a.envs.clone()
+    };
+    let mut scores = Vec::new();
+    for id in &ids {
+        match env::random_policy::random_score(id, a.episodes, a.seed, models) {
+            Ok(s) => scores.push(s),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return Ok(ExitCode::from(2));
+            }
+        }
+    }
+    println!(
+        "{:<18} {:>12} {:>10} {:>9}",
+        "env", "random mean", "std", "episodes"
+    );
+    for s in &scores {
+        println!(
+            "{:<18} {:>12.3} {:>10.3} {:>9}",
+            s.env,
+            s.mean,
+            s.std,
+            s.returns.len()
+        );
+    }
+    let Some(path) = &a.write else {
+        return Ok(ExitCode::SUCCESS);
+    };
+    let mut norm = if path.exists() {
+        match Normalization::load(path) {
+            Ok(n) => n,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return Ok(ExitCode::from(2));
+            }
+        }
+    } else {
+        Normalization {
+            random_command: String::new(),
+            random_policy: String::new(),
+            envs: Vec::new(),
+        }
+    };
+    let only: String = a.envs.iter().map(|e| format!(" --env {e}")).collect();
+    norm.random_command = format!(
+        "abq-bench env random-score --episodes {} --seed {}{only} --write {}",
+        a.episodes,
+        a.seed,
+        path.display()
+    );
+    norm.random_policy = format!(
+        "uniform random actions in the action bounds, default env kwargs; {} episodes per \
+         env, the first reset seeded with {} (later resets continue the env's RNG), actions \
+         from ChaCha8 seeded with {}",
+        a.episodes, a.seed, a.seed
+    );
+    for s in &scores {
+        norm.set_random(&s.env, s.mean, s.std, s.returns.len());
+    }
+    if let Err(e) = norm.save(path) {
+        eprintln!("error: {e}");
+        return Ok(ExitCode::from(2));
+    }
+    println!("wrote {}", path.display());
+    Ok(ExitCode::SUCCESS)
 }
 
 fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
@@ -545,6 +638,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             tolerance,
             json,
         }) => env_replay(&models, &traces, tolerance, json),
+        Command::Env(EnvCommand::RandomScore(a)) => random_score(&models, &a),
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
         Command::Bench(BenchCommand::Agent(a)) => bench_agents(&a),
         Command::Run(a) => run_sweep(models, &a),

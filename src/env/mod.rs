@@ -6,6 +6,7 @@ pub mod bipedal;
 pub mod discretise;
 pub mod mujoco_envs;
 pub mod pendulum;
+pub mod random_policy;
 pub mod registry;
 pub mod replay;
 

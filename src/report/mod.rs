@@ -9,6 +9,7 @@ mod csv;
 mod json;
 mod latex;
 mod markdown;
+pub mod normalize;
 mod paper;
 mod plot;
 pub mod stats;
@@ -18,6 +19,7 @@ pub use check::{
     baseline_from, check, check_dir, Baseline, BaselineEntry, CheckOptions, CheckReport, CheckRow,
     Verdict,
 };
+pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, PaperRow, PAPER_CITATION};
 pub use plot::{plot_file_names, write_plots};
 pub use table::{
@@ -50,6 +52,13 @@ pub enum ReportError {
     /// A baseline file parses but its content is unusable.
     #[error("{path}: {message}")]
     BaselineInvalid { path: String, message: String },
+    /// A normalisation file does not parse, or its content is unusable.
+    #[error("{path}{}: {message}", location.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default())]
+    Normalization {
+        path: String,
+        location: Option<(usize, usize)>,
+        message: String,
+    },
     /// Drawing or encoding a PNG failed.
     #[error("{path}: cannot draw plot: {message}")]
     Plot { path: String, message: String },
