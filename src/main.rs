@@ -65,6 +65,10 @@ struct ReportArgs {
     /// Moving-average window of the plots, in episodes.
     #[arg(long, default_value_t = 100)]
     window: usize,
+    /// Random-policy and reference scores for the normalised aggregates (default: the
+    /// embedded results/normalization.yaml).
+    #[arg(long, value_name = "FILE")]
+    normalization: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -544,6 +548,7 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
         paper: a.paper,
         plots: a.plots.clone(),
         window: a.window,
+        normalization: a.normalization.clone(),
     };
     match report::report(&a.dir, &opts) {
         Ok(out) => {

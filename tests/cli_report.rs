@@ -71,14 +71,93 @@ fn report_prints_table_2_and_writes_plots() {
         let bytes = std::fs::read(plots.join(f)).unwrap();
         assert!(bytes.len() > 10_000 && bytes.starts_with(b"\x89PNG"), "{f}");
     }
+    assert!(
+        t.contains("| Normalised score | IQM | Mean | Median | Optimality gap |"),
+        "{t}"
+    );
+    assert!(t.contains("| ABQ > DDPG | "), "{t}");
+    assert!(t.lines().last().unwrap().starts_with("Reading: "), "{t}");
     let o = run(&["report", out.to_str().unwrap(), "--format", "json"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert!(v.to_string().contains("Pendulum-v1"));
+    assert_eq!(v["rows"][0]["env"], "Pendulum-v1");
+    assert_eq!(v["algos"][0]["kind"], "abq");
+    assert_eq!(v["aggregate"]["envs"][0], "Pendulum-v1");
+    assert!(
+        v["aggregate"]["algos"][1]["iqm"]["ci95"][0].is_number(),
+        "{v}"
+    );
+    assert!(
+        v["improvement"][0]["probability"]["value"].is_number(),
+        "{v}"
+    );
+    // The runner records each job's kind in its summary.
+    let summary: serde_json::Value = serde_json::from_slice(
+        &std::fs::read(out.join("Pendulum-v1/ddpg/seed-0/summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(summary["kind"], "ddpg");
     for fmt in ["csv", "latex"] {
         let o = run(&["report", out.to_str().unwrap(), "--format", fmt]);
         assert_eq!(o.status.code(), Some(0), "{fmt}: {}", text(&o));
     }
+}
+
+#[test]
+fn random_score_writes_the_normalisation_that_report_reads() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tiny_results(dir.path());
+    let norm = dir.path().join("normalization.yaml");
+    let committed = concat!(env!("CARGO_MANIFEST_DIR"), "/results/normalization.yaml");
+    std::fs::copy(committed, &norm).unwrap();
+    let args = [
+        "env",
+        "random-score",
+        "--env",
+        "Pendulum-v1",
+        "--episodes",
+        "3",
+        "--seed",
+        "5",
+        "--write",
+        norm.to_str().unwrap(),
+    ];
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let yaml = std::fs::read_to_string(&norm).unwrap();
+    assert!(
+        yaml.contains("random_command: abq-bench env random-score --episodes 3 --seed 5 --env Pendulum-v1 --write"),
+        "{yaml}"
+    );
+    // Pendulum's random score is re-measured (3 episodes); its reference and the other
+    // envs are kept.
+    assert!(
+        yaml.contains("random_episodes: 3") && yaml.contains("reference: -152.0"),
+        "{yaml}"
+    );
+    assert!(yaml.contains("env: Humanoid-v4"), "{yaml}");
+    assert_eq!(run(&args).stdout, o.stdout, "reproducible");
+    let o = run(&[
+        "report",
+        out.to_str().unwrap(),
+        "--format",
+        "json",
+        "--normalization",
+        norm.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["rows"][0]["normalization"]["random_episodes"], 3);
+    // A broken normalisation file is unusable input: exit 2 naming it.
+    std::fs::write(&norm, "random_command: x\nenvs: 3\n").unwrap();
+    let o = run(&[
+        "report",
+        out.to_str().unwrap(),
+        "--normalization",
+        norm.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("normalization.yaml"), "{}", text(&o));
 }
 
 #[test]

@@ -2,7 +2,8 @@
 
 use abq_bench::report::{
     self, baseline_from, build_table, check, render, write_plots, Baseline, BaselineEntry,
-    CellState, CheckOptions, Format, ReportError, ReportOptions, Table, Verdict,
+    CellState, CheckOptions, Format, Kind, NormEntry, Normalization, ReportError, ReportOptions,
+    Table, Verdict,
 };
 use abq_bench::results::{
     job_dir, scan, to_csv, write_atomic, Failure, JobEntry, JobStatus, Summary, TrainRow,
@@ -50,9 +51,22 @@ fn curve(episodes: usize, start: f64, slope: f64, seed: u64) -> Vec<TrainRow> {
 }
 
 fn write_done(root: &Path, env: &str, algo: &str, seed: u64, test_mean: f64, train: &[TrainRow]) {
+    write_done_kind(root, env, algo, seed, test_mean, train, None);
+}
+
+fn write_done_kind(
+    root: &Path,
+    env: &str,
+    algo: &str,
+    seed: u64,
+    test_mean: f64,
+    train: &[TrainRow],
+    kind: Option<&str>,
+) {
     let dir = job_dir(root, env, algo, seed);
     write_atomic(&dir.join("train.csv"), &to_csv(train)).unwrap();
-    let s = summary(env, algo, seed, test_mean);
+    let mut s = summary(env, algo, seed, test_mean);
+    s.kind = kind.map(str::to_string);
     write_atomic(
         &dir.join("summary.json"),
         &serde_json::to_vec_pretty(&s).unwrap(),
@@ -106,8 +120,30 @@ fn opts(format: Format, paper: bool) -> ReportOptions {
     ReportOptions {
         format,
         paper,
-        plots: None,
-        window: 100,
+        ..ReportOptions::default()
+    }
+}
+
+fn norm_entry(env: &str, random: f64, reference: f64) -> NormEntry {
+    NormEntry {
+        env: env.into(),
+        random,
+        random_std: 1.0,
+        random_episodes: 10,
+        reference: Some(reference),
+        reference_source: Some("test".into()),
+    }
+}
+
+/// Round numbers: Pendulum 0 = -1000, 1 = 0; HalfCheetah 0 = 0, 1 = 1000; nothing for Ant.
+fn test_norm() -> Normalization {
+    Normalization {
+        random_command: "test".into(),
+        random_policy: "test".into(),
+        envs: vec![
+            norm_entry("Pendulum-v1", -1000.0, 0.0),
+            norm_entry("HalfCheetah-v4", 0.0, 1000.0),
+        ],
     }
 }
 
@@ -115,14 +151,26 @@ fn sample_table() -> (tempfile::TempDir, Vec<JobEntry>, Table) {
     let dir = tempfile::tempdir().unwrap();
     sample_results(dir.path());
     let jobs = scan(dir.path()).unwrap();
-    let table = build_table(&jobs);
+    let table = build_table(&jobs, &test_norm());
     (dir, jobs, table)
 }
 
 #[test]
 fn table_layout_statistics_and_ranks() {
     let (_dir, _jobs, t) = sample_table();
-    assert_eq!(t.algos, ["abq", "bdq", "ddpg", "td3", "sac"]);
+    assert_eq!(t.algo_names(), ["abq", "bdq", "ddpg", "td3", "sac"]);
+    // No kind recorded in these summaries: the four kind names are their own kind.
+    let kinds: Vec<Option<Kind>> = t.algos.iter().map(|c| c.kind).collect();
+    assert_eq!(
+        kinds,
+        [
+            Some(Kind::Abq),
+            Some(Kind::Bdq),
+            Some(Kind::Ddpg),
+            Some(Kind::Td3),
+            None
+        ]
+    );
     let envs: Vec<&str> = t.rows.iter().map(|r| r.env.as_str()).collect();
     assert_eq!(envs, ["Pendulum-v1", "HalfCheetah-v4", "Ant-v4"]);
 
@@ -130,17 +178,23 @@ fn table_layout_statistics_and_ranks() {
     assert_eq!(abq.seeds, [0, 1, 2]);
     assert_eq!(abq.mean, Some(110.0));
     assert!((abq.std.unwrap() - 10.0).abs() < 1e-12);
+    // Seeds 100/110/120, episodes at ±1: all three draws of seed 0 have probability
+    // 1/27 > 2.5%, so the lower end is a resample of seed 0's episodes alone (99..101).
     let [lo, hi] = abq.ci95.unwrap();
     assert!(
-        (100.0..110.0).contains(&lo) && hi > 110.0 && hi <= 120.0,
+        (99.0..=101.0).contains(&lo) && (119.0..=121.0).contains(&hi),
         "{lo} {hi}"
     );
+    // IQM of the six episodes 99, 101, 109, 111, 119, 121: one cut each end.
+    assert_eq!(abq.iqm, Some(110.0));
+    assert_eq!(abq.test_episodes, 6);
     assert_eq!(abq.rank, Some(1));
     let bdq = t.cell("HalfCheetah-v4", "bdq").unwrap();
     assert_eq!((bdq.mean, bdq.rank), (Some(95.0), Some(2)));
     // One seed: no spread, no interval.
     let ddpg = t.cell("HalfCheetah-v4", "ddpg").unwrap();
     assert_eq!((ddpg.std, ddpg.ci95, ddpg.rank), (None, None, None));
+    assert_eq!((ddpg.iqm, ddpg.iqm_ci95), (Some(50.0), None));
     assert_eq!(
         t.cell("HalfCheetah-v4", "td3").unwrap().state(),
         CellState::Failed
@@ -150,14 +204,51 @@ fn table_layout_statistics_and_ranks() {
     assert_eq!(t.cell("Ant-v4", "td3").unwrap().rank, Some(1));
     assert_eq!(t.cell("Ant-v4", "abq").unwrap().rank, Some(2));
 
+    assert_eq!(t.abq_vs_bdq, [["abq".to_string(), "bdq".to_string()]]);
     let hc = t.row("HalfCheetah-v4").unwrap();
-    let p = hc.abq_vs_bdq_percent.unwrap();
+    let p = hc.abq_vs_bdq_percent[0].unwrap();
     assert!((p - 15.0 / 95.0 * 100.0).abs() < 1e-9, "{p}");
-    assert_eq!(t.row("Ant-v4").unwrap().abq_vs_bdq_percent, None);
+    assert_eq!(t.row("Ant-v4").unwrap().abq_vs_bdq_percent, [None]);
     // Negative returns: -150 vs -160 is ABQ better by 6.25%.
-    assert_eq!(t.row("Pendulum-v1").unwrap().abq_vs_bdq_percent, Some(6.25));
+    assert_eq!(
+        t.row("Pendulum-v1").unwrap().abq_vs_bdq_percent,
+        [Some(6.25)]
+    );
     assert_eq!(t.failed.len(), 1);
     assert_eq!(t.unfinished.len(), 1);
+
+    // No env has a finished run of all five columns: no aggregate, and each env says why.
+    assert!(t.aggregate.envs.is_empty() && t.aggregate.algos.is_empty());
+    let why: Vec<(&str, &str)> = t
+        .aggregate
+        .excluded
+        .iter()
+        .map(|e| (e.env.as_str(), e.reason.as_str()))
+        .collect();
+    assert_eq!(
+        why,
+        [
+            ("Pendulum-v1", "no finished run of ddpg, td3, sac"),
+            ("HalfCheetah-v4", "no finished run of td3"),
+            ("Ant-v4", "no random-policy score in the normalisation file"),
+        ]
+    );
+    // P(X > Y) still compares every pair on the envs both ran: ABQ above BDQ on
+    // HalfCheetah in 5 of 6 seed pairs (100 = 100 counts 1/2: 2 + 1.5 + 2 = 5.5 of 6)
+    // and on Pendulum (-150 > -160), so (5.5/6 + 1) / 2.
+    let abq_bdq = &t.improvement[0];
+    assert_eq!((abq_bdq.x.as_str(), abq_bdq.y.as_str()), ("abq", "bdq"));
+    assert_eq!(abq_bdq.envs, ["Pendulum-v1", "HalfCheetah-v4"]);
+    assert!((abq_bdq.probability.value - (5.5 / 6.0 + 1.0) / 2.0).abs() < 1e-12);
+    let abq_td3 = t.improvement_of("td3", "abq").unwrap();
+    assert_eq!(
+        abq_td3.value, 1.0,
+        "Ant: td3 200 > abq 10, the only shared env"
+    );
+    // td3 finished only on Ant, where only abq also finished: no bdq/td3, ddpg/td3,
+    // td3/sac pair; the other 7 of the 10 pairs.
+    assert_eq!(t.improvement.len(), 7);
+    assert!(t.improvement_of("bdq", "td3").is_none());
 }
 
 #[test]
@@ -198,7 +289,7 @@ fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
     assert_eq!(
         md,
         render(
-            &build_table(&scan(_dir.path()).unwrap()),
+            &build_table(&scan(_dir.path()).unwrap(), &test_norm()),
             &opts(Format::Md, false)
         )
     );
@@ -253,7 +344,7 @@ fn paper_numbers_beside_ours() {
             write_done(dir.path(), env, algo, 0, m, &c);
         }
     }
-    let t = build_table(&scan(dir.path()).unwrap());
+    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
     let md = render(&t, &opts(Format::Md, true));
     assert!(md.starts_with(
         "| Environment | ABQ | ABQ (paper) | BDQ | BDQ (paper) | DDPG | DDPG (paper) | TD3 | \
@@ -264,20 +355,257 @@ fn paper_numbers_beside_ours() {
             .find(|l| l.starts_with(&format!("| {env} |")))
             .unwrap()
     };
+    // Ours ranked among ours (TD3 best, DDPG second); the paper's numbers plain, so no
+    // row has two bold values.
     assert_eq!(
         row("HalfCheetah-v4"),
-        "| HalfCheetah-v4 | 1.000 | **7476.495** | 2.000 | <u>7225.685</u> | <u>3.000</u> | 5479.486 | \
+        "| HalfCheetah-v4 | 1.000 | 7476.495 | 2.000 | 7225.685 | <u>3.000</u> | 5479.486 | \
          **4.000** | 2327.695 | -50.0% | +3.5% |"
     );
-    assert!(row("Ant-v4").contains("| <u>2616.607</u> |"));
-    assert!(row("Ant-v4").contains("| **4702.530** |"));
+    assert!(row("Ant-v4").contains("| 2616.607 |"));
+    assert!(row("Ant-v4").contains("| 4702.530 |"));
     assert!(row("Ant-v4").ends_with("| +171.2% |"));
-    assert!(row("Humanoid-v4").contains("| **415.080** |"));
+    assert!(row("Humanoid-v4").contains("| 415.080 |"));
     assert!(row("Humanoid-v4").ends_with("| +84.1% |"));
+    for env in ["HalfCheetah-v4", "Ant-v4", "Humanoid-v4"] {
+        assert_eq!(row(env).matches("**").count(), 2, "{}", row(env));
+    }
     assert!(md.contains("Table 2 (published numbers)"));
     let tex = render(&t, &opts(Format::Latex, true));
-    assert!(tex.contains("\\textbf{7476.495}") && tex.contains("\\underline{7225.685}"));
+    assert!(
+        tex.contains("& 7476.495 &") && tex.contains("& 7225.685 &"),
+        "{tex}"
+    );
+    assert!(!tex.contains("\\textbf{7476.495}"), "{tex}");
+    assert!(tex.contains("\\textbf{4.000}") && tex.contains("\\underline{3.000}"));
     assert!(tex.contains("+171.2\\%"), "{tex}");
+    let csv_text = render(&t, &opts(Format::Csv, true));
+    assert!(
+        csv_text.lines().next().unwrap().contains(",abq_paper,"),
+        "{csv_text}"
+    );
+}
+
+/// Two ABQ variants (one named like its kind, one not), a BDQ from an old results folder
+/// (summary without `kind`, kind in config.yaml), on two envs with round normalisation.
+/// Seed means, normalised: abq and abq-lr3e-4 Pendulum 0.5 0.6 0.7 0.8, HalfCheetah
+/// 0.9 1.0 1.1 1.2; bdq-old 0.1 0.2 0.3 0.4 on both.
+fn variants_results(root: &Path) {
+    let c = curve(5, 0.0, 1.0, 0);
+    for seed in 0..4u64 {
+        let k = seed as f64;
+        for algo in ["abq", "abq-lr3e-4"] {
+            write_done_kind(
+                root,
+                "Pendulum-v1",
+                algo,
+                seed,
+                -500.0 + 100.0 * k,
+                &c,
+                Some("abq"),
+            );
+            write_done_kind(
+                root,
+                "HalfCheetah-v4",
+                algo,
+                seed,
+                900.0 + 100.0 * k,
+                &c,
+                Some("abq"),
+            );
+        }
+        write_done_kind(
+            root,
+            "Pendulum-v1",
+            "bdq-old",
+            seed,
+            -900.0 + 100.0 * k,
+            &c,
+            None,
+        );
+        write_done_kind(
+            root,
+            "HalfCheetah-v4",
+            "bdq-old",
+            seed,
+            100.0 + 100.0 * k,
+            &c,
+            None,
+        );
+        for env in ["Pendulum-v1", "HalfCheetah-v4"] {
+            let dir = job_dir(root, env, "bdq-old", seed);
+            std::fs::write(
+                dir.join("config.yaml"),
+                format!("experiment: old\nenv: {env}\nenv_kwargs: null\nalgo: bdq-old\nagent:\n  kind: bdq\n  bins: 25\nseed: {seed}\n"),
+            )
+            .unwrap();
+        }
+    }
+}
+
+#[test]
+fn kinds_not_names_decide_the_comparisons() {
+    let dir = tempfile::tempdir().unwrap();
+    variants_results(dir.path());
+    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    assert_eq!(t.algo_names(), ["abq", "abq-lr3e-4", "bdq-old"]);
+    assert_eq!(t.algos[2].kind, Some(Kind::Bdq), "from config.yaml");
+    assert_eq!(
+        t.abq_vs_bdq,
+        [
+            ["abq".to_string(), "bdq-old".to_string()],
+            ["abq-lr3e-4".to_string(), "bdq-old".to_string()]
+        ]
+    );
+    // HalfCheetah: 1050 vs 250 -> +320%; Pendulum: -350 vs -750 -> +53.3%.
+    let hc = t.row("HalfCheetah-v4").unwrap();
+    assert_eq!(hc.abq_vs_bdq_percent, [Some(320.0), Some(320.0)]);
+    let md = render(&t, &opts(Format::Md, true));
+    assert!(
+        md.starts_with(
+            "| Environment | ABQ | abq-lr3e-4 | ABQ (paper) | bdq-old | BDQ (paper) | \
+             ABQ vs bdq-old | abq-lr3e-4 vs bdq-old | ABQ vs BDQ (paper) |\n"
+        ),
+        "{md}"
+    );
+    assert!(md.contains("| +53.3% | +53.3% |"), "{md}");
+    // P(X > Y): the ABQ-kind vs BDQ-kind pairs first; dominated 1, identical 1/2.
+    let pairs: Vec<(&str, &str)> = t
+        .improvement
+        .iter()
+        .map(|i| (i.x.as_str(), i.y.as_str()))
+        .collect();
+    assert_eq!(
+        pairs,
+        [
+            ("abq", "bdq-old"),
+            ("abq-lr3e-4", "bdq-old"),
+            ("abq", "abq-lr3e-4")
+        ]
+    );
+    let p = |i: usize| t.improvement[i].probability;
+    assert_eq!((p(0).value, p(0).ci95), (1.0, Some([1.0, 1.0])));
+    assert_eq!(p(2).value, 0.5);
+    let [lo, hi] = p(2).ci95.unwrap();
+    assert!(lo < 0.5 && hi > 0.5, "{lo} {hi}");
+    assert!(
+        md.contains("| ABQ > bdq-old | 1.00 [1.00, 1.00] | Pendulum-v1, HalfCheetah-v4 |"),
+        "{md}"
+    );
+    assert!(md.contains("Reading: beat the random policy"), "{md}");
+    assert!(
+        md.contains("P(ABQ > bdq-old) = 1.00 [1.00, 1.00] over 2 envs."),
+        "{md}"
+    );
+}
+
+#[test]
+fn aggregates_of_normalised_scores_by_hand() {
+    let dir = tempfile::tempdir().unwrap();
+    variants_results(dir.path());
+    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let agg = &t.aggregate;
+    assert_eq!(agg.envs, ["Pendulum-v1", "HalfCheetah-v4"]);
+    assert!(agg.excluded.is_empty());
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    let abq = t.aggregate_of("abq").unwrap();
+    assert!(close(abq.scores[0][0], 0.5) && close(abq.scores[1][3], 1.2));
+    // Pooled 0.5 .. 1.2 (8 runs): IQM = mean(0.7, 0.8, 0.9, 1.0) = 0.85; env means 0.65
+    // and 1.05: mean 0.85, median 0.85; gaps 0.5 0.4 0.3 0.2 0.1 0 0 0: 0.1875.
+    assert!(close(abq.iqm.value, 0.85), "{:?}", abq.iqm);
+    assert!(close(abq.mean.value, 0.85) && close(abq.median.value, 0.85));
+    assert!(close(abq.optimality_gap.value, 0.1875));
+    let bdq = t.aggregate_of("bdq-old").unwrap();
+    // 0.1 0.1 0.2 0.2 0.3 0.3 0.4 0.4: IQM 0.25, mean 0.25, gap 0.75.
+    assert!(close(bdq.iqm.value, 0.25) && close(bdq.mean.value, 0.25));
+    assert!(close(bdq.optimality_gap.value, 0.75));
+    for e in [abq.iqm, abq.mean, abq.median, abq.optimality_gap] {
+        let [lo, hi] = e.ci95.unwrap();
+        assert!(lo < e.value && e.value < hi, "{e:?}");
+    }
+    // Stratified: each env keeps its four runs, so the IQM's interval stays inside the
+    // range of what a resample can give (at least two 0.5..0.8 and two 0.9..1.2 runs kept).
+    let [lo, hi] = abq.iqm.ci95.unwrap();
+    assert!(lo >= 0.6 && hi <= 1.1, "{lo} {hi}");
+    // Profiles: fraction of the 8 runs strictly above tau.
+    let at = |a: &abq_bench::report::AlgoAggregate, tau: f64| {
+        let i = agg
+            .profile_taus
+            .iter()
+            .position(|t| close(*t, tau))
+            .unwrap();
+        a.profile[i]
+    };
+    assert_eq!(agg.profile_taus.len(), 101);
+    assert!(close(agg.profile_taus[0], 0.0) && close(agg.profile_taus[100], 1.2));
+    assert_eq!(at(abq, 0.0), 1.0);
+    assert_eq!(at(bdq, 0.0), 1.0);
+    assert_eq!(at(bdq, 0.396), 2.0 / 8.0);
+    assert_eq!(at(abq, 1.2), 0.0);
+    assert!(abq.profile_ci95.is_some());
+    // Every statistic is in the JSON.
+    let json: serde_json::Value =
+        serde_json::from_str(&render(&t, &opts(Format::Json, false))).unwrap();
+    let a = &json["aggregate"]["algos"][0];
+    assert_eq!(a["algo"], "abq");
+    for key in ["iqm", "mean", "median", "optimality_gap"] {
+        assert!(
+            a[key]["value"].is_number() && a[key]["ci95"][1].is_number(),
+            "{key}: {a}"
+        );
+    }
+    assert_eq!(a["profile"].as_array().unwrap().len(), 101);
+    assert_eq!(json["improvement"][0]["probability"]["value"], 1.0);
+    assert_eq!(json["bootstrap"]["resamples"], 2000);
+    assert!(json["rows"][0]["cells"][0]["iqm_ci95"][0].is_number());
+    assert_eq!(json["rows"][0]["normalization"]["random"], -1000.0);
+    assert_eq!(json["algos"][2]["kind"], "bdq");
+    let md = render(&t, &opts(Format::Md, false));
+    assert!(md.contains("| ABQ | 0.850 ["), "{md}");
+    assert!(md.contains("2000 resamples"), "{md}");
+    let tex = render(&t, &opts(Format::Latex, false));
+    assert!(
+        tex.contains("Algorithm & IQM & Mean & Median & Optimality gap"),
+        "{tex}"
+    );
+}
+
+#[test]
+fn non_default_kwargs_and_missing_references_leave_envs_out() {
+    let dir = tempfile::tempdir().unwrap();
+    variants_results(dir.path());
+    // One HalfCheetah job made with other kwargs: the env's scores are not comparable
+    // with the default-kwargs random and reference scores.
+    let cfg = job_dir(dir.path(), "HalfCheetah-v4", "bdq-old", 0).join("config.yaml");
+    let text = std::fs::read_to_string(&cfg).unwrap();
+    std::fs::write(
+        &cfg,
+        text.replace("env_kwargs: null", "env_kwargs: {ctrl_cost_weight: 0.5}"),
+    )
+    .unwrap();
+    let mut norm = test_norm();
+    norm.envs[0].reference = None;
+    let t = build_table(&scan(dir.path()).unwrap(), &norm);
+    assert!(t.aggregate.envs.is_empty());
+    let reasons: Vec<&str> = t
+        .aggregate
+        .excluded
+        .iter()
+        .map(|e| e.reason.as_str())
+        .collect();
+    assert_eq!(
+        reasons,
+        [
+            "no reference score in the normalisation file",
+            "non-default env kwargs (the normalisation is for the defaults)"
+        ]
+    );
+    let md = render(&t, &opts(Format::Md, false));
+    assert!(md.contains("No aggregate over environments"), "{md}");
+    assert!(
+        md.contains("Not aggregated: HalfCheetah-v4: non-default env kwargs"),
+        "{md}"
+    );
 }
 
 fn png_pixels(path: &Path) -> image::RgbImage {
@@ -298,7 +626,7 @@ fn plots_are_written_decode_and_have_text_and_curves() {
             "abq",
             seed,
             1.0,
-            &curve(400, 0.0, 2.0, seed),
+            &curve(400, 0.0, 2.0 + seed as f64, seed),
         );
         write_done(
             dir.path(),
@@ -306,7 +634,7 @@ fn plots_are_written_decode_and_have_text_and_curves() {
             "bdq",
             seed,
             1.0,
-            &curve(400, 100.0, 1.0, seed),
+            &curve(400, 100.0, 1.0 + 0.5 * seed as f64, seed),
         );
     }
     write_failed(dir.path(), "Ant-v4", "td3", 0, "boom");
@@ -388,7 +716,7 @@ fn plot_errors_name_the_file() {
     )
     .unwrap();
     assert!(out.plots.is_empty());
-    assert!(out.text.contains("| Ant-v4 | failed | —"), "{}", out.text);
+    assert!(out.text.contains("| Ant-v4 | failed |\n"), "{}", out.text);
     // Nor is an empty baseline written.
     let e = baseline_from(&jobs)
         .save(&dir.path().join("b.yaml"))

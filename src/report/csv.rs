@@ -1,7 +1,8 @@
-//! CSV: one row per environment; per algorithm its mean, std, 95% interval, rank and job
-//! counts. Empty fields are values that do not exist (no finished seed, a single seed).
+//! CSV: one row per environment; per algorithm its mean, std, 95% interval, IQM and its
+//! interval, rank and job counts. Empty fields are values that do not exist (no finished
+//! seed, a single seed). The aggregates are in the JSON format.
 
-use super::{paper_cells, paper_has, Exporter, Table};
+use super::{paper_after, Exporter, Table};
 
 /// Wide CSV with a header row.
 pub struct CsvExporter;
@@ -13,24 +14,33 @@ fn num(x: Option<f64>) -> String {
 impl Exporter for CsvExporter {
     fn render(&self, table: &Table, paper: bool) -> String {
         let mut header = vec!["env".to_string()];
-        for a in &table.algos {
+        for (i, a) in table.algos.iter().enumerate() {
             for field in [
                 "mean",
                 "std",
                 "ci95_low",
                 "ci95_high",
+                "iqm",
+                "iqm_ci95_low",
+                "iqm_ci95_high",
                 "rank",
                 "seeds",
                 "failed",
                 "unfinished",
             ] {
-                header.push(format!("{a}_{field}"));
+                header.push(format!("{}_{field}", a.name));
             }
-            if paper && paper_has(a) {
-                header.push(format!("{a}_paper"));
+            if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
+                header.push(format!("{}_paper", k.name()));
             }
         }
-        header.push("abq_vs_bdq_percent".to_string());
+        for [a, b] in &table.abq_vs_bdq {
+            header.push(if table.abq_vs_bdq.len() == 1 {
+                "abq_vs_bdq_percent".to_string()
+            } else {
+                format!("{a}_vs_{b}_percent")
+            });
+        }
         if paper {
             header.push("abq_vs_bdq_percent_paper".to_string());
         }
@@ -38,21 +48,23 @@ impl Exporter for CsvExporter {
         let mut records = vec![header];
         for row in &table.rows {
             let mut rec = vec![row.env.clone()];
-            let papers = paper_cells(row, &table.algos);
-            for ((a, c), (pv, _)) in table.algos.iter().zip(&row.cells).zip(papers) {
+            for (i, c) in row.cells.iter().enumerate() {
                 rec.push(num(c.mean));
                 rec.push(num(c.std));
                 rec.push(num(c.ci95.map(|ci| ci[0])));
                 rec.push(num(c.ci95.map(|ci| ci[1])));
+                rec.push(num(c.iqm));
+                rec.push(num(c.iqm_ci95.map(|ci| ci[0])));
+                rec.push(num(c.iqm_ci95.map(|ci| ci[1])));
                 rec.push(c.rank.map(|r| r.to_string()).unwrap_or_default());
                 rec.push(c.seeds.len().to_string());
                 rec.push(c.failed.to_string());
                 rec.push(c.unfinished.to_string());
-                if paper && paper_has(a) {
-                    rec.push(num(pv));
+                if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
+                    rec.push(num(row.paper.as_ref().and_then(|p| p.value(k.name()))));
                 }
             }
-            rec.push(num(row.abq_vs_bdq_percent));
+            rec.extend(row.abq_vs_bdq_percent.iter().map(|p| num(*p)));
             if paper {
                 rec.push(num(row.paper_abq_vs_bdq_percent));
             }

@@ -1,8 +1,9 @@
-//! LaTeX booktabs tabular, like the paper's Table 2: \textbf best, \underline second.
+//! LaTeX booktabs tabulars: Table 2 like the paper's (\textbf best, \underline second among
+//! our columns), then the aggregates and the probabilities of improvement.
 
 use super::{
-    algo_label, fmt_mean, fmt_percent, fmt_spread, paper_cells, paper_has, Cell, CellState,
-    Exporter, Table, PAPER_CITATION,
+    algo_label, fmt_mean, fmt_percent, fmt_spread, pair_label, paper_after, Cell, CellState,
+    Estimate, Exporter, Table, PAPER_CITATION,
 };
 
 /// A `tabular` (needs `booktabs`) preceded by a comment saying what the numbers are.
@@ -53,25 +54,79 @@ fn percent(p: Option<f64>) -> String {
     p.map_or("--".to_string(), |p| fmt_percent(p).replace('%', "\\%"))
 }
 
+fn estimate(e: &Estimate) -> String {
+    let mut s = format!("{:.3}", e.value);
+    if let Some([lo, hi]) = e.ci95 {
+        s.push_str(&format!(" {{\\scriptsize [{lo:.3}, {hi:.3}]}}"));
+    }
+    s
+}
+
+/// The aggregate and probability-of-improvement tabulars (nothing without them).
+fn aggregate_tabulars(table: &Table, out: &mut String) {
+    let agg = &table.aggregate;
+    if !agg.algos.is_empty() {
+        out.push_str(&format!(
+            "\n% Normalised scores (0 = random policy, 1 = reference) over {}; 95% stratified\n\
+             % bootstrap intervals ({} resamples, seed {:#x}).\n\
+             \\begin{{tabular}}{{lrrrr}}\n\\toprule\n\
+             Algorithm & IQM & Mean & Median & Optimality gap \\\\\n\\midrule\n",
+            escape(&agg.envs.join(", ")),
+            table.bootstrap.resamples,
+            table.bootstrap.seed
+        ));
+        for a in &agg.algos {
+            out.push_str(&format!(
+                "{} & {} & {} & {} & {} \\\\\n",
+                escape(&algo_label(&a.algo)),
+                estimate(&a.iqm),
+                estimate(&a.mean),
+                estimate(&a.median),
+                estimate(&a.optimality_gap)
+            ));
+        }
+        out.push_str("\\bottomrule\n\\end{tabular}\n");
+    }
+    if !table.improvement.is_empty() {
+        out.push_str(
+            "\n% P(X > Y): Mann-Whitney U / (n m) per env, averaged over the envs both ran.\n\
+             \\begin{tabular}{lrl}\n\\toprule\n$X > Y$ & $P(X > Y)$ & Envs \\\\\n\\midrule\n",
+        );
+        for i in &table.improvement {
+            out.push_str(&format!(
+                "{} $>$ {} & {} & {} \\\\\n",
+                escape(&algo_label(&i.x)),
+                escape(&algo_label(&i.y)),
+                estimate(&i.probability),
+                escape(&i.envs.join(", "))
+            ));
+        }
+        out.push_str("\\bottomrule\n\\end{tabular}\n");
+    }
+}
+
 impl Exporter for LatexExporter {
     fn render(&self, table: &Table, paper: bool) -> String {
         let mut header = vec!["Environment".to_string()];
-        for a in &table.algos {
-            header.push(escape(&algo_label(a)));
-            if paper && paper_has(a) {
-                header.push(format!("{} (paper)", escape(&algo_label(a))));
+        for (i, a) in table.algos.iter().enumerate() {
+            header.push(escape(&algo_label(&a.name)));
+            if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
+                header.push(format!("{} (paper)", k.label()));
             }
         }
-        header.push("ABQ vs BDQ".to_string());
+        header.extend(table.abq_vs_bdq.iter().map(|p| escape(&pair_label(p))));
         if paper {
             header.push("ABQ vs BDQ (paper)".to_string());
         }
         let mut out = String::from(
             "% Mean test return over seeds (each seed: mean of its greedy test episodes);\n\
-             % with several seeds, $\\pm$ std across seeds and [95% percentile bootstrap interval].\n",
+             % with several seeds, $\\pm$ std across seeds and [95% bootstrap interval over\n\
+             % seeds x test episodes]. Bold best, underlined second among this run's columns.\n",
         );
         if paper {
-            out.push_str(&format!("% Columns marked (paper): {PAPER_CITATION}.\n"));
+            out.push_str(&format!(
+                "% Columns marked (paper): {PAPER_CITATION}; not ranked.\n"
+            ));
         }
         out.push_str(&format!(
             "\\begin{{tabular}}{{l{}}}\n\\toprule\n{} \\\\\n\\midrule\n",
@@ -80,20 +135,21 @@ impl Exporter for LatexExporter {
         ));
         for row in &table.rows {
             let mut cols = vec![escape(&row.env)];
-            let papers = paper_cells(row, &table.algos);
-            for ((a, c), (pv, pr)) in table.algos.iter().zip(&row.cells).zip(papers) {
+            for (i, c) in row.cells.iter().enumerate() {
                 cols.push(cell_text(c));
-                if paper && paper_has(a) {
-                    cols.push(pv.map_or("--".to_string(), |v| marked(&fmt_mean(v), pr)));
+                if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
+                    let v = row.paper.as_ref().and_then(|p| p.value(k.name()));
+                    cols.push(v.map_or("--".to_string(), fmt_mean));
                 }
             }
-            cols.push(percent(row.abq_vs_bdq_percent));
+            cols.extend(row.abq_vs_bdq_percent.iter().map(|p| percent(*p)));
             if paper {
                 cols.push(percent(row.paper_abq_vs_bdq_percent));
             }
             out.push_str(&format!("{} \\\\\n", cols.join(" & ")));
         }
         out.push_str("\\bottomrule\n\\end{tabular}\n");
+        aggregate_tabulars(table, &mut out);
         if !table.failed.is_empty() || !table.unfinished.is_empty() {
             out.push_str(&format!(
                 "% {} failed and {} unfinished jobs are not in the means.\n",

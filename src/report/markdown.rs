@@ -1,11 +1,12 @@
-//! GitHub-flavoured markdown: **best**, <u>second</u>.
+//! GitHub-flavoured markdown: Table 2 with **best**, <u>second</u> among our columns; the
+//! per-env IQM; the aggregates of normalised scores; P(X > Y); a one-line reading.
 
 use super::{
-    algo_label, fmt_mean, fmt_percent, fmt_spread, paper_cells, paper_has, Cell, CellState,
-    Exporter, Table, PAPER_CITATION,
+    algo_label, fmt_estimate, fmt_mean, fmt_percent, fmt_spread, pair_label, paper_after, reading,
+    Cell, CellState, Exporter, Table, PAPER_CITATION,
 };
 
-/// Markdown table with a legend and the failed/unfinished jobs below it.
+/// Markdown tables with legends, the failed/unfinished jobs, and the reading last.
 pub struct MarkdownExporter;
 
 fn marked(value: &str, rank: Option<usize>) -> String {
@@ -32,53 +33,191 @@ fn cell_text(c: &Cell) -> String {
     s
 }
 
-fn paper_text(value: Option<f64>, rank: Option<usize>) -> String {
-    value.map_or("—".to_string(), |v| marked(&fmt_mean(v), rank))
+fn iqm_text(c: &Cell) -> String {
+    match (c.iqm, c.iqm_ci95) {
+        (Some(v), Some([lo, hi])) => format!("{v:.1} [{lo:.1}, {hi:.1}]"),
+        (Some(v), None) => format!("{v:.1}"),
+        (None, _) => "—".to_string(),
+    }
+}
+
+fn table_rows(out: &mut String, header: &[String], rows: &[Vec<String>]) {
+    out.push_str(&format!("| {} |\n", header.join(" | ")));
+    out.push_str(&format!(
+        "|---|{}\n",
+        "---:|".repeat(header.len().saturating_sub(1))
+    ));
+    for r in rows {
+        out.push_str(&format!("| {} |\n", r.join(" | ")));
+    }
+}
+
+fn table2(table: &Table, paper: bool, out: &mut String) {
+    let mut header = vec!["Environment".to_string()];
+    for (i, a) in table.algos.iter().enumerate() {
+        header.push(algo_label(&a.name));
+        if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
+            header.push(format!("{} (paper)", k.label()));
+        }
+    }
+    header.extend(table.abq_vs_bdq.iter().map(pair_label));
+    if paper {
+        header.push("ABQ vs BDQ (paper)".to_string());
+    }
+    let rows: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .map(|row| {
+            let mut cols = vec![row.env.clone()];
+            for (i, c) in row.cells.iter().enumerate() {
+                cols.push(cell_text(c));
+                if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
+                    let v = row.paper.as_ref().and_then(|p| p.value(k.name()));
+                    cols.push(v.map_or("—".to_string(), fmt_mean));
+                }
+            }
+            for p in &row.abq_vs_bdq_percent {
+                cols.push(p.map_or("—".into(), fmt_percent));
+            }
+            if paper {
+                cols.push(row.paper_abq_vs_bdq_percent.map_or("—".into(), fmt_percent));
+            }
+            cols
+        })
+        .collect();
+    table_rows(out, &header, &rows);
+    out.push_str(
+        "\nMean test return over seeds (each seed: the mean of its greedy test episodes); \
+         with several seeds ± the standard deviation across seeds and [a 95% bootstrap \
+         interval of the mean over seeds × test episodes]. **Best**, <u>second</u> among \
+         this run's columns. ABQ vs BDQ = (ABQ − BDQ) / |BDQ|.\n",
+    );
+    if paper {
+        out.push_str(&format!(
+            "Columns marked (paper): {PAPER_CITATION}; not produced by this run, not ranked.\n"
+        ));
+    }
+}
+
+fn iqm_table(table: &Table, out: &mut String) {
+    let mut header = vec!["IQM".to_string()];
+    header.extend(table.algos.iter().map(|a| algo_label(&a.name)));
+    let rows: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .map(|row| {
+            let mut cols = vec![row.env.clone()];
+            cols.extend(row.cells.iter().map(iqm_text));
+            cols
+        })
+        .collect();
+    out.push('\n');
+    table_rows(out, &header, &rows);
+    out.push_str(
+        "\nInterquartile mean of all test episodes of all seeds [95% bootstrap interval over \
+         seeds × test episodes].\n",
+    );
+}
+
+fn aggregate_tables(table: &Table, out: &mut String) {
+    let agg = &table.aggregate;
+    out.push('\n');
+    if agg.envs.is_empty() {
+        out.push_str("No aggregate over environments: no env has random and reference scores and a finished run of every algorithm.\n");
+    } else {
+        let header: Vec<String> = [
+            "Normalised score",
+            "IQM",
+            "Mean",
+            "Median",
+            "Optimality gap",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let rows: Vec<Vec<String>> = agg
+            .algos
+            .iter()
+            .map(|a| {
+                vec![
+                    algo_label(&a.algo),
+                    fmt_estimate(&a.iqm, 3),
+                    fmt_estimate(&a.mean, 3),
+                    fmt_estimate(&a.median, 3),
+                    fmt_estimate(&a.optimality_gap, 3),
+                ]
+            })
+            .collect();
+        table_rows(out, &header, &rows);
+        let refs: Vec<String> = table
+            .rows
+            .iter()
+            .filter(|r| agg.envs.contains(&r.env))
+            .filter_map(|r| {
+                let n = r.normalization.as_ref()?;
+                Some(format!(
+                    "{}: 0 = {:.1}, 1 = {} ({})",
+                    r.env,
+                    n.random,
+                    n.reference?,
+                    n.reference_source.as_deref().unwrap_or("")
+                ))
+            })
+            .collect();
+        out.push_str(&format!(
+            "\nOver {} (stratified bootstrap: seeds resampled within each env). Normalised \
+             score = (return − random) / (reference − random), each seed's test mean; \
+             0 = the uniform random policy, 1 = the reference. {}.\n",
+            agg.envs.join(", "),
+            refs.join("; ")
+        ));
+    }
+    for e in &agg.excluded {
+        out.push_str(&format!("Not aggregated: {}: {}.\n", e.env, e.reason));
+    }
+    if !table.improvement.is_empty() {
+        let header = vec![
+            "P(X > Y)".to_string(),
+            "Probability".to_string(),
+            "Envs".to_string(),
+        ];
+        let rows: Vec<Vec<String>> = table
+            .improvement
+            .iter()
+            .map(|i| {
+                vec![
+                    format!("{} > {}", algo_label(&i.x), algo_label(&i.y)),
+                    fmt_estimate(&i.probability, 2),
+                    i.envs.join(", "),
+                ]
+            })
+            .collect();
+        out.push('\n');
+        table_rows(out, &header, &rows);
+        out.push_str(
+            "\nProbability that a seed of X scores above a seed of Y on the same env (Mann-Whitney \
+             U / (n m), ties 1/2), averaged over the envs both ran [95% interval: X's and Y's \
+             seeds resampled independently within each env].\n",
+        );
+    }
+    let b = &table.bootstrap;
+    out.push_str(&format!(
+        "Intervals: 95% percentile bootstrap, {} resamples, ChaCha8 seed {:#x}.\n",
+        b.resamples, b.seed
+    ));
 }
 
 impl Exporter for MarkdownExporter {
     fn render(&self, table: &Table, paper: bool) -> String {
-        let mut header = vec!["Environment".to_string()];
-        for a in &table.algos {
-            header.push(algo_label(a));
-            if paper && paper_has(a) {
-                header.push(format!("{} (paper)", algo_label(a)));
-            }
-        }
-        header.push("ABQ vs BDQ".to_string());
-        if paper {
-            header.push("ABQ vs BDQ (paper)".to_string());
-        }
-        let mut out = format!("| {} |\n", header.join(" | "));
-        out.push_str(&format!(
-            "|---|{}\n",
-            "---:|".repeat(header.len().saturating_sub(1))
-        ));
-        for row in &table.rows {
-            let mut cols = vec![row.env.clone()];
-            let papers = paper_cells(row, &table.algos);
-            for ((a, c), (pv, pr)) in table.algos.iter().zip(&row.cells).zip(papers) {
-                cols.push(cell_text(c));
-                if paper && paper_has(a) {
-                    cols.push(paper_text(pv, pr));
-                }
-            }
-            cols.push(row.abq_vs_bdq_percent.map_or("—".into(), fmt_percent));
-            if paper {
-                cols.push(row.paper_abq_vs_bdq_percent.map_or("—".into(), fmt_percent));
-            }
-            out.push_str(&format!("| {} |\n", cols.join(" | ")));
-        }
-        out.push_str(
-            "\nMean test return over seeds (each seed: the mean of its greedy test episodes); \
-             with several seeds ± the standard deviation across seeds and [a 95% percentile \
-             bootstrap interval over seeds]. **Best**, <u>second</u>. \
-             ABQ vs BDQ = (ABQ − BDQ) / |BDQ|.\n",
-        );
-        if paper {
-            out.push_str(&format!(
-                "Columns marked (paper): {PAPER_CITATION}; not produced by this run.\n"
-            ));
+        let mut out = String::new();
+        table2(table, paper, &mut out);
+        if table
+            .rows
+            .iter()
+            .any(|r| r.cells.iter().any(|c| c.iqm.is_some()))
+        {
+            iqm_table(table, &mut out);
+            aggregate_tables(table, &mut out);
         }
         if !table.failed.is_empty() {
             out.push_str(&format!("\nFailed jobs ({}):\n", table.failed.len()));
@@ -102,6 +241,9 @@ impl Exporter for MarkdownExporter {
                 out.push_str(&format!("- {}/{}/seed-{}\n", u.env, u.algo, u.seed));
             }
         }
+        out.push('\n');
+        out.push_str(&reading(table));
+        out.push('\n');
         out
     }
 }

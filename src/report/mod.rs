@@ -22,9 +22,10 @@ pub use check::{
 pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, PaperRow, PAPER_CITATION};
 pub use plot::{plot_file_names, write_plots};
+pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
-    abq_vs_bdq_percent, bootstrap_ci95, build_table, Cell, CellState, EnvRow, JobRef, Table,
-    BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED,
+    abq_vs_bdq_percent, build_table, Aggregate, AlgoAggregate, Cell, CellState, Column, EnvRow,
+    Excluded, Improvement, JobRef, Kind, Table,
 };
 
 use crate::results::{self, ResultsError};
@@ -106,6 +107,9 @@ pub struct ReportOptions {
     pub plots: Option<PathBuf>,
     /// Moving-average window of the plots, in episodes (the paper: 100).
     pub window: usize,
+    /// Normalisation file (random and reference scores); `None`: the embedded
+    /// `results/normalization.yaml`.
+    pub normalization: Option<PathBuf>,
 }
 
 impl Default for ReportOptions {
@@ -115,6 +119,7 @@ impl Default for ReportOptions {
             paper: false,
             plots: None,
             window: 100,
+            normalization: None,
         }
     }
 }
@@ -156,8 +161,12 @@ pub struct ReportOutput {
 /// Scans `root`, builds the table, renders it and writes the plots `opts` asks for
 /// (none when no job finished).
 pub fn report(root: &Path, opts: &ReportOptions) -> Result<ReportOutput, ReportError> {
+    let normalization = match &opts.normalization {
+        Some(path) => Normalization::load(path)?,
+        None => Normalization::embedded()?,
+    };
     let jobs = results::scan(root)?;
-    let table = build_table(&jobs);
+    let table = build_table(&jobs, &normalization);
     let text = render(&table, opts);
     let plots = match &opts.plots {
         // A folder where nothing finished still has a table (of "failed" and "—").
@@ -172,9 +181,9 @@ pub fn report(root: &Path, opts: &ReportOptions) -> Result<ReportOutput, ReportE
 
 /// Display name of an algorithm in table headers: the paper's four in capitals.
 pub(crate) fn algo_label(algo: &str) -> String {
-    match algo.to_ascii_lowercase().as_str() {
-        "abq" | "bdq" | "ddpg" | "td3" => algo.to_ascii_uppercase(),
-        _ => algo.to_string(),
+    match Kind::parse(algo) {
+        Some(k) => k.label().to_string(),
+        None => algo.to_string(),
     }
 }
 
@@ -198,29 +207,86 @@ pub(crate) fn fmt_percent(p: f64) -> String {
     format!("{p:+.1}%")
 }
 
-/// The paper's value of each of `algos` in a row, with its rank among all the paper's
-/// values of that row (so the paper's own bold/underline is reproduced).
-pub(crate) fn paper_cells(row: &EnvRow, algos: &[String]) -> Vec<(Option<f64>, Option<usize>)> {
-    let Some(paper) = &row.paper else {
-        return vec![(None, None); algos.len()];
-    };
-    let all: Vec<Option<f64>> = paper.values.iter().map(|(_, v)| Some(*v)).collect();
-    let ranks = table::top_two_ranks(&all);
-    algos
-        .iter()
-        .map(|a| {
-            paper
-                .values
-                .iter()
-                .position(|(name, _)| name.eq_ignore_ascii_case(a))
-                .map_or((None, None), |i| (Some(paper.values[i].1), ranks[i]))
-        })
-        .collect()
+/// "0.62 [0.40, 0.85]" with `decimals` decimals.
+pub(crate) fn fmt_estimate(e: &Estimate, decimals: usize) -> String {
+    let mut s = format!("{:.decimals$}", e.value);
+    if let Some([lo, hi]) = e.ci95 {
+        s.push_str(&format!(" [{lo:.decimals$}, {hi:.decimals$}]"));
+    }
+    s
 }
 
-/// Whether the paper has a column for `algo`.
-pub(crate) fn paper_has(algo: &str) -> bool {
-    paper::PAPER_ALGOS
-        .iter()
-        .any(|a| a.eq_ignore_ascii_case(algo))
+/// The paper column printed after column `i`, if any: the paper's value for the kind of
+/// column `i`, after the last of our columns of that kind.
+pub(crate) fn paper_after(table: &Table, i: usize) -> Option<Kind> {
+    let kind = table.algos.get(i)?.kind?;
+    let last = table.algos.iter().rposition(|c| c.kind == Some(kind))?;
+    (last == i).then_some(kind)
+}
+
+/// Header of the i-th ABQ-vs-BDQ column: "ABQ vs BDQ" for the usual pair.
+pub(crate) fn pair_label(pair: &[String; 2]) -> String {
+    format!("{} vs {}", algo_label(&pair[0]), algo_label(&pair[1]))
+}
+
+/// A one-line reading of the table: per env, the columns whose 95% interval of the mean
+/// (or, with one seed, whose mean) lies above the random policy's score, and ABQ vs BDQ
+/// as P(ABQ > BDQ) with its interval.
+pub fn reading(table: &Table) -> String {
+    let mut parts = Vec::new();
+    let mut beat = Vec::new();
+    for row in &table.rows {
+        let Some(norm) = &row.normalization else {
+            continue;
+        };
+        let (mut yes, mut no) = (Vec::new(), Vec::new());
+        for c in &row.cells {
+            let Some(mean) = c.mean else { continue };
+            let low = c.ci95.map_or(mean, |ci| ci[0]);
+            let name = algo_label(&c.algo);
+            if low > norm.random {
+                yes.push(name);
+            } else {
+                no.push(name);
+            }
+        }
+        if yes.is_empty() && no.is_empty() {
+            continue;
+        }
+        let mut s = format!(
+            "{} {}",
+            row.env,
+            if yes.is_empty() {
+                "none".to_string()
+            } else {
+                yes.join(", ")
+            }
+        );
+        if !no.is_empty() && !yes.is_empty() {
+            s.push_str(&format!(" (not {})", no.join(", ")));
+        }
+        beat.push(s);
+    }
+    if !beat.is_empty() {
+        parts.push(format!(
+            "beat the random policy (95% interval of the mean above its score): {}",
+            beat.join("; ")
+        ));
+    }
+    if let Some([a, b]) = table.abq_vs_bdq.first() {
+        if let Some(imp) = table.improvement.iter().find(|i| &i.x == a && &i.y == b) {
+            parts.push(format!(
+                "P({} > {}) = {} over {} env{}",
+                algo_label(a),
+                algo_label(b),
+                fmt_estimate(&imp.probability, 2),
+                imp.envs.len(),
+                if imp.envs.len() == 1 { "" } else { "s" }
+            ));
+        }
+    }
+    if parts.is_empty() {
+        return "Reading: no finished job to read.".to_string();
+    }
+    format!("Reading: {}.", parts.join(". "))
 }

@@ -1,12 +1,12 @@
-//! The one serialisable table every exporter reads: Table 2's layout, environments as
-//! rows and algorithms as columns, with statistics over seeds.
+//! The one serialisable table every exporter reads: Table 2's layout (environments as
+//! rows, algorithms as columns) with per-cell statistics over seeds and test episodes,
+//! the cross-env aggregates of normalised scores and the probabilities of improvement.
 
-use super::paper::{paper_row, PaperRow, PAPER_ALGOS};
-use crate::results::{mean_std, Failure, JobEntry, JobStatus};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use super::normalize::{NormEntry, Normalization};
+use super::paper::{paper_row, PaperRow};
+use super::stats::{self, Bootstrap, Estimate, Interval};
+use crate::results::{Failure, JobEntry, JobStatus};
 use serde::{Deserialize, Serialize};
-use std::cmp::Ordering;
 
 /// Rows in the paper's order (its Figs. 3-7); other envs follow, sorted.
 pub(crate) const ENV_ORDER: [&str; 5] = [
@@ -17,18 +17,79 @@ pub(crate) const ENV_ORDER: [&str; 5] = [
     "Humanoid-v4",
 ];
 
-/// Resamples of the percentile bootstrap.
-pub const BOOTSTRAP_RESAMPLES: usize = 10_000;
-/// Seed of the bootstrap's ChaCha RNG: the same results always give the same interval.
-pub const BOOTSTRAP_SEED: u64 = 0x0AB0_B007;
+/// Points of each performance profile.
+pub const PROFILE_POINTS: usize = 101;
+
+/// An algorithm's kind: what the report compares by, whatever the column is named.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// Advantage Branching Dueling Q-network.
+    Abq,
+    /// Branching Dueling Q-network.
+    Bdq,
+    /// DDPG.
+    Ddpg,
+    /// TD3.
+    Td3,
+}
+
+impl Kind {
+    /// The paper's four, in its column order.
+    pub const ALL: [Kind; 4] = [Kind::Abq, Kind::Bdq, Kind::Ddpg, Kind::Td3];
+
+    /// The kind named `s` (`abq`, ..., any case).
+    pub fn parse(s: &str) -> Option<Kind> {
+        Kind::ALL
+            .into_iter()
+            .find(|k| k.name().eq_ignore_ascii_case(s))
+    }
+
+    /// `abq`, `bdq`, `ddpg` or `td3`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Abq => "abq",
+            Kind::Bdq => "bdq",
+            Kind::Ddpg => "ddpg",
+            Kind::Td3 => "td3",
+        }
+    }
+
+    /// `ABQ`, ..., as the paper prints it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Kind::Abq => "ABQ",
+            Kind::Bdq => "BDQ",
+            Kind::Ddpg => "DDPG",
+            Kind::Td3 => "TD3",
+        }
+    }
+}
+
+/// One column: an algorithm as the experiment file names it, and its kind.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Column {
+    /// Algorithm name (the results folder's second level).
+    pub name: String,
+    /// Its kind, when the result files record it (see `results::scan`).
+    pub kind: Option<Kind>,
+}
 
 /// The report table.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Table {
-    /// Column order: abq, bdq, ddpg, td3, then others sorted.
-    pub algos: Vec<String>,
+    /// Columns ordered by kind (abq, bdq, ddpg, td3, unknown), then by name.
+    pub algos: Vec<Column>,
+    /// The (ABQ-kind, BDQ-kind) column pairs compared in every row, in column order.
+    pub abq_vs_bdq: Vec<[String; 2]>,
     /// One row per environment, in the paper's order, then others sorted.
     pub rows: Vec<EnvRow>,
+    /// Cross-env aggregates of normalised scores.
+    pub aggregate: Aggregate,
+    /// P(X > Y) for every pair of columns, ABQ-kind vs BDQ-kind pairs first.
+    pub improvement: Vec<Improvement>,
+    /// How every interval was drawn.
+    pub bootstrap: Bootstrap,
     /// Every failed job, with its reason.
     pub failed: Vec<Failure>,
     /// Every job folder with neither summary nor failure.
@@ -53,11 +114,13 @@ pub struct EnvRow {
     pub env: String,
     /// One cell per entry of `Table::algos`, same order.
     pub cells: Vec<Cell>,
-    /// (ABQ − BDQ) / |BDQ| · 100 of the cell means, when both exist.
-    pub abq_vs_bdq_percent: Option<f64>,
+    /// (ABQ − BDQ) / |BDQ| · 100 of the cell means, one per pair of `Table::abq_vs_bdq`.
+    pub abq_vs_bdq_percent: Vec<Option<f64>>,
+    /// Random-policy and reference scores of this env, if the normalisation has them.
+    pub normalization: Option<NormEntry>,
     /// The paper's published numbers for this env, if it has any.
     pub paper: Option<PaperRow>,
-    /// The same difference from the paper's numbers.
+    /// The paper's (ABQ − BDQ) / |BDQ| · 100.
     pub paper_abq_vs_bdq_percent: Option<f64>,
 }
 
@@ -70,12 +133,19 @@ pub struct Cell {
     pub seeds: Vec<u64>,
     /// Test mean of each finished seed (same order as `seeds`).
     pub seed_means: Vec<f64>,
+    /// Test episodes over all finished seeds.
+    pub test_episodes: usize,
     /// Mean of `seed_means`.
     pub mean: Option<f64>,
     /// Sample standard deviation (n − 1) of `seed_means`; with two or more seeds.
     pub std: Option<f64>,
-    /// 95% percentile-bootstrap interval of the mean over seeds; with two or more seeds.
-    pub ci95: Option<[f64; 2]>,
+    /// 95% interval of `mean`: bootstrap over seeds and, within each, its test episodes
+    /// (`stats::Bootstrap::seeds_and_episodes`); with two or more seeds.
+    pub ci95: Option<Interval>,
+    /// IQM of all test episodes of the finished seeds.
+    pub iqm: Option<f64>,
+    /// 95% interval of `iqm`, from the same resamples as `ci95`.
+    pub iqm_ci95: Option<Interval>,
     /// Jobs of this cell that failed.
     pub failed: usize,
     /// Jobs of this cell that have not finished.
@@ -93,6 +163,65 @@ pub enum CellState {
     Failed,
     /// No seed finished, none failed (unfinished or never run).
     Missing,
+}
+
+/// Normalised scores aggregated over envs, one entry per column.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Aggregate {
+    /// The envs aggregated over: each has random and reference scores and a finished
+    /// run of every column.
+    pub envs: Vec<String>,
+    /// Envs of the table left out, and why.
+    pub excluded: Vec<Excluded>,
+    /// Thresholds of the performance profiles (normalised score).
+    pub profile_taus: Vec<f64>,
+    /// One per column, same order as `Table::algos`; empty without envs.
+    pub algos: Vec<AlgoAggregate>,
+}
+
+/// An env left out of the aggregates.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Excluded {
+    /// Env id.
+    pub env: String,
+    /// Why.
+    pub reason: String,
+}
+
+/// One column's aggregate statistics, with stratified-bootstrap intervals.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlgoAggregate {
+    /// Algorithm name.
+    pub algo: String,
+    /// Normalised test mean of each finished seed, per env of `Aggregate::envs`.
+    pub scores: Vec<Vec<f64>>,
+    /// IQM over all runs of all envs.
+    pub iqm: Estimate,
+    /// Mean over envs of the per-env mean.
+    pub mean: Estimate,
+    /// Median over envs of the per-env mean.
+    pub median: Estimate,
+    /// Mean of max(0, 1 − score) over all runs.
+    pub optimality_gap: Estimate,
+    /// Fraction of runs above each of `Aggregate::profile_taus`.
+    pub profile: Vec<f64>,
+    /// 95% interval of each point of `profile` (none with one run per env).
+    pub profile_ci95: Option<Vec<Interval>>,
+}
+
+/// P(X > Y): the probability that a run of X scores above a run of Y on the same env,
+/// averaged over envs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Improvement {
+    /// Algorithm X.
+    pub x: String,
+    /// Algorithm Y.
+    pub y: String,
+    /// The envs where both have a finished run (the test means compared as they are:
+    /// P(X > Y) does not depend on the scale, so no normalisation is needed).
+    pub envs: Vec<String>,
+    /// P(X > Y) with its interval.
+    pub probability: Estimate,
 }
 
 impl Cell {
@@ -136,7 +265,35 @@ impl Table {
 
     /// The cell of (`env`, `algo`).
     pub fn cell(&self, env: &str, algo: &str) -> Option<&Cell> {
-        self.row(env)?.cells.iter().find(|c| c.algo == algo)
+        let i = self.algos.iter().position(|c| c.name == algo)?;
+        self.row(env)?.cells.get(i)
+    }
+
+    /// The aggregate of `algo`.
+    pub fn aggregate_of(&self, algo: &str) -> Option<&AlgoAggregate> {
+        self.aggregate.algos.iter().find(|a| a.algo == algo)
+    }
+
+    /// P(`x` > `y`), in either order of the pair (the other order is 1 − P).
+    pub fn improvement_of(&self, x: &str, y: &str) -> Option<Estimate> {
+        self.improvement.iter().find_map(|i| {
+            if i.x == x && i.y == y {
+                Some(i.probability)
+            } else if i.x == y && i.y == x {
+                let p = i.probability;
+                Some(Estimate {
+                    value: 1.0 - p.value,
+                    ci95: p.ci95.map(|[lo, hi]| [1.0 - hi, 1.0 - lo]),
+                })
+            } else {
+                None
+            }
+        })
+    }
+
+    /// Names of the columns.
+    pub fn algo_names(&self) -> Vec<&str> {
+        self.algos.iter().map(|c| c.name.as_str()).collect()
     }
 }
 
@@ -156,6 +313,32 @@ pub(crate) fn sorted_names<'a>(
     v.sort_by(|a, b| order_key(a, order).cmp(&order_key(b, order)));
     v.dedup();
     v.into_iter().map(str::to_string).collect()
+}
+
+/// The columns of `jobs`: each algorithm with the kind its jobs record (the first one
+/// found), ordered by kind (unknown last), then name.
+pub(crate) fn columns(jobs: &[JobEntry]) -> Vec<Column> {
+    let mut cols: Vec<Column> = Vec::new();
+    for j in jobs {
+        let kind = j.kind.as_deref().and_then(Kind::parse);
+        match cols.iter_mut().find(|c| c.name == j.algo) {
+            Some(c) => c.kind = c.kind.or(kind),
+            None => cols.push(Column {
+                name: j.algo.clone(),
+                kind,
+            }),
+        }
+    }
+    cols.sort_by(|a, b| {
+        let key = |c: &Column| {
+            (
+                c.kind.map_or(Kind::ALL.len(), |k| k as usize),
+                c.name.clone(),
+            )
+        };
+        key(a).cmp(&key(b))
+    });
+    cols
 }
 
 /// Competition ranks (1 = best) of the finite values; only ranks 1 and 2 are kept.
@@ -179,55 +362,39 @@ pub fn abq_vs_bdq_percent(abq: f64, bdq: f64) -> Option<f64> {
     (bdq != 0.0 && p.is_finite()).then_some(p)
 }
 
-fn sample_std(x: &[f64]) -> f64 {
-    let (mean, _) = mean_std(x);
-    let ss: f64 = x.iter().map(|v| (v - mean) * (v - mean)).sum();
-    (ss / (x.len() as f64 - 1.0)).sqrt()
+/// The finished seeds of one (env, algo): (seed, test returns).
+fn finished<'a>(jobs: &'a [JobEntry], env: &str, algo: &str) -> Vec<(u64, &'a [f64])> {
+    jobs.iter()
+        .filter(|j| j.env == env && j.algo == algo)
+        .filter_map(|j| match &j.status {
+            JobStatus::Done(s) => Some((j.seed, s.test_returns.as_slice())),
+            _ => None,
+        })
+        .collect()
 }
 
-/// 95% percentile-bootstrap interval of the mean of `x` (resampling `x` with
-/// replacement); `None` for fewer than two values. Deterministic for a given `seed`.
-pub fn bootstrap_ci95(x: &[f64], resamples: usize, seed: u64) -> Option<[f64; 2]> {
-    if x.len() < 2 || resamples == 0 {
-        return None;
-    }
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let n = x.len();
-    let mut means: Vec<f64> = (0..resamples)
-        .map(|_| (0..n).map(|_| x[rng.gen_range(0..n)]).sum::<f64>() / n as f64)
-        .collect();
-    means.sort_by(|a, b| a.partial_cmp(b).unwrap_or(Ordering::Equal));
-    let q = |p: f64| {
-        let pos = p * (means.len() - 1) as f64;
-        let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
-        means[lo] + (means[hi] - means[lo]) * (pos - lo as f64)
-    };
-    Some([q(0.025), q(0.975)])
-}
-
-fn cell(jobs: &[&JobEntry], algo: &str) -> Cell {
-    let mut seeds = Vec::new();
-    let mut seed_means = Vec::new();
+fn cell(jobs: &[JobEntry], env: &str, algo: &str, bootstrap: &Bootstrap) -> Cell {
+    let done = finished(jobs, env, algo);
     let (mut failed, mut unfinished) = (0, 0);
-    for j in jobs.iter().filter(|j| j.algo == algo) {
+    for j in jobs.iter().filter(|j| j.env == env && j.algo == algo) {
         match &j.status {
-            JobStatus::Done(s) => {
-                seeds.push(j.seed);
-                seed_means.push(s.test_mean);
-            }
             JobStatus::Failed(_) => failed += 1,
             JobStatus::Unfinished => unfinished += 1,
+            JobStatus::Done(_) => {}
         }
     }
-    let mean = (!seed_means.is_empty()).then(|| mean_std(&seed_means).0);
-    let several = seed_means.len() >= 2;
+    let returns: Vec<&[f64]> = done.iter().map(|(_, r)| *r).collect();
+    let s = stats::cell_stats(&returns, bootstrap);
     Cell {
         algo: algo.to_string(),
-        std: several.then(|| sample_std(&seed_means)),
-        ci95: bootstrap_ci95(&seed_means, BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED),
-        seeds,
-        seed_means,
-        mean,
+        seeds: done.iter().map(|(seed, _)| *seed).collect(),
+        test_episodes: returns.iter().map(|r| r.len()).sum(),
+        mean: s.as_ref().map(|s| s.mean),
+        std: s.as_ref().and_then(|s| s.std),
+        ci95: s.as_ref().and_then(|s| s.mean_ci95),
+        iqm: s.as_ref().map(|s| s.iqm),
+        iqm_ci95: s.as_ref().and_then(|s| s.iqm_ci95),
+        seed_means: s.map(|s| s.seed_means).unwrap_or_default(),
         failed,
         unfinished,
         rank: None,
@@ -238,27 +405,203 @@ fn percent_of(abq: Option<f64>, bdq: Option<f64>) -> Option<f64> {
     abq_vs_bdq_percent(abq?, bdq?)
 }
 
-/// Builds Table 2 from scanned jobs: per cell the mean over finished seeds of each
-/// seed's test mean, its spread over seeds, and the best two per row ranked.
-pub fn build_table(jobs: &[JobEntry]) -> Table {
+/// Whether kwargs are the env's defaults (null or an empty map).
+fn default_kwargs(v: &serde_json::Value) -> bool {
+    v.is_null() || v.as_object().is_some_and(|o| o.is_empty())
+}
+
+/// `n` evenly spaced points from `lo` to `hi`.
+pub(crate) fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / (n.max(2) - 1) as f64)
+        .collect()
+}
+
+fn aggregate(
+    jobs: &[JobEntry],
+    algos: &[Column],
+    rows: &[EnvRow],
+    bootstrap: &Bootstrap,
+) -> Aggregate {
+    let mut envs = Vec::new();
+    let mut excluded = Vec::new();
+    for row in rows {
+        let exclude = |reason: String| Excluded {
+            env: row.env.clone(),
+            reason,
+        };
+        let Some(norm) = &row.normalization else {
+            excluded.push(exclude(
+                "no random-policy score in the normalisation file".into(),
+            ));
+            continue;
+        };
+        if norm.reference.is_none() {
+            excluded.push(exclude(
+                "no reference score in the normalisation file".into(),
+            ));
+            continue;
+        }
+        if jobs
+            .iter()
+            .any(|j| j.env == row.env && !default_kwargs(&j.env_kwargs))
+        {
+            excluded.push(exclude(
+                "non-default env kwargs (the normalisation is for the defaults)".into(),
+            ));
+            continue;
+        }
+        let missing: Vec<&str> = row
+            .cells
+            .iter()
+            .filter(|c| c.seeds.is_empty())
+            .map(|c| c.algo.as_str())
+            .collect();
+        if !missing.is_empty() {
+            excluded.push(exclude(format!(
+                "no finished run of {}",
+                missing.join(", ")
+            )));
+            continue;
+        }
+        envs.push(row);
+    }
+    let scores: Vec<Vec<Vec<f64>>> = (0..algos.len())
+        .map(|i| {
+            envs.iter()
+                .map(|row| {
+                    let norm = row.normalization.as_ref();
+                    row.cells[i]
+                        .seed_means
+                        .iter()
+                        .filter_map(|m| norm.and_then(|n| n.normalize(*m)))
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    let all = scores.iter().flatten().flatten().copied();
+    let (lo, hi) = all
+        .filter(|s| s.is_finite())
+        .fold((0.0f64, 1.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
+    let profile_taus = if envs.is_empty() {
+        Vec::new()
+    } else {
+        linspace(lo, hi, PROFILE_POINTS)
+    };
+    let algos = if envs.is_empty() {
+        Vec::new()
+    } else {
+        algos
+            .iter()
+            .zip(scores)
+            .map(|(col, s)| {
+                let varies = s.iter().any(|t| t.len() >= 2);
+                let profile_ci95 = varies.then(|| {
+                    bootstrap.stratified(&s, |t| stats::performance_profile(t, &profile_taus))
+                });
+                AlgoAggregate {
+                    algo: col.name.clone(),
+                    iqm: bootstrap.estimate(&s, stats::aggregate_iqm),
+                    mean: bootstrap.estimate(&s, stats::aggregate_mean),
+                    median: bootstrap.estimate(&s, stats::aggregate_median),
+                    optimality_gap: bootstrap.estimate(&s, stats::optimality_gap),
+                    profile: stats::performance_profile(&s, &profile_taus),
+                    profile_ci95,
+                    scores: s,
+                }
+            })
+            .collect()
+    };
+    Aggregate {
+        envs: envs.iter().map(|r| r.env.clone()).collect(),
+        excluded,
+        profile_taus,
+        algos,
+    }
+}
+
+/// Column index pairs for P(X > Y): ABQ-kind vs BDQ-kind first, then every other pair
+/// in column order.
+fn improvement_pairs(algos: &[Column]) -> Vec<(usize, usize)> {
+    let mut first = Vec::new();
+    let mut rest = Vec::new();
+    for i in 0..algos.len() {
+        for j in i + 1..algos.len() {
+            if algos[i].kind == Some(Kind::Abq) && algos[j].kind == Some(Kind::Bdq) {
+                first.push((i, j));
+            } else {
+                rest.push((i, j));
+            }
+        }
+    }
+    first.extend(rest);
+    first
+}
+
+fn improvements(algos: &[Column], rows: &[EnvRow], bootstrap: &Bootstrap) -> Vec<Improvement> {
+    improvement_pairs(algos)
+        .into_iter()
+        .filter_map(|(i, j)| {
+            let shared: Vec<&EnvRow> = rows
+                .iter()
+                .filter(|r| !r.cells[i].seeds.is_empty() && !r.cells[j].seeds.is_empty())
+                .collect();
+            if shared.is_empty() {
+                return None;
+            }
+            let x: Vec<Vec<f64>> = shared
+                .iter()
+                .map(|r| r.cells[i].seed_means.clone())
+                .collect();
+            let y: Vec<Vec<f64>> = shared
+                .iter()
+                .map(|r| r.cells[j].seed_means.clone())
+                .collect();
+            Some(Improvement {
+                x: algos[i].name.clone(),
+                y: algos[j].name.clone(),
+                envs: shared.iter().map(|r| r.env.clone()).collect(),
+                probability: bootstrap.improvement(&x, &y),
+            })
+        })
+        .collect()
+}
+
+/// Builds the table from scanned jobs: per cell the mean over finished seeds of each
+/// seed's test mean, its spread, the IQM of the test episodes and their intervals, the
+/// best two per row ranked; the aggregates over the envs `normalization` covers; P(X > Y)
+/// for every pair. Intervals use [`Bootstrap::default`].
+pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
+    let bootstrap = Bootstrap::default();
     let envs = sorted_names(jobs.iter().map(|j| j.env.as_str()), &ENV_ORDER);
-    let algos = sorted_names(jobs.iter().map(|j| j.algo.as_str()), &PAPER_ALGOS);
-    let rows = envs
+    let algos = columns(jobs);
+    let abq_vs_bdq: Vec<[String; 2]> = algos
+        .iter()
+        .filter(|a| a.kind == Some(Kind::Abq))
+        .flat_map(|a| {
+            algos
+                .iter()
+                .filter(|b| b.kind == Some(Kind::Bdq))
+                .map(|b| [a.name.clone(), b.name.clone()])
+        })
+        .collect();
+    let rows: Vec<EnvRow> = envs
         .iter()
         .map(|env| {
-            let env_jobs: Vec<&JobEntry> = jobs.iter().filter(|j| &j.env == env).collect();
-            let mut cells: Vec<Cell> = algos.iter().map(|a| cell(&env_jobs, a)).collect();
+            let mut cells: Vec<Cell> = algos
+                .iter()
+                .map(|a| cell(jobs, env, &a.name, &bootstrap))
+                .collect();
             let ranks = top_two_ranks(&cells.iter().map(|c| c.mean).collect::<Vec<_>>());
             for (c, r) in cells.iter_mut().zip(ranks) {
                 c.rank = r;
             }
-            let mean_of = |name: &str| {
-                cells
-                    .iter()
-                    .find(|c| c.algo.eq_ignore_ascii_case(name))
-                    .and_then(|c| c.mean)
-            };
-            let abq_vs_bdq_percent = percent_of(mean_of("abq"), mean_of("bdq"));
+            let mean_of = |name: &str| cells.iter().find(|c| c.algo == name).and_then(|c| c.mean);
+            let abq_vs_bdq_percent = abq_vs_bdq
+                .iter()
+                .map(|[a, b]| percent_of(mean_of(a), mean_of(b)))
+                .collect();
             let paper = paper_row(env);
             let paper_abq_vs_bdq_percent = paper
                 .as_ref()
@@ -267,11 +610,14 @@ pub fn build_table(jobs: &[JobEntry]) -> Table {
                 env: env.clone(),
                 cells,
                 abq_vs_bdq_percent,
+                normalization: normalization.get(env).cloned(),
                 paper,
                 paper_abq_vs_bdq_percent,
             }
         })
         .collect();
+    let aggregate = aggregate(jobs, &algos, &rows, &bootstrap);
+    let improvement = improvements(&algos, &rows, &bootstrap);
     let failed = jobs
         .iter()
         .filter_map(|j| match &j.status {
@@ -290,7 +636,11 @@ pub fn build_table(jobs: &[JobEntry]) -> Table {
         .collect();
     Table {
         algos,
+        abq_vs_bdq,
         rows,
+        aggregate,
+        improvement,
+        bootstrap,
         failed,
         unfinished,
     }
@@ -309,20 +659,6 @@ mod tests {
     }
 
     #[test]
-    fn bootstrap_is_deterministic_and_inside_the_range() {
-        let x = [1.0, 2.0, 3.0, 10.0];
-        let a = bootstrap_ci95(&x, 2000, 7).unwrap();
-        assert_eq!(Some(a), bootstrap_ci95(&x, 2000, 7));
-        assert!(
-            a[0] >= 1.0 && a[0] < 4.0 && a[1] > 4.0 && a[1] <= 10.0,
-            "{a:?}"
-        );
-        assert_eq!(bootstrap_ci95(&[1.0], 2000, 7), None);
-        // Identical seeds: no spread.
-        assert_eq!(bootstrap_ci95(&[5.0, 5.0], 100, 1), Some([5.0, 5.0]));
-    }
-
-    #[test]
     fn the_papers_percentages() {
         let p = |a, b| abq_vs_bdq_percent(a, b).unwrap().round();
         assert_eq!(p(7476.495, 7225.685), 3.0);
@@ -331,5 +667,13 @@ mod tests {
         assert_eq!(abq_vs_bdq_percent(1.0, 0.0), None);
         // A negative BDQ return: a higher ABQ is a positive difference.
         assert_eq!(abq_vs_bdq_percent(-100.0, -200.0), Some(50.0));
+    }
+
+    #[test]
+    fn kinds_parse_and_order() {
+        assert_eq!(Kind::parse("TD3"), Some(Kind::Td3));
+        assert_eq!(Kind::parse("sac"), None);
+        assert!(Kind::Abq < Kind::Bdq && Kind::Ddpg < Kind::Td3);
+        assert_eq!(linspace(0.0, 1.0, 3), [0.0, 0.5, 1.0]);
     }
 }
