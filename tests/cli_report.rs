@@ -71,6 +71,15 @@ fn report_prints_table_2_and_writes_plots() {
         let bytes = std::fs::read(plots.join(f)).unwrap();
         assert!(bytes.len() > 10_000 && bytes.starts_with(b"\x89PNG"), "{f}");
     }
+    // Per-env plots and, with both columns finished on a normalised env, the aggregates.
+    for f in [
+        "aggregate_iqm_steps.png",
+        "aggregate_estimates.png",
+        "probability_of_improvement.png",
+        "performance_profile.png",
+    ] {
+        assert!(plots.join(f).is_file(), "{f}: {}", text(&o));
+    }
     assert!(
         t.contains("| Normalised score | IQM | Mean | Median | Optimality gap |"),
         "{t}"

@@ -1,9 +1,9 @@
 //! Report, plots and check over synthetic result folders written with `results`' writers.
 
 use abq_bench::report::{
-    self, baseline_from, build_table, check, render, write_plots, Baseline, BaselineEntry,
-    CellState, CheckOptions, Format, Kind, NormEntry, Normalization, ReportError, ReportOptions,
-    Table, Verdict,
+    self, aggregate_plot_names, baseline_from, build_table, check, render, write_plots, Baseline,
+    BaselineEntry, CellState, CheckOptions, Format, Kind, NormEntry, Normalization, ReportError,
+    ReportOptions, Table, Verdict,
 };
 use abq_bench::results::{
     job_dir, scan, to_csv, write_atomic, Failure, JobEntry, JobStatus, Summary, TrainRow,
@@ -647,22 +647,25 @@ fn plots_are_written_decode_and_have_text_and_curves() {
         &curve(50, -1500.0, 20.0, 0),
     );
     let jobs = scan(dir.path()).unwrap();
+    let table = build_table(&jobs, &test_norm());
     let out = dir.path().join("plots");
-    let files = write_plots(dir.path(), &jobs, &out, 100).unwrap();
+    let files = write_plots(dir.path(), &jobs, &table, &out, 100).unwrap();
     let names: Vec<String> = files
         .iter()
         .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
         .collect();
+    // No env has every column finished: no aggregate plots, but ABQ vs BDQ on Ant.
     assert_eq!(
         names,
         [
             "Pendulum-v1.png",
             "Pendulum-v1_steps.png",
             "Ant-v4.png",
-            "Ant-v4_steps.png"
+            "Ant-v4_steps.png",
+            "probability_of_improvement.png"
         ]
     );
-    for f in &files {
+    for f in &files[..4] {
         assert!(
             std::fs::metadata(f).unwrap().len() > 10_000,
             "{}",
@@ -687,6 +690,68 @@ fn plots_are_written_decode_and_have_text_and_curves() {
     assert!(count([31, 119, 180]) > 200, "dark BDQ");
     assert!(count([241, 179, 180]) > 200, "light ABQ");
     assert_eq!(count([255, 127, 14]), 0, "failed TD3 is not drawn");
+    // Two seeds: ABQ's interval is shaded (its colour at 22% over white), and so is
+    // BDQ's; Pendulum's single DDPG seed has no band.
+    let near = |img: &image::RgbImage, rgb: [i32; 3]| {
+        img.pixels()
+            .filter(|p| (0..3).all(|i| (p.0[i] as i32 - rgb[i]).abs() <= 2))
+            .count()
+    };
+    let band = |c: [i32; 3]| c.map(|v| 255 + ((v - 255) as f64 * 0.22).round() as i32);
+    let (abq_band, bdq_band) = (
+        near(&ant, band([214, 39, 40])),
+        near(&ant, band([31, 119, 180])),
+    );
+    let pendulum = png_pixels(&out.join("Pendulum-v1.png"));
+    let ddpg_band = near(&pendulum, band([44, 160, 44]));
+    // Measured: 44680 and 19950 pixels of band; 115 of the one-seed curve's antialiased
+    // edges happen to have the band's colour.
+    assert!(
+        abq_band > 10_000 && bdq_band > 10_000,
+        "{abq_band} {bdq_band}"
+    );
+    assert!(ddpg_band < 1000, "one seed, no band: {ddpg_band}");
+    assert!(count([44, 160, 44]) == 0 && near(&pendulum, [44, 160, 44]) > 100);
+}
+
+#[test]
+fn aggregate_plots_are_written() {
+    let dir = tempfile::tempdir().unwrap();
+    variants_results(dir.path());
+    // Longer curves, so that the moving averages rise over the shared range of steps.
+    for seed in 0..4u64 {
+        for (env, algo, start, slope) in [
+            ("Pendulum-v1", "abq", -1000.0, 3.0),
+            ("Pendulum-v1", "abq-lr3e-4", -1000.0, 2.0),
+            ("Pendulum-v1", "bdq-old", -1000.0, 1.0),
+            ("HalfCheetah-v4", "abq", 0.0, 3.0),
+            ("HalfCheetah-v4", "abq-lr3e-4", 0.0, 2.0),
+            ("HalfCheetah-v4", "bdq-old", 0.0, 1.0),
+        ] {
+            let rows = curve(300, start, slope + 0.5 * seed as f64, seed);
+            let p = job_dir(dir.path(), env, algo, seed).join("train.csv");
+            write_atomic(&p, &to_csv(&rows)).unwrap();
+        }
+    }
+    let jobs = scan(dir.path()).unwrap();
+    let table = build_table(&jobs, &test_norm());
+    let out = dir.path().join("plots");
+    let files = write_plots(dir.path(), &jobs, &table, &out, 50).unwrap();
+    assert_eq!(
+        files.len(),
+        4 + 4,
+        "two envs x two plots, four aggregate plots"
+    );
+    for name in aggregate_plot_names() {
+        let img = image::open(out.join(name)).unwrap().to_rgb8();
+        // Coloured ink of ABQ's red, for every plot: lines, bars or bands.
+        // Saturated ink (lines, bars, bands), not only the grey axes and text.
+        let coloured = img
+            .pixels()
+            .filter(|p| p.0.iter().max().unwrap() - p.0.iter().min().unwrap() > 60)
+            .count();
+        assert!(coloured > 2000, "{name}: {coloured} coloured pixels");
+    }
 }
 
 #[test]
@@ -696,7 +761,8 @@ fn plot_errors_name_the_file() {
     let train = job_dir(dir.path(), "Ant-v4", "abq", 0).join("train.csv");
     std::fs::write(&train, "episode,env_steps,return\n0,x,1\n").unwrap();
     let jobs = scan(dir.path()).unwrap();
-    let e = write_plots(dir.path(), &jobs, &dir.path().join("p"), 10)
+    let table = build_table(&jobs, &test_norm());
+    let e = write_plots(dir.path(), &jobs, &table, &dir.path().join("p"), 10)
         .unwrap_err()
         .to_string();
     assert!(e.contains("train.csv") && e.contains("corrupt"), "{e}");
@@ -704,7 +770,8 @@ fn plot_errors_name_the_file() {
     let dir = tempfile::tempdir().unwrap();
     write_failed(dir.path(), "Ant-v4", "abq", 0, "boom");
     let jobs = scan(dir.path()).unwrap();
-    let e = write_plots(dir.path(), &jobs, &dir.path().join("p"), 10).unwrap_err();
+    let table = build_table(&jobs, &test_norm());
+    let e = write_plots(dir.path(), &jobs, &table, &dir.path().join("p"), 10).unwrap_err();
     assert!(matches!(e, ReportError::NothingToPlot { .. }), "{e}");
     // The report still has its table.
     let out = report::report(
@@ -739,7 +806,8 @@ fn report_runs_end_to_end() {
     )
     .unwrap();
     assert!(out.text.contains("**110.000**"));
-    assert_eq!(out.plots.len(), 6);
+    // Three envs x two plots, and P(X > Y) (no env has every column for aggregates).
+    assert_eq!(out.plots.len(), 7);
     assert!(plots.join("HalfCheetah-v4_steps.png").is_file());
     let e = report::report(&dir.path().join("nope"), &opts(Format::Md, false)).unwrap_err();
     assert!(e.to_string().contains("nope"), "{e}");

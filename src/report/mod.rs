@@ -21,7 +21,7 @@ pub use check::{
 };
 pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, PaperRow, PAPER_CITATION};
-pub use plot::{plot_file_names, write_plots};
+pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
     abq_vs_bdq_percent, build_table, Aggregate, AlgoAggregate, Cell, CellState, Column, EnvRow,
@@ -170,7 +170,7 @@ pub fn report(root: &Path, opts: &ReportOptions) -> Result<ReportOutput, ReportE
     let text = render(&table, opts);
     let plots = match &opts.plots {
         // A folder where nothing finished still has a table (of "failed" and "—").
-        Some(dir) => match write_plots(root, &jobs, dir, opts.window) {
+        Some(dir) => match write_plots(root, &jobs, &table, dir, opts.window) {
             Err(ReportError::NothingToPlot { .. }) => Vec::new(),
             other => other?,
         },
