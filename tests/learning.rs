@@ -5,8 +5,8 @@
 //!
 //! `cargo test --release --test learning -- --ignored --test-threads 1 --nocapture`
 //!
-//! or a subset by name filter (`pendulum`, `halfcheetah`, `pendulum_abq`, ...). Each test
-//! prints the greedy return per seed.
+//! or a subset by name filter (`pendulum`, `halfcheetah`, `pendulum_abq`, `quick`, ...).
+//! Each test prints the greedy return per seed.
 
 use abq_bench::env::{self, ModelSource};
 use abq_bench::experiment::agent_bench::{run_agent_bench, AgentBenchOptions};
@@ -166,6 +166,76 @@ fn halfcheetah_ddpg() {
 #[ignore]
 fn halfcheetah_td3() {
     halfcheetah("td3");
+}
+
+/// experiments/quick.yaml, the quickstart's sweep, shows learning: on Pendulum every seed
+/// of every agent reaches a greedy test mean of -400 or more (random: about -1200); on
+/// HalfCheetah every seed of ABQ and BDQ beats the random policy (same test seeds) by
+/// 200 or more. Runs the whole sweep, two jobs at a time, as the quickstart does.
+#[test]
+#[ignore]
+fn quick_sweep_learns() {
+    let sweep = load("quick.yaml");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let opts = RunOptions {
+        out: dir.path().to_path_buf(),
+        jobs: 2,
+        force: false,
+        models: ModelSource::Embedded,
+        save_weights: false,
+    };
+    let planned = runner::plan(&sweep.jobs, &opts).expect("plan");
+    let outcome = runner::run(&planned, &opts, &Silent, &AtomicBool::new(false));
+    let mut failures = Vec::new();
+    for (key, o) in &outcome.jobs {
+        let JobOutcome::Done(s) = o else {
+            panic!("{key}: {o:?}")
+        };
+        let job = sweep
+            .jobs
+            .iter()
+            .find(|j| j.key() == *key)
+            .expect("job of the sweep");
+        let verdict = match job.env.as_str() {
+            "Pendulum-v1" => (s.test_mean >= -400.0).then_some(()).ok_or(-400.0),
+            "HalfCheetah-v4" if matches!(job.algo.as_str(), "abq" | "bdq") => {
+                let random = random_policy_return(job);
+                (s.test_mean >= random + 200.0)
+                    .then_some(())
+                    .ok_or(random + 200.0)
+            }
+            _ => Ok(()),
+        };
+        println!(
+            "{key}: greedy test return {:.1} ({:.0} s){}",
+            s.test_mean,
+            s.wall_seconds,
+            verdict
+                .err()
+                .map_or(String::new(), |t| format!("  <-- below {t:.1}"))
+        );
+        if let Err(t) = verdict {
+            failures.push(format!("{key}: {:.1} < {t:.1}", s.test_mean));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+#[test]
+fn quick_sweep_runs_every_agent_on_both_envs_with_seeds_for_intervals() {
+    let sweep = load("quick.yaml");
+    for env in ["Pendulum-v1", "HalfCheetah-v4"] {
+        for algo in ["abq", "bdq", "ddpg", "td3"] {
+            let seeds: Vec<u64> = sweep
+                .jobs
+                .iter()
+                .filter(|j| j.env == env && j.algo == algo)
+                .map(|j| j.seed)
+                .collect();
+            assert_eq!(seeds, [0, 1, 2], "{env}/{algo}");
+        }
+    }
+    assert_eq!(sweep.jobs.len(), 24);
 }
 
 #[test]
