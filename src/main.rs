@@ -773,6 +773,9 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
             for p in &out.plots {
                 eprintln!("plot: {}", p.display());
             }
+            for n in &out.notes {
+                eprintln!("note: {n}");
+            }
             Ok(ExitCode::SUCCESS)
         }
         Err(e) => {
@@ -961,6 +964,23 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
 }
 
 fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
+    const KINDS: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
+    if let Some(bad) = a.agents.iter().find(|n| !KINDS.contains(&n.as_str())) {
+        anyhow::bail!(
+            "--agent {bad:?}: unknown agent; known: {}",
+            KINDS.join(", ")
+        );
+    }
+    // Three n x n f32 matrices; past 16384 (3 GB) the reference GEMM is the benchmark.
+    if a.gemm_size > 16384 {
+        anyhow::bail!(
+            "--gemm-size {}: at most 16384 (three {}x{} f32 matrices would need {:.1} GB)",
+            a.gemm_size,
+            a.gemm_size,
+            a.gemm_size,
+            3.0 * 4.0 * (a.gemm_size as f64).powi(2) / 1e9
+        );
+    }
     let opts = abq_bench::experiment::agent_bench::AgentBenchOptions {
         updates: a.updates,
         warmup: a.warmup,

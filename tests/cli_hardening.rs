@@ -157,3 +157,154 @@ fn an_unwritable_results_folder_is_one_error_up_front() {
         text(&o)
     );
 }
+
+const TRACE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/data/conformance/Pendulum-v1_seed1_grid25.json"
+);
+
+/// The Pendulum trace with `edit` applied, written to `dir/name`.
+fn edited_trace(
+    dir: &Path,
+    name: &str,
+    edit: impl Fn(&mut serde_json::Value),
+) -> std::path::PathBuf {
+    let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(TRACE).unwrap()).unwrap();
+    edit(&mut v);
+    write(dir, name, &v.to_string())
+}
+
+#[test]
+fn unusable_traces_exit_2_and_never_hide_the_others() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
+        (
+            "short.json",
+            Box::new(|v| v["n_steps"] = 150.into()),
+            "n_steps is 150 but 'steps' holds 200",
+        ),
+        (
+            "no-count.json",
+            Box::new(|v| {
+                v.as_object_mut().unwrap().remove("n_steps");
+            }),
+            "missing integer field 'n_steps'",
+        ),
+        (
+            "state.json",
+            Box::new(|v| v["steps"][7]["state"] = serde_json::json!([0.0, 1.0, 2.0])),
+            "step 7: state has 3 values",
+        ),
+    ];
+    for (name, edit, words) in &cases {
+        let bad = edited_trace(dir.path(), name, edit);
+        let o = run(&["env", "replay", TRACE, bad.to_str().unwrap(), TRACE]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", text(&o));
+        assert!(
+            text(&o).contains(name) && text(&o).contains(words),
+            "{name}: {}",
+            text(&o)
+        );
+        // The good traces around it are still replayed and reported.
+        assert_eq!(
+            text(&o).matches("CONFORMS").count(),
+            2,
+            "{name}: {}",
+            text(&o)
+        );
+    }
+}
+
+#[test]
+fn bad_kwargs_and_bench_options_name_the_cause() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: &[(&str, &[&str])] = &[
+        (
+            "    kwargs: {g: .nan}\n",
+            &["bad.yaml:", "kwargs.g: .nan is not a finite number"],
+        ),
+        (
+            "    kwargs: [1, 2]\n",
+            &["bad.yaml:", "kwargs must be a mapping", "a list"],
+        ),
+    ];
+    for (kw, words) in cases {
+        let f = write(dir.path(), "bad.yaml", &format!("{GOOD}{kw}"));
+        let o = run(&["validate", f.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{kw}: {}", text(&o));
+        for w in *words {
+            assert!(text(&o).contains(w), "{kw}: no {w:?} in {}", text(&o));
+        }
+    }
+    // `validate --models DIR` checks the models the run will use.
+    let cheetah = write(
+        dir.path(),
+        "c.yaml",
+        &GOOD.replace("Pendulum-v1", "HalfCheetah-v4"),
+    );
+    let empty = dir.path().join("no-models");
+    std::fs::create_dir_all(&empty).unwrap();
+    let o = run(&[
+        "--models",
+        empty.to_str().unwrap(),
+        "validate",
+        cheetah.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(
+        text(&o).contains("no-models") && text(&o).contains("half_cheetah"),
+        "{}",
+        text(&o)
+    );
+    for (args, words) in [
+        (&["bench", "agent", "--agent", "abx"][..], "unknown agent"),
+        (
+            &["bench", "agent", "--gemm-size", "100000"][..],
+            "at most 16384",
+        ),
+    ] {
+        let o = run(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o));
+        assert!(text(&o).contains(words), "{args:?}: {}", text(&o));
+    }
+}
+
+#[test]
+fn plots_of_a_job_without_rows_say_why_they_are_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = write(dir.path(), "good.yaml", GOOD);
+    let out = dir.path().join("out");
+    assert_eq!(
+        run(&[
+            "run",
+            good.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet"
+        ])
+        .status
+        .code(),
+        Some(0)
+    );
+    let csv = out.join("Pendulum-v1/abq/seed-0/train.csv");
+    let header = std::fs::read_to_string(&csv)
+        .unwrap()
+        .lines()
+        .next()
+        .unwrap()
+        .to_string();
+    std::fs::write(&csv, format!("{header}\n")).unwrap();
+    let o = run(&[
+        "report",
+        out.to_str().unwrap(),
+        "--plots",
+        dir.path().join("p").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("train.csv has no rows"), "{}", text(&o));
+    assert!(
+        text(&o).contains("no Pendulum-v1.png written"),
+        "{}",
+        text(&o)
+    );
+}

@@ -156,6 +156,8 @@ pub struct ReportOutput {
     pub text: String,
     /// PNG files written (empty without `opts.plots`).
     pub plots: Vec<PathBuf>,
+    /// What was asked for and not drawn, and why (e.g. a train.csv without rows).
+    pub notes: Vec<String>,
 }
 
 /// Scans `root`, builds the table, renders it and writes the plots `opts` asks for
@@ -176,7 +178,48 @@ pub fn report(root: &Path, opts: &ReportOptions) -> Result<ReportOutput, ReportE
         },
         None => Vec::new(),
     };
-    Ok(ReportOutput { table, text, plots })
+    let notes = match opts.plots {
+        Some(_) => plot_notes(&jobs, &table, &plots),
+        None => Vec::new(),
+    };
+    Ok(ReportOutput {
+        table,
+        text,
+        plots,
+        notes,
+    })
+}
+
+/// Says which plots were not drawn and why, so `--plots` never stays silent.
+fn plot_notes(jobs: &[results::JobEntry], table: &Table, plots: &[PathBuf]) -> Vec<String> {
+    let mut notes = Vec::new();
+    for j in jobs
+        .iter()
+        .filter(|j| matches!(j.status, results::JobStatus::Done(_)))
+    {
+        if j.train_rows().is_ok_and(|r| r.is_empty()) {
+            notes.push(format!(
+                "{}: train.csv has no rows; left out of the curves",
+                j.dir.join("train.csv").display()
+            ));
+        }
+    }
+    for row in &table.rows {
+        let (name, _) = plot_file_names(&row.env);
+        if !plots
+            .iter()
+            .any(|p| p.file_name().is_some_and(|f| f == name.as_str()))
+        {
+            notes.push(format!(
+                "{}: no learning curve to draw (no finished job with train.csv rows); no {name} written",
+                row.env
+            ));
+        }
+    }
+    if plots.is_empty() {
+        notes.push("no finished job: no plots written".into());
+    }
+    notes
 }
 
 /// Display name of an algorithm in table headers: the paper's four in capitals.
