@@ -177,7 +177,8 @@ fn edited_trace(
 #[test]
 fn unusable_traces_exit_2_and_never_hide_the_others() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
         (
             "short.json",
             Box::new(|v| v["n_steps"] = 150.into()),

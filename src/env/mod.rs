@@ -113,7 +113,7 @@ pub enum EnvError {
 /// `reset(Some(seed))` seeds the env's own RNG (ChaCha8) like Gymnasium's
 /// `reset(seed=...)`; `reset(None)` continues the stream. Observations are f64 (the
 /// MuJoCo envs' float64; float32 envs widen their values).
-pub trait Env: Send {
+pub trait Env {
     /// Spaces, dt and time limit.
     fn spec(&self) -> &EnvSpec;
     /// Starts an episode and returns the first observation.

@@ -114,13 +114,37 @@ pub(super) struct Walker {
     flags: Arc<Flags>,
 }
 
-// SAFETY: `b2::World` holds raw pointers to a C++ world that this struct owns alone: no
-// pointer into it escapes, the listener's state is behind an `Arc` of atomics, and Box2D
-// keeps no per-thread state, so moving the whole world to another thread is sound. Box2D's
-// only globals are statistics counters (GJK/TOI call counts, never read) and the block
-// allocator's size table, which every world fills with the same constants; worlds on
-// different threads do not otherwise share memory.
-unsafe impl Send for Walker {}
+/// Box2D fills two globals lazily: the block allocator's size table (in the first world's
+/// allocator) and the contact-type table (at the first contact). Parallel jobs create
+/// their first worlds at the same time, so both are filled here, once, before any world
+/// a job uses: `Once` makes the writes happen-before every later `Walker::new` on any
+/// thread, which then only reads them. (Walker itself is not `Send`: each job makes its
+/// envs on its own thread.)
+fn init_box2d_globals() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let mut world = b2::World::<Tags>::new(&v2(0.0, -10.0));
+        let ground = world.create_body(&b2::BodyDef::new());
+        world
+            .body_mut(ground)
+            .create_fast_fixture(&b2::PolygonShape::new_box(5.0, 0.5), 0.0);
+        let def = b2::BodyDef {
+            body_type: b2::BodyType::Dynamic,
+            position: v2(0.0, 0.6),
+            ..b2::BodyDef::new()
+        };
+        let ball = world.create_body(&def);
+        world
+            .body_mut(ball)
+            .create_fast_fixture(&b2::CircleShape::new_with(v2(0.0, 0.0), 0.5), 1.0);
+        // Overlapping fixtures: the step creates a contact, and with it the table.
+        world.step(1.0 / 60.0, 6, 2);
+        assert!(
+            world.contacts().count() > 0,
+            "Box2D initialisation world made no contact"
+        );
+    });
+}
 
 fn v2(x: f64, y: f64) -> b2::Vec2 {
     b2::Vec2 {
@@ -145,6 +169,7 @@ impl Walker {
     /// Builds the world of `bipedal_walker.py`'s `reset()` up to (not including) its
     /// `step([0, 0, 0, 0])`.
     pub fn new(scenario: &BipedalScenario) -> Walker {
+        init_box2d_globals();
         let mut world = b2::World::<Tags>::new(&v2(0.0, -10.0));
 
         let mut terrain = Vec::with_capacity(scenario.terrain.len());
