@@ -1,5 +1,5 @@
 //! The abq-bench command line: parses arguments, calls the library, maps outcomes to
-//! exit codes (0 ok, 1 a check or job failed, 2 unusable input, 3 stopped and resumable
+//! exit codes once, in `main` (0 ok, 1 a check or job failed, 2 unusable input, 3 stopped and resumable
 //! (time budget, SIGTERM, --max-episodes), 130 interrupted by Ctrl-C).
 
 use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
@@ -438,8 +438,7 @@ fn env_replay(
 
 fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
     if a.episodes == 0 {
-        eprintln!("error: --episodes must be at least 1");
-        return Ok(ExitCode::from(2));
+        anyhow::bail!("--episodes must be at least 1");
     }
     let ids: Vec<String> = if a.envs.is_empty() {
         env::ENV_IDS.iter().map(|s| s.to_string()).collect()
@@ -451,8 +450,7 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
         match env::random_policy::random_score(id, a.episodes, a.seed, models) {
             Ok(s) => scores.push(s),
             Err(e) => {
-                eprintln!("error: {e}");
-                return Ok(ExitCode::from(2));
+                anyhow::bail!("{e}");
             }
         }
     }
@@ -473,13 +471,7 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     };
     let mut norm = if path.exists() {
-        match Normalization::load(path) {
-            Ok(n) => n,
-            Err(e) => {
-                eprintln!("error: {e}");
-                return Ok(ExitCode::from(2));
-            }
-        }
+        Normalization::load(path)?
     } else {
         Normalization {
             random_command: String::new(),
@@ -504,8 +496,7 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
         norm.set_random(&s.env, s.mean, s.std, s.returns.len());
     }
     if let Err(e) = norm.save(path) {
-        eprintln!("error: {e}");
-        return Ok(ExitCode::from(2));
+        anyhow::bail!("{e}");
     }
     println!("wrote {}", path.display());
     Ok(ExitCode::SUCCESS)
@@ -564,44 +555,33 @@ fn validate(models: &ModelSource, file: &std::path::Path, list: bool) -> Result<
             println!("{}: valid; sweep '{}' has {} jobs ({} envs x {} algorithms x seeds), {} episodes in all", file.display(), s.name, s.jobs.len(), envs.len(), algos.len(), episodes);
             Ok(ExitCode::SUCCESS)
         }
-        Err(e) => {
-            eprintln!("error: {e}");
-            Ok(ExitCode::from(2))
-        }
+        Err(e) => Err(e.into()),
     }
 }
 
 fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
-    let sweep = match Sweep::load_with(&a.file, &models) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
+    let sweep = Sweep::load_with(&a.file, &models)?;
     let jobs = match (&a.only, a.job_index) {
         (Some(p), _) => sweep.filter(p),
         (None, Some(k)) => match sweep.jobs.get(k) {
             Some(j) => vec![j.clone()],
             None => {
-                eprintln!(
-                    "error: --job-index {k}: {} has {} jobs (0..{})",
+                anyhow::bail!(
+                    "--job-index {k}: {} has {} jobs (0..{})",
                     a.file.display(),
                     sweep.jobs.len(),
                     sweep.jobs.len().saturating_sub(1)
                 );
-                return Ok(ExitCode::from(2));
             }
         },
         (None, None) => sweep.jobs.clone(),
     };
     if jobs.is_empty() {
-        eprintln!(
-            "error: no job of {} matches --only {:?}",
+        anyhow::bail!(
+            "no job of {} matches --only {:?}",
             a.file.display(),
             a.only.as_deref().unwrap_or("")
         );
-        return Ok(ExitCode::from(2));
     }
     let cores = std::thread::available_parallelism()
         .map(|n| n.get())
@@ -623,19 +603,16 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
         (None, None) => Some(runner::DEFAULT_CHECKPOINT_EVERY),
     };
     if let Err(e) = abq_bench::experiment::config::check_memory(&jobs, opts.jobs, &opts.models) {
-        eprintln!("error: {}: {e}", a.file.display());
-        return Ok(ExitCode::from(2));
+        anyhow::bail!("{}: {e}", a.file.display());
     }
     let planned = match runner::plan(&jobs, &opts) {
         Ok(p) => p,
         Err(e) => {
-            eprintln!("error: cannot run into {}:\n{e}", opts.out.display());
-            return Ok(ExitCode::from(2));
+            anyhow::bail!("cannot run into {}:\n{e}", opts.out.display());
         }
     };
     if let Err(e) = status::record_jobs(&opts.out, &sweep.jobs) {
-        eprintln!("error: cannot write into {}: {e}", opts.out.display());
-        return Ok(ExitCode::from(2));
+        anyhow::bail!("cannot write into {}: {e}", opts.out.display());
     }
     let stop = Arc::new(match a.max_time {
         Some(t) => StopSignal::with_budget(t),
@@ -748,17 +725,13 @@ fn status_cmd(a: &StatusArgs) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Err(e) => {
-            eprintln!("error: {e}");
-            Ok(ExitCode::from(2))
-        }
+        Err(e) => Err(e.into()),
     }
 }
 
 fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
     if a.window == 0 {
-        eprintln!("error: --window must be at least 1");
-        return Ok(ExitCode::from(2));
+        anyhow::bail!("--window must be at least 1");
     }
     let opts = ReportOptions {
         format: a.format,
@@ -778,43 +751,24 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Err(e) => {
-            eprintln!("error: {e}");
-            Ok(ExitCode::from(2))
-        }
+        Err(e) => Err(e.into()),
     }
 }
 
 fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
     if let Some(out) = &a.write_baseline {
-        let jobs = match abq_bench::results::scan(&a.dir) {
-            Ok(j) => j,
-            Err(e) => {
-                eprintln!("error: {e}");
-                return Ok(ExitCode::from(2));
-            }
-        };
+        let jobs = abq_bench::results::scan(&a.dir)?;
         return match report::baseline_from(&jobs).save(out) {
             Ok(()) => {
                 println!("wrote baseline {} from {}", out.display(), a.dir.display());
                 Ok(ExitCode::SUCCESS)
             }
-            Err(e) => {
-                eprintln!("error: {e}");
-                Ok(ExitCode::from(2))
-            }
+            Err(e) => Err(e.into()),
         };
     }
-    let opts = match CheckOptions::new(a.rel_tol, a.abs_tol) {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
+    let opts = CheckOptions::new(a.rel_tol, a.abs_tol).map_err(anyhow::Error::msg)?;
     let Some(baseline) = &a.baseline else {
-        eprintln!("error: --baseline FILE is required");
-        return Ok(ExitCode::from(2));
+        anyhow::bail!("--baseline FILE is required");
     };
     match report::check_dir(&a.dir, baseline, &opts) {
         Ok(r) => {
@@ -829,19 +783,7 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
                 ExitCode::SUCCESS
             })
         }
-        Err(e) => {
-            eprintln!("error: {e}");
-            Ok(ExitCode::from(2))
-        }
-    }
-}
-
-/// `3.08 GB`, `30.0 MB`.
-fn human_bytes(b: u64) -> String {
-    if b >= 1_000_000_000 {
-        format!("{:.2} GB", b as f64 / 1e9)
-    } else {
-        format!("{:.1} MB", b as f64 / 1e6)
+        Err(e) => Err(e.into()),
     }
 }
 
@@ -854,24 +796,11 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
     let bytes = match std::fs::read(&a.file) {
         Ok(b) => b,
         Err(e) => {
-            eprintln!("error: {}: cannot read: {e}", a.file.display());
-            return Ok(ExitCode::from(2));
+            anyhow::bail!("{}: cannot read: {e}", a.file.display());
         }
     };
-    let sweep = match Sweep::load_with(&a.file, &models(cli_models)) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
-    let mem_mib = match a.mem.as_deref().map(slurm::parse_mem).transpose() {
-        Ok(m) => m,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
+    let sweep = Sweep::load_with(&a.file, &models(cli_models))?;
+    let mem_mib = a.mem.as_deref().map(slurm::parse_mem).transpose()?;
     let out = a
         .out
         .clone()
@@ -892,20 +821,8 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         only: a.only.clone(),
         grace_seconds: a.grace,
     };
-    let plan = match slurm::plan(&sweep, &bytes, &opts) {
-        Ok(p) => p,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
-    let written = match slurm::write(&plan, &opts) {
-        Ok(w) => w,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
+    let plan = slurm::plan(&sweep, &bytes, &opts)?;
+    let written = slurm::write(&plan, &opts)?;
     let queued = plan.queued().count();
     let done = plan
         .rows
@@ -929,8 +846,8 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
             format!(
                 "the largest job, {}: {} replay buffer + {} networks + base and margin",
                 big.config.key(),
-                human_bytes(big.memory.buffer_bytes),
-                human_bytes(big.memory.nets_bytes)
+                abq_bench::agent::memory::human_bytes(big.memory.buffer_bytes),
+                abq_bench::agent::memory::human_bytes(big.memory.nets_bytes)
             )
         };
         println!("memory per task: {}M ({explained})", plan.mem_mib);
@@ -952,10 +869,7 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
             );
             Ok(ExitCode::SUCCESS)
         }
-        Err(e @ SubmitError::Missing) => {
-            eprintln!("error: {e}");
-            Ok(ExitCode::from(2))
-        }
+        Err(e @ SubmitError::Missing) => Err(e.into()),
         Err(e) => {
             eprintln!("error: {e}");
             Ok(ExitCode::from(1))
@@ -999,13 +913,7 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
 }
 
 fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<ExitCode> {
-    let sweep = match Sweep::load_with(&a.file, models) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
-    };
+    let sweep = Sweep::load_with(&a.file, models)?;
     let min_seed = sweep.jobs.iter().map(|j| j.seed).min().unwrap_or(0);
     let jobs: Vec<_> = sweep
         .jobs
@@ -1067,12 +975,28 @@ fn run(cli: Cli) -> Result<ExitCode> {
     }
 }
 
+/// The error and the causes its message does not already contain (library errors print
+/// their source themselves; anyhow contexts do not).
+fn describe(e: &anyhow::Error) -> String {
+    let mut out = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !out.contains(&c) {
+            out.push_str(": ");
+            out.push_str(&c);
+        }
+    }
+    out
+}
+
+/// Every unusable input comes back here as an error: exit 2, said once. Outcomes (a
+/// failed check 1, stopped 3, interrupted 130) are exit codes the commands return.
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", describe(&e));
             ExitCode::from(2)
         }
     }

@@ -133,8 +133,8 @@ pub fn machine_memory() -> Option<u64> {
 pub fn human_bytes(b: u64) -> String {
     match b {
         b if b >= 1 << 40 => format!("{:.1} TB", b as f64 / 1e12),
-        b if b >= 1 << 30 => format!("{:.1} GB", b as f64 / 1e9),
-        b => format!("{:.0} MB", b as f64 / 1e6),
+        b if b >= 1 << 30 => format!("{:.2} GB", b as f64 / 1e9),
+        b => format!("{:.1} MB", b as f64 / 1e6),
     }
 }
 
