@@ -311,14 +311,10 @@ impl Agent for ActorCriticAgent {
         };
         meta.expect_kind(self.kind())?;
         let st = io::parse(path, bytes)?;
-        let steps = |key: &str| {
-            i32::try_from(meta.u64(key)?)
-                .map_err(|_| AgentError::State(format!("{}: {key} out of range", path.display())))
-        };
         io::load_into(path, &st, "actor", &mut self.nets.actor)?;
         io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
         self.actor_adam
-            .load(path, &st, "actor_adam", steps("actor_adam_t")?)?;
+            .load(path, &st, "actor_adam", meta.steps("actor_adam_t")?)?;
         for i in 0..self.nets.critics.len() {
             let c = format!("critic{}", i + 1);
             io::load_into(path, &st, &c, &mut self.nets.critics[i])?;
@@ -328,7 +324,7 @@ impl Agent for ActorCriticAgent {
                 &format!("{c}_target"),
                 &mut self.nets.critic_targets[i],
             )?;
-            let t = steps(&format!("{c}_adam_t"))?;
+            let t = meta.steps(&format!("{c}_adam_t"))?;
             self.critic_adams[i].load(path, &st, &format!("{c}_adam"), t)?;
         }
         self.env_steps = meta.usize("env_steps")?;

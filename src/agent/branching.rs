@@ -314,8 +314,7 @@ impl Agent for BranchingAgent {
         let st = io::parse(path, bytes)?;
         io::load_into(path, &st, "online", &mut self.online)?;
         io::load_into(path, &st, "target", &mut self.target)?;
-        let t = i32::try_from(meta.u64("adam_t")?)
-            .map_err(|_| AgentError::State(format!("{}: adam_t out of range", path.display())))?;
+        let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
         self.env_steps = meta.usize("env_steps")?;
         self.updates = meta.usize("updates")?;

@@ -42,6 +42,22 @@ fn mlp(inp: usize, hidden: &[usize], out: usize) -> u64 {
     widths.windows(2).map(|w| dense(w[0], w[1])).sum()
 }
 
+/// (capacity, storage, parameters, batch, summed layer widths) of DDPG (one critic) or
+/// TD3 (two).
+fn actor_critic(
+    obs_dim: usize,
+    action_dim: usize,
+    actor: &[usize],
+    critic: &[usize],
+    critics: u64,
+    capacity: usize,
+    batch: usize,
+) -> (usize, ActionStorage, u64, usize, usize) {
+    let params = mlp(obs_dim, actor, action_dim) + critics * mlp(obs_dim + action_dim, critic, 1);
+    let widths = actor.iter().sum::<usize>() + critics as usize * critic.iter().sum::<usize>();
+    (capacity, ActionStorage::Continuous, params, batch, widths)
+}
+
 /// Memory of one job of `cfg` on an env with `obs_dim` observations and `action_dim`
 /// action dimensions.
 pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> MemoryEstimate {
@@ -65,31 +81,24 @@ pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> Memor
                 widths,
             )
         }
-        AgentConfig::Ddpg(c) => {
-            let params = mlp(obs_dim, &c.actor_hidden, action_dim)
-                + mlp(obs_dim + action_dim, &c.critic_hidden, 1);
-            let widths = c.actor_hidden.iter().chain(&c.critic_hidden).sum::<usize>();
-            (
-                c.buffer_size,
-                ActionStorage::Continuous,
-                params,
-                c.batch_size,
-                widths,
-            )
-        }
-        AgentConfig::Td3(c) => {
-            let params = mlp(obs_dim, &c.actor_hidden, action_dim)
-                + 2 * mlp(obs_dim + action_dim, &c.critic_hidden, 1);
-            let widths =
-                c.actor_hidden.iter().sum::<usize>() + 2 * c.critic_hidden.iter().sum::<usize>();
-            (
-                c.buffer_size,
-                ActionStorage::Continuous,
-                params,
-                c.batch_size,
-                widths,
-            )
-        }
+        AgentConfig::Ddpg(c) => actor_critic(
+            obs_dim,
+            action_dim,
+            &c.actor_hidden,
+            &c.critic_hidden,
+            1,
+            c.buffer_size,
+            c.batch_size,
+        ),
+        AgentConfig::Td3(c) => actor_critic(
+            obs_dim,
+            action_dim,
+            &c.actor_hidden,
+            &c.critic_hidden,
+            2,
+            c.buffer_size,
+            c.batch_size,
+        ),
     };
     let buffer_bytes = (capacity as u64)
         .saturating_mul(ReplayBuffer::bytes_per_transition(obs_dim, action_dim, storage) as u64);

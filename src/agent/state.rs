@@ -73,6 +73,11 @@ impl ReadMeta<'_> {
         usize::try_from(v).map_err(|_| self.bad(key, "out of range"))
     }
 
+    /// An optimiser step count (Adam's `t`, an i32).
+    pub fn steps(&self, key: &str) -> Result<i32, AgentError> {
+        i32::try_from(self.u64(key)?).map_err(|_| self.bad(key, "out of range"))
+    }
+
     /// A float written by [`StateMeta::put_f64`].
     pub fn f64(&self, key: &str) -> Result<f64, AgentError> {
         let s = self.get(key)?;

@@ -430,14 +430,23 @@ fn draw_env(path: &Path, title: &str, x_desc: &str, curves: &[Curve], window: us
             });
     }
     // Upper left: returns rise from the left, so that corner is the emptiest.
+    legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+    root.present()?;
+    Ok(())
+}
+
+/// The legend every plot draws: a light box at `position`.
+fn legend<'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, BitMapBackend<'a>, CT>,
+    position: SeriesLabelPosition,
+) -> DrawResult {
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
+        .position(position)
         .label_font((FAMILY, 16))
         .background_style(WHITE.mix(0.85))
         .border_style(RGBColor(160, 160, 160))
         .draw()?;
-    root.present()?;
     Ok(())
 }
 
@@ -549,13 +558,7 @@ fn draw_lines(path: &Path, plot: LinesPlot, series: &[Series]) -> DrawResult {
             .label(label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
     }
-    chart
-        .configure_series_labels()
-        .position(plot.legend)
-        .label_font((FAMILY, 16))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
-        .draw()?;
+    legend(&mut chart, plot.legend)?;
     root.present()?;
     Ok(())
 }
