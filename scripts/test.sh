@@ -25,3 +25,5 @@ bin=target/release/abq-bench
 # baseline; one seed's chaotic spread (tens) stays inside the 300 tolerance.
 "$bin" run experiments/ci.yaml --out target/ci-results --force --quiet
 "$bin" check target/ci-results --baseline results/baseline-ci.yaml --abs-tol 300 --rel-tol 0
+# The published reproduction (results/paper/, finished jobs only) against its baseline.
+"$bin" check results/paper --baseline results/baseline-paper.yaml
