@@ -4,7 +4,7 @@
 use super::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
 use super::config::ActorCriticParams;
 use super::replay::{ActionStorage, ReplayBuffer};
-use super::state::{ReadMeta, StateMeta};
+use super::state::{check_kind, StateMeta};
 use super::{Agent, AgentError};
 use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Network};
 use rand::Rng;
@@ -253,6 +253,7 @@ impl Agent for ActorCriticAgent {
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
         let bytes = io::read(path)?;
+        check_kind(path, &bytes, self.kind())?;
         let st = io::parse(path, &bytes)?;
         io::load_into(path, &st, "actor", &mut self.nets.actor)?;
         io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
@@ -305,11 +306,7 @@ impl Agent for ActorCriticAgent {
     }
 
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
-        let meta = ReadMeta {
-            path,
-            map: io::metadata(path, bytes)?,
-        };
-        meta.expect_kind(self.kind())?;
+        let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
         io::load_into(path, &st, "actor", &mut self.nets.actor)?;
         io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;

@@ -6,7 +6,7 @@ use super::branching_net::{
 };
 use super::config::{BranchExploration, BranchingConfig, TargetUnit};
 use super::replay::{ActionStorage, ReplayBuffer};
-use super::state::{ReadMeta, StateMeta};
+use super::state::{check_kind, StateMeta};
 use super::{Agent, AgentError};
 use crate::env::Discretiser;
 use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
@@ -279,6 +279,7 @@ impl Agent for BranchingAgent {
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
         let bytes = io::read(path)?;
+        check_kind(path, &bytes, &self.kind())?;
         let st = io::parse(path, &bytes)?;
         io::load_into(path, &st, "online", &mut self.online)?;
         io::load_into(path, &st, "target", &mut self.target)?;
@@ -306,11 +307,7 @@ impl Agent for BranchingAgent {
     }
 
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
-        let meta = ReadMeta {
-            path,
-            map: io::metadata(path, bytes)?,
-        };
-        meta.expect_kind(&self.kind())?;
+        let meta = check_kind(path, bytes, &self.kind())?;
         let st = io::parse(path, bytes)?;
         io::load_into(path, &st, "online", &mut self.online)?;
         io::load_into(path, &st, "target", &mut self.target)?;

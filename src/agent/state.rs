@@ -32,6 +32,21 @@ impl StateMeta {
     }
 }
 
+/// Refuses weights or a state written by another kind of agent (the `agent` tag of the
+/// file's metadata): ABQ weights fit a BDQ network shape for shape, and must not load.
+pub fn check_kind<'a>(
+    path: &'a Path,
+    bytes: &[u8],
+    kind: &str,
+) -> Result<ReadMeta<'a>, AgentError> {
+    let meta = ReadMeta {
+        path,
+        map: crate::nn::io::metadata(path, bytes)?,
+    };
+    meta.expect_kind(kind)?;
+    Ok(meta)
+}
+
 /// Scalars being read back; every miss names the key and the file.
 pub struct ReadMeta<'a> {
     /// The file, for messages.
@@ -56,7 +71,10 @@ impl ReadMeta<'_> {
     pub fn expect_kind(&self, kind: &str) -> Result<(), AgentError> {
         match self.get(KIND_KEY)? {
             k if k == kind => Ok(()),
-            k => Err(self.bad(KIND_KEY, &format!("written by a {k} agent, this is {kind}"))),
+            k => Err(self.bad(
+                KIND_KEY,
+                &format!("written by a {k} agent (kind {k}), this agent is {kind}"),
+            )),
         }
     }
 

@@ -145,7 +145,14 @@ fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
             "{kind}: loaded weights of another shape"
         );
     }
+    // ABQ weights fit a BDQ network tensor for tensor, and still do not load into it.
     let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let abq = make_agent(&small("abq"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    let p3 = dir.path().join("abq.safetensors");
+    abq.save(&p3).expect("save");
+    let mut bdq = make_agent(&small("bdq"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    let err = bdq.load(&p3).unwrap_err().to_string();
+    assert!(err.contains("kind abq), this agent is bdq"), "{err}");
     let mut a = make_agent(&small("td3"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     let err = a.load(&dir.path().join("missing.safetensors")).unwrap_err();
     assert!(err.to_string().contains("missing.safetensors"), "{err}");
