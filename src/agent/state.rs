@@ -73,7 +73,7 @@ impl ReadMeta<'_> {
             k if k == kind => Ok(()),
             k => Err(self.bad(
                 KIND_KEY,
-                &format!("written by a {k} agent (kind {k}), this agent is {kind}"),
+                &format!("written by agent kind {k}, this agent is {kind}"),
             )),
         }
     }

@@ -152,7 +152,10 @@ fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
     abq.save(&p3).expect("save");
     let mut bdq = make_agent(&small("bdq"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     let err = bdq.load(&p3).unwrap_err().to_string();
-    assert!(err.contains("kind abq), this agent is bdq"), "{err}");
+    assert!(
+        err.contains("written by agent kind abq, this agent is bdq"),
+        "{err}"
+    );
     let mut a = make_agent(&small("td3"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     let err = a.load(&dir.path().join("missing.safetensors")).unwrap_err();
     assert!(err.to_string().contains("missing.safetensors"), "{err}");
