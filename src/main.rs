@@ -4,6 +4,7 @@
 
 use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
 use abq_bench::experiment::config::{parse_duration, Sweep};
+use abq_bench::experiment::machine::MachineInfo;
 use abq_bench::experiment::progress::{CliProgress, Mode};
 use abq_bench::experiment::runner::{self, JobOutcome, RunOptions, StopReason, StopSignal};
 use abq_bench::experiment::slurm::{self, SlurmOptions, SubmitError};
@@ -250,9 +251,12 @@ struct BenchCheckpointArgs {
 
 #[derive(Args)]
 struct BenchAgentArgs {
-    /// Timed updates per (agent, shape).
+    /// Timed updates per repetition of each (agent, shape).
     #[arg(long, default_value_t = 300)]
     updates: usize,
+    /// Timed repetitions per (agent, shape) (the best is reported, with the spread).
+    #[arg(long, default_value_t = 3)]
+    reps: usize,
     /// Untimed warm-up updates.
     #[arg(long, default_value_t = 20)]
     warmup: usize,
@@ -412,13 +416,16 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     } else {
         a.envs.clone()
     };
+    let machine = MachineInfo::measure(1024, 3);
     let mut out = Vec::new();
     for id in &ids {
         out.push(bench_env(id, models, a.steps.max(1), a.reps)?);
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        let v = serde_json::json!({ "machine": machine, "envs": out });
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
+        println!("{}", machine.describe());
         println!(
             "{:<18} {:>12} {:>14} {:>12} {:>16}",
             "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)"
@@ -857,6 +864,7 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
 fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
     let opts = abq_bench::experiment::agent_bench::AgentBenchOptions {
         updates: a.updates,
+        reps: a.reps,
         warmup: a.warmup,
         acts: a.acts,
         gemm_size: a.gemm_size,

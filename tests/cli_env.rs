@@ -171,8 +171,19 @@ fn bench_env_json_has_env_and_raw_rates() {
     let o = run(&["bench", "env", "--json", "--steps", "300", "--reps", "1"]);
     assert!(o.status.success(), "{}", text(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let rows = v.as_array().unwrap();
+    let rows = v["envs"].as_array().unwrap();
     assert!(rows.len() >= 4);
+    // The machine the figures belong to, and the reference rate they are read against.
+    let m = &v["machine"];
+    assert!(m["large_sgemm_gflops"].as_f64().unwrap() > 0.0, "{m}");
+    assert!(
+        m["blas_backend"].as_str().is_some_and(|b| !b.is_empty()),
+        "{m}"
+    );
+    assert!(
+        m.get("cpu_model").is_some() && m.get("blas_kernel").is_some(),
+        "{m}"
+    );
     for r in rows {
         assert!(r["env_steps_per_s"].as_f64().unwrap() > 0.0);
         if r["env"] != "Pendulum-v1" {

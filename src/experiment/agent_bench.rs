@@ -4,6 +4,7 @@
 //! and TD3's end-to-end training rate on HalfCheetah-v4. It lives in `experiment` because
 //! that last part drives an env and an agent together.
 
+use super::machine::MachineInfo;
 use super::rollout::{run_episode, RolloutError};
 use crate::agent::actor_critic::ActorCriticAgent;
 use crate::agent::branching::BranchingAgent;
@@ -11,7 +12,6 @@ use crate::agent::config::{ActorCriticParams, BranchingConfig, DdpgConfig, Td3Co
 use crate::agent::{make_agent, Agent, AgentConfig, AgentError, Aggregation};
 use crate::env::{self, EnvError, ModelSource};
 use crate::nn::gemm;
-use ndarray::Array2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -21,8 +21,10 @@ use std::time::Instant;
 /// What to measure.
 #[derive(Debug, Clone)]
 pub struct AgentBenchOptions {
-    /// Timed updates per (agent, shape).
+    /// Timed updates per repetition of each (agent, shape).
     pub updates: usize,
+    /// Timed repetitions per (agent, shape); the best is reported, with the spread.
+    pub reps: usize,
     /// Untimed updates before (warms caches and Adam).
     pub warmup: usize,
     /// Timed greedy actions per (agent, shape).
@@ -39,6 +41,7 @@ impl Default for AgentBenchOptions {
     fn default() -> Self {
         AgentBenchOptions {
             updates: 300,
+            reps: 3,
             warmup: 20,
             acts: 2000,
             gemm_size: 1024,
@@ -82,10 +85,12 @@ pub struct AgentBenchEntry {
     pub batch: usize,
     /// Trainable parameters (online networks).
     pub params: usize,
-    /// Updates per second.
+    /// Updates per second (best repetition).
     pub updates_per_s: f64,
-    /// Milliseconds per update (wall clock).
+    /// Milliseconds per update (wall clock, best repetition).
     pub ms_per_update: f64,
+    /// Milliseconds per update of every repetition.
+    pub ms_per_update_reps: Vec<f64>,
     /// Milliseconds per update the thread spent on a CPU (Linux schedstat; robust to
     /// other processes sharing the cores, unlike the wall clock).
     pub cpu_ms_per_update: Option<f64>,
@@ -96,8 +101,13 @@ pub struct AgentBenchEntry {
     pub flops_per_update: f64,
     /// Achieved GFLOP/s of the matrix products over the whole update time.
     pub gflops: f64,
-    /// `gflops` over the large-GEMM rate.
+    /// The large-SGEMM rate measured just before this entry (best of 5), GFLOP/s.
+    pub large_gemm_gflops_here: f64,
+    /// `gflops` over the large-GEMM rate measured just before this entry: the figure to
+    /// compare across machines and loads.
     pub fraction_of_large_gemm: f64,
+    /// Slowest over fastest repetition, minus 1 (the noise of this entry).
+    pub spread: f64,
 }
 
 /// TD3 end-to-end training rate (env + act + store + update) on HalfCheetah-v4.
@@ -118,33 +128,12 @@ pub struct TrainRate {
 /// The report of `bench agent`.
 #[derive(Debug, Clone, Serialize)]
 pub struct AgentBenchReport {
-    /// GEMM backend compiled in.
-    pub backend: String,
-    /// `OPENBLAS_CORETYPE` if set (it selects an older OpenBLAS kernel).
-    pub openblas_coretype: Option<String>,
-    /// Side of the large GEMM.
-    pub large_gemm_size: usize,
-    /// Its GFLOP/s (best of 3).
-    pub large_gemm_gflops: f64,
+    /// CPU, BLAS backend and kernel, and the large-SGEMM rate at the start.
+    pub machine: MachineInfo,
     /// Per agent and shape.
     pub entries: Vec<AgentBenchEntry>,
     /// TD3 training throughput.
     pub td3_training: Vec<TrainRate>,
-}
-
-fn large_gemm_gflops(n: usize) -> f64 {
-    gemm::init();
-    let mut rng = ChaCha8Rng::seed_from_u64(0);
-    let a = Array2::from_shape_simple_fn((n, n), || rng.gen_range(-1.0f32..1.0));
-    let b = Array2::from_shape_simple_fn((n, n), || rng.gen_range(-1.0f32..1.0));
-    let mut c = Array2::<f32>::zeros((n, n));
-    let mut best = f64::INFINITY;
-    for _ in 0..3 {
-        let t = Instant::now();
-        gemm::gemm(1.0, &a.view(), &b.view(), 0.0, &mut c.view_mut());
-        best = best.min(t.elapsed().as_secs_f64());
-    }
-    2.0 * (n * n * n) as f64 / best / 1e9
 }
 
 fn random_obs(rng: &mut ChaCha8Rng, out: &mut [f32]) {
@@ -161,12 +150,20 @@ fn thread_cpu_ns() -> Option<u64> {
 
 /// Per-call timing of the updates.
 struct UpdateTiming {
-    secs: f64,
+    /// Seconds per update of each repetition.
+    reps: Vec<f64>,
     cpu_secs: Option<f64>,
     flops: f64,
 }
 
-/// Times `step` after `warmup` calls.
+impl UpdateTiming {
+    fn best(&self) -> f64 {
+        self.reps.iter().cloned().fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// Times `step` over `opts.reps` repetitions after `warmup` calls; CPU time and FLOPs are
+/// of the best repetition.
 fn time_updates(
     opts: &AgentBenchOptions,
     mut step: impl FnMut() -> Result<(), AgentError>,
@@ -174,23 +171,30 @@ fn time_updates(
     for _ in 0..opts.warmup {
         step()?;
     }
-    gemm::reset_flops();
-    let cpu0 = thread_cpu_ns();
-    let t = Instant::now();
-    for _ in 0..opts.updates {
-        step()?;
-    }
     let n = opts.updates as f64;
-    let secs = t.elapsed().as_secs_f64() / n;
-    let cpu_secs = match (cpu0, thread_cpu_ns()) {
-        (Some(a), Some(b)) => Some((b - a) as f64 * 1e-9 / n),
-        _ => None,
+    let mut out = UpdateTiming {
+        reps: Vec::new(),
+        cpu_secs: None,
+        flops: 0.0,
     };
-    Ok(UpdateTiming {
-        secs,
-        cpu_secs,
-        flops: gemm::flops() as f64 / n,
-    })
+    for _ in 0..opts.reps.max(1) {
+        gemm::reset_flops();
+        let cpu0 = thread_cpu_ns();
+        let t = Instant::now();
+        for _ in 0..opts.updates {
+            step()?;
+        }
+        let secs = t.elapsed().as_secs_f64() / n;
+        if secs < out.best() {
+            out.cpu_secs = match (cpu0, thread_cpu_ns()) {
+                (Some(a), Some(b)) => Some((b - a) as f64 * 1e-9 / n),
+                _ => None,
+            };
+            out.flops = gemm::flops() as f64 / n;
+        }
+        out.reps.push(secs);
+    }
+    Ok(out)
 }
 
 fn time_acts(
@@ -216,8 +220,10 @@ fn bench_one(
     shape: &str,
     obs_dim: usize,
     action_dim: usize,
-    large: f64,
+    gemm_size: usize,
 ) -> Result<AgentBenchEntry, AgentError> {
+    // The reference right before the entry: load on the other core changes both alike.
+    let large = MachineInfo::measure(gemm_size, 5).large_sgemm_gflops;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let low = vec![-1.0; action_dim];
     let high = vec![1.0; action_dim];
@@ -292,7 +298,8 @@ fn bench_one(
             (timing, act_us, p.batch_size, None, params)
         }
     };
-    let (secs, flops) = (timing.secs, timing.flops);
+    let (secs, flops) = (timing.best(), timing.flops);
+    let slowest = timing.reps.iter().cloned().fold(0.0, f64::max);
     let gflops = flops / secs / 1e9;
     Ok(AgentBenchEntry {
         agent: kind.to_string(),
@@ -304,11 +311,14 @@ fn bench_one(
         params,
         updates_per_s: 1.0 / secs,
         ms_per_update: secs * 1e3,
+        ms_per_update_reps: timing.reps.iter().map(|s| s * 1e3).collect(),
         cpu_ms_per_update: timing.cpu_secs.map(|s| s * 1e3),
         act_latency_us: act_us,
         flops_per_update: flops,
         gflops,
+        large_gemm_gflops_here: large,
         fraction_of_large_gemm: gflops / large,
+        spread: slowest / secs - 1.0,
     })
 }
 
@@ -378,14 +388,21 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
             "updates, acts and gemm_size must be >= 1".into(),
         ));
     }
-    let large = large_gemm_gflops(opts.gemm_size);
+    let machine = MachineInfo::measure(opts.gemm_size, 3);
     let mut entries = Vec::new();
     for (shape, obs_dim, action_dim) in [("HalfCheetah", 17, 6), ("Humanoid", 376, 17)] {
         for kind in ["abq", "bdq", "ddpg", "td3"] {
             if !opts.agents.is_empty() && !opts.agents.iter().any(|a| a == kind) {
                 continue;
             }
-            entries.push(bench_one(opts, kind, shape, obs_dim, action_dim, large)?);
+            entries.push(bench_one(
+                opts,
+                kind,
+                shape,
+                obs_dim,
+                action_dim,
+                opts.gemm_size,
+            )?);
         }
     }
     let mut td3 = Vec::new();
@@ -402,10 +419,7 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
         )?);
     }
     Ok(AgentBenchReport {
-        backend: gemm::backend_name().to_string(),
-        openblas_coretype: std::env::var("OPENBLAS_CORETYPE").ok(),
-        large_gemm_size: opts.gemm_size,
-        large_gemm_gflops: large,
+        machine,
         entries,
         td3_training: td3,
     })
@@ -413,25 +427,16 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
 
 impl fmt::Display for AgentBenchReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "GEMM backend: {}", self.backend)?;
-        if let Some(c) = &self.openblas_coretype {
-            writeln!(f, "OPENBLAS_CORETYPE={c} (an older kernel may run)")?;
-        }
+        writeln!(f, "{}", self.machine.describe())?;
         writeln!(
             f,
-            "large GEMM {n}x{n}x{n}: {:.1} GFLOP/s (one thread)\n",
-            self.large_gemm_gflops,
-            n = self.large_gemm_size
+            "| agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | spread |"
         )?;
-        writeln!(
-            f,
-            "| agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM |"
-        )?;
-        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|---|")?;
+        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|---|---|")?;
         for e in &self.entries {
             writeln!(
                 f,
-                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {} | {:.1} | {:.1} | {:.1} | {:.0}% |",
+                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {} | {:.1} | {:.1} | {:.1} | {:.0}% of {:.0} | {:.0}% |",
                 e.agent,
                 e.shape,
                 e.obs_dim,
@@ -445,7 +450,9 @@ impl fmt::Display for AgentBenchReport {
                 e.act_latency_us,
                 e.flops_per_update / 1e6,
                 e.gflops,
-                100.0 * e.fraction_of_large_gemm
+                100.0 * e.fraction_of_large_gemm,
+                e.large_gemm_gflops_here,
+                100.0 * e.spread
             )?;
         }
         if !self.td3_training.is_empty() {

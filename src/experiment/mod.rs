@@ -5,6 +5,7 @@ pub mod checkpoint;
 pub mod checkpoint_bench;
 pub mod config;
 pub mod lock;
+pub mod machine;
 pub mod progress;
 pub mod rollout;
 pub mod runner;

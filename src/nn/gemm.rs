@@ -43,6 +43,28 @@ mod openblas {
 
     extern "C" {
         fn openblas_set_num_threads(num_threads: std::ffi::c_int);
+        fn openblas_get_corename() -> *const std::ffi::c_char;
+        fn openblas_get_config() -> *const std::ffi::c_char;
+    }
+
+    fn owned(p: *const std::ffi::c_char) -> Option<String> {
+        if p.is_null() {
+            return None;
+        }
+        // SAFETY: OpenBLAS returns a pointer to a NUL-terminated string in its own static
+        // storage, valid for the life of the process; it is only read and copied here.
+        let s = unsafe { std::ffi::CStr::from_ptr(p) };
+        Some(s.to_string_lossy().trim().to_string())
+    }
+
+    pub fn corename() -> Option<String> {
+        // SAFETY: a getter without arguments returning static storage (see `owned`).
+        owned(unsafe { openblas_get_corename() })
+    }
+
+    pub fn config() -> Option<String> {
+        // SAFETY: as for `corename`.
+        owned(unsafe { openblas_get_config() })
     }
 
     pub fn single_thread() {
@@ -51,6 +73,23 @@ mod openblas {
         // this project is across jobs, so each job must use one core.
         unsafe { openblas_set_num_threads(1) }
     }
+}
+
+/// The kernel the BLAS picked at run time (OpenBLAS's core name, e.g. `SapphireRapids`,
+/// `Cooperlake`, `Haswell`), None for matrixmultiply. `OPENBLAS_CORETYPE` changes it.
+pub fn blas_kernel() -> Option<String> {
+    #[cfg(feature = "openblas")]
+    return openblas::corename();
+    #[cfg(not(feature = "openblas"))]
+    None
+}
+
+/// The BLAS build description (OpenBLAS's `openblas_get_config`: version, target, threads).
+pub fn blas_config() -> Option<String> {
+    #[cfg(feature = "openblas")]
+    return openblas::config();
+    #[cfg(not(feature = "openblas"))]
+    None
 }
 
 static INIT: Once = Once::new();

@@ -1,0 +1,149 @@
+//! What a speed figure was measured on: the CPU, the BLAS backend and the kernel it picked,
+//! and the large-SGEMM rate measured in the same process, so that figures from different
+//! machines (or from one machine under different load) are never compared by accident.
+//! Every bench report carries one [`MachineInfo`]; speeds are reported as ratios to its
+//! SGEMM rate.
+
+use crate::nn::gemm;
+use ndarray::Array2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::time::Instant;
+
+/// The machine and its reference rate.
+#[derive(Debug, Clone, Serialize)]
+pub struct MachineInfo {
+    /// `model name` of /proc/cpuinfo (None where it cannot be read).
+    pub cpu_model: Option<String>,
+    /// Logical CPUs the process may use.
+    pub logical_cpus: usize,
+    /// Whether the CPU reports AVX-512F (the SGEMM kernels differ by a factor ~2).
+    pub avx512: bool,
+    /// 1-, 5- and 15-minute load averages at the start (other work shares the cores).
+    pub load_average: Option<[f64; 3]>,
+    /// GEMM backend compiled in.
+    pub blas_backend: String,
+    /// The kernel the backend picked at run time (OpenBLAS core name).
+    pub blas_kernel: Option<String>,
+    /// The backend's build description (OpenBLAS config string).
+    pub blas_config: Option<String>,
+    /// `OPENBLAS_CORETYPE` if set (it forces an older kernel).
+    pub openblas_coretype: Option<String>,
+    /// Side of the square reference SGEMM.
+    pub large_sgemm_size: usize,
+    /// Its best rate over the repetitions, GFLOP/s, one thread.
+    pub large_sgemm_gflops: f64,
+    /// Every repetition's rate, in order (the spread shows how busy the machine was).
+    pub large_sgemm_reps_gflops: Vec<f64>,
+}
+
+impl MachineInfo {
+    /// Reads the machine facts and times an `n`^3 SGEMM `reps` times (at least once).
+    pub fn measure(n: usize, reps: usize) -> MachineInfo {
+        let reps_gflops = large_sgemm_reps(n, reps.max(1));
+        let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+        MachineInfo {
+            cpu_model: cpu_field(&cpuinfo, "model name"),
+            logical_cpus: std::thread::available_parallelism().map_or(1, |n| n.get()),
+            avx512: cpu_field(&cpuinfo, "flags")
+                .is_some_and(|f| f.split_whitespace().any(|x| x == "avx512f")),
+            load_average: load_average(),
+            blas_backend: gemm::backend_name().to_string(),
+            blas_kernel: gemm::blas_kernel(),
+            blas_config: gemm::blas_config(),
+            openblas_coretype: std::env::var("OPENBLAS_CORETYPE").ok(),
+            large_sgemm_size: n,
+            large_sgemm_gflops: reps_gflops.iter().cloned().fold(0.0, f64::max),
+            large_sgemm_reps_gflops: reps_gflops,
+        }
+    }
+
+    /// The header lines of a text report.
+    pub fn describe(&self) -> String {
+        let mut s = format!(
+            "CPU: {} ({} logical CPUs{}), load average {}\nBLAS: {}, kernel {}\n",
+            self.cpu_model.as_deref().unwrap_or("unknown"),
+            self.logical_cpus,
+            if self.avx512 { ", AVX-512" } else { "" },
+            self.load_average.map_or("unknown".into(), |l| format!(
+                "{:.2} {:.2} {:.2}",
+                l[0], l[1], l[2]
+            )),
+            self.blas_backend,
+            self.blas_kernel.as_deref().unwrap_or("-"),
+        );
+        if let Some(c) = &self.openblas_coretype {
+            s.push_str(&format!(
+                "OPENBLAS_CORETYPE={c} (an older kernel may run)\n"
+            ));
+        }
+        let reps: Vec<String> = self
+            .large_sgemm_reps_gflops
+            .iter()
+            .map(|g| format!("{g:.1}"))
+            .collect();
+        s.push_str(&format!(
+            "large SGEMM {n}x{n}x{n}: {:.1} GFLOP/s best (reps: {}), one thread\n",
+            self.large_sgemm_gflops,
+            reps.join(", "),
+            n = self.large_sgemm_size
+        ));
+        s
+    }
+}
+
+fn cpu_field(cpuinfo: &str, key: &str) -> Option<String> {
+    cpuinfo.lines().find_map(|l| {
+        let (k, v) = l.split_once(':')?;
+        (k.trim() == key).then(|| v.trim().to_string())
+    })
+}
+
+fn load_average() -> Option<[f64; 3]> {
+    let s = std::fs::read_to_string("/proc/loadavg").ok()?;
+    let mut it = s.split_whitespace().map(|x| x.parse::<f64>().ok());
+    Some([it.next()??, it.next()??, it.next()??])
+}
+
+/// GFLOP/s of `reps` timed `n`^3 SGEMMs (after one untimed, which faults the pages in and
+/// lets the BLAS allocate its buffers).
+fn large_sgemm_reps(n: usize, reps: usize) -> Vec<f64> {
+    gemm::init();
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let a = Array2::from_shape_simple_fn((n, n), || rng.gen_range(-1.0f32..1.0));
+    let b = Array2::from_shape_simple_fn((n, n), || rng.gen_range(-1.0f32..1.0));
+    let mut c = Array2::<f32>::zeros((n, n));
+    gemm::gemm(1.0, &a.view(), &b.view(), 0.0, &mut c.view_mut());
+    (0..reps)
+        .map(|_| {
+            let t = Instant::now();
+            gemm::gemm(1.0, &a.view(), &b.view(), 0.0, &mut c.view_mut());
+            2.0 * (n * n * n) as f64 / t.elapsed().as_secs_f64() / 1e9
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_the_machine_and_a_positive_rate() {
+        let m = MachineInfo::measure(64, 2);
+        assert_eq!(m.large_sgemm_reps_gflops.len(), 2);
+        assert!(m.large_sgemm_gflops > 0.0);
+        assert!(m.large_sgemm_gflops >= m.large_sgemm_reps_gflops[0]);
+        if cfg!(feature = "openblas") {
+            assert!(
+                m.blas_kernel.as_deref().is_some_and(|k| !k.is_empty()),
+                "{m:?}"
+            );
+        }
+        assert!(m.describe().contains("large SGEMM 64x64x64"));
+        assert_eq!(
+            cpu_field("model name\t: Xeon X\nflags\t: fpu avx512f\n", "model name").as_deref(),
+            Some("Xeon X")
+        );
+    }
+}
