@@ -18,6 +18,8 @@
 
 use super::Scalar;
 use ndarray::linalg::general_mat_mul;
+#[cfg(feature = "openblas")]
+use ndarray::ShapeBuilder;
 use ndarray::{ArrayView2, ArrayViewMut2};
 use std::cell::Cell;
 use std::sync::Once;
@@ -122,7 +124,55 @@ pub fn gemm<F: Scalar>(
             }
         }
     }
+    #[cfg(feature = "openblas")]
+    {
+        // ndarray hands a product to BLAS only if every operand has positive strides, but
+        // it gives length-1 axes stride 0 (a value or critic output column, its gradient,
+        // a weight row). Such products then went to matrixmultiply, which allocates its
+        // packing buffers on every call; with the length-1 axes' strides set to values
+        // BLAS accepts (they address nothing), every product takes the BLAS path.
+        let (a, b) = (blas_strides(a), blas_strides(b));
+        let mut c = blas_strides_mut(c);
+        general_mat_mul(alpha, &a, &b, beta, &mut c);
+    }
+    #[cfg(not(feature = "openblas"))]
     general_mat_mul(alpha, a, b, beta, c);
+}
+
+/// BLAS-acceptable strides for the axes of length 1 (1, or the other axis's extent when
+/// the other axis has unit stride), the rest unchanged.
+#[cfg(feature = "openblas")]
+fn fixed_strides(dim: (usize, usize), strides: &[isize]) -> Option<(usize, usize)> {
+    let (mut s0, mut s1) = (strides[0], strides[1]);
+    if dim.0 == 1 {
+        s0 = if s1 == 1 { dim.1.max(1) as isize } else { 1 };
+    }
+    if dim.1 == 1 {
+        s1 = if s0 == 1 { dim.0.max(1) as isize } else { 1 };
+    }
+    let unchanged = (s0, s1) == (strides[0], strides[1]);
+    (!unchanged && s0 > 0 && s1 > 0 && dim.0 > 0 && dim.1 > 0).then_some((s0 as usize, s1 as usize))
+}
+
+#[cfg(feature = "openblas")]
+fn blas_strides<'a, F: Scalar>(v: &ArrayView2<'a, F>) -> ArrayView2<'a, F> {
+    match fixed_strides(v.dim(), v.strides()) {
+        // SAFETY: same pointer and shape; only the strides of length-1 axes change, and
+        // those are never multiplied by a nonzero index, so exactly the same elements are
+        // addressed, with the same lifetime.
+        Some(st) => unsafe { ArrayView2::from_shape_ptr(v.dim().strides(st), v.as_ptr()) },
+        None => *v,
+    }
+}
+
+#[cfg(feature = "openblas")]
+fn blas_strides_mut<'a, F: Scalar>(v: &'a mut ArrayViewMut2<'_, F>) -> ArrayViewMut2<'a, F> {
+    match fixed_strides(v.dim(), v.strides()) {
+        // SAFETY: as in `blas_strides`; the new view borrows `v` mutably for its lifetime,
+        // so it is the only access to those elements meanwhile.
+        Some(st) => unsafe { ArrayViewMut2::from_shape_ptr(v.dim().strides(st), v.as_mut_ptr()) },
+        None => v.view_mut(),
+    }
 }
 
 /// `y <- alpha x B + beta y` for one row `x` and a row-major `B`: a sum of scaled rows
