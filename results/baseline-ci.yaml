@@ -3,16 +3,16 @@
 - env: Pendulum-v1
   algo: abq
   seed: 0
-  test_mean: -170.46223531003474
+  test_mean: -167.47944184979286
 - env: Pendulum-v1
   algo: bdq
   seed: 0
-  test_mean: -170.46223531003474
+  test_mean: -167.47944184979286
 - env: Pendulum-v1
   algo: ddpg
   seed: 0
-  test_mean: -170.70488050440628
+  test_mean: -154.80837010958803
 - env: Pendulum-v1
   algo: td3
   seed: 0
-  test_mean: -290.60439220784815
+  test_mean: -556.8976557328897
