@@ -231,6 +231,31 @@ enum BenchCommand {
     /// Checkpoint size, write and read time per job of an experiment file (seed 0),
     /// with the replay buffer as full as the job can make it.
     Checkpoint(BenchCheckpointArgs),
+    /// Projected core-hours and wall time of an experiment file, from short timed windows
+    /// of each (env, algo) at the file's settings; with --results, checked against the
+    /// measured time of finished and running jobs.
+    Sweep(BenchSweepArgs),
+}
+
+#[derive(Args)]
+struct BenchSweepArgs {
+    /// The experiment file.
+    file: PathBuf,
+    /// Only jobs whose `env/algo/seed-k` matches.
+    #[arg(long)]
+    only: Option<String>,
+    /// Jobs at a time for the wall-time projection (default: the number of cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Results folder of this sweep: its jobs' measured times are set beside the projection.
+    #[arg(long)]
+    results: Option<PathBuf>,
+    /// Timed training steps with updates per (env, algo).
+    #[arg(long, default_value_t = 500)]
+    steps: usize,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args)]
@@ -927,6 +952,50 @@ fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<Ex
     Ok(ExitCode::SUCCESS)
 }
 
+fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
+    use abq_bench::experiment::sweep_bench::{self, SweepBenchOptions};
+    let sweep = match Sweep::load(&a.file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let jobs: Vec<_> = sweep
+        .jobs
+        .iter()
+        .filter(|j| {
+            a.only
+                .as_deref()
+                .is_none_or(|p| abq_bench::experiment::config::matches_pattern(&j.key(), p))
+        })
+        .cloned()
+        .collect();
+    if jobs.is_empty() {
+        eprintln!("error: no job of {} matches", a.file.display());
+        return Ok(ExitCode::from(2));
+    }
+    let mut opts = SweepBenchOptions {
+        steps: a.steps.max(1),
+        results: a.results.clone(),
+        ..SweepBenchOptions::default()
+    };
+    if let Some(n) = a.jobs {
+        if n == 0 {
+            anyhow::bail!("--jobs must be at least 1");
+        }
+        opts.jobs = n;
+    }
+    let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)
+        .map_err(|e| anyhow::anyhow!(e))?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{report}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 fn run(cli: Cli) -> Result<ExitCode> {
     let models = models(&cli.models);
     match cli.command {
@@ -939,6 +1008,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Bench(BenchCommand::Env(a)) => bench_envs(&models, &a),
         Command::Bench(BenchCommand::Agent(a)) => bench_agents(&a),
         Command::Bench(BenchCommand::Checkpoint(a)) => bench_checkpoints(&models, &a),
+        Command::Bench(BenchCommand::Sweep(a)) => bench_sweep(&models, &a),
         Command::Run(a) => run_sweep(models, &a),
         Command::Validate { file, jobs } => validate(&file, jobs),
         Command::Report(a) => report_cmd(&a),

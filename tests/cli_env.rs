@@ -191,3 +191,65 @@ fn bench_env_json_has_env_and_raw_rates() {
         }
     }
 }
+
+#[test]
+fn bench_sweep_projects_and_checks_against_a_results_folder() {
+    // A finished job of ci.yaml (Pendulum-v1 abq seed 0) with a made-up time: the report
+    // must set its projection beside it.
+    let dir = tempfile::tempdir().unwrap();
+    let job = dir.path().join("Pendulum-v1/abq/seed-0");
+    std::fs::create_dir_all(&job).unwrap();
+    let summary = serde_json::json!({
+        "env": "Pendulum-v1", "algo": "abq", "seed": 0, "train_episodes": 40,
+        "env_steps": 8000, "test_returns": [-150.0], "test_mean": -150.0, "test_std": 0.0,
+        "wall_seconds": 1000.0, "abq_bench_version": "0.1.0", "mujoco_version": "2.2.2",
+        "config_hash": "0"
+    });
+    std::fs::write(job.join("summary.json"), summary.to_string()).unwrap();
+    let results = dir.path().to_str().unwrap();
+    let o = run(&[
+        "bench",
+        "sweep",
+        "experiments/ci.yaml",
+        "--only",
+        "Pendulum-v1/abq/*",
+        "--steps",
+        "50",
+        "--jobs",
+        "1",
+        "--results",
+        results,
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v["machine"]["large_sgemm_gflops"].as_f64().unwrap() > 0.0);
+    let pairs = v["pairs"].as_array().unwrap();
+    assert_eq!(pairs.len(), 1, "{v}");
+    assert!(pairs[0]["train_ms_per_step"].as_f64().unwrap() > 0.0);
+    assert_eq!(
+        pairs[0]["updates_in_window"], 50,
+        "one update per step once learning runs"
+    );
+    let jobs = v["jobs"].as_array().unwrap();
+    assert_eq!(jobs[0]["train_steps"], 40 * 200);
+    let core_h = v["core_hours"].as_f64().unwrap();
+    let s: f64 = jobs.iter().map(|j| j["seconds"].as_f64().unwrap()).sum();
+    assert!((core_h * 3600.0 - s).abs() < 1e-6 * s.max(1.0));
+    let m = &v["measured"][0];
+    assert_eq!(m["job"], "Pendulum-v1/abq/seed-0");
+    assert_eq!(m["status"], "done");
+    assert_eq!(m["measured_seconds"], 1000.0);
+    let p = m["projected_seconds"].as_f64().unwrap();
+    assert!((m["error"].as_f64().unwrap() - (p / 1000.0 - 1.0)).abs() < 1e-9);
+    // Everything in the folder is done: nothing remains.
+    assert_eq!(v["remaining_wall_hours"], 0.0);
+    let o = run(&[
+        "bench",
+        "sweep",
+        "experiments/ci.yaml",
+        "--only",
+        "nothing-matches",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+}

@@ -11,3 +11,4 @@ pub mod rollout;
 pub mod runner;
 pub mod slurm;
 pub mod status;
+pub mod sweep_bench;
