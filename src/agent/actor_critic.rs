@@ -99,6 +99,8 @@ impl ActorCriticAgent {
 
     /// One TD3/DDPG iteration on a sampled minibatch; returns the critic loss.
     pub fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
+        // Subnormals flushed for the whole update (see nn::denormal: up to 5x on late training).
+        let _ftz = crate::nn::denormal::FlushDenormals::new();
         self.buffer.sample_indices(rng, &mut self.idx);
         let bb = &mut self.batch;
         self.buffer.gather(

@@ -130,6 +130,8 @@ impl BranchingAgent {
 
     /// One gradient step on a uniformly sampled minibatch (Algorithm 1 lines 22-24).
     pub fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
+        // Subnormals flushed for the whole update (see nn::denormal: up to 5x on late training).
+        let _ftz = crate::nn::denormal::FlushDenormals::new();
         self.buffer.sample_indices(rng, &mut self.idx);
         let bb = &mut self.batch;
         self.buffer.gather(

@@ -7,6 +7,7 @@
 //! sized for a maximum batch at construction and sliced to the batch in use.
 
 pub mod adam;
+pub mod denormal;
 pub mod gemm;
 pub mod io;
 pub mod linear;
