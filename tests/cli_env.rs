@@ -214,7 +214,7 @@ fn bench_sweep_projects_and_checks_against_a_results_folder() {
         "--only",
         "Pendulum-v1/abq/*",
         "--steps",
-        "50",
+        "51",
         "--jobs",
         "1",
         "--results",
@@ -228,7 +228,7 @@ fn bench_sweep_projects_and_checks_against_a_results_folder() {
     assert_eq!(pairs.len(), 1, "{v}");
     assert!(pairs[0]["train_ms_per_step"].as_f64().unwrap() > 0.0);
     assert_eq!(
-        pairs[0]["updates_in_window"], 50,
+        pairs[0]["updates_in_window"], 51,
         "one update per step once learning runs"
     );
     let jobs = v["jobs"].as_array().unwrap();

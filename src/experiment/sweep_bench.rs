@@ -28,7 +28,7 @@ pub struct SweepBenchOptions {
     pub pre_steps: usize,
     /// Untimed learning steps before the timed window.
     pub warmup: usize,
-    /// Timed steps with updates running.
+    /// Timed steps with updates running (three chunks; the median chunk's rate is kept).
     pub steps: usize,
     /// Timed greedy (test) steps.
     pub test_steps: usize,
@@ -64,7 +64,8 @@ pub struct PairTiming {
     pub time_limit: usize,
     /// Milliseconds per training step before learning starts (random actions, no update).
     pub pre_ms_per_step: f64,
-    /// Milliseconds per training step with updates (act, env step, store, update).
+    /// Milliseconds per training step with updates (act, env step, store, update), the
+    /// median of three chunks of the window.
     pub train_ms_per_step: f64,
     /// Milliseconds per greedy test step.
     pub test_ms_per_step: f64,
@@ -245,8 +246,18 @@ pub fn time_pair(
     // The exploration of mid-training (epsilon decayed, greedy forwards on most steps).
     agent.end_episode(job.train_episodes / 2);
     w.run(env.as_mut(), agent.as_mut(), &mut rng, opts.warmup, true)?;
-    let n = opts.steps.max(1);
-    let (train_secs, updates) = w.run(env.as_mut(), agent.as_mut(), &mut rng, n, true)?;
+    // Three equal chunks, the median kept: a burst of other work on a shared core moves
+    // one chunk, not the estimate.
+    let chunk = opts.steps.div_ceil(3).max(1);
+    let n = 3 * chunk;
+    let (mut chunks, mut updates) = (Vec::new(), 0);
+    for _ in 0..3 {
+        let (secs, u) = w.run(env.as_mut(), agent.as_mut(), &mut rng, chunk, true)?;
+        chunks.push(secs);
+        updates += u;
+    }
+    chunks.sort_by(f64::total_cmp);
+    let train_secs = 3.0 * chunks[1];
     let nt = opts.test_steps.max(1);
     let (test_secs, _) = w.run(env.as_mut(), agent.as_mut(), &mut rng, nt, false)?;
     Ok(PairTiming {
