@@ -4,8 +4,9 @@
 //! Backend: with the default `openblas` feature ndarray's `general_mat_mul` calls the
 //! system OpenBLAS `cblas_sgemm` (Debian `libopenblas-dev`), forced to one thread; build
 //! with `--no-default-features` for ndarray's built-in matrixmultiply. Measured with
-//! `bench agent` on the 2-core dev machine (AMD EPYC with AVX-512; OpenBLAS 0.3.21 runs
-//! its COOPERLAKE kernel), same process, shared cores:
+//! `bench agent` on an earlier 2-core dev machine (OpenBLAS 0.3.21, COOPERLAKE kernel),
+//! same process, shared cores; `bench agent --json` records the CPU and kernel of every
+//! run (the machine of the latest figures is an Intel Xeon on the SKYLAKEX kernel):
 //!
 //! | | OpenBLAS | matrixmultiply |
 //! |---|---|---|
