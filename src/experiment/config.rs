@@ -187,6 +187,111 @@ fn locate(text: &str, path: &[&str]) -> Option<(usize, usize)> {
     found
 }
 
+/// A key given twice would otherwise be last-one-wins (serde maps); YAML's own value type
+/// refuses duplicates, so the text is parsed into it first, and both lines are named.
+fn refuse_duplicate_keys(text: &str, file: &str) -> Result<(), ConfigError> {
+    let Err(e) = serde_yaml::from_str::<serde_yaml::Value>(text) else {
+        return Ok(());
+    };
+    let msg = e.to_string();
+    let Some(key) = msg
+        .split_once("duplicate entry with key \"")
+        .and_then(|(_, rest)| rest.split_once('"'))
+        .map(|(k, _)| k.to_string())
+    else {
+        // Other YAML errors are reported by the typed parse, with its location.
+        return Ok(());
+    };
+    let lines = duplicate_lines(text, &key);
+    let where_ = match lines.as_slice() {
+        [a, b, ..] if a == b => format!(" (twice on line {a})"),
+        [a, b, ..] => format!(" (lines {a} and {b})"),
+        _ => String::new(),
+    };
+    Err(ConfigError {
+        file: file.to_string(),
+        location: lines.first().map(|&l| (l, 1)),
+        message: format!(
+            "key '{key}' is given twice in one mapping{where_}; the first would be silently lost"
+        ),
+    })
+}
+
+/// The top-level fields: a usable name, seeds, episode counts, algorithms and envs.
+fn check_header(exp: &ExperimentFile, text: &str, file: &str) -> Result<(), ConfigError> {
+    let err = |location: Option<(usize, usize)>, message: String| ConfigError {
+        file: file.to_string(),
+        location,
+        message,
+    };
+    let at = |path: &[&str]| locate(text, path);
+    // The name is the default results folder `results/<name>`: a path would write
+    // outside it.
+    let name_ok = !exp.name.is_empty()
+        && !exp.name.starts_with('.')
+        && exp
+            .name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+    if !name_ok {
+        return Err(err(
+            at(&["name"]),
+            format!(
+                "name: {:?} must be a plain folder name (letters, digits, '-', '_', '.'; not starting with '.'), since results go to results/<name>",
+                exp.name
+            ),
+        ));
+    }
+    if exp.seeds.is_empty() {
+        return Err(err(
+            at(&["seeds"]),
+            "seeds: at least one seed is needed".into(),
+        ));
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    for s in &exp.seeds {
+        if !seen.insert(s) {
+            return Err(err(
+                at(&["seeds"]),
+                format!("seeds: seed {s} is listed twice"),
+            ));
+        }
+    }
+    if exp.train_episodes == 0 {
+        return Err(err(
+            at(&["train_episodes"]),
+            "train_episodes must be at least 1, found 0".into(),
+        ));
+    }
+    if exp.test_episodes == 0 {
+        return Err(err(
+            at(&["test_episodes"]),
+            "test_episodes must be at least 1, found 0".into(),
+        ));
+    }
+    if exp.algorithms.is_empty() {
+        return Err(err(
+            at(&["algorithms"]),
+            "algorithms: at least one algorithm is needed".into(),
+        ));
+    }
+    if exp.envs.is_empty() {
+        return Err(err(
+            at(&["envs"]),
+            "envs: at least one environment is needed".into(),
+        ));
+    }
+    for name in exp.algorithms.keys() {
+        if name.is_empty() || name.contains(['/', '\\', '*', '?']) || name.starts_with('.') {
+            return Err(err(
+                at(&["algorithms", name]),
+                format!("algorithm name '{name}' cannot be used as a folder name"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Whether one job of `agent` fits this machine's memory; else the key that makes it
 /// big and the message.
 fn fits_in_memory(
@@ -363,98 +468,14 @@ impl Sweep {
             location,
             message,
         };
-        // A key given twice would otherwise be last-one-wins (serde maps); YAML's own value
-        // type refuses duplicates, so parse into it first.
-        if let Err(e) = serde_yaml::from_str::<serde_yaml::Value>(text) {
-            let msg = e.to_string();
-            let key = msg
-                .split_once("duplicate entry with key \"")
-                .and_then(|(_, rest)| rest.split_once('"'))
-                .map(|(k, _)| k.to_string());
-            if let Some(key) = key {
-                let lines = duplicate_lines(text, &key);
-                let where_ = match lines.as_slice() {
-                    [a, b, ..] if a == b => format!(" (twice on line {a})"),
-                    [a, b, ..] => format!(" (lines {a} and {b})"),
-                    _ => String::new(),
-                };
-                let loc = lines.first().map(|&l| (l, 1));
-                return Err(err(
-                    loc,
-                    format!("key '{key}' is given twice in one mapping{where_}; the first would be silently lost"),
-                ));
-            }
-        }
+        refuse_duplicate_keys(text, file)?;
         let exp: ExperimentFile = serde_yaml::from_str(text).map_err(|e| {
             let loc = e.location().map(|l| (l.line(), l.column()));
             let loc = loc.or_else(|| field_in(&e.to_string()).and_then(|k| locate(text, &[&k])));
             err(loc, e.to_string())
         })?;
         let at = |path: &[&str]| locate(text, path);
-        // The name is the default results folder `results/<name>`: a path would write
-        // outside it.
-        let name_ok = !exp.name.is_empty()
-            && !exp.name.starts_with('.')
-            && exp
-                .name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
-        if !name_ok {
-            return Err(err(
-                at(&["name"]),
-                format!(
-                    "name: {:?} must be a plain folder name (letters, digits, '-', '_', '.'; not starting with '.'), since results go to results/<name>",
-                    exp.name
-                ),
-            ));
-        }
-        if exp.seeds.is_empty() {
-            return Err(err(
-                at(&["seeds"]),
-                "seeds: at least one seed is needed".into(),
-            ));
-        }
-        let mut seen = std::collections::BTreeSet::new();
-        for s in &exp.seeds {
-            if !seen.insert(s) {
-                return Err(err(
-                    at(&["seeds"]),
-                    format!("seeds: seed {s} is listed twice"),
-                ));
-            }
-        }
-        if exp.train_episodes == 0 {
-            return Err(err(
-                at(&["train_episodes"]),
-                "train_episodes must be at least 1, found 0".into(),
-            ));
-        }
-        if exp.test_episodes == 0 {
-            return Err(err(
-                at(&["test_episodes"]),
-                "test_episodes must be at least 1, found 0".into(),
-            ));
-        }
-        if exp.algorithms.is_empty() {
-            return Err(err(
-                at(&["algorithms"]),
-                "algorithms: at least one algorithm is needed".into(),
-            ));
-        }
-        if exp.envs.is_empty() {
-            return Err(err(
-                at(&["envs"]),
-                "envs: at least one environment is needed".into(),
-            ));
-        }
-        for name in exp.algorithms.keys() {
-            if name.is_empty() || name.contains(['/', '\\', '*', '?']) || name.starts_with('.') {
-                return Err(err(
-                    at(&["algorithms", name]),
-                    format!("algorithm name '{name}' cannot be used as a folder name"),
-                ));
-            }
-        }
+        check_header(&exp, text, file)?;
 
         // Resolve one algorithm config (shared + per-env override) into a typed AgentConfig.
         let resolve = |algo: &str,
