@@ -3,12 +3,16 @@
 - env: Pendulum-v1
   algo: abq
   seed: 0
-  test_mean: -150.29143358176307
+  test_mean: -150.04390552822215
 - env: Pendulum-v1
   algo: bdq
   seed: 0
-  test_mean: -150.29143358176307
+  test_mean: -150.04390552822215
 - env: Pendulum-v1
   algo: ddpg
   seed: 0
-  test_mean: -133.28914211367558
+  test_mean: -133.7961531263012
+- env: Pendulum-v1
+  algo: td3
+  seed: 0
+  test_mean: -138.2683474851751
