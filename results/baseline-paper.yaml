@@ -1,5 +1,9 @@
 # abq-bench regression baseline: the mean greedy test return of each job.
 # `abq-bench check DIR --baseline FILE` fails when a job falls below it.
+- env: HalfCheetah-v4
+  algo: abq
+  seed: 0
+  test_mean: 5722.357620269097
 - env: Pendulum-v1
   algo: abq
   seed: 0
