@@ -369,21 +369,12 @@ fn draw_env(path: &Path, title: &str, x_desc: &str, curves: &[Curve], window: us
     let x_fmt = |v: &f64| tick_label(*v, x1 - x0);
     let y_fmt = |v: &f64| tick_label(*v, y1 - y0);
     let several = curves.iter().any(|c| c.band.is_some());
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(if several {
-            "Training return (mean over seeds)"
-        } else {
-            "Training return"
-        })
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .label_style((FAMILY, 16))
-        .axis_desc_style((FAMILY, 18))
-        .bold_line_style(RGBColor(225, 225, 225))
-        .light_line_style(WHITE)
-        .draw()?;
+    let y_desc = if several {
+        "Training return (mean over seeds)"
+    } else {
+        "Training return"
+    };
+    mesh(&mut chart, x_desc, y_desc, &x_fmt, &y_fmt)?;
     let band_note = if several {
         "; band: 95% bootstrap interval of the mean over seeds"
     } else {
@@ -432,6 +423,32 @@ fn draw_env(path: &Path, title: &str, x_desc: &str, curves: &[Curve], window: us
     // Upper left: returns rise from the left, so that corner is the emptiest.
     legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
     root.present()?;
+    Ok(())
+}
+
+/// The grid, tick labels and axis titles of every line plot.
+fn mesh<'a>(
+    chart: &mut ChartContext<
+        'a,
+        BitMapBackend<'a>,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    x_desc: &str,
+    y_desc: &str,
+    x_fmt: &dyn Fn(&f64) -> String,
+    y_fmt: &dyn Fn(&f64) -> String,
+) -> DrawResult {
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(x_fmt)
+        .y_label_formatter(y_fmt)
+        .label_style((FAMILY, 16))
+        .axis_desc_style((FAMILY, 18))
+        .bold_line_style(RGBColor(225, 225, 225))
+        .light_line_style(WHITE)
+        .draw()?;
     Ok(())
 }
 
@@ -513,17 +530,7 @@ fn draw_lines(path: &Path, plot: LinesPlot, series: &[Series]) -> DrawResult {
         .build_cartesian_2d(x0..x1, y0..y1)?;
     let x_fmt = |v: &f64| tick_label(*v, x1 - x0);
     let y_fmt = |v: &f64| tick_label(*v, y1 - y0);
-    chart
-        .configure_mesh()
-        .x_desc(plot.x_desc)
-        .y_desc(plot.y_desc)
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .label_style((FAMILY, 16))
-        .axis_desc_style((FAMILY, 18))
-        .bold_line_style(RGBColor(225, 225, 225))
-        .light_line_style(WHITE)
-        .draw()?;
+    mesh(&mut chart, plot.x_desc, plot.y_desc, &x_fmt, &y_fmt)?;
     footnote(&root, &plot.note)?;
     for &m in plot.marks.iter().filter(|m| (x0..=x1).contains(*m)) {
         chart.draw_series(DashedLineSeries::new(
