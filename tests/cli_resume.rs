@@ -56,7 +56,7 @@ fn case(train: usize) -> Case {
 }
 
 fn spawn(file: &Path, out: &Path, extra: &[&str]) -> Child {
-    bin()
+    let child = bin()
         .args([
             "run",
             file.to_str().unwrap(),
@@ -73,7 +73,32 @@ fn spawn(file: &Path, out: &Path, extra: &[&str]) -> Child {
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .unwrap()
+        .unwrap();
+    wait_until_catching(&child);
+    child
+}
+
+/// Waits until the child has installed its SIGINT and SIGTERM handlers (bits 1 and 14 of
+/// `SigCgt` in /proc/PID/status) or has already exited: a signal sent before that would
+/// kill it with the default action, which is a race of the test, not a bug of the binary.
+fn wait_until_catching(child: &Child) {
+    const WANT: u64 = (1 << (2 - 1)) | (1 << (15 - 1));
+    let status = format!("/proc/{}/status", child.id());
+    let ready = || {
+        let Ok(s) = std::fs::read_to_string(&status) else {
+            return true;
+        };
+        let field = |name: &str| {
+            s.lines()
+                .find_map(|l| l.strip_prefix(name))
+                .map(str::trim)
+                .unwrap_or("")
+                .to_string()
+        };
+        let caught = u64::from_str_radix(&field("SigCgt:"), 16).unwrap_or(0);
+        caught & WANT == WANT || field("State:").starts_with('Z')
+    };
+    common::wait_for(ready, Duration::from_secs(120));
 }
 
 fn signal(child: &Child, sig: &str) {
