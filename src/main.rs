@@ -81,35 +81,11 @@ struct SlurmArgs {
     /// DIR/slurm/.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// Slurm partition.
-    #[arg(long, value_name = "P")]
-    partition: Option<String>,
-    /// Wall-time limit per task, HH:MM:SS or D-HH:MM:SS (default: the partition's).
-    #[arg(long, value_name = "HH:MM:SS")]
-    time: Option<String>,
-    /// Memory per task, e.g. 4G (default: estimated from the largest job's replay buffer
-    /// and networks).
-    #[arg(long, value_name = "SIZE")]
-    mem: Option<String>,
-    /// CPUs reserved per task (each job runs on one thread).
-    #[arg(long, value_name = "N", default_value_t = 1)]
-    cpus_per_task: usize,
-    /// At most N tasks at a time.
-    #[arg(long, value_name = "N")]
-    max_parallel: Option<usize>,
-    /// Slurm account to charge.
-    #[arg(long, value_name = "A")]
-    account: Option<String>,
-    /// One more #SBATCH line (repeatable), e.g. --sbatch-arg=--qos=long.
-    #[arg(long = "sbatch-arg", value_name = "ARG", allow_hyphen_values = true)]
-    sbatch_args: Vec<String>,
     /// Only jobs whose `env/algo/seed-k` matches (as `run --only`).
     #[arg(long, value_name = "PATTERN")]
     only: Option<String>,
-    /// Seconds before the time limit at which a task gets SIGTERM to checkpoint and
-    /// requeue itself.
-    #[arg(long, value_name = "SECONDS", default_value_t = slurm::DEFAULT_GRACE_SECONDS)]
-    grace: u64,
+    #[command(flatten)]
+    resources: slurm::Resources,
     /// Submit the array with sbatch and print its job id.
     #[arg(long)]
     submit: bool,
@@ -832,7 +808,6 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         }
     };
     let sweep = Sweep::load_with(&a.file, &models(cli_models))?;
-    let mem_mib = a.mem.as_deref().map(slurm::parse_mem).transpose()?;
     let out = a
         .out
         .clone()
@@ -843,15 +818,8 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         out: absolute(&out)?,
         binary: std::env::current_exe().context("finding the abq-bench binary")?,
         models_dir: cli_models.as_deref().map(absolute).transpose()?,
-        partition: a.partition.clone(),
-        time: a.time.clone(),
-        mem_mib,
-        cpus_per_task: a.cpus_per_task,
-        max_parallel: a.max_parallel,
-        account: a.account.clone(),
-        sbatch_args: a.sbatch_args.clone(),
         only: a.only.clone(),
-        grace_seconds: a.grace,
+        resources: a.resources.clone(),
     };
     let plan = slurm::plan(&sweep, &bytes, &opts)?;
     let written = slurm::write(&plan, &opts)?;
@@ -872,7 +840,7 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     };
     if let Some(big) = plan.largest() {
-        let explained = if a.mem.is_some() {
+        let explained = if a.resources.mem_mib.is_some() {
             "as given".to_string()
         } else {
             format!(

@@ -438,6 +438,225 @@ fn merge(base: &mut serde_yaml::Value, over: &serde_yaml::Value) {
     }
 }
 
+/// The parse of one experiment file after its header checks: the text (to locate keys
+/// for error messages) and the typed file.
+struct Parser<'a> {
+    text: &'a str,
+    file: &'a str,
+    exp: &'a ExperimentFile,
+}
+
+impl Parser<'_> {
+    fn err(&self, location: Option<(usize, usize)>, message: String) -> ConfigError {
+        ConfigError {
+            file: self.file.to_string(),
+            location,
+            message,
+        }
+    }
+
+    fn at(&self, path: &[&str]) -> Option<(usize, usize)> {
+        locate(self.text, path)
+    }
+
+    fn env_at(&self, e: &EnvEntry) -> Option<(usize, usize)> {
+        self.at(&["envs", &format!("@{}", e.id)])
+    }
+
+    /// The jobs of one env entry: every algorithm it runs, for every seed.
+    fn env_jobs(&self, e: &EnvEntry, models: &ModelSource) -> Result<Vec<JobConfig>, ConfigError> {
+        let env_at = self.env_at(e);
+        if !env::ENV_IDS.contains(&e.id.as_str()) {
+            return Err(self.err(
+                env_at,
+                format!(
+                    "envs: unknown environment '{}'; known: {}",
+                    e.id,
+                    env::ENV_IDS.join(", ")
+                ),
+            ));
+        }
+        let kwargs = self.kwargs(e)?;
+        // Make the env once: unknown or ill-typed kwargs fail here, not hours later.
+        let env_key = format!("@{}", e.id);
+        let made = env::make(&e.id, &kwargs, models).map_err(|x| {
+            let msg = x.to_string();
+            let key_at = field_in(&msg).and_then(|k| self.at(&["envs", &env_key, "kwargs", &k]));
+            self.err(
+                key_at
+                    .or_else(|| self.at(&["envs", &env_key, "kwargs"]))
+                    .or(env_at),
+                format!("envs[{}]: {msg}", e.id),
+            )
+        })?;
+        let exp = self.exp;
+        let train_episodes = e.train_episodes.unwrap_or(exp.train_episodes);
+        let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
+        if train_episodes == 0 || test_episodes == 0 {
+            return Err(self.err(
+                env_at,
+                format!(
+                    "envs[{}]: train_episodes and test_episodes must be at least 1",
+                    e.id
+                ),
+            ));
+        }
+        let (obs_dim, action_dim) = (made.spec().obs_dim, made.spec().action_dim());
+        let mut jobs = Vec::new();
+        for algo in &self.algorithms_of(e)? {
+            let agent = self.resolve(algo, e.overrides.get(algo), &e.id)?;
+            // Sizes a job cannot allocate fail here, naming the key, not as an abort
+            // that takes every running job down.
+            if let Err((key, m)) = fits_in_memory(&agent, obs_dim, action_dim, &e.id, algo) {
+                let loc = self
+                    .at(&["algorithms", algo, key])
+                    .or_else(|| self.at(&["algorithms", algo]));
+                return Err(self.err(loc, m));
+            }
+            for &seed in &exp.seeds {
+                jobs.push(JobConfig {
+                    experiment: exp.name.clone(),
+                    env: e.id.clone(),
+                    env_kwargs: kwargs.clone(),
+                    algo: algo.clone(),
+                    agent: agent.clone(),
+                    seed,
+                    train_episodes,
+                    test_episodes,
+                });
+            }
+        }
+        Ok(jobs)
+    }
+
+    /// The env's kwargs as JSON (`Null` when none or empty), refusing non-mappings and
+    /// numbers JSON cannot hold.
+    fn kwargs(&self, e: &EnvEntry) -> Result<serde_json::Value, ConfigError> {
+        let at = || self.at(&["envs", &format!("@{}", e.id), "kwargs"]);
+        let kwargs = match &e.kwargs {
+            None | Some(serde_yaml::Value::Null) => serde_json::Value::Null,
+            Some(v) if !v.is_mapping() => {
+                return Err(self.err(
+                    at(),
+                    format!(
+                        "envs[{}].kwargs must be a mapping of Gymnasium constructor kwargs (name: value), found {}",
+                        e.id,
+                        match v {
+                            serde_yaml::Value::Sequence(_) => "a list",
+                            serde_yaml::Value::String(_) => "a string",
+                            _ => "a scalar",
+                        }
+                    ),
+                ))
+            }
+            Some(v) => yaml_to_json(v)
+                .map_err(|m| self.err(at(), format!("envs[{}].kwargs: {m}", e.id)))?,
+        };
+        Ok(if kwargs.as_object().is_some_and(|o| o.is_empty()) {
+            serde_json::Value::Null
+        } else {
+            kwargs
+        })
+    }
+
+    /// The algorithms an env entry runs (all of the file's unless it lists some), each
+    /// one the file defines, overrides included.
+    fn algorithms_of(&self, e: &EnvEntry) -> Result<Vec<String>, ConfigError> {
+        let defined = &self.exp.algorithms;
+        let algos: Vec<String> = match &e.algorithms {
+            Some(list) => list.clone(),
+            None => defined.keys().cloned().collect(),
+        };
+        for a in algos.iter().chain(e.overrides.keys()) {
+            if !defined.contains_key(a) {
+                return Err(self.err(
+                    self.at(&["envs", &format!("@{}", e.id), &format!("@{a}")])
+                        .or(self.env_at(e)),
+                    format!(
+                        "envs[{}]: unknown algorithm '{a}'; the file defines: {}",
+                        e.id,
+                        defined.keys().cloned().collect::<Vec<_>>().join(", ")
+                    ),
+                ));
+            }
+        }
+        Ok(algos)
+    }
+
+    /// One algorithm's config (shared, with the env's override merged over it) as a
+    /// typed, validated [`AgentConfig`]; errors point at the key in the override or in
+    /// the shared config, wherever it sits.
+    fn resolve(
+        &self,
+        algo: &str,
+        over: Option<&serde_yaml::Value>,
+        env_id: &str,
+    ) -> Result<AgentConfig, ConfigError> {
+        let env_key = format!("@{env_id}");
+        let mut v = self.exp.algorithms[algo].clone();
+        v.apply_merge().map_err(|e| {
+            self.err(
+                self.at(&["algorithms", algo]),
+                format!("algorithms.{algo}: {e}"),
+            )
+        })?;
+        let (origin, path): (String, Vec<&str>) = match over {
+            Some(o) => {
+                let mut o = o.clone();
+                o.apply_merge().map_err(|e| {
+                    self.err(
+                        self.at(&["envs", &env_key, "overrides", algo]),
+                        e.to_string(),
+                    )
+                })?;
+                merge(&mut v, &o);
+                (
+                    format!("envs[{env_id}].overrides.{algo} over algorithms.{algo}"),
+                    vec!["envs", &env_key, "overrides", algo],
+                )
+            }
+            None => (format!("algorithms.{algo}"), vec!["algorithms", algo]),
+        };
+        // The key in the override path, else in the shared config, else the block.
+        let locate_key = |key: &str| {
+            let mut p = path.clone();
+            p.push(key);
+            self.at(&p)
+                .or_else(|| self.at(&["algorithms", algo, key]))
+                .or_else(|| self.at(&path))
+        };
+        let cfg: AgentConfig = serde_yaml::from_value(v).map_err(|e| {
+            let msg = e.to_string();
+            let loc = match field_in(&msg) {
+                Some(k) => locate_key(&k),
+                None => self.at(&path),
+            };
+            self.err(loc, format!("{origin}: {msg}"))
+        })?;
+        cfg.validate().map_err(|m| {
+            // Messages start with the key's dotted path (`exploration.end must ...`).
+            let first = m.split_whitespace().next().unwrap_or("");
+            let key = first.rsplit('.').next().unwrap_or("");
+            self.err(locate_key(key), format!("{origin}: {m}"))
+        })?;
+        Ok(cfg)
+    }
+
+    /// `checkpoint_every`: `None` when the file does not set it, `Some(None)` for `0`.
+    fn checkpoint_every(&self) -> Result<Option<Option<Duration>>, ConfigError> {
+        let Some(t) = &self.exp.checkpoint_every else {
+            return Ok(None);
+        };
+        let d = parse_duration(t).map_err(|m| {
+            self.err(
+                self.at(&["checkpoint_every"]),
+                format!("checkpoint_every: {m}"),
+            )
+        })?;
+        Ok(Some((!d.is_zero()).then_some(d)))
+    }
+}
+
 impl Sweep {
     /// Reads, validates and expands the experiment file at `path`.
     pub fn load(path: &Path) -> Result<Sweep, ConfigError> {
@@ -461,204 +680,38 @@ impl Sweep {
         Sweep::parse_with(text, file, &ModelSource::Embedded)
     }
 
-    /// [`Sweep::parse`] with the envs made from `models`.
+    /// [`Sweep::parse`] with the envs made from `models`: the file's header, then each
+    /// env entry (its kwargs checked by making the env once, its algorithms resolved and
+    /// sized), then the sweep-level options.
     pub fn parse_with(text: &str, file: &str, models: &ModelSource) -> Result<Sweep, ConfigError> {
-        let err = |location: Option<(usize, usize)>, message: String| ConfigError {
-            file: file.to_string(),
-            location,
-            message,
-        };
         refuse_duplicate_keys(text, file)?;
         let exp: ExperimentFile = serde_yaml::from_str(text).map_err(|e| {
             let loc = e.location().map(|l| (l.line(), l.column()));
             let loc = loc.or_else(|| field_in(&e.to_string()).and_then(|k| locate(text, &[&k])));
-            err(loc, e.to_string())
+            ConfigError {
+                file: file.to_string(),
+                location: loc,
+                message: e.to_string(),
+            }
         })?;
-        let at = |path: &[&str]| locate(text, path);
         check_header(&exp, text, file)?;
-
-        // Resolve one algorithm config (shared + per-env override) into a typed AgentConfig.
-        let resolve = |algo: &str,
-                       over: Option<&serde_yaml::Value>,
-                       env_id: &str|
-         -> Result<AgentConfig, ConfigError> {
-            let env_key = format!("@{env_id}");
-            let env_at_key = env_key.as_str();
-            let mut v = exp.algorithms[algo].clone();
-            v.apply_merge()
-                .map_err(|e| err(at(&["algorithms", algo]), format!("algorithms.{algo}: {e}")))?;
-            let (origin, path): (String, Vec<&str>) = match over {
-                Some(o) => {
-                    let mut o = o.clone();
-                    o.apply_merge().map_err(|e| {
-                        err(
-                            at(&["envs", &format!("@{env_id}"), "overrides", algo]),
-                            e.to_string(),
-                        )
-                    })?;
-                    merge(&mut v, &o);
-                    (
-                        format!("envs[{env_id}].overrides.{algo} over algorithms.{algo}"),
-                        vec!["envs", env_at_key, "overrides", algo],
-                    )
-                }
-                None => (format!("algorithms.{algo}"), vec!["algorithms", algo]),
-            };
-            let cfg: AgentConfig = serde_yaml::from_value(v).map_err(|e| {
-                let msg = e.to_string();
-                let loc = field_in(&msg).and_then(|k| {
-                    let mut p = path.clone();
-                    p.push(&k);
-                    // The key may sit in the override or in the shared config.
-                    at(&p).or_else(|| at(&["algorithms", algo, &k]))
-                });
-                err(loc.or_else(|| at(&path)), format!("{origin}: {msg}"))
-            })?;
-            cfg.validate().map_err(|m| {
-                let key = m
-                    .split_whitespace()
-                    .next()
-                    .unwrap_or("")
-                    .rsplit('.')
-                    .next()
-                    .unwrap_or("")
-                    .to_string();
-                let mut p = path.clone();
-                p.push(&key);
-                err(
-                    at(&p)
-                        .or_else(|| at(&["algorithms", algo, &key]))
-                        .or_else(|| at(&path)),
-                    format!("{origin}: {m}"),
-                )
-            })?;
-            Ok(cfg)
+        let p = Parser {
+            text,
+            file,
+            exp: &exp,
         };
-
         let mut jobs = Vec::new();
         let mut env_ids = std::collections::BTreeSet::new();
         for e in &exp.envs {
-            let env_key = format!("@{}", e.id);
-            let env_at = at(&["envs", &env_key]);
-            if !env::ENV_IDS.contains(&e.id.as_str()) {
-                return Err(err(
-                    env_at,
-                    format!(
-                        "envs: unknown environment '{}'; known: {}",
-                        e.id,
-                        env::ENV_IDS.join(", ")
-                    ),
-                ));
-            }
             if !env_ids.insert(e.id.clone()) {
-                return Err(err(env_at, format!("envs: '{}' is listed twice", e.id)));
+                return Err(p.err(p.env_at(e), format!("envs: '{}' is listed twice", e.id)));
             }
-            let kwargs = match &e.kwargs {
-                None | Some(serde_yaml::Value::Null) => serde_json::Value::Null,
-                Some(v) if !v.is_mapping() => {
-                    return Err(err(
-                        at(&["envs", &env_key, "kwargs"]),
-                        format!(
-                            "envs[{}].kwargs must be a mapping of Gymnasium constructor kwargs (name: value), found {}",
-                            e.id,
-                            match v {
-                                serde_yaml::Value::Sequence(_) => "a list",
-                                serde_yaml::Value::String(_) => "a string",
-                                _ => "a scalar",
-                            }
-                        ),
-                    ))
-                }
-                Some(v) => yaml_to_json(v).map_err(|m| {
-                    err(
-                        at(&["envs", &env_key, "kwargs"]),
-                        format!("envs[{}].kwargs: {m}", e.id),
-                    )
-                })?,
-            };
-            let kwargs = if kwargs.as_object().is_some_and(|o| o.is_empty()) {
-                serde_json::Value::Null
-            } else {
-                kwargs
-            };
-            // Make the env once: unknown or ill-typed kwargs fail here, not hours later.
-            let made = env::make(&e.id, &kwargs, models).map_err(|x| {
-                let msg = x.to_string();
-                let key_at = field_in(&msg).and_then(|k| at(&["envs", &env_key, "kwargs", &k]));
-                err(
-                    key_at
-                        .or_else(|| at(&["envs", &env_key, "kwargs"]))
-                        .or(env_at),
-                    format!("envs[{}]: {msg}", e.id),
-                )
-            })?;
-            let train_episodes = e.train_episodes.unwrap_or(exp.train_episodes);
-            let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
-            if train_episodes == 0 || test_episodes == 0 {
-                return Err(err(
-                    env_at,
-                    format!(
-                        "envs[{}]: train_episodes and test_episodes must be at least 1",
-                        e.id
-                    ),
-                ));
-            }
-            let algos: Vec<String> = match &e.algorithms {
-                Some(list) => list.clone(),
-                None => exp.algorithms.keys().cloned().collect(),
-            };
-            for a in algos.iter().chain(e.overrides.keys()) {
-                if !exp.algorithms.contains_key(a) {
-                    return Err(err(
-                        at(&["envs", &env_key, &format!("@{a}")]).or(env_at),
-                        format!(
-                            "envs[{}]: unknown algorithm '{a}'; the file defines: {}",
-                            e.id,
-                            exp.algorithms
-                                .keys()
-                                .cloned()
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        ),
-                    ));
-                }
-            }
-            let (obs_dim, action_dim) = (made.spec().obs_dim, made.spec().action_dim());
-            for algo in &algos {
-                let agent = resolve(algo, e.overrides.get(algo), &e.id)?;
-                // Sizes a job cannot allocate fail here, naming the key, not as an abort
-                // that takes every running job down.
-                if let Err((key, m)) = fits_in_memory(&agent, obs_dim, action_dim, &e.id, algo) {
-                    let loc = at(&["algorithms", algo, key]).or_else(|| at(&["algorithms", algo]));
-                    return Err(err(loc, m));
-                }
-                for &seed in &exp.seeds {
-                    jobs.push(JobConfig {
-                        experiment: exp.name.clone(),
-                        env: e.id.clone(),
-                        env_kwargs: kwargs.clone(),
-                        algo: algo.clone(),
-                        agent: agent.clone(),
-                        seed,
-                        train_episodes,
-                        test_episodes,
-                    });
-                }
-            }
+            jobs.extend(p.env_jobs(e, models)?);
         }
-        let checkpoint_every = match &exp.checkpoint_every {
-            None => None,
-            Some(t) => {
-                let d = parse_duration(t).map_err(|m| {
-                    err(at(&["checkpoint_every"]), format!("checkpoint_every: {m}"))
-                })?;
-                Some((!d.is_zero()).then_some(d))
-            }
-        };
         Ok(Sweep {
+            checkpoint_every: p.checkpoint_every()?,
             name: exp.name,
             jobs,
-            checkpoint_every,
         })
     }
 

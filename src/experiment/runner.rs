@@ -538,118 +538,33 @@ fn run_job(
     progress: &dyn Progress,
     stop: &StopSignal,
 ) -> JobOutcome {
-    let started = Instant::now();
+    let job = JobRun {
+        cfg,
+        dir,
+        opts,
+        slot,
+        progress,
+        stop,
+        ckpt_dir: checkpoint::dir_for(dir, opts.checkpoint_dir.as_deref(), cfg),
+        started: Instant::now(),
+    };
     if let Err(e) = prepare_dir(cfg, dir) {
         return fail_job(cfg, dir, None, e);
     }
-    let ckpt_dir = checkpoint::dir_for(dir, opts.checkpoint_dir.as_deref(), cfg);
-    let mut t = match Training::start(cfg, opts, &ckpt_dir, progress) {
+    let mut t = match Training::start(cfg, opts, &job.ckpt_dir, progress) {
         Ok(t) => t,
         Err(e) => return fail_job(cfg, dir, None, e),
     };
-    let wall = |t: &Training| t.wall_before + started.elapsed().as_secs_f64();
-    let write_train = |rows: &[TrainRow]| match rows.is_empty() {
-        // No rows yet: no file (a CSV without rows would not even have its header).
-        true => Ok(()),
-        false => write_atomic(&dir.join("train.csv"), &results::to_csv(rows)),
-    };
-    // A resumed curve replaces whatever a killed run flushed after its checkpoint.
-    if let Err(e) = write_train(&t.rows) {
-        return fail_job(cfg, dir, Some(t.episode()), e.to_string());
-    }
-    let first = t.episode();
-    let mut returns: Vec<f64> = t.rows.iter().map(|r| r.ret).collect();
-    let (mut last_flush, mut last_ckpt) = (Instant::now(), Instant::now());
-    let stopped = |t: &Training, reason: StopReason| {
-        let _ = write_train(&t.rows);
-        let checkpoint = match t.checkpoint(cfg, &ckpt_dir, wall(t)) {
-            Ok(_) => true,
-            Err(e) => {
-                progress.note(cfg, &format!("could not write the checkpoint: {e}"));
-                false
-            }
-        };
-        JobOutcome::Stopped {
-            reason,
-            episode: t.episode(),
-            of: cfg.train_episodes,
-            checkpoint,
-        }
-    };
-    while t.episode() < cfg.train_episodes {
-        let ep = t.episode();
-        if let Some(reason) = stop.requested() {
-            return stopped(&t, reason);
-        }
-        if opts.max_episodes.is_some_and(|n| ep - first >= n) {
-            return stopped(&t, StopReason::EpisodeBudget);
-        }
-        let seed = (ep == 0).then_some(cfg.seed);
-        let stats = match run_episode(
-            t.train_env.as_mut(),
-            t.agent.as_mut(),
-            true,
-            seed,
-            &mut t.rng,
-        ) {
-            Ok(s) => s,
-            Err(e) => {
-                let _ = write_train(&t.rows);
-                let what = match e {
-                    RolloutError::Env(e) => format!("env error: {e}"),
-                    RolloutError::Agent(e) => format!("agent error: {e}"),
-                };
-                return fail_job(cfg, dir, Some(ep), what);
-            }
-        };
-        t.env_steps += stats.length as u64;
-        returns.push(stats.ret);
-        let w = wall(&t);
-        t.rows.push(TrainRow {
-            episode: ep,
-            env_steps: t.env_steps,
-            ret: stats.ret,
-            length: stats.length,
-            exploration: stats.exploration,
-            loss: stats.loss,
-            wall_seconds: w,
-        });
-        progress.episode_done(
-            slot,
-            cfg,
-            &EpisodeEvent {
-                phase: Phase::Train,
-                episode: ep,
-                ret: stats.ret,
-                moving_avg: moving_avg(&returns, 100),
-                steps_per_s: t.env_steps as f64 / w.max(1e-9),
-            },
-        );
-        // Flush the curve now and then, so an interrupted job still shows how far it got.
-        if last_flush.elapsed() > Duration::from_secs(20) {
-            if let Err(e) = write_train(&t.rows) {
-                return fail_job(cfg, dir, Some(ep), e.to_string());
-            }
-            last_flush = Instant::now();
-        }
-        let due = opts
-            .checkpoint_every
-            .is_some_and(|every| last_ckpt.elapsed() >= every);
-        if due && t.episode() < cfg.train_episodes {
-            if let Err(e) = t.checkpoint(cfg, &ckpt_dir, wall(&t)) {
-                progress.note(cfg, &format!("could not write the checkpoint: {e}"));
-            }
-            last_ckpt = Instant::now();
-        }
-    }
-    if let Err(e) = write_train(&t.rows) {
-        return fail_job(cfg, dir, None, e.to_string());
+    match job.train(&mut t) {
+        Ok(None) => {}
+        Ok(Some(reason)) => return job.stopped(&t, reason),
+        Err((episode, e)) => return fail_job(cfg, dir, episode, e),
     }
     let tests = match test_phase(cfg, opts, t.agent.as_mut(), slot, progress, stop) {
         Ok(Some(tests)) => tests,
         // Stopped among the test episodes: the agent is as training left it, so the
         // checkpoint is the trained state and a resume runs the tests again.
-        Ok(None) => return stopped(&t, stop.requested().unwrap_or(StopReason::Interrupted)),
+        Ok(None) => return job.stopped(&t, stop.requested().unwrap_or(StopReason::Interrupted)),
         Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
     };
     let outcome = finish_job(
@@ -659,12 +574,146 @@ fn run_job(
         t.agent.as_ref(),
         t.env_steps,
         &tests,
-        wall(&t),
+        job.wall(&t),
     );
     if matches!(outcome, JobOutcome::Done(_)) {
-        checkpoint::remove(&ckpt_dir);
+        checkpoint::remove(&job.ckpt_dir);
     }
     outcome
+}
+
+/// What one run of a job works with: its config and folders, the run's options, and
+/// where it reports.
+struct JobRun<'a> {
+    cfg: &'a JobConfig,
+    dir: &'a Path,
+    opts: &'a RunOptions,
+    slot: usize,
+    progress: &'a dyn Progress,
+    stop: &'a StopSignal,
+    ckpt_dir: PathBuf,
+    started: Instant,
+}
+
+impl JobRun<'_> {
+    /// Wall seconds of the job so far, earlier runs included.
+    fn wall(&self, t: &Training) -> f64 {
+        t.wall_before + self.started.elapsed().as_secs_f64()
+    }
+
+    fn write_train(&self, rows: &[TrainRow]) -> Result<(), results::ResultsError> {
+        match rows.is_empty() {
+            // No rows yet: no file (a CSV without rows would not even have its header).
+            true => Ok(()),
+            false => write_atomic(&self.dir.join("train.csv"), &results::to_csv(rows)),
+        }
+    }
+
+    /// The training episodes left: `Ok(None)` when all are done, `Ok(Some(reason))` when
+    /// a stop came first (the caller checkpoints), `Err((episode, message))` on failure.
+    /// Flushes train.csv every 20 s and checkpoints every `checkpoint_every`.
+    fn train(&self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, String)> {
+        let cfg = self.cfg;
+        // A resumed curve replaces whatever a killed run flushed after its checkpoint.
+        self.write_train(&t.rows)
+            .map_err(|e| (Some(t.episode()), e.to_string()))?;
+        let first = t.episode();
+        let mut returns: Vec<f64> = t.rows.iter().map(|r| r.ret).collect();
+        let (mut last_flush, mut last_ckpt) = (Instant::now(), Instant::now());
+        while t.episode() < cfg.train_episodes {
+            let ep = t.episode();
+            if let Some(reason) = self.stop.requested() {
+                return Ok(Some(reason));
+            }
+            if self.opts.max_episodes.is_some_and(|n| ep - first >= n) {
+                return Ok(Some(StopReason::EpisodeBudget));
+            }
+            if let Err(e) = self.train_episode(t, &mut returns) {
+                let _ = self.write_train(&t.rows);
+                return Err((Some(ep), e));
+            }
+            // Flush the curve now and then, so an interrupted job still shows how far it got.
+            if last_flush.elapsed() > Duration::from_secs(20) {
+                self.write_train(&t.rows)
+                    .map_err(|e| (Some(ep), e.to_string()))?;
+                last_flush = Instant::now();
+            }
+            let due = self
+                .opts
+                .checkpoint_every
+                .is_some_and(|every| last_ckpt.elapsed() >= every);
+            if due && t.episode() < cfg.train_episodes {
+                if let Err(e) = t.checkpoint(cfg, &self.ckpt_dir, self.wall(t)) {
+                    self.progress
+                        .note(cfg, &format!("could not write the checkpoint: {e}"));
+                }
+                last_ckpt = Instant::now();
+            }
+        }
+        self.write_train(&t.rows)
+            .map_err(|e| (None, e.to_string()))?;
+        Ok(None)
+    }
+
+    /// One training episode (the job's seed on the first), its row and its progress line.
+    fn train_episode(&self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), String> {
+        let ep = t.episode();
+        let seed = (ep == 0).then_some(self.cfg.seed);
+        let stats = run_episode(
+            t.train_env.as_mut(),
+            t.agent.as_mut(),
+            true,
+            seed,
+            &mut t.rng,
+        )
+        .map_err(|e| match e {
+            RolloutError::Env(e) => format!("env error: {e}"),
+            RolloutError::Agent(e) => format!("agent error: {e}"),
+        })?;
+        t.env_steps += stats.length as u64;
+        returns.push(stats.ret);
+        let w = self.wall(t);
+        t.rows.push(TrainRow {
+            episode: ep,
+            env_steps: t.env_steps,
+            ret: stats.ret,
+            length: stats.length,
+            exploration: stats.exploration,
+            loss: stats.loss,
+            wall_seconds: w,
+        });
+        self.progress.episode_done(
+            self.slot,
+            self.cfg,
+            &EpisodeEvent {
+                phase: Phase::Train,
+                episode: ep,
+                ret: stats.ret,
+                moving_avg: moving_avg(returns, 100),
+                steps_per_s: t.env_steps as f64 / w.max(1e-9),
+            },
+        );
+        Ok(())
+    }
+
+    /// Stopped on purpose: flush the curve, write the checkpoint, say how far it got.
+    fn stopped(&self, t: &Training, reason: StopReason) -> JobOutcome {
+        let _ = self.write_train(&t.rows);
+        let checkpoint = match t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t)) {
+            Ok(_) => true,
+            Err(e) => {
+                self.progress
+                    .note(self.cfg, &format!("could not write the checkpoint: {e}"));
+                false
+            }
+        };
+        JobOutcome::Stopped {
+            reason,
+            episode: t.episode(),
+            of: self.cfg.train_episodes,
+            checkpoint,
+        }
+    }
 }
 
 /// The greedy test episodes on their own env seed and RNG stream; `Ok(None)` when a stop

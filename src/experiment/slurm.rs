@@ -45,23 +45,41 @@ pub struct SlurmOptions {
     pub binary: PathBuf,
     /// `--models DIR` to pass on to the tasks (absolute), if any.
     pub models_dir: Option<PathBuf>,
-    /// Slurm partition.
-    pub partition: Option<String>,
-    /// Wall-time limit per task, as given (`[D-]HH:MM:SS`).
-    pub time: Option<String>,
-    /// Memory per task in MiB; None: estimated from the jobs.
-    pub mem_mib: Option<u64>,
-    /// CPUs reserved per task (a job runs on one thread whatever this says).
-    pub cpus_per_task: usize,
-    /// At most this many tasks at a time (`--array=...%N`).
-    pub max_parallel: Option<usize>,
-    /// Slurm account to charge.
-    pub account: Option<String>,
-    /// More `#SBATCH` lines, verbatim.
-    pub sbatch_args: Vec<String>,
     /// Only jobs whose key matches (as `run --only`).
     pub only: Option<String>,
-    /// Seconds before the time limit at which SIGTERM is sent.
+    /// What each task asks Slurm for.
+    pub resources: Resources,
+}
+
+/// What each task of the array asks Slurm for: the `slurm` command's options as given
+/// (the CLI parses straight into this), checked by [`plan`].
+#[derive(Debug, Clone, clap::Args)]
+pub struct Resources {
+    /// Slurm partition.
+    #[arg(long, value_name = "P")]
+    pub partition: Option<String>,
+    /// Wall-time limit per task, HH:MM:SS or D-HH:MM:SS (default: the partition's).
+    #[arg(long, value_name = "HH:MM:SS")]
+    pub time: Option<String>,
+    /// Memory per task, e.g. 4G (default: estimated from the largest job's replay buffer
+    /// and networks).
+    #[arg(long = "mem", value_name = "SIZE", value_parser = parse_mem)]
+    pub mem_mib: Option<u64>,
+    /// CPUs reserved per task (each job runs on one thread).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub cpus_per_task: usize,
+    /// At most N tasks at a time (`--array=...%N`).
+    #[arg(long, value_name = "N")]
+    pub max_parallel: Option<usize>,
+    /// Slurm account to charge.
+    #[arg(long, value_name = "A")]
+    pub account: Option<String>,
+    /// One more #SBATCH line (repeatable), e.g. --sbatch-arg=--qos=long.
+    #[arg(long = "sbatch-arg", value_name = "ARG", allow_hyphen_values = true)]
+    pub sbatch_args: Vec<String>,
+    /// Seconds before the time limit at which a task gets SIGTERM to checkpoint and
+    /// requeue itself.
+    #[arg(long = "grace", value_name = "SECONDS", default_value_t = DEFAULT_GRACE_SECONDS)]
     pub grace_seconds: u64,
 }
 
@@ -309,38 +327,38 @@ fn no_space(what: &str, v: &str) -> Result<(), SlurmError> {
 }
 
 fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
-    if let Some(p) = &opts.partition {
+    if let Some(p) = &opts.resources.partition {
         no_space("--partition", p)?;
     }
-    if let Some(a) = &opts.account {
+    if let Some(a) = &opts.resources.account {
         no_space("--account", a)?;
     }
     no_space("--out", &opts.out.display().to_string())?;
-    if opts.cpus_per_task == 0 {
+    if opts.resources.cpus_per_task == 0 {
         return Err(SlurmError::Option(
             "--cpus-per-task must be at least 1".into(),
         ));
     }
-    if opts.max_parallel == Some(0) {
+    if opts.resources.max_parallel == Some(0) {
         return Err(SlurmError::Option(
             "--max-parallel must be at least 1".into(),
         ));
     }
-    if opts.grace_seconds == 0 {
+    if opts.resources.grace_seconds == 0 {
         return Err(SlurmError::Option(
             "--grace must be at least 1 second (time to write a checkpoint)".into(),
         ));
     }
-    if let Some(t) = &opts.time {
+    if let Some(t) = &opts.resources.time {
         let secs = parse_time(t)?;
-        if secs <= opts.grace_seconds {
+        if secs <= opts.resources.grace_seconds {
             return Err(SlurmError::Option(format!(
                 "--time {t} is not longer than --grace {}s: every task would be told to stop as it starts",
-                opts.grace_seconds
+                opts.resources.grace_seconds
             )));
         }
     }
-    for a in &opts.sbatch_args {
+    for a in &opts.resources.sbatch_args {
         if a.contains(['\n', '\r']) || !a.starts_with('-') {
             return Err(SlurmError::Option(format!(
                 "--sbatch-arg {a:?}: expected one sbatch option on one line, e.g. --sbatch-arg=--qos=long"
@@ -350,14 +368,8 @@ fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
     Ok(())
 }
 
-/// Decides which jobs of `sweep` the array runs: those selected by `--only` and not done
-/// in `opts.out` (a folder made by another config is refused, as `run` refuses it).
-pub fn plan(
-    sweep: &Sweep,
-    file_bytes: &[u8],
-    opts: &SlurmOptions,
-) -> Result<SlurmPlan, SlurmError> {
-    check_options(opts)?;
+/// Which jobs of the file `--only` selects (all without it); none is an error.
+fn select(sweep: &Sweep, opts: &SlurmOptions) -> Result<Vec<bool>, SlurmError> {
     let selected: Vec<bool> = sweep
         .jobs
         .iter()
@@ -373,6 +385,38 @@ pub fn plan(
             pattern: opts.only.clone().unwrap_or_default(),
         });
     }
+    Ok(selected)
+}
+
+/// Observation and action sizes per (env, kwargs), each env made once.
+#[derive(Default)]
+struct EnvDims(BTreeMap<(String, String), (usize, usize)>);
+
+impl EnvDims {
+    fn of(&mut self, job: &JobConfig, models: &ModelSource) -> Result<(usize, usize), SlurmError> {
+        let key = (job.env.clone(), job.env_kwargs.to_string());
+        if let Some(&d) = self.0.get(&key) {
+            return Ok(d);
+        }
+        let e = env::make(&job.env, &job.env_kwargs, models).map_err(|e| SlurmError::Env {
+            env: job.env.clone(),
+            message: e.to_string(),
+        })?;
+        let d = (e.spec().obs_dim, e.spec().action_dim());
+        self.0.insert(key, d);
+        Ok(d)
+    }
+}
+
+/// Decides which jobs of `sweep` the array runs: those selected by `--only` and not done
+/// in `opts.out` (a folder made by another config is refused, as `run` refuses it).
+pub fn plan(
+    sweep: &Sweep,
+    file_bytes: &[u8],
+    opts: &SlurmOptions,
+) -> Result<SlurmPlan, SlurmError> {
+    check_options(opts)?;
+    let selected = select(sweep, opts)?;
     let models = opts
         .models_dir
         .clone()
@@ -391,23 +435,10 @@ pub fn plan(
         source,
     })?;
     let mut done = planned.iter().map(|p| p.done.is_some());
-    let mut dims: BTreeMap<(String, String), (usize, usize)> = BTreeMap::new();
+    let mut dims = EnvDims::default();
     let mut rows = Vec::with_capacity(sweep.jobs.len());
     for (index, (job, &sel)) in sweep.jobs.iter().zip(&selected).enumerate() {
-        let dkey = (job.env.clone(), job.env_kwargs.to_string());
-        let (obs_dim, action_dim) = match dims.get(&dkey) {
-            Some(&d) => d,
-            None => {
-                let e =
-                    env::make(&job.env, &job.env_kwargs, &models).map_err(|e| SlurmError::Env {
-                        env: job.env.clone(),
-                        message: e.to_string(),
-                    })?;
-                let d = (e.spec().obs_dim, e.spec().action_dim());
-                dims.insert(dkey, d);
-                d
-            }
-        };
+        let (obs_dim, action_dim) = dims.of(job, &models)?;
         // `planned` holds the selected jobs only, in the same order.
         let state = if !sel {
             TaskState::NotSelected
@@ -436,7 +467,7 @@ pub fn plan(
             .map(|b| format!("{b:02x}"))
             .collect(),
         rows,
-        mem_mib: opts.mem_mib.unwrap_or(largest),
+        mem_mib: opts.resources.mem_mib.unwrap_or(largest),
     })
 }
 
@@ -466,6 +497,13 @@ pub fn render_script(plan: &SlurmPlan, opts: &SlurmOptions) -> Option<String> {
     if ids.is_empty() {
         return None;
     }
+    let mut s = script_header(plan, opts, &ids);
+    s.push_str(&script_body(plan, opts));
+    Some(s)
+}
+
+/// The script's comment lines and `#SBATCH` directives for the array of `ids`.
+fn script_header(plan: &SlurmPlan, opts: &SlurmOptions, ids: &[usize]) -> String {
     let logs = slurm_dir(&opts.out).join("logs");
     let mut s = String::new();
     let mut line = |l: &str| {
@@ -494,27 +532,39 @@ pub fn render_script(plan: &SlurmPlan, opts: &SlurmOptions) -> Option<String> {
     line(&format!("#SBATCH --job-name=abq-{}", plan.sweep_name));
     line(&format!(
         "#SBATCH --array={}",
-        array_spec(&ids, opts.max_parallel)
+        array_spec(ids, opts.resources.max_parallel)
     ));
     line("#SBATCH --ntasks=1");
-    line(&format!("#SBATCH --cpus-per-task={}", opts.cpus_per_task));
+    line(&format!(
+        "#SBATCH --cpus-per-task={}",
+        opts.resources.cpus_per_task
+    ));
     line(&format!("#SBATCH --mem={}M", plan.mem_mib));
-    if let Some(t) = &opts.time {
+    if let Some(t) = &opts.resources.time {
         line(&format!("#SBATCH --time={t}"));
     }
-    if let Some(p) = &opts.partition {
+    if let Some(p) = &opts.resources.partition {
         line(&format!("#SBATCH --partition={p}"));
     }
-    if let Some(a) = &opts.account {
+    if let Some(a) = &opts.resources.account {
         line(&format!("#SBATCH --account={a}"));
     }
     line(&format!("#SBATCH --output={}/%A_%a.out", logs.display()));
     line("#SBATCH --open-mode=append");
     line("#SBATCH --requeue");
-    line(&format!("#SBATCH --signal=B:TERM@{}", opts.grace_seconds));
-    for a in &opts.sbatch_args {
+    line(&format!(
+        "#SBATCH --signal=B:TERM@{}",
+        opts.resources.grace_seconds
+    ));
+    for a in &opts.resources.sbatch_args {
         line(&format!("#SBATCH {a}"));
     }
+    s
+}
+
+/// The script's shell part: checks, one thread, the run of task `$SLURM_ARRAY_TASK_ID`'s
+/// job with SIGTERM forwarded, and the requeue of a task stopped with a checkpoint.
+fn script_body(plan: &SlurmPlan, opts: &SlurmOptions) -> String {
     let mut cmd = vec![
         "\"$BIN\"".to_string(),
         "run".into(),
@@ -528,7 +578,7 @@ pub fn render_script(plan: &SlurmPlan, opts: &SlurmOptions) -> Option<String> {
         cmd.insert(1, sh_quote(&m.display().to_string()));
         cmd.insert(1, "--models".into());
     }
-    let body = format!(
+    format!(
         r#"
 set -u
 BIN={bin}
@@ -578,9 +628,7 @@ exit "$rc"
         out = sh_quote(&opts.out.display().to_string()),
         sha = plan.file_sha256,
         cmd = cmd.join(" "),
-    );
-    s.push_str(&body);
-    Some(s)
+    )
 }
 
 /// Writes `DIR/slurm/jobs.tsv`, `DIR/slurm/logs/` and `DIR/slurm/sweep.sbatch` (removed

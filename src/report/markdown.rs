@@ -119,92 +119,105 @@ fn iqm_table(table: &Table, out: &mut String) {
     );
 }
 
+/// The normalised aggregates, the probabilities of improvement and how the intervals
+/// were made.
 fn aggregate_tables(table: &Table, out: &mut String) {
     let agg = &table.aggregate;
     out.push('\n');
     if agg.envs.is_empty() {
         out.push_str("No aggregate over environments: no env has random and reference scores and a finished run of every algorithm.\n");
     } else {
-        let header: Vec<String> = [
-            "Normalised score",
-            "IQM",
-            "Mean",
-            "Median",
-            "Optimality gap",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-        let rows: Vec<Vec<String>> = agg
-            .algos
-            .iter()
-            .map(|a| {
-                vec![
-                    algo_label(&a.algo),
-                    fmt_estimate(&a.iqm, 3),
-                    fmt_estimate(&a.mean, 3),
-                    fmt_estimate(&a.median, 3),
-                    fmt_estimate(&a.optimality_gap, 3),
-                ]
-            })
-            .collect();
-        table_rows(out, &header, &rows);
-        let refs: Vec<String> = table
-            .rows
-            .iter()
-            .filter(|r| agg.envs.contains(&r.env))
-            .filter_map(|r| {
-                let n = r.normalization.as_ref()?;
-                Some(format!(
-                    "{}: 0 = {:.1}, 1 = {} ({})",
-                    r.env,
-                    n.random,
-                    n.reference?,
-                    n.reference_source.as_deref().unwrap_or("")
-                ))
-            })
-            .collect();
-        out.push_str(&format!(
-            "\nOver {} (stratified bootstrap: seeds resampled within each env). Normalised \
-             score = (return − random) / (reference − random), each seed's test mean; \
-             0 = the uniform random policy, 1 = the reference. {}.\n",
-            agg.envs.join(", "),
-            refs.join("; ")
-        ));
+        normalised_table(table, out);
     }
     for e in &agg.excluded {
         out.push_str(&format!("Not aggregated: {}: {}.\n", e.env, e.reason));
     }
     if !table.improvement.is_empty() {
-        let header = vec![
-            "P(X > Y)".to_string(),
-            "Probability".to_string(),
-            "Envs".to_string(),
-        ];
-        let rows: Vec<Vec<String>> = table
-            .improvement
-            .iter()
-            .map(|i| {
-                vec![
-                    format!("{} > {}", algo_label(&i.x), algo_label(&i.y)),
-                    fmt_estimate(&i.probability, 2),
-                    i.envs.join(", "),
-                ]
-            })
-            .collect();
-        out.push('\n');
-        table_rows(out, &header, &rows);
-        out.push_str(
-            "\nProbability that a seed of X scores above a seed of Y on the same env (Mann-Whitney \
-             U / (n m), ties 1/2), averaged over the envs both ran [95% interval: X's and Y's \
-             seeds resampled independently within each env].\n",
-        );
+        improvement_table(table, out);
     }
     let b = &table.bootstrap;
     out.push_str(&format!(
         "Intervals: 95% percentile bootstrap, {} resamples, ChaCha8 seed {:#x}.\n",
         b.resamples, b.seed
     ));
+}
+
+/// IQM, mean, median and optimality gap of the normalised scores, and what 0 and 1 are.
+fn normalised_table(table: &Table, out: &mut String) {
+    let agg = &table.aggregate;
+    let header: Vec<String> = [
+        "Normalised score",
+        "IQM",
+        "Mean",
+        "Median",
+        "Optimality gap",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let rows: Vec<Vec<String>> = agg
+        .algos
+        .iter()
+        .map(|a| {
+            vec![
+                algo_label(&a.algo),
+                fmt_estimate(&a.iqm, 3),
+                fmt_estimate(&a.mean, 3),
+                fmt_estimate(&a.median, 3),
+                fmt_estimate(&a.optimality_gap, 3),
+            ]
+        })
+        .collect();
+    table_rows(out, &header, &rows);
+    let refs: Vec<String> = table
+        .rows
+        .iter()
+        .filter(|r| agg.envs.contains(&r.env))
+        .filter_map(|r| {
+            let n = r.normalization.as_ref()?;
+            Some(format!(
+                "{}: 0 = {:.1}, 1 = {} ({})",
+                r.env,
+                n.random,
+                n.reference?,
+                n.reference_source.as_deref().unwrap_or("")
+            ))
+        })
+        .collect();
+    out.push_str(&format!(
+        "\nOver {} (stratified bootstrap: seeds resampled within each env). Normalised \
+         score = (return − random) / (reference − random), each seed's test mean; \
+         0 = the uniform random policy, 1 = the reference. {}.\n",
+        agg.envs.join(", "),
+        refs.join("; ")
+    ));
+}
+
+/// P(X > Y) for every pair of algorithms, with its interval.
+fn improvement_table(table: &Table, out: &mut String) {
+    let header = vec![
+        "P(X > Y)".to_string(),
+        "Probability".to_string(),
+        "Envs".to_string(),
+    ];
+    let rows: Vec<Vec<String>> = table
+        .improvement
+        .iter()
+        .map(|i| {
+            vec![
+                format!("{} > {}", algo_label(&i.x), algo_label(&i.y)),
+                fmt_estimate(&i.probability, 2),
+                i.envs.join(", "),
+            ]
+        })
+        .collect();
+    out.push('\n');
+    table_rows(out, &header, &rows);
+    out.push_str(
+        "\nProbability that a seed of X scores above a seed of Y on the same env (Mann-Whitney \
+         U / (n m), ties 1/2), averaged over the envs both ran [95% interval: X's and Y's \
+         seeds resampled independently within each env].\n",
+    );
 }
 
 impl Exporter for MarkdownExporter {

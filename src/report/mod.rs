@@ -72,28 +72,15 @@ pub enum ReportError {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Format {
     /// GitHub markdown: **best**, <u>second</u>.
+    #[value(alias = "markdown")]
     Md,
     /// CSV, one row per environment, columns per algorithm.
     Csv,
     /// LaTeX booktabs tabular: \textbf best, \underline second.
+    #[value(alias = "tex")]
     Latex,
     /// The [`Table`] serialised as JSON.
     Json,
-}
-
-impl std::str::FromStr for Format {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s.to_ascii_lowercase().as_str() {
-            "md" | "markdown" => Ok(Format::Md),
-            "csv" => Ok(Format::Csv),
-            "latex" | "tex" => Ok(Format::Latex),
-            "json" => Ok(Format::Json),
-            other => Err(format!(
-                "unknown report format `{other}`, expected one of md, csv, latex, json"
-            )),
-        }
-    }
 }
 
 /// What `report` renders.

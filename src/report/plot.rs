@@ -882,27 +882,53 @@ pub fn write_plots(
         path: out_dir.display().to_string(),
         source,
     })?;
-    let bootstrap = table.bootstrap;
     let colours = colours(&table.algos);
-    let mut train = std::collections::HashMap::new();
-    for j in &done {
-        let rows = j.train_rows()?;
-        if !rows.is_empty() {
-            train
-                .entry((j.env.as_str(), j.algo.as_str()))
-                .or_insert_with(Vec::new)
-                .push(rows);
+    let train = TrainRuns::read(&done)?;
+    let mut written = write_env_plots(table, &train, &colours, out_dir, window)?;
+    written.extend(write_aggregate_plots(
+        table, &train, &colours, out_dir, window,
+    )?);
+    Ok(written)
+}
+
+/// The finished jobs' training curves, by (env, algorithm): one `Vec<TrainRow>` per seed.
+struct TrainRuns<'a>(std::collections::HashMap<(&'a str, &'a str), Vec<Vec<TrainRow>>>);
+
+impl<'a> TrainRuns<'a> {
+    fn read(done: &[&'a JobEntry]) -> Result<TrainRuns<'a>, ReportError> {
+        let mut train = std::collections::HashMap::new();
+        for j in done {
+            let rows = j.train_rows()?;
+            if !rows.is_empty() {
+                train
+                    .entry((j.env.as_str(), j.algo.as_str()))
+                    .or_insert_with(Vec::new)
+                    .push(rows);
+            }
         }
+        Ok(TrainRuns(train))
     }
-    let runs_of = |env: &str, algo: &str| -> Vec<Vec<TrainRow>> {
-        train.get(&(env, algo)).cloned().unwrap_or_default()
-    };
+
+    fn of(&self, env: &str, algo: &str) -> Vec<Vec<TrainRow>> {
+        self.0.get(&(env, algo)).cloned().unwrap_or_default()
+    }
+}
+
+/// Per env: the returns against episodes and against env steps, one curve per algorithm.
+fn write_env_plots(
+    table: &Table,
+    train: &TrainRuns,
+    colours: &[RGBColor],
+    out_dir: &Path,
+    window: usize,
+) -> Result<Vec<PathBuf>, ReportError> {
+    let bootstrap = table.bootstrap;
     let mut written = Vec::new();
     for row in &table.rows {
         let mut by_episode = Vec::new();
         let mut by_steps = Vec::new();
-        for (col, colour) in table.algos.iter().zip(&colours) {
-            let runs = runs_of(&row.env, &col.name);
+        for (col, colour) in table.algos.iter().zip(colours) {
+            let runs = train.of(&row.env, &col.name);
             if runs.is_empty() {
                 continue;
             }
@@ -930,12 +956,26 @@ pub fn write_plots(
             written.push(path);
         }
     }
+    Ok(written)
+}
+
+/// Across envs: the sample-efficiency curve (where the runs' steps overlap), the
+/// aggregate estimates, the probabilities of improvement and the performance profile.
+fn write_aggregate_plots(
+    table: &Table,
+    train: &TrainRuns,
+    colours: &[RGBColor],
+    out_dir: &Path,
+    window: usize,
+) -> Result<Vec<PathBuf>, ReportError> {
+    let bootstrap = table.bootstrap;
+    let runs_of = |env: &str, algo: &str| train.of(env, algo);
     let [curve_name, estimates_name, improvement_name, profile_name] = aggregate_plot_names();
     let agg = &table.aggregate;
+    let mut written = Vec::new();
     if !agg.algos.is_empty() {
         let envs = agg.envs.join(", ");
-        if let Some((series, _)) = sample_efficiency(table, &runs_of, &colours, window, &bootstrap)
-        {
+        if let Some((series, _)) = sample_efficiency(table, &runs_of, colours, window, &bootstrap) {
             let path = out_dir.join(curve_name);
             let plot = LinesPlot {
                 title: "Sample efficiency: IQM of normalised training return",
@@ -954,46 +994,52 @@ pub fn write_plots(
             written.push(path);
         }
         let path = out_dir.join(estimates_name);
-        draw_estimates(&path, table, &colours).map_err(plot_err(&path))?;
+        draw_estimates(&path, table, colours).map_err(plot_err(&path))?;
         written.push(path);
     }
     if !table.improvement.is_empty() {
         let path = out_dir.join(improvement_name);
-        draw_improvement(&path, table, &colours).map_err(plot_err(&path))?;
+        draw_improvement(&path, table, colours).map_err(plot_err(&path))?;
         written.push(path);
     }
     if !agg.algos.is_empty() {
-        let series: Vec<Series> = agg
-            .algos
-            .iter()
-            .zip(&colours)
-            .map(|(a, c)| Series {
-                label: algo_label(&a.algo),
-                colour: *c,
-                x: agg.profile_taus.clone(),
-                y: a.profile.clone(),
-                ci: a.profile_ci95.clone(),
-            })
-            .collect();
         let path = out_dir.join(profile_name);
-        let plot = LinesPlot {
-            title: "Performance profile: fraction of runs above each score",
-            x_desc: "Normalised score τ (0 = random policy, 1 = reference)",
-            y_desc: "Fraction of runs with score > τ",
-            y_range: Some((0.0, 1.03)),
-            marks: &[0.0, 1.0],
-            note: format!(
-                "runs: each seed's normalised test mean, over {}; band: 95% stratified bootstrap",
-                agg.envs.join(", ")
-            ),
-            // Profiles fall to the right, from 1 to 0.
-            legend: SeriesLabelPosition::UpperRight,
-            steps: true,
-        };
-        draw_lines(&path, plot, &series).map_err(plot_err(&path))?;
+        draw_profile(&path, table, colours).map_err(plot_err(&path))?;
         written.push(path);
     }
     Ok(written)
+}
+
+/// The performance profile: fraction of runs above each normalised score, per algorithm.
+fn draw_profile(path: &Path, table: &Table, colours: &[RGBColor]) -> DrawResult {
+    let agg = &table.aggregate;
+    let series: Vec<Series> = agg
+        .algos
+        .iter()
+        .zip(colours)
+        .map(|(a, c)| Series {
+            label: algo_label(&a.algo),
+            colour: *c,
+            x: agg.profile_taus.clone(),
+            y: a.profile.clone(),
+            ci: a.profile_ci95.clone(),
+        })
+        .collect();
+    let plot = LinesPlot {
+        title: "Performance profile: fraction of runs above each score",
+        x_desc: "Normalised score τ (0 = random policy, 1 = reference)",
+        y_desc: "Fraction of runs with score > τ",
+        y_range: Some((0.0, 1.03)),
+        marks: &[0.0, 1.0],
+        note: format!(
+            "runs: each seed's normalised test mean, over {}; band: 95% stratified bootstrap",
+            agg.envs.join(", ")
+        ),
+        // Profiles fall to the right, from 1 to 0.
+        legend: SeriesLabelPosition::UpperRight,
+        steps: true,
+    };
+    draw_lines(path, plot, &series)
 }
 
 #[cfg(test)]

@@ -417,6 +417,8 @@ pub(crate) fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Across envs: the normalised scores of every env that can be aggregated (see
+/// [`why_excluded`]), with their rliable aggregates and performance profiles.
 fn aggregate(
     jobs: &[JobEntry],
     algos: &[Column],
@@ -426,46 +428,15 @@ fn aggregate(
     let mut envs = Vec::new();
     let mut excluded = Vec::new();
     for row in rows {
-        let exclude = |reason: String| Excluded {
-            env: row.env.clone(),
-            reason,
-        };
-        let Some(norm) = &row.normalization else {
-            excluded.push(exclude(
-                "no random-policy score in the normalisation file".into(),
-            ));
-            continue;
-        };
-        if norm.reference.is_none() {
-            excluded.push(exclude(
-                "no reference score in the normalisation file".into(),
-            ));
-            continue;
+        match why_excluded(jobs, row) {
+            Some(reason) => excluded.push(Excluded {
+                env: row.env.clone(),
+                reason,
+            }),
+            None => envs.push(row),
         }
-        if jobs
-            .iter()
-            .any(|j| j.env == row.env && !default_kwargs(&j.env_kwargs))
-        {
-            excluded.push(exclude(
-                "non-default env kwargs (the normalisation is for the defaults)".into(),
-            ));
-            continue;
-        }
-        let missing: Vec<&str> = row
-            .cells
-            .iter()
-            .filter(|c| c.seeds.is_empty())
-            .map(|c| c.algo.as_str())
-            .collect();
-        if !missing.is_empty() {
-            excluded.push(exclude(format!(
-                "no finished run of {}",
-                missing.join(", ")
-            )));
-            continue;
-        }
-        envs.push(row);
     }
+    // scores[algo][env][seed]: each seed's normalised test mean.
     let scores: Vec<Vec<Vec<f64>>> = (0..algos.len())
         .map(|i| {
             envs.iter()
@@ -480,44 +451,78 @@ fn aggregate(
                 .collect()
         })
         .collect();
+    if envs.is_empty() {
+        return Aggregate {
+            envs: Vec::new(),
+            excluded,
+            profile_taus: Vec::new(),
+            algos: Vec::new(),
+        };
+    }
     let all = scores.iter().flatten().flatten().copied();
     let (lo, hi) = all
         .filter(|s| s.is_finite())
         .fold((0.0f64, 1.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
-    let profile_taus = if envs.is_empty() {
-        Vec::new()
-    } else {
-        linspace(lo, hi, PROFILE_POINTS)
-    };
-    let algos = if envs.is_empty() {
-        Vec::new()
-    } else {
-        algos
-            .iter()
-            .zip(scores)
-            .map(|(col, s)| {
-                let varies = s.iter().any(|t| t.len() >= 2);
-                let profile_ci95 = varies.then(|| {
-                    bootstrap.stratified(&s, |t| stats::performance_profile(t, &profile_taus))
-                });
-                AlgoAggregate {
-                    algo: col.name.clone(),
-                    iqm: bootstrap.estimate(&s, stats::aggregate_iqm),
-                    mean: bootstrap.estimate(&s, stats::aggregate_mean),
-                    median: bootstrap.estimate(&s, stats::aggregate_median),
-                    optimality_gap: bootstrap.estimate(&s, stats::optimality_gap),
-                    profile: stats::performance_profile(&s, &profile_taus),
-                    profile_ci95,
-                    scores: s,
-                }
-            })
-            .collect()
-    };
+    let profile_taus = linspace(lo, hi, PROFILE_POINTS);
+    let algos = algos
+        .iter()
+        .zip(scores)
+        .map(|(col, s)| algo_aggregate(&col.name, s, &profile_taus, bootstrap))
+        .collect();
     Aggregate {
         envs: envs.iter().map(|r| r.env.clone()).collect(),
         excluded,
         profile_taus,
         algos,
+    }
+}
+
+/// Why an env's row cannot join the aggregate, if it cannot: no normalisation, env
+/// kwargs other than the defaults the normalisation is for, or an algorithm without a
+/// finished run.
+fn why_excluded(jobs: &[JobEntry], row: &EnvRow) -> Option<String> {
+    let Some(norm) = &row.normalization else {
+        return Some("no random-policy score in the normalisation file".into());
+    };
+    if norm.reference.is_none() {
+        return Some("no reference score in the normalisation file".into());
+    }
+    if jobs
+        .iter()
+        .any(|j| j.env == row.env && !default_kwargs(&j.env_kwargs))
+    {
+        return Some("non-default env kwargs (the normalisation is for the defaults)".into());
+    }
+    let missing: Vec<&str> = row
+        .cells
+        .iter()
+        .filter(|c| c.seeds.is_empty())
+        .map(|c| c.algo.as_str())
+        .collect();
+    (!missing.is_empty()).then(|| format!("no finished run of {}", missing.join(", ")))
+}
+
+/// One algorithm's aggregates over its normalised `scores[env][seed]`, with stratified
+/// bootstrap intervals (the profile's only when some env has two or more seeds).
+fn algo_aggregate(
+    algo: &str,
+    scores: Vec<Vec<f64>>,
+    profile_taus: &[f64],
+    bootstrap: &Bootstrap,
+) -> AlgoAggregate {
+    let s = scores;
+    let varies = s.iter().any(|t| t.len() >= 2);
+    let profile_ci95 =
+        varies.then(|| bootstrap.stratified(&s, |t| stats::performance_profile(t, profile_taus)));
+    AlgoAggregate {
+        algo: algo.to_string(),
+        iqm: bootstrap.estimate(&s, stats::aggregate_iqm),
+        mean: bootstrap.estimate(&s, stats::aggregate_mean),
+        median: bootstrap.estimate(&s, stats::aggregate_median),
+        optimality_gap: bootstrap.estimate(&s, stats::optimality_gap),
+        profile: stats::performance_profile(&s, profile_taus),
+        profile_ci95,
+        scores: s,
     }
 }
 
