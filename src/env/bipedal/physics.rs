@@ -165,134 +165,144 @@ fn reference_angle(world: &b2::World<Tags>, a: b2::BodyHandle, b: b2::BodyHandle
     (angle(b) - angle(a)) as f32
 }
 
+/// A walker fixture: in the walker's category, colliding with the ground only.
+fn walker_fixture(density: f32, friction: f32) -> b2::FixtureDef {
+    let mut fd = b2::FixtureDef {
+        density,
+        friction,
+        restitution: 0.0,
+        ..b2::FixtureDef::new()
+    };
+    fd.filter.category_bits = WALKER_CATEGORY;
+    fd.filter.mask_bits = GROUND_CATEGORY;
+    fd
+}
+
+fn dynamic(x: f64, y: f64, angle: f64) -> b2::BodyDef {
+    b2::BodyDef {
+        body_type: b2::BodyType::Dynamic,
+        position: v2(x, y),
+        angle: angle as f32,
+        ..b2::BodyDef::new()
+    }
+}
+
+/// The static terrain bodies, one fixture each, in the scenario's (creation) order.
+fn build_terrain(world: &mut b2::World<Tags>, scenario: &BipedalScenario) -> Vec<b2::BodyHandle> {
+    let mut terrain = Vec::with_capacity(scenario.terrain.len());
+    for body in &scenario.terrain {
+        let h = world.create_body(&b2::BodyDef::new());
+        let mut fd = b2::FixtureDef {
+            friction: FRICTION as f32,
+            ..b2::FixtureDef::new()
+        };
+        fd.filter.category_bits = GROUND_CATEGORY;
+        let mut b = world.body_mut(h);
+        match body {
+            TerrainBody::Polygon(p) => {
+                let pts = p.map(|[x, y]| v2(x, y));
+                b.create_fixture(&b2::PolygonShape::new_with(&pts), &mut fd);
+            }
+            TerrainBody::Edge([a, c]) => {
+                let shape = b2::EdgeShape::new_with(&v2(a[0], a[1]), &v2(c[0], c[1]));
+                b.create_fixture(&shape, &mut fd);
+            }
+        }
+        drop(b);
+        terrain.push(h);
+    }
+    terrain
+}
+
+/// The hull at `(x, y)`, pushed once by `force`.
+fn build_hull(world: &mut b2::World<Tags>, x: f64, y: f64, force: [f64; 2]) -> b2::BodyHandle {
+    let hull = world.create_body(&dynamic(x, y, 0.0));
+    let pts = HULL_POLY.map(|(x, y)| v2(x / SCALE, y / SCALE));
+    let mut b = world.body_mut(hull);
+    b.create_fixture(
+        &b2::PolygonShape::new_with(&pts),
+        &mut walker_fixture(5.0, 0.1),
+    );
+    // Applied before the legs exist; only reset's Step sees it (auto-clear).
+    b.apply_force_to_center(&v2(force[0], force[1]), true);
+    hull
+}
+
+/// Leg `i` (-1 or +1) hanging from the hull at `(x, y)`: upper leg, hip, lower leg, knee,
+/// in that creation order. Returns `[upper, lower]` and `[hip, knee]`.
+fn build_leg(
+    world: &mut b2::World<Tags>,
+    hull: b2::BodyHandle,
+    (x, y): (f64, f64),
+    i: f64,
+) -> ([b2::BodyHandle; 2], [b2::JointHandle; 2]) {
+    // Placed with -LEG_DOWN but anchored with +LEG_DOWN (Gymnasium's quirk): the
+    // first Step pulls the hip together.
+    let upper = world.create_body(&dynamic(x, y - LEG_H / 2.0 - LEG_DOWN, i * 0.05));
+    world.body_mut(upper).create_fixture(
+        &b2::PolygonShape::new_box((LEG_W / 2.0) as f32, (LEG_H / 2.0) as f32),
+        &mut walker_fixture(1.0, 0.2),
+    );
+    let hip = b2::RevoluteJointDef {
+        reference_angle: reference_angle(world, hull, upper),
+        local_anchor_a: v2(0.0, LEG_DOWN),
+        local_anchor_b: v2(0.0, LEG_H / 2.0),
+        enable_motor: true,
+        enable_limit: true,
+        max_motor_torque: MOTORS_TORQUE as f32,
+        motor_speed: i as f32,
+        lower_angle: -0.8,
+        upper_angle: 1.1,
+        ..b2::RevoluteJointDef::new(hull, upper)
+    };
+    let hip = world.create_joint(&hip);
+
+    let lower = world.create_body(&dynamic(x, y - LEG_H * 3.0 / 2.0 - LEG_DOWN, i * 0.05));
+    world.body_mut(lower).create_fixture(
+        &b2::PolygonShape::new_box((0.8 * LEG_W / 2.0) as f32, (LEG_H / 2.0) as f32),
+        &mut walker_fixture(1.0, 0.2),
+    );
+    let knee = b2::RevoluteJointDef {
+        reference_angle: reference_angle(world, upper, lower),
+        local_anchor_a: v2(0.0, -LEG_H / 2.0),
+        local_anchor_b: v2(0.0, LEG_H / 2.0),
+        enable_motor: true,
+        enable_limit: true,
+        max_motor_torque: MOTORS_TORQUE as f32,
+        motor_speed: 1.0,
+        lower_angle: -1.6,
+        upper_angle: -0.1,
+        ..b2::RevoluteJointDef::new(upper, lower)
+    };
+    ([upper, lower], [hip, world.create_joint(&knee)])
+}
+
 impl Walker {
     /// Builds the world of `bipedal_walker.py`'s `reset()` up to (not including) its
-    /// `step([0, 0, 0, 0])`.
+    /// `step([0, 0, 0, 0])`: terrain, hull, then each leg, in Gymnasium's creation order.
     pub fn new(scenario: &BipedalScenario) -> Walker {
         init_box2d_globals();
         let mut world = b2::World::<Tags>::new(&v2(0.0, -10.0));
-
-        let mut terrain = Vec::with_capacity(scenario.terrain.len());
-        for body in &scenario.terrain {
-            let h = world.create_body(&b2::BodyDef::new());
-            let mut fd = b2::FixtureDef {
-                friction: FRICTION as f32,
-                ..b2::FixtureDef::new()
-            };
-            fd.filter.category_bits = GROUND_CATEGORY;
-            let mut b = world.body_mut(h);
-            match body {
-                TerrainBody::Polygon(p) => {
-                    let pts = p.map(|[x, y]| v2(x, y));
-                    b.create_fixture(&b2::PolygonShape::new_with(&pts), &mut fd);
-                }
-                TerrainBody::Edge([a, c]) => {
-                    let shape = b2::EdgeShape::new_with(&v2(a[0], a[1]), &v2(c[0], c[1]));
-                    b.create_fixture(&shape, &mut fd);
-                }
-            }
-            drop(b);
-            terrain.push(h);
-        }
-
+        let terrain = build_terrain(&mut world, scenario);
         let init_x = TERRAIN_STEP * super::terrain::TERRAIN_STARTPAD as f64 / 2.0;
         let init_y = TERRAIN_HEIGHT + 2.0 * LEG_H;
-        let walker_fixture = |density: f32, friction: f32| {
-            let mut fd = b2::FixtureDef {
-                density,
-                friction,
-                restitution: 0.0,
-                ..b2::FixtureDef::new()
-            };
-            fd.filter.category_bits = WALKER_CATEGORY;
-            fd.filter.mask_bits = GROUND_CATEGORY;
-            fd
-        };
-        let dynamic = |x: f64, y: f64, angle: f64| b2::BodyDef {
-            body_type: b2::BodyType::Dynamic,
-            position: v2(x, y),
-            angle: angle as f32,
-            ..b2::BodyDef::new()
-        };
-
-        let hull = world.create_body(&dynamic(init_x, init_y, 0.0));
-        {
-            let pts = HULL_POLY.map(|(x, y)| v2(x / SCALE, y / SCALE));
-            let mut b = world.body_mut(hull);
-            b.create_fixture(
-                &b2::PolygonShape::new_with(&pts),
-                &mut walker_fixture(5.0, 0.1),
-            );
-            let force = v2(scenario.hull_force[0], scenario.hull_force[1]);
-            // Applied before the legs exist; only reset's Step sees it (auto-clear).
-            b.apply_force_to_center(&force, true);
-        }
-
-        let mut legs = Vec::with_capacity(4);
-        let mut joints = Vec::with_capacity(4);
-        for i in [-1.0_f64, 1.0] {
-            // Placed with -LEG_DOWN but anchored with +LEG_DOWN (Gymnasium's quirk): the
-            // first Step pulls the hip together.
-            let upper =
-                world.create_body(&dynamic(init_x, init_y - LEG_H / 2.0 - LEG_DOWN, i * 0.05));
-            world.body_mut(upper).create_fixture(
-                &b2::PolygonShape::new_box((LEG_W / 2.0) as f32, (LEG_H / 2.0) as f32),
-                &mut walker_fixture(1.0, 0.2),
-            );
-            let hip = b2::RevoluteJointDef {
-                reference_angle: reference_angle(&world, hull, upper),
-                local_anchor_a: v2(0.0, LEG_DOWN),
-                local_anchor_b: v2(0.0, LEG_H / 2.0),
-                enable_motor: true,
-                enable_limit: true,
-                max_motor_torque: MOTORS_TORQUE as f32,
-                motor_speed: i as f32,
-                lower_angle: -0.8,
-                upper_angle: 1.1,
-                ..b2::RevoluteJointDef::new(hull, upper)
-            };
-            legs.push(upper);
-            joints.push(world.create_joint(&hip));
-
-            let lower = world.create_body(&dynamic(
-                init_x,
-                init_y - LEG_H * 3.0 / 2.0 - LEG_DOWN,
-                i * 0.05,
-            ));
-            world.body_mut(lower).create_fixture(
-                &b2::PolygonShape::new_box((0.8 * LEG_W / 2.0) as f32, (LEG_H / 2.0) as f32),
-                &mut walker_fixture(1.0, 0.2),
-            );
-            let knee = b2::RevoluteJointDef {
-                reference_angle: reference_angle(&world, upper, lower),
-                local_anchor_a: v2(0.0, -LEG_H / 2.0),
-                local_anchor_b: v2(0.0, LEG_H / 2.0),
-                enable_motor: true,
-                enable_limit: true,
-                max_motor_torque: MOTORS_TORQUE as f32,
-                motor_speed: 1.0,
-                lower_angle: -1.6,
-                upper_angle: -0.1,
-                ..b2::RevoluteJointDef::new(upper, lower)
-            };
-            legs.push(lower);
-            joints.push(world.create_joint(&knee));
-        }
-
+        let hull = build_hull(&mut world, init_x, init_y, scenario.hull_force);
+        let ([l0, l1], [j0, j1]) = build_leg(&mut world, hull, (init_x, init_y), -1.0);
+        let ([l2, l3], [j2, j3]) = build_leg(&mut world, hull, (init_x, init_y), 1.0);
         // Gymnasium installs the listener before making the bodies; Box2D calls it only
         // from Step, so installing it now (when the handles exist) is the same.
         let flags = Arc::new(Flags::default());
         world.set_contact_listener(Box::new(ContactDetector {
             flags: flags.clone(),
             hull,
-            lower: [legs[1], legs[3]],
+            lower: [l1, l3],
         }));
         Walker {
             world,
             terrain,
             hull,
-            legs: [legs[0], legs[1], legs[2], legs[3]],
-            joints: [joints[0], joints[1], joints[2], joints[3]],
+            legs: [l0, l1, l2, l3],
+            joints: [j0, j1, j2, j3],
             flags,
         }
     }
