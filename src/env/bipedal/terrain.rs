@@ -77,8 +77,8 @@ impl<R: rand::Rng> Draws for RngDraws<'_, R> {
     }
 }
 
-/// numpy's `sign` for a finite float (0 stays 0).
-fn np_sign(v: f64) -> f64 {
+/// numpy's `sign` for a finite float (0 and -0 stay as they are).
+pub(crate) fn np_sign(v: f64) -> f64 {
     if v > 0.0 {
         1.0
     } else if v < 0.0 {
@@ -102,6 +102,31 @@ fn quad(p: [(f64, f64); 4]) -> TerrainBody {
 
 /// Runs reset's draws: terrain, the render-only clouds, then the hull force.
 pub fn generate(draws: &mut dyn Draws, hardcore: bool) -> Result<BipedalScenario, String> {
+    let (terrain_x, terrain_y, terrain) = generate_terrain(draws, hardcore)?;
+    // Clouds only render, but their draws sit between the terrain and the hull force.
+    for _ in 0..CLOUDS {
+        draws.uniform(0.0, TERRAIN_LENGTH as f64)?;
+        for _ in 0..5 {
+            draws.uniform(0.0, 5.0 * TERRAIN_STEP)?;
+            draws.uniform(0.0, 5.0 * TERRAIN_STEP)?;
+        }
+    }
+    let fx = draws.uniform(-INITIAL_RANDOM, INITIAL_RANDOM)?;
+    Ok(BipedalScenario {
+        hardcore,
+        terrain_x,
+        terrain_y,
+        terrain,
+        hull_force: [fx, 0.0],
+    })
+}
+
+/// The terrain points and bodies (obstacles in creation order, then the edges).
+type Terrain = (Vec<f64>, Vec<f64>, Vec<TerrainBody>);
+
+/// `_generate_terrain`, ported line by line (state machine, draws and operation order
+/// as in the Python), which is why it stays one function longer than 80 lines.
+fn generate_terrain(draws: &mut dyn Draws, hardcore: bool) -> Result<Terrain, String> {
     const TS: f64 = TERRAIN_STEP;
     let mut state = State::Grass;
     let mut velocity = 0.0_f64;
@@ -202,22 +227,7 @@ pub fn generate(draws: &mut dyn Draws, hardcore: bool) -> Result<BipedalScenario
             [terrain_x[i + 1], terrain_y[i + 1]],
         ]));
     }
-    // Clouds only render, but their draws sit between the terrain and the hull force.
-    for _ in 0..CLOUDS {
-        draws.uniform(0.0, TERRAIN_LENGTH as f64)?;
-        for _ in 0..5 {
-            draws.uniform(0.0, 5.0 * TS)?;
-            draws.uniform(0.0, 5.0 * TS)?;
-        }
-    }
-    let fx = draws.uniform(-INITIAL_RANDOM, INITIAL_RANDOM)?;
-    Ok(BipedalScenario {
-        hardcore,
-        terrain_x,
-        terrain_y,
-        terrain,
-        hull_force: [fx, 0.0],
-    })
+    Ok((terrain_x, terrain_y, terrain))
 }
 
 #[cfg(test)]

@@ -1,7 +1,9 @@
 //! The BipedalWalker-v3 env: motors, lidar, observation, reward and termination.
 
 use super::physics::{BodyState, Walker, FPS};
-use super::terrain::{self, BipedalScenario, RngDraws, SCALE, TERRAIN_GRASS, TERRAIN_LENGTH};
+use super::terrain::{
+    self, np_sign, BipedalScenario, RngDraws, SCALE, TERRAIN_GRASS, TERRAIN_LENGTH,
+};
 use super::{BipedalKwargs, ID};
 use crate::env::{check_action, Env, EnvError, EnvSpec, EnvState, StepOutcome};
 use rand::SeedableRng;
@@ -30,17 +32,6 @@ pub struct WalkerState {
     pub joints: [[f64; 2]; 4],
     /// The hull touched the ground.
     pub game_over: bool,
-}
-
-/// numpy's `sign` for a finite float (0 and -0 stay as they are).
-fn np_sign(v: f64) -> f64 {
-    if v > 0.0 {
-        1.0
-    } else if v < 0.0 {
-        -1.0
-    } else {
-        v
-    }
 }
 
 /// BipedalWalker-v3 with its 1600-step TimeLimit.
