@@ -2,7 +2,7 @@
 //! exit codes once, in `main` (0 ok, 1 a check or job failed, 2 unusable input, 3 stopped and resumable
 //! (time budget, SIGTERM, --max-episodes), 130 interrupted by Ctrl-C).
 
-use abq_bench::env::{self, bench::bench_env, replay, EnvInfo, ModelSource};
+use abq_bench::env::{self, bench::bench_env, replay, tables, EnvInfo, ModelSource};
 use abq_bench::experiment::config::{parse_duration, Sweep};
 use abq_bench::experiment::machine::MachineInfo;
 use abq_bench::experiment::progress::{CliProgress, Mode};
@@ -356,35 +356,8 @@ fn env_list(models: &ModelSource, bins: usize, json: bool) -> Result<ExitCode> {
     }
     if json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
-        return Ok(ExitCode::SUCCESS);
-    }
-    println!(
-        "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} {:>9}",
-        "env",
-        "n_S",
-        "n_A",
-        format!("|A|@{bins}"),
-        "dt",
-        "limit",
-        "bounds"
-    );
-    for r in &rows {
-        let (lo, hi) = (
-            r.action_low.iter().cloned().fold(f64::INFINITY, f64::min),
-            r.action_high
-                .iter()
-                .cloned()
-                .fold(f64::NEG_INFINITY, f64::max),
-        );
-        println!(
-            "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} [{lo}, {hi}]",
-            r.id,
-            r.obs_dim,
-            r.action_dim,
-            format!("{:.1e}", r.joint_actions),
-            r.dt,
-            r.time_limit
-        );
+    } else {
+        print!("{}", tables::EnvList { rows: &rows, bins });
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -423,34 +396,11 @@ fn env_replay(
             )?
         );
     } else {
-        for r in &reports {
-            let verdict = if r.conforms() { "CONFORMS" } else { "DIFFERS" };
-            println!("{} ({}, {} steps): {verdict}", r.file, r.env, r.steps);
-            if let Some(s) = r.first_violation {
-                println!("  first step over tolerance: {s}");
-            }
-            if let Some(e) = &r.error {
-                println!("  env error: {e}");
-            }
-            for (name, f) in &r.fields {
-                let mark = if f.first_violation.is_some() {
-                    "  <-- over tolerance"
-                } else {
-                    ""
-                };
-                println!(
-                    "  {name:<28} n={:<7} max_abs={:<10.3e} max_rel={:<10.3e}{mark}",
-                    f.count, f.max_abs, f.max_rel
-                );
-            }
-        }
-        println!(
-            "{} of {} traces conform (state/obs tolerance {:e}, reward/info {:e})",
-            reports.iter().filter(|r| r.conforms()).count(),
-            reports.len(),
-            tol.state,
-            tol.reward
-        );
+        let text = tables::ReplayReports {
+            reports: &reports,
+            tol,
+        };
+        print!("{text}");
     }
     Ok(if unusable > 0 {
         eprintln!(
@@ -483,19 +433,7 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
             }
         }
     }
-    println!(
-        "{:<18} {:>12} {:>10} {:>9}",
-        "env", "random mean", "std", "episodes"
-    );
-    for s in &scores {
-        println!(
-            "{:<18} {:>12.3} {:>10.3} {:>9}",
-            s.env,
-            s.mean,
-            s.std,
-            s.returns.len()
-        );
-    }
+    print!("{}", tables::RandomScores(&scores));
     let Some(path) = &a.write else {
         return Ok(ExitCode::SUCCESS);
     };
@@ -547,22 +485,7 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!("{}", machine.describe());
-        println!(
-            "{:<18} {:>12} {:>14} {:>12} {:>16}",
-            "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)"
-        );
-        for b in &out {
-            let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
-            println!(
-                "{:<18} {:>12.0} {:>14} {:>12} {:>16}   raw = {}",
-                b.env,
-                b.env_steps_per_s,
-                b.raw_steps_per_s.map_or("-".into(), |v| format!("{v:.0}")),
-                pct(b.overhead_vs_mj_step),
-                pct(b.overhead_vs_mj_step_rne),
-                b.raw_kind
-            );
-        }
+        print!("{}", tables::EnvBenches(&out));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -9,6 +9,7 @@ pub mod pendulum;
 pub mod random_policy;
 pub mod registry;
 pub mod replay;
+pub mod tables;
 
 pub use discretise::Discretiser;
 pub use registry::{make, EnvInfo, ModelSource, ENV_IDS};

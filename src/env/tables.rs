@@ -1,0 +1,145 @@
+//! The text tables of the env commands (`env list`, `env replay`, `env random-score`,
+//! `bench env`), as `Display` values: the library renders, the CLI prints.
+
+use super::bench::EnvBench;
+use super::random_policy::RandomScore;
+use super::replay::{Tolerance, TraceReport};
+use super::EnvInfo;
+use std::fmt;
+
+/// `env list`: one row per env, the joint action space at `bins` bins per dimension.
+pub struct EnvList<'a> {
+    /// The rows.
+    pub rows: &'a [EnvInfo],
+    /// Bins per action dimension.
+    pub bins: usize,
+}
+
+impl fmt::Display for EnvList<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} {:>9}",
+            "env",
+            "n_S",
+            "n_A",
+            format!("|A|@{}", self.bins),
+            "dt",
+            "limit",
+            "bounds"
+        )?;
+        for r in self.rows {
+            let lo = r.action_low.iter().cloned().fold(f64::INFINITY, f64::min);
+            let hi = r
+                .action_high
+                .iter()
+                .cloned()
+                .fold(f64::NEG_INFINITY, f64::max);
+            writeln!(
+                f,
+                "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} [{lo}, {hi}]",
+                r.id,
+                r.obs_dim,
+                r.action_dim,
+                format!("{:.1e}", r.joint_actions),
+                r.dt,
+                r.time_limit
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// `env replay`: the verdict and per-field deviations of every trace, then the count.
+pub struct ReplayReports<'a> {
+    /// The replayed traces.
+    pub reports: &'a [TraceReport],
+    /// The tolerances they were compared with.
+    pub tol: Tolerance,
+}
+
+impl fmt::Display for ReplayReports<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for r in self.reports {
+            let verdict = if r.conforms() { "CONFORMS" } else { "DIFFERS" };
+            writeln!(f, "{} ({}, {} steps): {verdict}", r.file, r.env, r.steps)?;
+            if let Some(s) = r.first_violation {
+                writeln!(f, "  first step over tolerance: {s}")?;
+            }
+            if let Some(e) = &r.error {
+                writeln!(f, "  env error: {e}")?;
+            }
+            for (name, s) in &r.fields {
+                let mark = if s.first_violation.is_some() {
+                    "  <-- over tolerance"
+                } else {
+                    ""
+                };
+                writeln!(
+                    f,
+                    "  {name:<28} n={:<7} max_abs={:<10.3e} max_rel={:<10.3e}{mark}",
+                    s.count, s.max_abs, s.max_rel
+                )?;
+            }
+        }
+        writeln!(
+            f,
+            "{} of {} traces conform (state/obs tolerance {:e}, reward/info {:e})",
+            self.reports.iter().filter(|r| r.conforms()).count(),
+            self.reports.len(),
+            self.tol.state,
+            self.tol.reward
+        )
+    }
+}
+
+/// `env random-score`: the random policy's mean and spread per env.
+pub struct RandomScores<'a>(pub &'a [RandomScore]);
+
+impl fmt::Display for RandomScores<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{:<18} {:>12} {:>10} {:>9}",
+            "env", "random mean", "std", "episodes"
+        )?;
+        for s in self.0 {
+            writeln!(
+                f,
+                "{:<18} {:>12.3} {:>10.3} {:>9}",
+                s.env,
+                s.mean,
+                s.std,
+                s.returns.len()
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// `bench env`: env and raw-physics rates and the wrapper's overhead per env.
+pub struct EnvBenches<'a>(pub &'a [EnvBench]);
+
+impl fmt::Display for EnvBenches<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{:<18} {:>12} {:>14} {:>12} {:>16}",
+            "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)"
+        )?;
+        let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
+        for b in self.0 {
+            writeln!(
+                f,
+                "{:<18} {:>12.0} {:>14} {:>12} {:>16}   raw = {}",
+                b.env,
+                b.env_steps_per_s,
+                b.raw_steps_per_s.map_or("-".into(), |v| format!("{v:.0}")),
+                pct(b.overhead_vs_mj_step),
+                pct(b.overhead_vs_mj_step_rne),
+                b.raw_kind
+            )?;
+        }
+        Ok(())
+    }
+}
