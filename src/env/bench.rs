@@ -5,7 +5,8 @@
 //! Gymnasium's `mj_rnePostConstraint`) over `mj_step` x frame_skip. Repetitions alternate
 //! env and raw runs and keep the fastest of each, which is robust on a noisy machine.
 
-use super::{make, Env, EnvError, ModelSource};
+use super::registry::{self, Family};
+use super::{Env, EnvError, EnvSpec, EnvState, ModelSource};
 use crate::mujoco::Data;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -94,6 +95,49 @@ fn raw_run(
     Ok(t.elapsed().as_secs_f64())
 }
 
+/// 4096 uniform random actions in the bounds of `spec`, flattened, the same every run.
+fn random_actions(spec: &EnvSpec) -> Vec<f64> {
+    let dim = spec.action_dim();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    (0..4096 * dim)
+        .map(|i| {
+            let d = i % dim;
+            rng.gen_range(spec.action_low[d]..=spec.action_high[d])
+        })
+        .collect()
+}
+
+/// The fastest repetition of each loop, in seconds.
+struct Best {
+    env: f64,
+    raw: f64,
+    rne: f64,
+    episodes: usize,
+}
+
+/// The MuJoCo raw loops of one repetition (without and with `mj_rnePostConstraint`),
+/// started from the env's own reset states so both simulate the same trajectories.
+fn time_raw_mujoco(
+    env: &mut dyn Env,
+    data: &mut Data,
+    actions: &[f64],
+    (steps, rep): (usize, u64),
+    ends: &[usize],
+    frame_skip: usize,
+) -> Result<(f64, f64), EnvError> {
+    let mut init = Vec::new();
+    env.reset(Some(rep))?;
+    for _ in 0..=ends.len() {
+        if let EnvState::Mujoco { qpos, qvel } = env.state() {
+            init.push((qpos, qvel));
+        }
+        env.reset(None)?;
+    }
+    let raw = raw_run(data, &init, actions, steps, ends, frame_skip, false)?;
+    let rne = raw_run(data, &init, actions, steps, ends, frame_skip, true)?;
+    Ok((raw, rne))
+}
+
 /// Measures `id` over `steps` env steps, `reps` alternating repetitions.
 pub fn bench_env(
     id: &str,
@@ -101,27 +145,11 @@ pub fn bench_env(
     steps: usize,
     reps: usize,
 ) -> Result<EnvBench, EnvError> {
-    let mut env = make(id, &serde_json::Value::Null, models)?;
+    let entry = registry::lookup(id)?;
+    let mut env = entry.make(&serde_json::Value::Null, models)?;
     let spec = env.spec().clone();
-    let dim = spec.action_dim();
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let actions: Vec<f64> = (0..4096 * dim)
-        .map(|i| {
-            let d = i % dim;
-            rng.gen_range(spec.action_low[d]..=spec.action_high[d])
-        })
-        .collect();
-    let mujoco_file = match id {
-        "HalfCheetah-v4" => Some("half_cheetah.xml"),
-        "Ant-v4" => Some("ant.xml"),
-        "Humanoid-v4" => Some("humanoid.xml"),
-        _ => None,
-    };
-    let mut best_env = f64::INFINITY;
-    let mut best_raw = f64::INFINITY;
-    let mut best_rne = f64::INFINITY;
-    let mut episodes = 0;
-    let mut raw = match mujoco_file {
+    let actions = random_actions(&spec);
+    let mut raw = match entry.model_file() {
         Some(f) => Some(
             Data::new(&models.load(f)?).map_err(|source| EnvError::Physics {
                 id: spec.id,
@@ -132,64 +160,69 @@ pub fn bench_env(
     };
     let frame_skip =
         (spec.dt / raw.as_ref().map_or(spec.dt, |d| d.model().timestep())).round() as usize;
+    let mut best = Best {
+        env: f64::INFINITY,
+        raw: f64::INFINITY,
+        rne: f64::INFINITY,
+        episodes: 0,
+    };
     for rep in 0..reps.max(1) {
         let (t, ends) = env_run(env.as_mut(), &actions, steps, rep as u64)?;
-        best_env = best_env.min(t);
-        episodes = ends.len() + 1;
+        best.env = best.env.min(t);
+        best.episodes = ends.len() + 1;
         if let Some(data) = raw.as_mut() {
-            // The raw loop starts every episode from the env's own reset state, so both
-            // loops simulate the same trajectories.
-            let mut init = Vec::new();
-            env.reset(Some(rep as u64))?;
-            for _ in 0..=ends.len() {
-                if let super::EnvState::Mujoco { qpos, qvel } = env.state() {
-                    init.push((qpos, qvel));
-                }
-                env.reset(None)?;
-            }
-            best_raw = best_raw.min(raw_run(
-                data, &init, &actions, steps, &ends, frame_skip, false,
-            )?);
-            best_rne = best_rne.min(raw_run(
-                data, &init, &actions, steps, &ends, frame_skip, true,
-            )?);
+            let run = (steps, rep as u64);
+            let (t_raw, t_rne) =
+                time_raw_mujoco(env.as_mut(), data, &actions, run, &ends, frame_skip)?;
+            best.raw = best.raw.min(t_raw);
+            best.rne = best.rne.min(t_rne);
         }
         #[cfg(feature = "box2d")]
-        if id == "BipedalWalker-v3" {
+        if entry.family == Family::Box2d {
             // Raw world.Step on random-motor walkers; the timed part excludes world building.
             let t = super::bipedal::raw_step_throughput(steps, rep as u64);
-            best_raw = best_raw.min(t.as_secs_f64());
+            best.raw = best.raw.min(t.as_secs_f64());
         }
     }
+    Ok(summary(
+        id,
+        entry.family,
+        steps,
+        &best,
+        raw.is_some(),
+        frame_skip,
+    ))
+}
+
+/// The rates and overheads of the best repetitions.
+fn summary(
+    id: &str,
+    family: Family,
+    steps: usize,
+    best: &Best,
+    has_raw: bool,
+    frame_skip: usize,
+) -> EnvBench {
     let rate = |t: f64| steps as f64 / t;
-    #[cfg(feature = "box2d")]
-    if id == "BipedalWalker-v3" {
-        return Ok(EnvBench {
-            env: id.to_string(),
-            steps,
-            episodes,
-            env_steps_per_s: rate(best_env),
-            raw_steps_per_s: Some(rate(best_raw)),
-            raw_rne_steps_per_s: None,
-            overhead_vs_mj_step: Some(best_env / best_raw - 1.0),
-            overhead_vs_mj_step_rne: None,
-            raw_kind: "Box2D world.Step(0.02, 180, 60)".into(),
-        });
-    }
-    let has_raw = raw.is_some();
-    Ok(EnvBench {
+    let mut out = EnvBench {
         env: id.to_string(),
         steps,
-        episodes,
-        env_steps_per_s: rate(best_env),
-        raw_steps_per_s: has_raw.then(|| rate(best_raw)),
-        raw_rne_steps_per_s: has_raw.then(|| rate(best_rne)),
-        overhead_vs_mj_step: has_raw.then(|| best_env / best_raw - 1.0),
-        overhead_vs_mj_step_rne: has_raw.then(|| best_env / best_rne - 1.0),
+        episodes: best.episodes,
+        env_steps_per_s: rate(best.env),
+        raw_steps_per_s: has_raw.then(|| rate(best.raw)),
+        raw_rne_steps_per_s: has_raw.then(|| rate(best.rne)),
+        overhead_vs_mj_step: has_raw.then(|| best.env / best.raw - 1.0),
+        overhead_vs_mj_step_rne: has_raw.then(|| best.env / best.rne - 1.0),
         raw_kind: if has_raw {
             format!("mj_step x {frame_skip}")
         } else {
             "none (closed-form dynamics)".into()
         },
-    })
+    };
+    if family == Family::Box2d {
+        out.raw_steps_per_s = Some(rate(best.raw));
+        out.overhead_vs_mj_step = Some(best.env / best.raw - 1.0);
+        out.raw_kind = "Box2D world.Step(0.02, 180, 60)".into();
+    }
+    out
 }

@@ -1,6 +1,27 @@
 //! Gymnasium-shaped environments: the [`Env`] trait, the v4/v1 tasks, BipedalWalker-v3, the action
 //! discretiser and the registry that makes an env from its Gymnasium id and kwargs.
 
+/// Declares a Gymnasium constructor-kwargs struct with every field's Gymnasium default
+/// next to it, so names and defaults are written once (serde fills a missing field from
+/// `Default` and rejects an unknown one, naming it).
+macro_rules! gym_kwargs {
+    ($(
+        $(#[$meta:meta])*
+        pub struct $name:ident { $($(#[$fmeta:meta])* $field:ident: $ty:ty = $default:expr,)* }
+    )*) => {$(
+        $(#[$meta])*
+        #[derive(Debug, Clone, serde::Deserialize)]
+        #[serde(deny_unknown_fields, default)]
+        pub struct $name { $($(#[$fmeta])* pub $field: $ty,)* }
+
+        impl Default for $name {
+            fn default() -> Self {
+                $name { $($field: $default,)* }
+            }
+        }
+    )*};
+}
+
 pub mod bench;
 pub mod bipedal;
 pub mod discretise;
@@ -10,9 +31,11 @@ pub mod random_policy;
 pub mod registry;
 pub mod replay;
 pub mod tables;
+pub mod time_limit;
 
 pub use discretise::Discretiser;
-pub use registry::{make, EnvInfo, ModelSource, ENV_IDS};
+pub use registry::{make, EnvInfo, Family, ModelSource, RegisteredEnv, ENV_IDS};
+pub use time_limit::{TimeLimit, Unwrapped};
 
 use crate::mujoco::MjError;
 use rand_chacha::ChaCha8Rng;
@@ -97,7 +120,8 @@ pub enum EnvError {
     /// step() before reset().
     #[error("{id}: step() called before reset()")]
     NotReset { id: &'static str },
-    /// The simulation produced a non-finite state or reward.
+    /// The simulation produced a non-finite state or reward (`step` counts the steps
+    /// since reset; [`TimeLimit`], which counts them, fills it in).
     #[error("{id}: non-finite {what} at step {step}")]
     NonFinite {
         id: &'static str,
@@ -109,7 +133,8 @@ pub enum EnvError {
     Other { id: &'static str, message: String },
 }
 
-/// A Gymnasium environment with its TimeLimit wrapper.
+/// A Gymnasium environment with its TimeLimit wrapper (what `gym.make` returns; every env
+/// here is a [`TimeLimit`] around an [`Unwrapped`] env).
 ///
 /// `reset(Some(seed))` seeds the env's own RNG (ChaCha8) like Gymnasium's
 /// `reset(seed=...)`; `reset(None)` continues the stream. Observations are f64 (the

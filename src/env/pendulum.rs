@@ -1,9 +1,9 @@
 //! Pendulum-v1, as `gymnasium/envs/classic_control/pendulum.py` (0.29.1) computes it.
 
-use super::{check_action, Env, EnvError, EnvSpec, EnvState, StepOutcome};
-use rand::{Rng, SeedableRng};
+use super::registry::PENDULUM;
+use super::{check_action, EnvError, EnvSpec, EnvState, Unwrapped};
+use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use serde::Deserialize;
 use std::f64::consts::PI;
 
 const MAX_SPEED: f64 = 8.0;
@@ -12,30 +12,22 @@ const DT: f64 = 0.05;
 const M: f64 = 1.0;
 const L: f64 = 1.0;
 
-/// Pendulum-v1 constructor kwargs.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PendulumKwargs {
-    /// Gravity (Gymnasium's `g`, default 10.0).
-    pub g: f64,
-}
-
-impl Default for PendulumKwargs {
-    fn default() -> Self {
-        PendulumKwargs { g: 10.0 }
+gym_kwargs! {
+    /// Pendulum-v1 constructor kwargs.
+    pub struct PendulumKwargs {
+        /// Gravity (Gymnasium's `g`).
+        g: f64 = 10.0,
     }
 }
 
-/// The inverted pendulum swing-up task with its 200-step TimeLimit.
+/// The inverted pendulum swing-up task (the registry wraps it in its 200-step TimeLimit).
 pub struct Pendulum {
     spec: EnvSpec,
     g: f64,
     theta: f64,
     theta_dot: f64,
     obs: [f64; 3],
-    steps: usize,
     started: bool,
-    rng: ChaCha8Rng,
 }
 
 /// numpy's float remainder: the result has the sign of the divisor.
@@ -57,20 +49,18 @@ impl Pendulum {
     pub fn new(kwargs: PendulumKwargs) -> Pendulum {
         Pendulum {
             spec: EnvSpec {
-                id: "Pendulum-v1",
-                obs_dim: 3,
+                id: PENDULUM.id,
+                obs_dim: PENDULUM.obs_dim,
                 action_low: vec![-MAX_TORQUE],
                 action_high: vec![MAX_TORQUE],
                 dt: DT,
-                time_limit: 200,
+                time_limit: PENDULUM.time_limit,
             },
             g: kwargs.g,
             theta: 0.0,
             theta_dot: 0.0,
             obs: [0.0; 3],
-            steps: 0,
             started: false,
-            rng: ChaCha8Rng::seed_from_u64(0),
         }
     }
 
@@ -84,22 +74,19 @@ impl Pendulum {
     }
 }
 
-impl Env for Pendulum {
+impl Unwrapped for Pendulum {
     fn spec(&self) -> &EnvSpec {
         &self.spec
     }
 
-    fn reset(&mut self, seed: Option<u64>) -> Result<&[f64], EnvError> {
-        if let Some(s) = seed {
-            self.rng = ChaCha8Rng::seed_from_u64(s);
-        }
+    fn reset(&mut self, rng: &mut ChaCha8Rng) -> Result<(), EnvError> {
         // np_random.uniform(low=[-pi, -1], high=[pi, 1]) = low + (high - low) * U[0, 1)
-        let theta = -PI + (2.0 * PI) * self.rng.gen::<f64>();
-        let theta_dot = -1.0 + 2.0 * self.rng.gen::<f64>();
+        let theta = -PI + (2.0 * PI) * rng.gen::<f64>();
+        let theta_dot = -1.0 + 2.0 * rng.gen::<f64>();
         self.reset_to(&EnvState::Pendulum { theta, theta_dot })
     }
 
-    fn step(&mut self, action: &[f64]) -> Result<StepOutcome, EnvError> {
+    fn step(&mut self, action: &[f64]) -> Result<(f64, bool), EnvError> {
         if !self.started {
             return Err(EnvError::NotReset { id: self.spec.id });
         }
@@ -115,35 +102,21 @@ impl Env for Pendulum {
         self.theta = new_th;
         self.theta_dot = new_thdot;
         self.update_obs();
-        self.steps += 1;
-        Ok(StepOutcome {
-            reward: -costs,
-            terminated: false,
-            truncated: self.steps >= self.spec.time_limit,
-        })
+        Ok((-costs, false))
     }
 
     fn obs(&self) -> &[f64] {
         &self.obs
     }
 
-    fn info(&self) -> &[(&'static str, f64)] {
-        &[]
-    }
-
-    fn elapsed_steps(&self) -> usize {
-        self.steps
-    }
-
-    fn reset_to(&mut self, state: &EnvState) -> Result<&[f64], EnvError> {
+    fn reset_to(&mut self, state: &EnvState) -> Result<(), EnvError> {
         match *state {
             EnvState::Pendulum { theta, theta_dot } => {
                 self.theta = theta;
                 self.theta_dot = theta_dot;
-                self.steps = 0;
                 self.started = true;
                 self.update_obs();
-                Ok(&self.obs)
+                Ok(())
             }
             _ => Err(EnvError::BadState {
                 id: self.spec.id,
@@ -158,19 +131,12 @@ impl Env for Pendulum {
             theta_dot: self.theta_dot,
         }
     }
-
-    fn reset_rng(&self) -> &ChaCha8Rng {
-        &self.rng
-    }
-
-    fn set_reset_rng(&mut self, rng: ChaCha8Rng) {
-        self.rng = rng;
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::env::{Env, TimeLimit};
 
     #[test]
     fn numpy_style_remainder() {
@@ -181,8 +147,8 @@ mod tests {
 
     #[test]
     fn reset_is_seeded_and_in_range() {
-        let mut a = Pendulum::new(PendulumKwargs::default());
-        let mut b = Pendulum::new(PendulumKwargs::default());
+        let mut a = TimeLimit::new(Pendulum::new(PendulumKwargs::default()));
+        let mut b = TimeLimit::new(Pendulum::new(PendulumKwargs::default()));
         let oa = a.reset(Some(3)).unwrap().to_vec();
         let ob = b.reset(Some(3)).unwrap().to_vec();
         assert_eq!(oa, ob);

@@ -1,24 +1,172 @@
-//! Makes an environment from its Gymnasium id and constructor kwargs.
+//! The registered envs, each one typed [`RegisteredEnv`] (id, family, dimensions, model
+//! file, time limit, kwargs type): the one place that knows env ids. Everything else asks
+//! it, and [`make`] builds an env from its Gymnasium id and constructor kwargs.
 
-use super::mujoco_envs::{AntKwargs, HalfCheetahKwargs, HumanoidKwargs, MujocoEnv, Task};
+use super::bipedal::BipedalKwargs;
+use super::mujoco_envs::{AntKwargs, HalfCheetahKwargs, HumanoidKwargs, MujocoEnv, MujocoParams};
 use super::pendulum::{Pendulum, PendulumKwargs};
+use super::time_limit::TimeLimit;
 use super::{Env, EnvError, EnvSpec};
 use crate::mujoco::Model;
 use serde::de::DeserializeOwned;
 use std::path::PathBuf;
 
-/// Every env id the registry knows, in the order of the paper's Table 1.
-#[cfg(feature = "box2d")]
-pub const ENV_IDS: &[&str] = &[
-    "Pendulum-v1",
-    "HalfCheetah-v4",
-    "Ant-v4",
-    "Humanoid-v4",
-    "BipedalWalker-v3",
+/// Which simulator an env runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// Closed-form dynamics in Rust (Pendulum).
+    ClassicControl,
+    /// MuJoCo with a Gymnasium v4 model file.
+    Mujoco {
+        /// The model file, e.g. `ant.xml` (embedded, or in `--models DIR`).
+        model_file: &'static str,
+    },
+    /// Box2D (needs the `box2d` feature).
+    Box2d,
+}
+
+/// An env's constructor kwargs, parsed into its own kwargs type.
+#[derive(Debug, Clone)]
+pub enum EnvKwargs {
+    /// [`PendulumKwargs`].
+    Pendulum(PendulumKwargs),
+    /// HalfCheetah, Ant or Humanoid kwargs, as the shared MuJoCo task parameters.
+    Mujoco(MujocoParams),
+    /// [`BipedalKwargs`].
+    BipedalWalker(BipedalKwargs),
+}
+
+/// One registered env: its identity and static facts (dimensions at default kwargs).
+#[derive(Debug, Clone, Copy)]
+pub struct RegisteredEnv {
+    /// Gymnasium id, e.g. `HalfCheetah-v4`.
+    pub id: &'static str,
+    /// The simulator (and, for MuJoCo, the model file).
+    pub family: Family,
+    /// Observation length with default kwargs.
+    pub obs_dim: usize,
+    /// Number of action dimensions.
+    pub action_dim: usize,
+    /// TimeLimit's `max_episode_steps`.
+    pub time_limit: usize,
+    /// Parses kwargs (a JSON object) into this env's kwargs type.
+    pub kwargs: fn(&serde_json::Value) -> Result<EnvKwargs, serde_json::Error>,
+}
+
+fn parse<T: DeserializeOwned>(value: &serde_json::Value) -> Result<T, serde_json::Error> {
+    serde_json::from_value(value.clone())
+}
+
+/// Pendulum-v1 (`classic_control/pendulum.py`).
+pub const PENDULUM: RegisteredEnv = RegisteredEnv {
+    id: "Pendulum-v1",
+    family: Family::ClassicControl,
+    obs_dim: 3,
+    action_dim: 1,
+    time_limit: 200,
+    kwargs: |v| parse::<PendulumKwargs>(v).map(EnvKwargs::Pendulum),
+};
+/// A Gymnasium v4 MuJoCo env (all three have the 1000-step TimeLimit).
+const fn mujoco_v4(
+    id: &'static str,
+    model_file: &'static str,
+    (obs_dim, action_dim): (usize, usize),
+    kwargs: fn(&serde_json::Value) -> Result<EnvKwargs, serde_json::Error>,
+) -> RegisteredEnv {
+    RegisteredEnv {
+        id,
+        family: Family::Mujoco { model_file },
+        obs_dim,
+        action_dim,
+        time_limit: 1000,
+        kwargs,
+    }
+}
+
+/// HalfCheetah-v4 (`mujoco/half_cheetah_v4.py`).
+pub const HALF_CHEETAH: RegisteredEnv =
+    mujoco_v4("HalfCheetah-v4", "half_cheetah.xml", (17, 6), |v| {
+        parse::<HalfCheetahKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
+    });
+/// Ant-v4 (`mujoco/ant_v4.py`).
+pub const ANT: RegisteredEnv = mujoco_v4("Ant-v4", "ant.xml", (27, 8), |v| {
+    parse::<AntKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
+});
+/// Humanoid-v4 (`mujoco/humanoid_v4.py`).
+pub const HUMANOID: RegisteredEnv = mujoco_v4("Humanoid-v4", "humanoid.xml", (376, 17), |v| {
+    parse::<HumanoidKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
+});
+/// BipedalWalker-v3 (`box2d/bipedal_walker.py`; the same 1600-step limit with
+/// `hardcore=True`).
+pub const BIPEDAL_WALKER: RegisteredEnv = RegisteredEnv {
+    id: "BipedalWalker-v3",
+    family: Family::Box2d,
+    obs_dim: 24,
+    action_dim: 4,
+    time_limit: 1600,
+    kwargs: |v| parse::<BipedalKwargs>(v).map(EnvKwargs::BipedalWalker),
+};
+
+/// Every registered env in the order of the paper's Table 1; the Box2D one comes last, so
+/// that a build without the `box2d` feature knows a prefix of it.
+pub const REGISTRY: [&RegisteredEnv; 5] =
+    [&PENDULUM, &HALF_CHEETAH, &ANT, &HUMANOID, &BIPEDAL_WALKER];
+
+/// How many of [`REGISTRY`] this build can make.
+const AVAILABLE: usize = if cfg!(feature = "box2d") { 5 } else { 4 };
+
+const fn ids<const N: usize>(envs: &[&RegisteredEnv]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = envs[i].id;
+        i += 1;
+    }
+    out
+}
+
+const AVAILABLE_IDS: [&str; AVAILABLE] = ids(&REGISTRY);
+
+/// Every env id this build can make, in the order of the paper's Table 1.
+pub const ENV_IDS: &[&str] = &AVAILABLE_IDS;
+
+/// Env ids in the order of the paper's Figs. 3-7 (the rows of its tables).
+pub const FIGURE_ORDER: [&str; 5] = [
+    PENDULUM.id,
+    BIPEDAL_WALKER.id,
+    HALF_CHEETAH.id,
+    ANT.id,
+    HUMANOID.id,
 ];
-/// Every env id the registry knows, in the order of the paper's Table 1.
-#[cfg(not(feature = "box2d"))]
-pub const ENV_IDS: &[&str] = &["Pendulum-v1", "HalfCheetah-v4", "Ant-v4", "Humanoid-v4"];
+
+/// The envs this build can make.
+pub fn available() -> &'static [&'static RegisteredEnv] {
+    &REGISTRY[..AVAILABLE]
+}
+
+/// The registered env `id`, whether or not this build can make it.
+pub fn find(id: &str) -> Option<&'static RegisteredEnv> {
+    REGISTRY.iter().copied().find(|e| e.id == id)
+}
+
+/// The family of `id` when it is a registered env or a variant of one (an id that starts
+/// with a registered env's name, e.g. Gymnasium's `BipedalWalkerHardcore-v3`), so that a
+/// trace of a variant is read with its family's schema and rejected with a precise error.
+pub fn family_of(id: &str) -> Option<Family> {
+    REGISTRY
+        .iter()
+        .find(|e| id.starts_with(e.name()))
+        .map(|e| e.family)
+}
+
+/// The env `id` if this build can make it.
+pub fn lookup(id: &str) -> Result<&'static RegisteredEnv, EnvError> {
+    available()
+        .iter()
+        .copied()
+        .find(|e| e.id == id)
+        .ok_or_else(|| EnvError::UnknownEnv { id: id.into() })
+}
 
 /// The Gymnasium v4 model files, embedded so the binary runs from any directory.
 pub const EMBEDDED_MODELS: &[(&str, &[u8])] = &[
@@ -81,51 +229,66 @@ impl ModelSource {
     }
 }
 
-fn kwargs<T: DeserializeOwned + Default>(
-    id: &str,
-    value: &serde_json::Value,
-) -> Result<T, EnvError> {
-    if value.is_null() {
-        return Ok(T::default());
+impl RegisteredEnv {
+    /// The id without its version, e.g. `Ant` for `Ant-v4`.
+    pub fn name(&self) -> &'static str {
+        self.id.split("-v").next().unwrap_or(self.id)
     }
-    serde_json::from_value(value.clone()).map_err(|e| EnvError::BadKwargs {
-        id: id.into(),
-        message: e.to_string(),
-    })
+
+    /// The MuJoCo model file, for the MuJoCo family.
+    pub fn model_file(&self) -> Option<&'static str> {
+        match self.family {
+            Family::Mujoco { model_file } => Some(model_file),
+            _ => None,
+        }
+    }
+
+    /// Parses Gymnasium constructor `kwargs` (a JSON object; null = defaults).
+    pub fn parse_kwargs(&self, value: &serde_json::Value) -> Result<EnvKwargs, EnvError> {
+        let defaults = serde_json::Value::Object(Default::default());
+        let value = if value.is_null() { &defaults } else { value };
+        (self.kwargs)(value).map_err(|e| EnvError::BadKwargs {
+            id: self.id.into(),
+            message: e.to_string(),
+        })
+    }
+
+    /// Makes this env, inside its TimeLimit, with `kwargs` (a JSON object; null = defaults).
+    pub fn make(
+        &'static self,
+        kwargs: &serde_json::Value,
+        models: &ModelSource,
+    ) -> Result<Box<dyn Env>, EnvError> {
+        Ok(match self.parse_kwargs(kwargs)? {
+            EnvKwargs::Pendulum(k) => Box::new(TimeLimit::new(Pendulum::new(k))),
+            EnvKwargs::Mujoco(params) => {
+                let file = self.model_file().ok_or_else(|| EnvError::Other {
+                    id: self.id,
+                    message: "MuJoCo kwargs for an env without a model file".into(),
+                })?;
+                Box::new(TimeLimit::new(MujocoEnv::new(
+                    &models.load(file)?,
+                    self,
+                    params,
+                )?))
+            }
+            #[cfg(feature = "box2d")]
+            EnvKwargs::BipedalWalker(k) => {
+                Box::new(TimeLimit::new(super::bipedal::BipedalWalker::new(k)))
+            }
+            #[cfg(not(feature = "box2d"))]
+            EnvKwargs::BipedalWalker(_) => return Err(EnvError::UnknownEnv { id: self.id.into() }),
+        })
+    }
 }
 
 /// Makes the env `id` with Gymnasium constructor `kwargs` (a JSON object; null = defaults).
 pub fn make(
     id: &str,
-    kwargs_value: &serde_json::Value,
+    kwargs: &serde_json::Value,
     models: &ModelSource,
 ) -> Result<Box<dyn Env>, EnvError> {
-    let mujoco = |file: &str, task: Task| -> Result<Box<dyn Env>, EnvError> {
-        Ok(Box::new(MujocoEnv::new(&models.load(file)?, task)?))
-    };
-    match id {
-        "Pendulum-v1" => Ok(Box::new(Pendulum::new(kwargs::<PendulumKwargs>(
-            id,
-            kwargs_value,
-        )?))),
-        "HalfCheetah-v4" => mujoco(
-            "half_cheetah.xml",
-            Task::HalfCheetah(kwargs::<HalfCheetahKwargs>(id, kwargs_value)?),
-        ),
-        "Ant-v4" => mujoco("ant.xml", Task::Ant(kwargs::<AntKwargs>(id, kwargs_value)?)),
-        "Humanoid-v4" => mujoco(
-            "humanoid.xml",
-            Task::Humanoid(kwargs::<HumanoidKwargs>(id, kwargs_value)?),
-        ),
-        #[cfg(feature = "box2d")]
-        super::bipedal::ID => Ok(Box::new(super::bipedal::BipedalWalker::new(kwargs::<
-            super::bipedal::BipedalKwargs,
-        >(
-            id,
-            kwargs_value,
-        )?))),
-        _ => Err(EnvError::UnknownEnv { id: id.into() }),
-    }
+    lookup(id)?.make(kwargs, models)
 }
 
 /// One row of `abq-bench env list` (the paper's Table 1 plus bounds, dt and time limit).
@@ -177,7 +340,16 @@ mod tests {
             let info = EnvInfo::of(env.spec(), 25);
             assert_eq!((info.obs_dim, info.action_dim), (obs, act), "{id}");
             assert_eq!(format!("{:.1e}", info.joint_actions), size, "{id}");
+            // The registry's static facts agree with the made env.
+            let entry = lookup(id).unwrap();
+            assert_eq!((entry.obs_dim, entry.action_dim), (obs, act), "{id}");
+            assert_eq!(entry.time_limit, env.spec().time_limit, "{id}");
         }
+        assert_eq!(ENV_IDS.len(), available().len());
+        assert!(FIGURE_ORDER.iter().all(|id| find(id).is_some()));
+        assert_eq!(family_of("BipedalWalkerHardcore-v3"), Some(Family::Box2d));
+        assert_eq!(family_of("Ant-v4"), ANT.family.into());
+        assert_eq!(family_of("Walker-v9"), None);
     }
 
     #[test]

@@ -5,6 +5,7 @@
 //! Gymnasium returned. Replay resets to `init` (one `mj_forward`), then only steps, so a
 //! conformant env reproduces qpos, qvel and obs bit for bit.
 
+use super::registry::{self, Family};
 use super::{make, EnvState, ModelSource};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -240,7 +241,7 @@ pub fn replay_file(
         .and_then(|v| v.as_str())
         .ok_or_else(|| err("missing string field 'env'".into()))?
         .to_string();
-    if env_id.starts_with("BipedalWalker") {
+    if registry::family_of(&env_id) == Some(Family::Box2d) {
         return replay_bipedal(&file, value, tol);
     }
     let trace: Trace =

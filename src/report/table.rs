@@ -9,13 +9,7 @@ use crate::results::{Failure, JobEntry, JobStatus};
 use serde::{Deserialize, Serialize};
 
 /// Rows in the paper's order (its Figs. 3-7); other envs follow, sorted.
-pub(crate) const ENV_ORDER: [&str; 5] = [
-    "Pendulum-v1",
-    "BipedalWalker-v3",
-    "HalfCheetah-v4",
-    "Ant-v4",
-    "Humanoid-v4",
-];
+pub(crate) const ENV_ORDER: [&str; 5] = crate::env::registry::FIGURE_ORDER;
 
 /// Points of each performance profile.
 pub const PROFILE_POINTS: usize = 101;

@@ -8,7 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use std::time::{Duration, Instant};
 
 /// Episodes restart after this many steps, as the env's TimeLimit does.
-const EPISODE: usize = 1600;
+const EPISODE: usize = crate::env::registry::BIPEDAL_WALKER.time_limit;
 
 /// Runs `steps` raw `world.Step(0.02, 180, 60)` calls on normal BipedalWalker worlds with
 /// uniform random motor commands, and returns the time spent in them.

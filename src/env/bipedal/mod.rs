@@ -24,15 +24,13 @@ pub use terrain::{BipedalScenario, TerrainBody};
 #[cfg(feature = "box2d")]
 pub use walker::{BipedalWalker, WalkerState};
 
-use serde::Deserialize;
-
 /// The Gymnasium id.
-pub const ID: &str = "BipedalWalker-v3";
+pub const ID: &str = crate::env::registry::BIPEDAL_WALKER.id;
 
-/// BipedalWalker-v3 constructor kwargs.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct BipedalKwargs {
-    /// Stumps, stairs and pits in the terrain (Gymnasium's `hardcore`, default false).
-    pub hardcore: bool,
+gym_kwargs! {
+    /// BipedalWalker-v3 constructor kwargs.
+    pub struct BipedalKwargs {
+        /// Stumps, stairs and pits in the terrain (Gymnasium's `hardcore`).
+        hardcore: bool = false,
+    }
 }

@@ -10,7 +10,7 @@ use super::physics::BodyState;
 use super::terrain::{self, BipedalScenario, Draws, TerrainBody, FRICTION};
 use super::{BipedalKwargs, BipedalWalker, WalkerState, ID};
 use crate::env::replay::{Comparator, Tolerance, TraceError, TraceReport};
-use crate::env::Env;
+use crate::env::{Env, EnvState, TimeLimit};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -354,16 +354,16 @@ pub fn replay_trace(
         }
     }
 
-    let mut env = BipedalWalker::new(kwargs);
+    let mut env = TimeLimit::new(BipedalWalker::new(kwargs));
     let obs = env
-        .reset_to_scenario(scenario)
+        .reset_to(&EnvState::Bipedal(Box::new(scenario)))
         .map_err(|e| err(e.to_string()))?
         .to_vec();
     cmp.values("init.obs", 0, &obs, &trace.init_obs, tol.state);
     // Box2D's own view of the shapes it was given: polygon vertex order after Set, and
     // the mass properties it derived.
     for (k, b) in trace.scenario.terrain_bodies.iter().enumerate() {
-        let ours = env.terrain_vertices(k).unwrap_or_default();
+        let ours = env.unwrapped().terrain_vertices(k).unwrap_or_default();
         cmp.values(
             "scenario.stored_vertices",
             0,
@@ -372,7 +372,10 @@ pub fn replay_trace(
             0.0,
         );
     }
-    if let (Some(d), Some(m)) = (&trace.scenario.dynamic_bodies_after_reset, env.mass_props()) {
+    if let (Some(d), Some(m)) = (
+        &trace.scenario.dynamic_bodies_after_reset,
+        env.unwrapped().mass_props(),
+    ) {
         let expected: Vec<f64> = std::iter::once(&d.hull)
             .chain(&d.legs)
             .flat_map(|b| [b.mass, b.inertia, b.local_center[0], b.local_center[1]])
@@ -383,7 +386,7 @@ pub fn replay_trace(
             .collect();
         cmp.values("mass_props", 0, &ours, &expected, tol.state);
     }
-    if let Some(st) = env.walker_state() {
+    if let Some(st) = env.unwrapped().walker_state() {
         compare_bodies(
             &mut cmp,
             "init.",
@@ -409,7 +412,7 @@ pub fn replay_trace(
             }
         };
         done = i + 1;
-        if let Some(st) = env.walker_state() {
+        if let Some(st) = env.unwrapped().walker_state() {
             compare_bodies(
                 &mut cmp,
                 "",

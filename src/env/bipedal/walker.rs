@@ -5,8 +5,8 @@ use super::terrain::{
     self, np_sign, BipedalScenario, RngDraws, SCALE, TERRAIN_GRASS, TERRAIN_LENGTH,
 };
 use super::{BipedalKwargs, ID};
-use crate::env::{check_action, Env, EnvError, EnvSpec, EnvState, StepOutcome};
-use rand::SeedableRng;
+use crate::env::registry::BIPEDAL_WALKER;
+use crate::env::{check_action, EnvError, EnvSpec, EnvState, Unwrapped};
 use rand_chacha::ChaCha8Rng;
 
 const MOTORS_TORQUE: f64 = 80.0;
@@ -17,9 +17,7 @@ const VIEWPORT_H: f64 = 400.0;
 /// Speed scale of joints 0..3 (hip, knee, hip, knee).
 const SPEED: [f64; 4] = [SPEED_HIP, SPEED_KNEE, SPEED_HIP, SPEED_KNEE];
 /// Observation length: 14 body values and 10 lidar fractions.
-pub const OBS_DIM: usize = 24;
-/// TimeLimit of the BipedalWalker-v3 id (also with `hardcore=True`).
-const TIME_LIMIT: usize = 1600;
+pub const OBS_DIM: usize = BIPEDAL_WALKER.obs_dim;
 
 /// Hull, legs and joints after the last step, as Gymnasium's bodies report them.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,17 +32,15 @@ pub struct WalkerState {
     pub game_over: bool,
 }
 
-/// BipedalWalker-v3 with its 1600-step TimeLimit.
+/// BipedalWalker-v3 (the registry wraps it in its 1600-step TimeLimit).
 pub struct BipedalWalker {
     spec: EnvSpec,
     hardcore: bool,
-    rng: ChaCha8Rng,
     scenario: Option<Box<BipedalScenario>>,
     sim: Option<Walker>,
     obs: [f64; OBS_DIM],
     lidar: [f64; 10],
     prev_shaping: Option<f64>,
-    steps: usize,
 }
 
 impl BipedalWalker {
@@ -55,19 +51,17 @@ impl BipedalWalker {
             spec: EnvSpec {
                 id: ID,
                 obs_dim: OBS_DIM,
-                action_low: vec![-1.0; 4],
-                action_high: vec![1.0; 4],
+                action_low: vec![-1.0; BIPEDAL_WALKER.action_dim],
+                action_high: vec![1.0; BIPEDAL_WALKER.action_dim],
                 dt: 1.0 / FPS,
-                time_limit: TIME_LIMIT,
+                time_limit: BIPEDAL_WALKER.time_limit,
             },
             hardcore: kwargs.hardcore,
-            rng: ChaCha8Rng::seed_from_u64(0),
             scenario: None,
             sim: None,
             obs: [0.0; OBS_DIM],
             lidar: [1.0; 10],
             prev_shaping: None,
-            steps: 0,
         }
     }
 
@@ -101,7 +95,7 @@ impl BipedalWalker {
     }
 
     /// Starts the episode of `scenario`: a fresh world, then reset's one physics step.
-    pub fn reset_to_scenario(&mut self, scenario: BipedalScenario) -> Result<&[f64], EnvError> {
+    pub fn reset_to_scenario(&mut self, scenario: BipedalScenario) -> Result<(), EnvError> {
         check_scenario(&scenario)?;
         // A fresh world per episode: Gymnasium reuses its world across resets, which makes
         // a 2nd+ episode depend on the history of proxy ids; a new world makes every
@@ -109,10 +103,9 @@ impl BipedalWalker {
         self.sim = Some(Walker::new(&scenario));
         self.scenario = Some(Box::new(scenario));
         self.prev_shaping = None;
-        self.steps = 0;
         // reset() returns step([0, 0, 0, 0])[0]; TimeLimit does not count that step.
         self.advance(&[0.0; 4])?;
-        Ok(&self.obs)
+        Ok(())
     }
 
     /// The body of `step`: motors, Box2D step, lidar, observation, reward, termination.
@@ -177,7 +170,7 @@ impl BipedalWalker {
                 } else {
                     "reward"
                 },
-                step: self.steps,
+                step: 0, // TimeLimit, which counts the steps, fills it in
             });
         }
         Ok((reward, terminated))
@@ -228,44 +221,27 @@ fn check_scenario(s: &BipedalScenario) -> Result<(), EnvError> {
     Ok(())
 }
 
-impl Env for BipedalWalker {
+impl Unwrapped for BipedalWalker {
     fn spec(&self) -> &EnvSpec {
         &self.spec
     }
 
-    fn reset(&mut self, seed: Option<u64>) -> Result<&[f64], EnvError> {
-        if let Some(s) = seed {
-            self.rng = ChaCha8Rng::seed_from_u64(s);
-        }
-        let scenario = terrain::generate(&mut RngDraws(&mut self.rng), self.hardcore)
+    fn reset(&mut self, rng: &mut ChaCha8Rng) -> Result<(), EnvError> {
+        let scenario = terrain::generate(&mut RngDraws(rng), self.hardcore)
             .map_err(|message| EnvError::Other { id: ID, message })?;
         self.reset_to_scenario(scenario)
     }
 
-    fn step(&mut self, action: &[f64]) -> Result<StepOutcome, EnvError> {
+    fn step(&mut self, action: &[f64]) -> Result<(f64, bool), EnvError> {
         check_action(&self.spec, action)?;
-        let (reward, terminated) = self.advance(action)?;
-        self.steps += 1;
-        Ok(StepOutcome {
-            reward,
-            terminated,
-            truncated: self.steps >= self.spec.time_limit,
-        })
+        self.advance(action)
     }
 
     fn obs(&self) -> &[f64] {
         &self.obs
     }
 
-    fn info(&self) -> &[(&'static str, f64)] {
-        &[]
-    }
-
-    fn elapsed_steps(&self) -> usize {
-        self.steps
-    }
-
-    fn reset_to(&mut self, state: &EnvState) -> Result<&[f64], EnvError> {
+    fn reset_to(&mut self, state: &EnvState) -> Result<(), EnvError> {
         match state {
             EnvState::Bipedal(s) => self.reset_to_scenario((**s).clone()),
             _ => Err(EnvError::BadState {
@@ -290,22 +266,23 @@ impl Env for BipedalWalker {
             })),
         }
     }
-
-    fn reset_rng(&self) -> &ChaCha8Rng {
-        &self.rng
-    }
-
-    fn set_reset_rng(&mut self, rng: ChaCha8Rng) {
-        self.rng = rng;
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::env::bipedal::TerrainBody;
+    use crate::env::{Env, TimeLimit};
 
-    fn run(env: &mut BipedalWalker, action: [f64; 4], n: usize) -> (f64, bool, usize) {
+    fn walker(kwargs: BipedalKwargs) -> TimeLimit<BipedalWalker> {
+        TimeLimit::new(BipedalWalker::new(kwargs))
+    }
+
+    fn to(scenario: BipedalScenario) -> EnvState {
+        EnvState::Bipedal(Box::new(scenario))
+    }
+
+    fn run(env: &mut TimeLimit<BipedalWalker>, action: [f64; 4], n: usize) -> (f64, bool, usize) {
         let mut ret = 0.0;
         for i in 0..n {
             let out = env.step(&action).unwrap();
@@ -319,8 +296,8 @@ mod tests {
 
     #[test]
     fn reset_is_deterministic_per_seed_and_differs_across_seeds() {
-        let mut a = BipedalWalker::new(BipedalKwargs::default());
-        let mut b = BipedalWalker::new(BipedalKwargs::default());
+        let mut a = walker(BipedalKwargs::default());
+        let mut b = walker(BipedalKwargs::default());
         let oa = a.reset(Some(7)).unwrap().to_vec();
         let ob = b.reset(Some(7)).unwrap().to_vec();
         assert_eq!(oa, ob);
@@ -336,7 +313,7 @@ mod tests {
 
     #[test]
     fn observation_is_float32_and_lidar_sees_flat_ground() {
-        let mut env = BipedalWalker::new(BipedalKwargs::default());
+        let mut env = walker(BipedalKwargs::default());
         let obs = env.reset(Some(0)).unwrap().to_vec();
         assert_eq!(obs.len(), OBS_DIM);
         assert!(obs.iter().all(|&v| v == v as f32 as f64));
@@ -348,7 +325,7 @@ mod tests {
     #[test]
     fn a_limp_walker_falls_on_its_hull_and_gets_minus_100() {
         for hardcore in [false, true] {
-            let mut env = BipedalWalker::new(BipedalKwargs { hardcore });
+            let mut env = walker(BipedalKwargs { hardcore });
             env.reset(Some(1)).unwrap();
             // Zero torque everywhere: the free joints fold and the hull hits the ground
             // long before the obstacles or the time limit.
@@ -365,7 +342,7 @@ mod tests {
                 (out.reward, out.terminated, out.truncated),
                 (-100.0, true, false)
             );
-            assert!(env.walker_state().unwrap().game_over);
+            assert!(env.unwrapped().walker_state().unwrap().game_over);
             assert!(env.elapsed_steps() < 400);
         }
     }
@@ -399,25 +376,25 @@ mod tests {
 
     #[test]
     fn degenerate_scenarios_are_rejected_before_box2d_sees_them() {
-        let mut env = BipedalWalker::new(BipedalKwargs::default());
+        let mut env = walker(BipedalKwargs::default());
         env.reset(Some(0)).unwrap();
-        let good = env.scenario().unwrap().clone();
+        let good = env.unwrapped().scenario().unwrap().clone();
         let mut flat = good.clone();
         flat.terrain.insert(
             0,
             TerrainBody::Polygon([[1.0, 1.0], [2.0, 1.0], [3.0, 1.0], [4.0, 1.0]]),
         );
-        let e = env.reset_to_scenario(flat).unwrap_err();
+        let e = env.reset_to(&to(flat)).unwrap_err();
         assert!(e.to_string().contains("terrain body 0"), "{e}");
         let mut nan = good.clone();
         nan.hull_force[0] = f64::NAN;
-        assert!(env.reset_to_scenario(nan).is_err());
+        assert!(env.reset_to(&to(nan)).is_err());
         let start = env.state();
-        let mut fresh = BipedalWalker::new(BipedalKwargs::default());
+        let mut fresh = walker(BipedalKwargs::default());
         assert!(fresh.reset_to(&fresh.state()).is_err());
         // A state taken after reset restarts the same episode.
         let o1 = env.reset_to(&start).unwrap().to_vec();
-        let o2 = env.reset_to_scenario(good).unwrap().to_vec();
+        let o2 = env.reset_to(&to(good)).unwrap().to_vec();
         assert_eq!(o1, o2);
     }
 
@@ -429,7 +406,7 @@ mod tests {
 
     #[test]
     fn step_before_reset_and_bad_actions_are_errors() {
-        let mut env = BipedalWalker::new(BipedalKwargs::default());
+        let mut env = walker(BipedalKwargs::default());
         assert!(matches!(
             env.step(&[0.0; 4]),
             Err(EnvError::NotReset { .. })
@@ -442,18 +419,18 @@ mod tests {
     #[test]
     fn motor_speed_follows_the_sign_and_torque_the_magnitude() {
         // Full torque forward on both hips swings them the same way from the same start.
-        let mut env = BipedalWalker::new(BipedalKwargs::default());
+        let mut env = walker(BipedalKwargs::default());
         env.reset(Some(2)).unwrap();
         for _ in 0..5 {
             env.step(&[1.0, 0.0, 1.0, 0.0]).unwrap();
         }
-        let j = env.walker_state().unwrap().joints;
+        let j = env.unwrapped().walker_state().unwrap().joints;
         assert!(j[0][1] > 0.0 && j[2][1] > 0.0, "{j:?}");
         // The torque cost is charged on |a| even when the motor speed is 0.
-        let mut env2 = BipedalWalker::new(BipedalKwargs::default());
+        let mut env2 = walker(BipedalKwargs::default());
         env2.reset(Some(2)).unwrap();
         let r_zero = env2.step(&[0.0; 4]).unwrap().reward;
-        let mut env3 = BipedalWalker::new(BipedalKwargs::default());
+        let mut env3 = walker(BipedalKwargs::default());
         env3.reset(Some(2)).unwrap();
         let r_full = env3.step(&[1.0, 1.0, 1.0, 1.0]).unwrap().reward;
         assert!(r_full < r_zero);
