@@ -6,7 +6,7 @@
 //! conformant env reproduces qpos, qvel and obs bit for bit.
 
 use super::registry::{self, Family};
-use super::{make, EnvState, ModelSource};
+use super::{make, Env, EnvSpec, EnvState, ModelSource, StepOutcome};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -156,6 +156,68 @@ impl Comparator {
     }
 }
 
+/// What every recorded step holds, whatever the env family: the action given and what
+/// Gymnasium returned.
+pub(crate) trait RecordedStep {
+    /// The action.
+    fn action(&self) -> &[f64];
+    /// The observation and outcome Gymnasium returned.
+    fn returned(&self) -> (&[f64], StepOutcome);
+}
+
+/// Implements [`RecordedStep`] for a trace-step struct with Gymnasium's field names
+/// (`action`, `obs`, `reward`, `terminated`, `truncated`).
+macro_rules! recorded_step {
+    ($step:ty) => {
+        impl $crate::env::replay::RecordedStep for $step {
+            fn action(&self) -> &[f64] {
+                &self.action
+            }
+            fn returned(&self) -> (&[f64], $crate::env::StepOutcome) {
+                let (reward, terminated, truncated) =
+                    (self.reward, self.terminated, self.truncated);
+                let outcome = $crate::env::StepOutcome {
+                    reward,
+                    terminated,
+                    truncated,
+                };
+                (&self.obs, outcome)
+            }
+        }
+    };
+}
+pub(crate) use recorded_step;
+
+/// The step loop of every replay: steps `env` through `steps`, compares obs, reward and
+/// the flags, and what only the family records (`more`, after each step); stops at the
+/// first env error, which the report then holds.
+pub(crate) fn replay_steps<E: Env + ?Sized, S: RecordedStep>(
+    env: &mut E,
+    steps: &[S],
+    mut cmp: Comparator,
+    tol: Tolerance,
+    mut more: impl FnMut(&mut Comparator, usize, &S, &E),
+) -> TraceReport {
+    let mut done = 0;
+    for (i, s) in steps.iter().enumerate() {
+        let out = match env.step(s.action()) {
+            Ok(o) => o,
+            Err(e) => {
+                cmp.fail(i, e.to_string());
+                break;
+            }
+        };
+        done = i + 1;
+        let (obs, expected) = s.returned();
+        cmp.values("obs", i, env.obs(), obs, tol.state);
+        cmp.values("reward", i, &[out.reward], &[expected.reward], tol.reward);
+        cmp.flag("terminated", i, out.terminated, expected.terminated);
+        cmp.flag("truncated", i, out.truncated, expected.truncated);
+        more(&mut cmp, i, s, env);
+    }
+    cmp.finish(done)
+}
+
 #[derive(Deserialize)]
 struct SetStateArgs {
     qpos: Vec<f64>,
@@ -185,6 +247,8 @@ struct TraceStep {
     #[serde(default)]
     info: BTreeMap<String, f64>,
 }
+
+recorded_step!(TraceStep);
 
 #[derive(Deserialize)]
 struct Trace {
@@ -270,6 +334,107 @@ fn replay_bipedal(
     })
 }
 
+/// `env_kwargs` as the registry takes them (absent or `{}`: the defaults).
+fn trace_kwargs(trace: &Trace) -> serde_json::Value {
+    match &trace.env_kwargs {
+        Some(k) if !k.as_object().is_some_and(|o| o.is_empty()) => k.clone(),
+        _ => serde_json::Value::Null,
+    }
+}
+
+/// The state `init` records: what `set_state` was passed when the recorder captured it
+/// (exact resets), else the MuJoCo or Pendulum state after reset.
+fn init_state(init: &Init) -> Result<EnvState, String> {
+    Ok(
+        match (&init.set_state, &init.qpos, &init.qvel, &init.state) {
+            (Some(a), _, _, _) => EnvState::MujocoSetState {
+                qpos: a.qpos.clone(),
+                qvel: a.qvel.clone(),
+            },
+            (None, Some(qpos), Some(qvel), _) => EnvState::Mujoco {
+                qpos: qpos.clone(),
+                qvel: qvel.clone(),
+            },
+            (None, _, _, Some(s)) if s.len() == 2 => EnvState::Pendulum {
+                theta: s[0],
+                theta_dot: s[1],
+            },
+            _ => return Err("'init' needs {qpos, qvel} or {state: [theta, thetadot]}".into()),
+        },
+    )
+}
+
+/// Rejects a trace whose vectors do not have the env's lengths (`nq`, `nv`: the init state's).
+fn check_lengths(trace: &Trace, spec: &EnvSpec, nq: usize, nv: usize) -> Result<(), String> {
+    if trace.init_obs.len() != spec.obs_dim {
+        return Err(format!(
+            "init_obs has {} values, {} has obs_dim {}",
+            trace.init_obs.len(),
+            spec.id,
+            spec.obs_dim
+        ));
+    }
+    for (i, s) in trace.steps.iter().enumerate() {
+        let lens = [
+            ("qpos", s.qpos.as_ref().map(|v| v.len()), "has", nq),
+            ("qvel", s.qvel.as_ref().map(|v| v.len()), "has", nv),
+            ("state", s.state.as_ref().map(|v| v.len()), "has", 2),
+            ("action", Some(s.action.len()), "takes", spec.action_dim()),
+            ("obs", Some(s.obs.len()), "has obs_dim", spec.obs_dim),
+        ];
+        for (name, found, verb, want) in lens {
+            if let Some(n) = found.filter(|&n| n != want) {
+                return Err(format!(
+                    "step {i}: {name} has {n} values, {} {verb} {want}",
+                    spec.id
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Compares the simulator state and the info terms of step `i`.
+fn compare_state_and_info(
+    cmp: &mut Comparator,
+    i: usize,
+    s: &TraceStep,
+    env: &dyn Env,
+    tol: Tolerance,
+) {
+    fn recorded(v: &Option<Vec<f64>>) -> &[f64] {
+        v.as_deref().unwrap_or(&[])
+    }
+    match env.state() {
+        EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
+            cmp.values("qpos", i, &qpos, recorded(&s.qpos), tol.state);
+            cmp.values("qvel", i, &qvel, recorded(&s.qvel), tol.state);
+        }
+        EnvState::Pendulum { theta, theta_dot } => {
+            cmp.values(
+                "state",
+                i,
+                &[theta, theta_dot],
+                recorded(&s.state),
+                tol.state,
+            );
+        }
+        // BipedalWalker traces have their own schema and replay (bipedal::replay).
+        EnvState::Bipedal(_) => {}
+    }
+    let info = env.info();
+    for (name, expected) in &s.info {
+        // A term we do not compute compares as missing (a length mismatch).
+        let ours: Vec<f64> = info
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
+            .into_iter()
+            .collect();
+        cmp.values(&format!("info.{name}"), i, &ours, &[*expected], tol.reward);
+    }
+}
+
 fn replay(
     file: &str,
     trace: &Trace,
@@ -280,49 +445,8 @@ fn replay(
         file: file.into(),
         message,
     };
-    let kwargs = trace.env_kwargs.clone().unwrap_or(serde_json::Value::Null);
-    let kwargs = if kwargs.as_object().is_some_and(|o| o.is_empty()) {
-        serde_json::Value::Null
-    } else {
-        kwargs
-    };
-    let mut env = make(&trace.env, &kwargs, models).map_err(|e| err(e.to_string()))?;
-    let spec = env.spec().clone();
-    let init = match (&trace.init.qpos, &trace.init.qvel, &trace.init.state) {
-        _ if trace.init.set_state.is_some() => {
-            let a = trace
-                .init
-                .set_state
-                .as_ref()
-                .map(|a| (a.qpos.clone(), a.qvel.clone()))
-                .unwrap_or_default();
-            EnvState::MujocoSetState {
-                qpos: a.0,
-                qvel: a.1,
-            }
-        }
-        (Some(qpos), Some(qvel), _) => EnvState::Mujoco {
-            qpos: qpos.clone(),
-            qvel: qvel.clone(),
-        },
-        (_, _, Some(s)) if s.len() == 2 => EnvState::Pendulum {
-            theta: s[0],
-            theta_dot: s[1],
-        },
-        _ => {
-            return Err(err(
-                "'init' needs {qpos, qvel} or {state: [theta, thetadot]}".into(),
-            ))
-        }
-    };
-    if trace.init_obs.len() != spec.obs_dim {
-        return Err(err(format!(
-            "init_obs has {} values, {} has obs_dim {}",
-            trace.init_obs.len(),
-            spec.id,
-            spec.obs_dim
-        )));
-    }
+    let mut env = make(&trace.env, &trace_kwargs(trace), models).map_err(|e| err(e.to_string()))?;
+    let init = init_state(&trace.init).map_err(err)?;
     // Recorded state lengths: what the init state has (checked by reset_to below).
     let (nq, nv) = match &init {
         EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
@@ -330,94 +454,17 @@ fn replay(
         }
         _ => (0, 0),
     };
-    for (i, s) in trace.steps.iter().enumerate() {
-        let lens = [
-            ("qpos", s.qpos.as_ref().map(|v| v.len()), nq),
-            ("qvel", s.qvel.as_ref().map(|v| v.len()), nv),
-            ("state", s.state.as_ref().map(|v| v.len()), 2),
-        ];
-        for (name, found, want) in lens {
-            if let Some(n) = found.filter(|&n| n != want) {
-                return Err(err(format!(
-                    "step {i}: {name} has {n} values, {} has {want}",
-                    spec.id
-                )));
-            }
-        }
-        if s.action.len() != spec.action_dim() {
-            return Err(err(format!(
-                "step {i}: action has {} values, {} takes {}",
-                s.action.len(),
-                spec.id,
-                spec.action_dim()
-            )));
-        }
-        if s.obs.len() != spec.obs_dim {
-            return Err(err(format!(
-                "step {i}: obs has {} values, {} has obs_dim {}",
-                s.obs.len(),
-                spec.id,
-                spec.obs_dim
-            )));
-        }
-    }
+    check_lengths(trace, env.spec(), nq, nv).map_err(err)?;
     let mut cmp = Comparator::new(file, &trace.env);
     match env.reset_to(&init) {
         Ok(obs) => cmp.values("obs", 0, obs, &trace.init_obs, tol.state),
         Err(e) => return Err(err(e.to_string())),
     }
-    let mut done = 0;
-    for (i, s) in trace.steps.iter().enumerate() {
-        let out = match env.step(&s.action) {
-            Ok(o) => o,
-            Err(e) => {
-                cmp.fail(i, e.to_string());
-                break;
-            }
-        };
-        done = i + 1;
-        match env.state() {
-            EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
-                cmp.values(
-                    "qpos",
-                    i,
-                    &qpos,
-                    s.qpos.as_deref().unwrap_or(&[]),
-                    tol.state,
-                );
-                cmp.values(
-                    "qvel",
-                    i,
-                    &qvel,
-                    s.qvel.as_deref().unwrap_or(&[]),
-                    tol.state,
-                );
-            }
-            EnvState::Pendulum { theta, theta_dot } => {
-                cmp.values(
-                    "state",
-                    i,
-                    &[theta, theta_dot],
-                    s.state.as_deref().unwrap_or(&[]),
-                    tol.state,
-                );
-            }
-            // BipedalWalker traces have their own schema and replay (bipedal::replay).
-            EnvState::Bipedal(_) => {}
-        }
-        cmp.values("obs", i, env.obs(), &s.obs, tol.state);
-        cmp.values("reward", i, &[out.reward], &[s.reward], tol.reward);
-        cmp.flag("terminated", i, out.terminated, s.terminated);
-        cmp.flag("truncated", i, out.truncated, s.truncated);
-        let info = env.info();
-        for (name, expected) in &s.info {
-            match info.iter().find(|(n, _)| n == name) {
-                Some((_, v)) => {
-                    cmp.values(&format!("info.{name}"), i, &[*v], &[*expected], tol.reward)
-                }
-                None => cmp.values(&format!("info.{name}"), i, &[], &[*expected], tol.reward),
-            }
-        }
-    }
-    Ok(cmp.finish(done))
+    Ok(replay_steps(
+        env.as_mut(),
+        &trace.steps,
+        cmp,
+        tol,
+        |cmp, i, s, env| compare_state_and_info(cmp, i, s, env, tol),
+    ))
 }

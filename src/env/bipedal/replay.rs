@@ -9,7 +9,9 @@
 use super::physics::BodyState;
 use super::terrain::{self, BipedalScenario, Draws, TerrainBody, FRICTION};
 use super::{BipedalKwargs, BipedalWalker, WalkerState, ID};
-use crate::env::replay::{Comparator, Tolerance, TraceError, TraceReport};
+use crate::env::replay::{
+    recorded_step, replay_steps, Comparator, Tolerance, TraceError, TraceReport,
+};
 use crate::env::{Env, EnvState, TimeLimit};
 use serde::Deserialize;
 
@@ -76,6 +78,8 @@ struct Step {
     joints: Vec<[f64; 2]>,
     game_over: bool,
 }
+
+recorded_step!(Step);
 
 #[derive(Deserialize)]
 struct Trace {
@@ -271,6 +275,116 @@ fn terrain_values(s: &BipedalScenario) -> Vec<f64> {
         .collect()
 }
 
+/// Parses `value` as a BipedalWalker trace and checks its env, kwargs and shapes.
+fn parse(value: serde_json::Value) -> Result<(Trace, BipedalKwargs), String> {
+    let trace: Trace =
+        serde_json::from_value(value).map_err(|e| format!("not a {ID} trace: {e}"))?;
+    if trace.env != ID {
+        return Err(format!("env is '{}', expected '{ID}'", trace.env));
+    }
+    let kwargs: BipedalKwargs = match &trace.env_kwargs {
+        None | Some(serde_json::Value::Null) => BipedalKwargs::default(),
+        Some(v) => serde_json::from_value(v.clone())
+            .map_err(|e| format!("bad env_kwargs for {ID}: {e}"))?,
+    };
+    let obs_dim = super::walker::OBS_DIM;
+    let shapes_ok = trace.init_legs.len() == 4
+        && trace.init_joints.len() == 4
+        && trace.init_obs.len() == obs_dim
+        && trace.steps.iter().all(|s| {
+            s.action.len() == 4
+                && s.obs.len() == obs_dim
+                && s.legs.len() == 4
+                && s.joints.len() == 4
+        });
+    if !shapes_ok {
+        return Err(
+            "every obs needs 24 values, every action 4, legs 4 rows of 6, joints 4 rows of 2"
+                .into(),
+        );
+    }
+    Ok((trace, kwargs))
+}
+
+/// Our generator, fed numpy's recorded draws, must rebuild the recorded scenario.
+fn compare_generation(
+    cmp: &mut Comparator,
+    draws: &[(String, Vec<f64>, f64)],
+    recorded: &BipedalScenario,
+) {
+    let mut rec = Recorded { draws, next: 0 };
+    let g = match terrain::generate(&mut rec, recorded.hardcore) {
+        Ok(g) => g,
+        Err(e) => return cmp.fail(0, format!("terrain generation on the recorded draws: {e}")),
+    };
+    let pairs = [
+        (
+            "scenario.terrain_x",
+            g.terrain_x.clone(),
+            recorded.terrain_x.clone(),
+        ),
+        (
+            "scenario.terrain_y",
+            g.terrain_y.clone(),
+            recorded.terrain_y.clone(),
+        ),
+        (
+            "scenario.terrain_bodies",
+            terrain_values(&g),
+            terrain_values(recorded),
+        ),
+        (
+            "scenario.hull_force",
+            g.hull_force.to_vec(),
+            recorded.hull_force.to_vec(),
+        ),
+        (
+            "scenario.draws_used",
+            vec![rec.next as f64],
+            vec![draws.len() as f64],
+        ),
+    ];
+    for (field, ours, expected) in pairs {
+        cmp.values(field, 0, &ours, &expected, 0.0);
+    }
+}
+
+/// Compares what reset built: Box2D's own view of the shapes it was given (polygon vertex
+/// order after Set, the mass properties it derived), and the bodies after reset's step.
+fn compare_reset(cmp: &mut Comparator, env: &BipedalWalker, trace: &Trace, tol: Tolerance) {
+    for (k, b) in trace.scenario.terrain_bodies.iter().enumerate() {
+        let ours = env.terrain_vertices(k).unwrap_or_default();
+        cmp.values(
+            "scenario.stored_vertices",
+            0,
+            &flat(&ours),
+            &flat(&b.vertices),
+            0.0,
+        );
+    }
+    let mass_row = |m: [f64; 2], mass: f64, inertia: f64| [mass, inertia, m[0], m[1]];
+    if let (Some(d), Some(m)) = (&trace.scenario.dynamic_bodies_after_reset, env.mass_props()) {
+        let expected: Vec<f64> = std::iter::once(&d.hull)
+            .chain(&d.legs)
+            .flat_map(|b| mass_row(b.local_center, b.mass, b.inertia))
+            .collect();
+        let ours: Vec<f64> = m
+            .iter()
+            .flat_map(|b| mass_row(b.local_center, b.mass, b.inertia))
+            .collect();
+        cmp.values("mass_props", 0, &ours, &expected, tol.state);
+    }
+    if let Some(st) = env.walker_state() {
+        let init = Expected {
+            hull: &trace.init_hull,
+            legs: &trace.init_legs,
+            joints: &trace.init_joints,
+            game_over: trace.init_game_over,
+        };
+        compare_bodies(cmp, "init.", 0, &st, init, tol.state);
+    }
+}
+
 /// Replays a parsed BipedalWalker trace (`value`) read from `file`.
 pub fn replay_trace(
     file: &str,
@@ -281,158 +395,36 @@ pub fn replay_trace(
         file: file.into(),
         message,
     };
-    let trace: Trace =
-        serde_json::from_value(value).map_err(|e| err(format!("not a {ID} trace: {e}")))?;
-    if trace.env != ID {
-        return Err(err(format!("env is '{}', expected '{ID}'", trace.env)));
-    }
-    let kwargs: BipedalKwargs = match &trace.env_kwargs {
-        None | Some(serde_json::Value::Null) => BipedalKwargs::default(),
-        Some(v) => serde_json::from_value(v.clone())
-            .map_err(|e| err(format!("bad env_kwargs for {ID}: {e}")))?,
-    };
-    let shapes_ok = trace.init_legs.len() == 4
-        && trace.init_joints.len() == 4
-        && trace.init_obs.len() == super::walker::OBS_DIM
-        && trace.steps.iter().all(|s| {
-            s.action.len() == 4
-                && s.obs.len() == super::walker::OBS_DIM
-                && s.legs.len() == 4
-                && s.joints.len() == 4
-        });
-    if !shapes_ok {
-        return Err(err(
-            "every obs needs 24 values, every action 4, legs 4 rows of 6, joints 4 rows of 2"
-                .into(),
-        ));
-    }
+    let (trace, kwargs) = parse(value).map_err(err)?;
     let scenario = to_scenario(&trace.scenario, kwargs.hardcore).map_err(err)?;
-
     let mut cmp = Comparator::new(file, &trace.env);
-    // Our generator, fed numpy's recorded draws, must rebuild the recorded scenario.
     if let Some(draws) = &trace.scenario.np_random_draws {
-        let mut rec = Recorded { draws, next: 0 };
-        match terrain::generate(&mut rec, kwargs.hardcore) {
-            Ok(g) => {
-                cmp.values(
-                    "scenario.terrain_x",
-                    0,
-                    &g.terrain_x,
-                    &scenario.terrain_x,
-                    0.0,
-                );
-                cmp.values(
-                    "scenario.terrain_y",
-                    0,
-                    &g.terrain_y,
-                    &scenario.terrain_y,
-                    0.0,
-                );
-                cmp.values(
-                    "scenario.terrain_bodies",
-                    0,
-                    &terrain_values(&g),
-                    &terrain_values(&scenario),
-                    0.0,
-                );
-                cmp.values(
-                    "scenario.hull_force",
-                    0,
-                    &g.hull_force,
-                    &scenario.hull_force,
-                    0.0,
-                );
-                cmp.values(
-                    "scenario.draws_used",
-                    0,
-                    &[rec.next as f64],
-                    &[draws.len() as f64],
-                    0.0,
-                );
-            }
-            Err(e) => cmp.fail(0, format!("terrain generation on the recorded draws: {e}")),
-        }
+        compare_generation(&mut cmp, draws, &scenario);
     }
-
     let mut env = TimeLimit::new(BipedalWalker::new(kwargs));
     let obs = env
         .reset_to(&EnvState::Bipedal(Box::new(scenario)))
         .map_err(|e| err(e.to_string()))?
         .to_vec();
     cmp.values("init.obs", 0, &obs, &trace.init_obs, tol.state);
-    // Box2D's own view of the shapes it was given: polygon vertex order after Set, and
-    // the mass properties it derived.
-    for (k, b) in trace.scenario.terrain_bodies.iter().enumerate() {
-        let ours = env.unwrapped().terrain_vertices(k).unwrap_or_default();
-        cmp.values(
-            "scenario.stored_vertices",
-            0,
-            &flat(&ours),
-            &flat(&b.vertices),
-            0.0,
-        );
-    }
-    if let (Some(d), Some(m)) = (
-        &trace.scenario.dynamic_bodies_after_reset,
-        env.unwrapped().mass_props(),
-    ) {
-        let expected: Vec<f64> = std::iter::once(&d.hull)
-            .chain(&d.legs)
-            .flat_map(|b| [b.mass, b.inertia, b.local_center[0], b.local_center[1]])
-            .collect();
-        let ours: Vec<f64> = m
-            .iter()
-            .flat_map(|b| [b.mass, b.inertia, b.local_center[0], b.local_center[1]])
-            .collect();
-        cmp.values("mass_props", 0, &ours, &expected, tol.state);
-    }
-    if let Some(st) = env.unwrapped().walker_state() {
-        compare_bodies(
-            &mut cmp,
-            "init.",
-            0,
-            &st,
-            Expected {
-                hull: &trace.init_hull,
-                legs: &trace.init_legs,
-                joints: &trace.init_joints,
-                game_over: trace.init_game_over,
-            },
-            tol.state,
-        );
-    }
-
-    let mut done = 0;
-    for (i, s) in trace.steps.iter().enumerate() {
-        let out = match env.step(&s.action) {
-            Ok(o) => o,
-            Err(e) => {
-                cmp.fail(i, e.to_string());
-                break;
-            }
-        };
-        done = i + 1;
-        if let Some(st) = env.unwrapped().walker_state() {
-            compare_bodies(
-                &mut cmp,
-                "",
-                i,
-                &st,
-                Expected {
+    compare_reset(&mut cmp, env.unwrapped(), &trace, tol);
+    Ok(replay_steps(
+        &mut env,
+        &trace.steps,
+        cmp,
+        tol,
+        |cmp, i, s, env| {
+            if let Some(st) = env.unwrapped().walker_state() {
+                let recorded = Expected {
                     hull: &s.hull,
                     legs: &s.legs,
                     joints: &s.joints,
                     game_over: Some(s.game_over),
-                },
-                tol.state,
-            );
-        }
-        cmp.values("obs", i, env.obs(), &s.obs, tol.state);
-        cmp.values("reward", i, &[out.reward], &[s.reward], tol.reward);
-        cmp.flag("terminated", i, out.terminated, s.terminated);
-        cmp.flag("truncated", i, out.truncated, s.truncated);
-    }
-    Ok(cmp.finish(done))
+                };
+                compare_bodies(cmp, "", i, &st, recorded, tol.state);
+            }
+        },
+    ))
 }
 
 #[cfg(test)]
