@@ -186,6 +186,8 @@ macro_rules! recorded_step {
         }
     };
 }
+// For the BipedalWalker trace steps (src/env/bipedal/replay.rs).
+#[cfg(feature = "box2d")]
 pub(crate) use recorded_step;
 
 /// The step loop of every replay: steps `env` through `steps`, compares obs, reward and
