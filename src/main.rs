@@ -580,7 +580,11 @@ fn watch_signals(stop: Arc<StopSignal>) -> Result<()> {
             }
             interrupts += 1;
             if interrupts > 1 {
-                std::process::exit(130);
+                // `_exit`, not `std::process::exit`: the latter runs the C libraries'
+                // exit handlers (MuJoCo's, OpenBLAS's buffers) under the workers still
+                // stepping and updating, which crashed the process (SIGSEGV) instead of
+                // leaving with 130.
+                signal_hook::low_level::exit(130);
             }
             eprintln!("\ninterrupt: stopping after the current episodes, writing checkpoints (Ctrl-C again to quit now)");
             stop.request(StopReason::Interrupted);

@@ -231,8 +231,12 @@ fn ctrl_c_stops_with_exit_130_and_resumes_to_identical_files() {
     let child = spawn(&c.file, &again, &["--checkpoint-every", "100ms"]);
     std::thread::sleep(Duration::from_millis(700));
     signal(&child, "-INT");
+    // Apart, so that the handler sees two (back to back they may coalesce into one);
+    // the second leaves at once while the workers step and update, which once crashed.
+    std::thread::sleep(Duration::from_millis(30));
     signal(&child, "-INT");
-    assert_eq!(child.wait_with_output().unwrap().status.code(), Some(130));
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{:?}: {}", o.status, text(&o));
     let o = run_into(&c.file, &again, &["--quiet", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert_same_results(&c.reference, &again);
