@@ -59,16 +59,6 @@ impl<F: Scalar> Mlp<F> {
         }
     }
 
-    /// Input width.
-    pub fn input_dim(&self) -> usize {
-        self.layers[0].fan_in()
-    }
-
-    /// Output width.
-    pub fn output_dim(&self) -> usize {
-        self.layers[self.layers.len() - 1].fan_out()
-    }
-
     /// Largest batch the buffers hold.
     pub fn max_batch(&self) -> usize {
         self.ys[0].nrows()
@@ -107,11 +97,6 @@ impl<F: Scalar> Mlp<F> {
     /// Output of the last forward.
     pub fn output(&self) -> ArrayView2<'_, F> {
         self.ys[self.ys.len() - 1].slice(s![..self.batch, ..])
-    }
-
-    /// Output of layer `l` (`0` = input) of the last forward.
-    pub fn activation(&self, l: usize) -> ArrayView2<'_, F> {
-        self.ys[l].slice(s![..self.batch, ..])
     }
 
     /// Buffer for dLoss/dOutput of the first `batch` rows of the last forward (`batch`
