@@ -298,27 +298,8 @@ struct BenchCheckpointArgs {
 
 #[derive(Args)]
 struct BenchAgentArgs {
-    /// Timed updates per repetition of each (agent, shape).
-    #[arg(long, default_value_t = 300)]
-    updates: usize,
-    /// Timed repetitions per (agent, shape) (the best is reported, with the spread).
-    #[arg(long, default_value_t = 3)]
-    reps: usize,
-    /// Untimed warm-up updates.
-    #[arg(long, default_value_t = 20)]
-    warmup: usize,
-    /// Timed greedy actions per (agent, shape).
-    #[arg(long, default_value_t = 2000)]
-    acts: usize,
-    /// Side of the square reference GEMM.
-    #[arg(long, default_value_t = 1024)]
-    gemm_size: usize,
-    /// Env steps of TD3 training timed on HalfCheetah-v4 (0 skips it).
-    #[arg(long, default_value_t = 2000)]
-    td3_train_steps: usize,
-    /// Only these agents (abq, bdq, ddpg, td3).
-    #[arg(long = "agent")]
-    agents: Vec<String>,
+    #[command(flatten)]
+    opts: abq_bench::experiment::agent_bench::AgentBenchOptions,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -910,33 +891,15 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
 }
 
 fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
-    const KINDS: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
-    if let Some(bad) = a.agents.iter().find(|n| !KINDS.contains(&n.as_str())) {
-        anyhow::bail!(
-            "--agent {bad:?}: unknown agent; known: {}",
-            KINDS.join(", ")
-        );
-    }
+    let gemm_size = a.opts.gemm_size;
     // Three n x n f32 matrices; past 16384 (3 GB) the reference GEMM is the benchmark.
-    if a.gemm_size > 16384 {
+    if gemm_size > 16384 {
         anyhow::bail!(
-            "--gemm-size {}: at most 16384 (three {}x{} f32 matrices would need {:.1} GB)",
-            a.gemm_size,
-            a.gemm_size,
-            a.gemm_size,
-            3.0 * 4.0 * (a.gemm_size as f64).powi(2) / 1e9
+            "--gemm-size {gemm_size}: at most 16384 (three {gemm_size}x{gemm_size} f32 matrices would need {:.1} GB)",
+            3.0 * 4.0 * (gemm_size as f64).powi(2) / 1e9
         );
     }
-    let opts = abq_bench::experiment::agent_bench::AgentBenchOptions {
-        updates: a.updates,
-        reps: a.reps,
-        warmup: a.warmup,
-        acts: a.acts,
-        gemm_size: a.gemm_size,
-        td3_train_steps: a.td3_train_steps,
-        agents: a.agents.clone(),
-    };
-    let report = abq_bench::experiment::agent_bench::run_agent_bench(&opts)?;
+    let report = abq_bench::experiment::agent_bench::run_agent_bench(&a.opts)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {

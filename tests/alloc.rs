@@ -6,7 +6,7 @@
 //! One test function, so the harness runs nothing else while the counter is on; the
 //! counter only counts on the thread that turned it on.
 
-use abq_bench::agent::{make_agent, Agent, AgentConfig};
+use abq_bench::agent::{make_agent, Agent, AgentConfig, AgentKind};
 use abq_bench::env::{self, Env, ModelSource};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -63,22 +63,11 @@ fn count<T>(f: impl FnOnce() -> T) -> (T, usize) {
 
 /// The default config of `kind` with learning starting after `start` steps and a small
 /// buffer (capacity does not change what a step does once it is allocated).
-fn config(kind: &str, start: usize) -> AgentConfig {
-    let mut c = AgentConfig::default_for(kind).expect("known kind");
-    match &mut c {
-        AgentConfig::Abq(b) | AgentConfig::Bdq(b) => {
-            b.learning_starts = start;
-            b.buffer_size = 5000;
-        }
-        AgentConfig::Ddpg(d) => {
-            d.start_steps = start;
-            d.buffer_size = 5000;
-        }
-        AgentConfig::Td3(t) => {
-            t.start_steps = start;
-            t.buffer_size = 5000;
-        }
-    }
+fn config(kind: AgentKind, start: usize) -> AgentConfig {
+    let mut c = kind.default_config();
+    let keys = c.replay_keys_mut();
+    *keys.learning_start = start;
+    *keys.buffer_size = 5000;
     c
 }
 
@@ -141,7 +130,7 @@ fn no_allocation_per_step_after_warm_up() {
     }
     let mut failures = Vec::new();
     for id in envs {
-        for kind in ["abq", "bdq", "ddpg", "td3"] {
+        for kind in AgentKind::ALL {
             let mut env = env::make(id, &serde_json::Value::Null, &ModelSource::Embedded)
                 .expect("env builds");
             let spec = env.spec().clone();

@@ -258,7 +258,10 @@ fn bad_kwargs_and_bench_options_name_the_cause() {
         text(&o)
     );
     for (args, words) in [
-        (&["bench", "agent", "--agent", "abx"][..], "unknown agent"),
+        (
+            &["bench", "agent", "--agent", "abx"][..],
+            "[possible values: abq, bdq, ddpg, td3]",
+        ),
         (
             &["bench", "agent", "--gemm-size", "100000"][..],
             "at most 16384",

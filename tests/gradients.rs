@@ -231,17 +231,19 @@ impl TdCase {
         let online = BranchingNet::<f64>::new(&s, agg, 2 * b, &mut rng);
         let target = BranchingNet::<f64>::new(&s, agg, b, &mut rng);
         let mut batch = BranchBatch::zeros(b, s.obs_dim, s.branches);
-        batch.obs = rand2(&mut rng, b, s.obs_dim) * 2.0;
-        batch.next_obs = rand2(&mut rng, b, s.obs_dim) * 2.0;
+        batch.tr.obs = rand2(&mut rng, b, s.obs_dim) * 2.0;
+        batch.tr.next_obs = rand2(&mut rng, b, s.obs_dim) * 2.0;
         batch
             .bins
             .iter_mut()
             .for_each(|x| *x = rng.gen_range(0..s.bins) as u8);
         batch
+            .tr
             .reward
             .iter_mut()
             .for_each(|r| *r = rng.gen_range(-2.0..2.0));
         batch
+            .tr
             .terminated
             .iter_mut()
             .enumerate()
@@ -328,7 +330,7 @@ fn td_target_uses_double_q_and_no_bootstrap_on_termination() {
     c.p.gamma = 0.9;
     c.target.value.b[0] -= 100.0;
     let base = c.loss();
-    for d in c.batch.terminated.iter_mut() {
+    for d in c.batch.tr.terminated.iter_mut() {
         *d = 1.0;
     }
     let all_terminal = c.loss();
@@ -366,14 +368,16 @@ impl AcCase {
             &mut rng,
         );
         let mut batch = AcBatch::zeros(b, od, ad);
-        batch.obs = rand2(&mut rng, b, od) * 2.0;
-        batch.next_obs = rand2(&mut rng, b, od) * 2.0;
+        batch.tr.obs = rand2(&mut rng, b, od) * 2.0;
+        batch.tr.next_obs = rand2(&mut rng, b, od) * 2.0;
         batch.action = rand2(&mut rng, b, ad);
         batch
+            .tr
             .reward
             .iter_mut()
             .for_each(|r| *r = rng.gen_range(-2.0..2.0));
         batch
+            .tr
             .terminated
             .iter_mut()
             .enumerate()
@@ -424,14 +428,15 @@ fn td3_target_is_the_clipped_double_q_with_clipped_smoothing_noise() {
     let mut c = AcCase::new(true, 10);
     let got = c.critic();
     // The same loss written out with plain ndarray operations.
-    let (b, od) = (c.batch.obs.nrows(), 5);
+    let (b, od) = (c.batch.tr.obs.nrows(), 5);
     let u = c
         .nets
         .actor_target
-        .forward_from(&c.batch.next_obs.view())
+        .forward_from(&c.batch.tr.next_obs.view())
         .to_owned();
     let mut x = Array2::zeros((b, 8));
-    x.slice_mut(ndarray::s![.., ..od]).assign(&c.batch.next_obs);
+    x.slice_mut(ndarray::s![.., ..od])
+        .assign(&c.batch.tr.next_obs);
     Zip::from(x.slice_mut(ndarray::s![.., od..]))
         .and(&u)
         .and(&c.batch.noise)
@@ -446,10 +451,10 @@ fn td3_target_is_the_clipped_double_q_with_clipped_smoothing_noise() {
         .to_owned();
     assert!(q1.iter().zip(&q2).any(|(a, b)| a < b) && q1.iter().zip(&q2).any(|(a, b)| a > b));
     let y: Vec<f64> = (0..b)
-        .map(|i| c.batch.reward[i] + 0.95 * (1.0 - c.batch.terminated[i]) * q1[i].min(q2[i]))
+        .map(|i| c.batch.tr.reward[i] + 0.95 * (1.0 - c.batch.tr.terminated[i]) * q1[i].min(q2[i]))
         .collect();
     let mut sa = Array2::zeros((b, 8));
-    sa.slice_mut(ndarray::s![.., ..od]).assign(&c.batch.obs);
+    sa.slice_mut(ndarray::s![.., ..od]).assign(&c.batch.tr.obs);
     sa.slice_mut(ndarray::s![.., od..]).assign(&c.batch.action);
     let mut expect = 0.0;
     for k in 0..2 {

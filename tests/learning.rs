@@ -255,7 +255,10 @@ fn learning_files_are_valid_sweeps_with_every_agent() {
 fn agent_bench_report() {
     let mut opts = AgentBenchOptions::default();
     if let Ok(a) = std::env::var("BENCH_AGENTS") {
-        opts.agents = a.split(',').map(str::to_string).collect();
+        opts.agents = a
+            .split(',')
+            .map(|k| clap::ValueEnum::from_str(k, false).expect("BENCH_AGENTS: known agents"))
+            .collect();
     }
     if let Some(n) = std::env::var("BENCH_TD3_STEPS")
         .ok()

@@ -2,10 +2,10 @@
 //! critic, no target smoothing and no actor delay (as "OurDDPG" vs "TD3" of the authors).
 
 use super::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
-use super::config::ActorCriticParams;
+use super::config::{ActorCriticConfig, ActorCriticKind, Td3Extras};
 use super::replay::{ActionStorage, ReplayBuffer};
-use super::state::{check_kind, StateMeta};
-use super::{Agent, AgentError};
+use super::state::{check_kind, Progress, StateMeta, KIND_KEY};
+use super::{Agent, AgentError, AgentKind};
 use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Network};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -13,9 +13,11 @@ use rand_distr::{Distribution, StandardNormal};
 use std::collections::HashMap;
 use std::path::Path;
 
-/// A DDPG or TD3 agent.
-pub struct ActorCriticAgent {
-    p: ActorCriticParams,
+/// A DDPG (`X` = [`super::config::DdpgExtras`]) or TD3 (`X` = [`Td3Extras`]) agent.
+pub struct ActorCriticAgent<X> {
+    p: ActorCriticConfig<X>,
+    /// TD3's smoothing and delay (DDPG: none), from `p.extras`.
+    td3: Td3Extras,
     nets: ActorCriticNets<f32>,
     actor_adam: Adam<f32>,
     critic_adams: Vec<Adam<f32>>,
@@ -26,21 +28,19 @@ pub struct ActorCriticAgent {
     half: Vec<f64>,
     u: Vec<f32>,
     u_store: Vec<f32>,
-    env_steps: usize,
-    updates: usize,
-    episodes: usize,
+    progress: Progress,
     last_actor_loss: f32,
 }
 
-impl ActorCriticAgent {
+impl<X: ActorCriticKind> ActorCriticAgent<X> {
     /// A fresh agent.
     pub fn new(
-        p: &ActorCriticParams,
+        p: &ActorCriticConfig<X>,
         obs_dim: usize,
         low: &[f64],
         high: &[f64],
         rng: &mut ChaCha8Rng,
-    ) -> ActorCriticAgent {
+    ) -> ActorCriticAgent<X> {
         let m = low.len();
         let b = p.batch_size;
         let mut nets = ActorCriticNets::new(
@@ -48,7 +48,7 @@ impl ActorCriticAgent {
             m,
             &p.actor_hidden,
             &p.critic_hidden,
-            p.twin,
+            X::TWIN,
             b,
             rng,
         );
@@ -65,6 +65,7 @@ impl ActorCriticAgent {
             .collect();
         ActorCriticAgent {
             p: p.clone(),
+            td3: p.extras.td3(),
             actor_adam,
             critic_adams,
             nets,
@@ -75,9 +76,7 @@ impl ActorCriticAgent {
             half: low.iter().zip(high).map(|(l, h)| 0.5 * (h - l)).collect(),
             u: vec![0.0; m],
             u_store: vec![0.0; m],
-            env_steps: 0,
-            updates: 0,
-            episodes: 0,
+            progress: Progress::default(),
             last_actor_loss: 0.0,
         }
     }
@@ -87,84 +86,23 @@ impl ActorCriticAgent {
         &self.nets
     }
 
-    /// Fills the replay buffer with transitions (benchmarks and tests).
-    pub fn buffer_mut(&mut self) -> &mut ReplayBuffer {
-        &mut self.buffer
-    }
-
     /// The actor loss of the last actor update (0 before the first).
     pub fn last_actor_loss(&self) -> f32 {
         self.last_actor_loss
     }
-
-    /// One TD3/DDPG iteration on a sampled minibatch; returns the critic loss.
-    pub fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
-        // Subnormals flushed for the whole update (see nn::denormal: up to 5x on late training).
-        let _ftz = crate::nn::denormal::FlushDenormals::new();
-        self.buffer.sample_indices(rng, &mut self.idx);
-        let bb = &mut self.batch;
-        self.buffer.gather(
-            &self.idx,
-            bb.obs.view_mut(),
-            bb.next_obs.view_mut(),
-            bb.reward.view_mut(),
-            bb.terminated.view_mut(),
-            None,
-            Some(bb.action.view_mut()),
-        );
-        // Target policy smoothing noise eps ~ N(0, sigma^2) (clipped inside the loss).
-        if self.p.policy_noise > 0.0 {
-            let sigma = self.p.policy_noise;
-            for e in self.batch.noise.iter_mut() {
-                let z: f64 = StandardNormal.sample(rng);
-                *e = (sigma * z) as f32;
-            }
-        }
-        let nonfinite = |what, update| AgentError::NonFinite { what, update };
-        // Critic step: y = r + gamma (1 - d) min_i Q-_i(s', u'); minimise sum_i MSE(Q_i, y).
-        let loss = critic_loss(&mut self.nets, &self.batch, self.p.gamma, self.p.noise_clip);
-        if !loss.is_finite() {
-            return Err(nonfinite("critic loss", self.updates));
-        }
-        for (c, adam) in self
-            .nets
-            .critics
-            .iter_mut()
-            .zip(self.critic_adams.iter_mut())
-        {
-            adam.step(c)
-                .map_err(|_| nonfinite("critic gradient", self.updates))?;
-        }
-        self.updates += 1;
-        // Delayed policy update: every d critic updates, the actor ascends Q_1(s, pi(s))
-        // and all targets move by Polyak averaging.
-        if self.updates.is_multiple_of(self.p.policy_delay) {
-            let a = actor_loss(&mut self.nets, &self.batch);
-            if !a.is_finite() {
-                return Err(nonfinite("actor loss", self.updates));
-            }
-            self.last_actor_loss = a;
-            self.actor_adam
-                .step(&mut self.nets.actor)
-                .map_err(|_| nonfinite("actor gradient", self.updates))?;
-            let tau = self.p.tau as f32;
-            soft_update(&mut self.nets.actor_target, &self.nets.actor, tau);
-            for (t, c) in self
-                .nets
-                .critic_targets
-                .iter_mut()
-                .zip(self.nets.critics.iter())
-            {
-                soft_update(t, c, tau);
-            }
-        }
-        Ok(loss)
-    }
 }
 
-impl Agent for ActorCriticAgent {
+impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
+    fn kind(&self) -> AgentKind {
+        X::KIND
+    }
+
+    fn num_params(&self) -> usize {
+        self.nets.num_params()
+    }
+
     fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]) {
-        if explore && self.env_steps < self.p.start_steps {
+        if explore && self.progress.env_steps < self.p.start_steps {
             // Random start steps: uniform over the action box.
             for u in self.u.iter_mut() {
                 *u = rng.gen_range(-1.0f32..=1.0);
@@ -198,27 +136,96 @@ impl Agent for ActorCriticAgent {
         }
         self.buffer
             .push_continuous(obs, &self.u_store, reward, next_obs, terminated);
-        self.env_steps += 1;
+        self.progress.env_steps += 1;
     }
 
     fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
         // TD3.py trains from step start_timesteps on, one iteration per env step.
-        if self.env_steps >= self.p.start_steps.max(1)
+        let steps = self.progress.env_steps;
+        if steps >= self.p.start_steps.max(1)
             && !self.buffer.is_empty()
-            && self.env_steps.is_multiple_of(self.p.train_every)
+            && steps.is_multiple_of(self.p.train_every)
         {
             return self.train_step(rng).map(Some);
         }
         Ok(None)
     }
 
+    /// One TD3/DDPG iteration on a sampled minibatch; returns the critic loss.
+    fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
+        // Subnormals flushed for the whole update (see nn::denormal: up to 5x on late training).
+        let _ftz = crate::nn::denormal::FlushDenormals::new();
+        let bb = &mut self.batch;
+        self.buffer.sample(
+            rng,
+            &mut self.idx,
+            &mut bb.tr,
+            None,
+            Some(bb.action.view_mut()),
+        );
+        // Target policy smoothing noise eps ~ N(0, sigma^2) (clipped inside the loss).
+        if self.td3.policy_noise > 0.0 {
+            let sigma = self.td3.policy_noise;
+            for e in self.batch.noise.iter_mut() {
+                let z: f64 = StandardNormal.sample(rng);
+                *e = (sigma * z) as f32;
+            }
+        }
+        let nonfinite = |what, update| AgentError::NonFinite { what, update };
+        // Critic step: y = r + gamma (1 - d) min_i Q-_i(s', u'); minimise sum_i MSE(Q_i, y).
+        let loss = critic_loss(
+            &mut self.nets,
+            &self.batch,
+            self.p.gamma,
+            self.td3.noise_clip,
+        );
+        let updates = self.progress.updates;
+        if !loss.is_finite() {
+            return Err(nonfinite("critic loss", updates));
+        }
+        for (c, adam) in self
+            .nets
+            .critics
+            .iter_mut()
+            .zip(self.critic_adams.iter_mut())
+        {
+            adam.step(c)
+                .map_err(|_| nonfinite("critic gradient", updates))?;
+        }
+        self.progress.updates += 1;
+        let updates = self.progress.updates;
+        // Delayed policy update: every d critic updates, the actor ascends Q_1(s, pi(s))
+        // and all targets move by Polyak averaging.
+        if updates.is_multiple_of(self.td3.policy_delay) {
+            let a = actor_loss(&mut self.nets, &self.batch);
+            if !a.is_finite() {
+                return Err(nonfinite("actor loss", updates));
+            }
+            self.last_actor_loss = a;
+            self.actor_adam
+                .step(&mut self.nets.actor)
+                .map_err(|_| nonfinite("actor gradient", updates))?;
+            let tau = self.p.tau as f32;
+            soft_update(&mut self.nets.actor_target, &self.nets.actor, tau);
+            for (t, c) in self
+                .nets
+                .critic_targets
+                .iter_mut()
+                .zip(self.nets.critics.iter())
+            {
+                soft_update(t, c, tau);
+            }
+        }
+        Ok(loss)
+    }
+
     fn end_episode(&mut self, episode: usize) {
-        self.episodes = episode + 1;
+        self.progress.episodes = episode + 1;
     }
 
     fn exploration(&self) -> f64 {
         // 1.0 while actions are uniformly random (the start steps), then the noise sigma.
-        if self.env_steps < self.p.start_steps {
+        if self.progress.env_steps < self.p.start_steps {
             1.0
         } else {
             self.p.exploration_noise
@@ -226,7 +233,7 @@ impl Agent for ActorCriticAgent {
     }
 
     fn episodes_trained(&self) -> usize {
-        self.episodes
+        self.progress.episodes
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
@@ -244,7 +251,7 @@ impl Agent for ActorCriticAgent {
             io::collect(&format!("critic{}_target", i + 1), ct, &mut t);
         }
         let meta = HashMap::from([
-            ("agent".to_string(), self.kind().to_string()),
+            (KIND_KEY.to_string(), X::KIND.name().to_string()),
             (
                 "layout".to_string(),
                 "w is in x out; actions normalised to [-1, 1]; critic input [s, u]".to_string(),
@@ -255,7 +262,7 @@ impl Agent for ActorCriticAgent {
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
         let bytes = io::read(path)?;
-        check_kind(path, &bytes, self.kind())?;
+        check_kind(path, &bytes, X::KIND)?;
         let st = io::parse(path, &bytes)?;
         io::load_into(path, &st, "actor", &mut self.nets.actor)?;
         io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
@@ -273,13 +280,7 @@ impl Agent for ActorCriticAgent {
                 &mut self.nets.critic_targets[i],
             )?;
         }
-        if !self.nets.actor.all_finite() {
-            return Err(AgentError::NonFinite {
-                what: "loaded weights",
-                update: self.updates,
-            });
-        }
-        Ok(())
+        self.progress.check_loaded(self.nets.actor.all_finite())
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
@@ -287,7 +288,7 @@ impl Agent for ActorCriticAgent {
         io::collect("actor", &self.nets.actor, &mut t);
         io::collect("actor_target", &self.nets.actor_target, &mut t);
         self.actor_adam.collect("actor_adam", &mut t);
-        let mut m = StateMeta::new(self.kind());
+        let mut m = StateMeta::new(X::KIND);
         m.put_u64("actor_adam_t", self.actor_adam.steps() as u64);
         for (i, c) in self.nets.critics.iter().enumerate() {
             io::collect(&format!("critic{}", i + 1), c, &mut t);
@@ -300,15 +301,13 @@ impl Agent for ActorCriticAgent {
             adam.collect(&format!("critic{}_adam", i + 1), &mut t);
             m.put_u64(&format!("critic{}_adam_t", i + 1), adam.steps() as u64);
         }
-        m.put_u64("env_steps", self.env_steps as u64);
-        m.put_u64("updates", self.updates as u64);
-        m.put_u64("episodes", self.episodes as u64);
+        self.progress.put(&mut m);
         m.put_f64("last_actor_loss", self.last_actor_loss as f64);
         Ok(io::to_bytes::<f32>(Path::new("agent state"), &t, m.0)?)
     }
 
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
-        let meta = check_kind(path, bytes, self.kind())?;
+        let meta = check_kind(path, bytes, X::KIND)?;
         let st = io::parse(path, bytes)?;
         io::load_into(path, &st, "actor", &mut self.nets.actor)?;
         io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
@@ -326,9 +325,7 @@ impl Agent for ActorCriticAgent {
             let t = meta.steps(&format!("{c}_adam_t"))?;
             self.critic_adams[i].load(path, &st, &format!("{c}_adam"), t)?;
         }
-        self.env_steps = meta.usize("env_steps")?;
-        self.updates = meta.usize("updates")?;
-        self.episodes = meta.usize("episodes")?;
+        self.progress = Progress::read(&meta)?;
         self.last_actor_loss = meta.f64("last_actor_loss")? as f32;
         Ok(())
     }
@@ -339,16 +336,5 @@ impl Agent for ActorCriticAgent {
 
     fn replay_mut(&mut self) -> &mut ReplayBuffer {
         &mut self.buffer
-    }
-}
-
-impl ActorCriticAgent {
-    /// `td3` or `ddpg`: the tag of saved weights and states.
-    fn kind(&self) -> &'static str {
-        if self.p.twin {
-            "td3"
-        } else {
-            "ddpg"
-        }
     }
 }

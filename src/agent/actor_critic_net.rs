@@ -3,6 +3,7 @@
 //! (`u = (a - mid) / half`), so the actor's tanh output is the action without a scale,
 //! and noise fractions of the half range are plain numbers.
 
+use super::replay::Transitions;
 use crate::nn::{Activation, Mlp, Network, Scalar};
 use ndarray::{s, Array1, Array2, ArrayView2};
 use rand_chacha::ChaCha8Rng;
@@ -95,16 +96,10 @@ impl<F: Scalar> ActorCriticNets<F> {
 /// smoothing noise already drawn (so the loss is a deterministic function).
 #[derive(Debug, Clone)]
 pub struct AcBatch<F> {
-    /// Observations.
-    pub obs: Array2<F>,
+    /// Observations, rewards, terminations (1 = no bootstrap), next observations.
+    pub tr: Transitions<F>,
     /// Normalised actions.
     pub action: Array2<F>,
-    /// Rewards.
-    pub reward: Array1<F>,
-    /// 1 = terminated (no bootstrap).
-    pub terminated: Array1<F>,
-    /// Next observations.
-    pub next_obs: Array2<F>,
     /// Unclipped N(0, policy_noise^2) draws (zeros for DDPG).
     pub noise: Array2<F>,
 }
@@ -113,11 +108,8 @@ impl<F: Scalar> AcBatch<F> {
     /// Zeroed buffers.
     pub fn zeros(batch: usize, obs_dim: usize, action_dim: usize) -> AcBatch<F> {
         AcBatch {
-            obs: Array2::zeros((batch, obs_dim)),
+            tr: Transitions::zeros(batch, obs_dim),
             action: Array2::zeros((batch, action_dim)),
-            reward: Array1::zeros(batch),
-            terminated: Array1::zeros(batch),
-            next_obs: Array2::zeros((batch, obs_dim)),
             noise: Array2::zeros((batch, action_dim)),
         }
     }
@@ -146,18 +138,18 @@ pub fn critic_loss<F: Scalar>(
     gamma: f64,
     noise_clip: f64,
 ) -> F {
-    let b = batch.obs.nrows();
+    let b = batch.tr.obs.nrows();
     let od = nets.obs_dim;
     let c = F::of(noise_clip);
     let one = F::one();
     let u_next = {
-        nets.actor_target.input_mut(b).assign(&batch.next_obs);
+        nets.actor_target.input_mut(b).assign(&batch.tr.next_obs);
         nets.actor_target.forward(b);
         nets.actor_target.output()
     };
     for t in nets.critic_targets.iter_mut() {
         let mut x = t.input_mut(b);
-        x.slice_mut(s![.., ..od]).assign(&batch.next_obs);
+        x.slice_mut(s![.., ..od]).assign(&batch.tr.next_obs);
         ndarray::Zip::from(x.slice_mut(s![.., od..]))
             .and(&u_next)
             .and(&batch.noise)
@@ -173,13 +165,13 @@ pub fn critic_loss<F: Scalar>(
     let g = F::of(gamma);
     ndarray::Zip::from(&mut nets.y)
         .and(&nets.q_next)
-        .and(&batch.reward)
-        .and(&batch.terminated)
+        .and(&batch.tr.reward)
+        .and(&batch.tr.terminated)
         .for_each(|y, &q, &r, &d| *y = r + g * (one - d) * q);
     let inv_b = one / F::of(b as f64);
     let mut total = F::zero();
     for critic in nets.critics.iter_mut() {
-        write_sa(critic, &batch.obs.view(), &batch.action.view(), od);
+        write_sa(critic, &batch.tr.obs.view(), &batch.action.view(), od);
         critic.forward(b);
         let (q, mut dq) = critic.output_and_grad_mut(b);
         for i in 0..b {
@@ -195,12 +187,12 @@ pub fn critic_loss<F: Scalar>(
 /// Actor loss `-mean_i Q_1(s_i, pi(s_i))` (deterministic policy gradient), gradient left
 /// in the actor's layers; the critic's parameter gradients are not touched.
 pub fn actor_loss<F: Scalar>(nets: &mut ActorCriticNets<F>, batch: &AcBatch<F>) -> F {
-    let b = batch.obs.nrows();
+    let b = batch.tr.obs.nrows();
     let od = nets.obs_dim;
-    nets.actor.input_mut(b).assign(&batch.obs);
+    nets.actor.input_mut(b).assign(&batch.tr.obs);
     let u = nets.actor.forward(b);
     let critic = &mut nets.critics[0];
-    write_sa(critic, &batch.obs.view(), &u, od);
+    write_sa(critic, &batch.tr.obs.view(), &u, od);
     let q = critic.forward(b);
     let inv_b = F::one() / F::of(b as f64);
     let loss = -q.sum() * inv_b;

@@ -6,8 +6,8 @@ use super::branching_net::{
 };
 use super::config::{BranchExploration, BranchingConfig, TargetUnit};
 use super::replay::{ActionStorage, ReplayBuffer};
-use super::state::{check_kind, StateMeta};
-use super::{Agent, AgentError};
+use super::state::{check_kind, Progress, StateMeta, KIND_KEY};
+use super::{Agent, AgentError, AgentKind};
 use crate::env::Discretiser;
 use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
 use rand::Rng;
@@ -31,9 +31,7 @@ pub struct BranchingAgent {
     high: Vec<f64>,
     last_bins: Vec<u8>,
     epsilon: f64,
-    env_steps: usize,
-    updates: usize,
-    episodes: usize,
+    progress: Progress,
     params: TdLossParams,
 }
 
@@ -97,25 +95,13 @@ impl BranchingAgent {
             high: high.to_vec(),
             last_bins: vec![0; n],
             epsilon,
-            env_steps: 0,
-            updates: 0,
-            episodes: 0,
+            progress: Progress::default(),
         }
     }
 
     /// The online network.
     pub fn online(&self) -> &BranchingNet<f32> {
         &self.online
-    }
-
-    /// The replay buffer.
-    pub fn buffer(&self) -> &ReplayBuffer {
-        &self.buffer
-    }
-
-    /// Fills the replay buffer with transitions (benchmarks and tests).
-    pub fn buffer_mut(&mut self) -> &mut ReplayBuffer {
-        &mut self.buffer
     }
 
     /// Lines 13-16 of Algorithm 1: V, A <- Q(s); B <- baseline(A); Q <- tune(A, B, V);
@@ -127,49 +113,17 @@ impl BranchingAgent {
         self.online.forward(1);
         self.online.greedy_row(0, &mut self.last_bins);
     }
-
-    /// One gradient step on a uniformly sampled minibatch (Algorithm 1 lines 22-24).
-    pub fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
-        // Subnormals flushed for the whole update (see nn::denormal: up to 5x on late training).
-        let _ftz = crate::nn::denormal::FlushDenormals::new();
-        self.buffer.sample_indices(rng, &mut self.idx);
-        let bb = &mut self.batch;
-        self.buffer.gather(
-            &self.idx,
-            bb.obs.view_mut(),
-            bb.next_obs.view_mut(),
-            bb.reward.view_mut(),
-            bb.terminated.view_mut(),
-            Some(&mut bb.bins),
-            None,
-        );
-        // Line 23: loss of Eq. 7 (Double Q) and its gradient.
-        let loss = td_loss(
-            &mut self.online,
-            &mut self.target,
-            &self.batch,
-            &mut self.scratch,
-            &self.params,
-        );
-        if !loss.is_finite() {
-            return Err(AgentError::NonFinite {
-                what: "TD loss",
-                update: self.updates,
-            });
-        }
-        // Line 24: Adam step (per-parameter clipping inside).
-        self.adam
-            .step(&mut self.online)
-            .map_err(|_| AgentError::NonFinite {
-                what: "gradient",
-                update: self.updates,
-            })?;
-        self.updates += 1;
-        Ok(loss)
-    }
 }
 
 impl Agent for BranchingAgent {
+    fn kind(&self) -> AgentKind {
+        self.online.aggregation.kind()
+    }
+
+    fn num_params(&self) -> usize {
+        self.online.num_params()
+    }
+
     fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]) {
         if !explore {
             self.greedy(obs);
@@ -212,29 +166,63 @@ impl Agent for BranchingAgent {
         // Line 20: store (s, a, r, s'); a as the bins chosen by the last explored act.
         self.buffer
             .push_bins(obs, &self.last_bins, reward, next_obs, terminated);
-        self.env_steps += 1;
+        self.progress.env_steps += 1;
     }
 
     fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
         let mut loss = None;
+        let steps = self.progress.env_steps;
         if self.buffer.len() >= self.cfg.learning_starts.max(1)
-            && self.env_steps.is_multiple_of(self.cfg.train_every)
+            && steps.is_multiple_of(self.cfg.train_every)
         {
             loss = Some(self.train_step(rng)?);
         }
         if self.cfg.target_update.unit == TargetUnit::Steps
-            && self.env_steps.is_multiple_of(self.cfg.target_update.every)
+            && steps.is_multiple_of(self.cfg.target_update.every)
         {
             hard_update(&mut self.target, &self.online);
         }
         Ok(loss)
     }
 
+    /// One gradient step on a uniformly sampled minibatch (Algorithm 1 lines 22-24).
+    fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
+        // Subnormals flushed for the whole update (see nn::denormal: up to 5x on late training).
+        let _ftz = crate::nn::denormal::FlushDenormals::new();
+        let bb = &mut self.batch;
+        self.buffer
+            .sample(rng, &mut self.idx, &mut bb.tr, Some(&mut bb.bins), None);
+        // Line 23: loss of Eq. 7 (Double Q) and its gradient.
+        let loss = td_loss(
+            &mut self.online,
+            &mut self.target,
+            &self.batch,
+            &mut self.scratch,
+            &self.params,
+        );
+        if !loss.is_finite() {
+            return Err(AgentError::NonFinite {
+                what: "TD loss",
+                update: self.progress.updates,
+            });
+        }
+        // Line 24: Adam step (per-parameter clipping inside).
+        self.adam
+            .step(&mut self.online)
+            .map_err(|_| AgentError::NonFinite {
+                what: "gradient",
+                update: self.progress.updates,
+            })?;
+        self.progress.updates += 1;
+        Ok(loss)
+    }
+
     fn end_episode(&mut self, episode: usize) {
-        self.episodes = episode + 1;
+        self.progress.episodes = episode + 1;
+        let episodes = self.progress.episodes;
         // Line 28: every T episodes Q- <- Q.
         let tu = self.cfg.target_update;
-        if tu.unit == TargetUnit::Episodes && self.episodes.is_multiple_of(tu.every) {
+        if tu.unit == TargetUnit::Episodes && episodes.is_multiple_of(tu.every) {
             hard_update(&mut self.target, &self.online);
         }
         if let BranchExploration::EpsilonGreedy {
@@ -246,7 +234,7 @@ impl Agent for BranchingAgent {
             let frac = if decay_episodes == 0 {
                 1.0
             } else {
-                (self.episodes as f64 / decay_episodes as f64).min(1.0)
+                (episodes as f64 / decay_episodes as f64).min(1.0)
             };
             self.epsilon = start + (end - start) * frac;
         }
@@ -260,7 +248,7 @@ impl Agent for BranchingAgent {
     }
 
     fn episodes_trained(&self) -> usize {
-        self.episodes
+        self.progress.episodes
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
@@ -268,7 +256,7 @@ impl Agent for BranchingAgent {
         io::collect("online", &self.online, &mut t);
         io::collect("target", &self.target, &mut t);
         let meta = HashMap::from([
-            ("agent".to_string(), self.kind()),
+            (KIND_KEY.to_string(), self.kind().name().to_string()),
             ("bins".to_string(), self.cfg.bins.to_string()),
             (
                 "layout".to_string(),
@@ -281,17 +269,11 @@ impl Agent for BranchingAgent {
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
         let bytes = io::read(path)?;
-        check_kind(path, &bytes, &self.kind())?;
+        check_kind(path, &bytes, self.kind())?;
         let st = io::parse(path, &bytes)?;
         io::load_into(path, &st, "online", &mut self.online)?;
         io::load_into(path, &st, "target", &mut self.target)?;
-        if !self.online.all_finite() {
-            return Err(AgentError::NonFinite {
-                what: "loaded weights",
-                update: self.updates,
-            });
-        }
-        Ok(())
+        self.progress.check_loaded(self.online.all_finite())
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
@@ -299,25 +281,21 @@ impl Agent for BranchingAgent {
         io::collect("online", &self.online, &mut t);
         io::collect("target", &self.target, &mut t);
         self.adam.collect("adam", &mut t);
-        let mut m = StateMeta::new(&self.kind());
-        m.put_u64("env_steps", self.env_steps as u64);
-        m.put_u64("updates", self.updates as u64);
-        m.put_u64("episodes", self.episodes as u64);
+        let mut m = StateMeta::new(self.kind());
+        self.progress.put(&mut m);
         m.put_f64("epsilon", self.epsilon);
         m.put_u64("adam_t", self.adam.steps() as u64);
         Ok(io::to_bytes::<f32>(Path::new("agent state"), &t, m.0)?)
     }
 
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
-        let meta = check_kind(path, bytes, &self.kind())?;
+        let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
         io::load_into(path, &st, "online", &mut self.online)?;
         io::load_into(path, &st, "target", &mut self.target)?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
-        self.env_steps = meta.usize("env_steps")?;
-        self.updates = meta.usize("updates")?;
-        self.episodes = meta.usize("episodes")?;
+        self.progress = Progress::read(&meta)?;
         self.epsilon = meta.f64("epsilon")?;
         Ok(())
     }
@@ -328,12 +306,5 @@ impl Agent for BranchingAgent {
 
     fn replay_mut(&mut self) -> &mut ReplayBuffer {
         &mut self.buffer
-    }
-}
-
-impl BranchingAgent {
-    /// `abq` or `bdq`: the tag of saved weights and states.
-    fn kind(&self) -> String {
-        format!("{:?}", self.online.aggregation).to_lowercase()
     }
 }

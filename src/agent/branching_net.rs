@@ -7,9 +7,10 @@
 //! per branch (64 -> bins), each reading its column block. The two agents differ only in
 //! [`Aggregation`].
 
+use super::replay::Transitions;
 use crate::nn::loss::LossKind;
 use crate::nn::{Activation, Linear, Mlp, Network, Scalar};
-use ndarray::{s, Array1, Array2, ArrayView1, ArrayView2};
+use ndarray::{s, Array2, ArrayView1, ArrayView2};
 use rand_chacha::ChaCha8Rng;
 
 /// How branch advantages and the state value combine into per-branch Q values.
@@ -330,27 +331,19 @@ pub fn argmax<F: Scalar>(x: ArrayView1<F>) -> usize {
 /// the termination flag (1 = no bootstrap).
 #[derive(Debug, Clone)]
 pub struct BranchBatch<F> {
-    /// Observations.
-    pub obs: Array2<F>,
-    /// Next observations.
-    pub next_obs: Array2<F>,
+    /// Observations, rewards, terminations (truncation is stored as 0 and bootstraps),
+    /// next observations.
+    pub tr: Transitions<F>,
     /// Taken bin per branch.
     pub bins: Vec<u8>,
-    /// Rewards.
-    pub reward: Array1<F>,
-    /// 1 where the episode terminated (truncation is stored as 0 and bootstraps).
-    pub terminated: Array1<F>,
 }
 
 impl<F: Scalar> BranchBatch<F> {
     /// Zeroed buffers for `batch` rows.
     pub fn zeros(batch: usize, obs_dim: usize, branches: usize) -> BranchBatch<F> {
         BranchBatch {
-            obs: Array2::zeros((batch, obs_dim)),
-            next_obs: Array2::zeros((batch, obs_dim)),
+            tr: Transitions::zeros(batch, obs_dim),
             bins: vec![0; batch * branches],
-            reward: Array1::zeros(batch),
-            terminated: Array1::zeros(batch),
         }
     }
 }
@@ -400,12 +393,12 @@ pub fn td_loss<F: Scalar>(
     scratch: &mut TdScratch<F>,
     p: &TdLossParams,
 ) -> F {
-    let b = batch.obs.nrows();
+    let b = batch.tr.obs.nrows();
     let (n, bins) = (online.shape.branches, online.shape.bins);
     {
         let mut x = online.input_mut(2 * b);
-        x.slice_mut(s![..b, ..]).assign(&batch.obs);
-        x.slice_mut(s![b.., ..]).assign(&batch.next_obs);
+        x.slice_mut(s![..b, ..]).assign(&batch.tr.obs);
+        x.slice_mut(s![b.., ..]).assign(&batch.tr.next_obs);
     }
     online.forward(2 * b);
     // Double Q: the online network picks the next sub-action of each branch...
@@ -416,22 +409,22 @@ pub fn td_loss<F: Scalar>(
         }
     }
     // ...and the target network evaluates it.
-    target.input_mut(b).assign(&batch.next_obs);
+    target.input_mut(b).assign(&batch.tr.next_obs);
     target.forward(b);
     let gamma = F::of(p.gamma);
     let inv_n = F::one() / F::of(n as f64);
     for i in 0..b {
         let q = target.q_row(i);
-        let boot = gamma * (F::one() - batch.terminated[i]);
+        let boot = gamma * (F::one() - batch.tr.terminated[i]);
         let mut y = scratch.y.row_mut(i);
         for d in 0..n {
             y[d] = q[d * bins + scratch.next_best[i * n + d]];
         }
         match p.target_mode {
-            TargetMode::Independent => y.mapv_inplace(|qd| batch.reward[i] + boot * qd),
+            TargetMode::Independent => y.mapv_inplace(|qd| batch.tr.reward[i] + boot * qd),
             TargetMode::Mean => {
                 let m = y.sum() * inv_n;
-                y.fill(batch.reward[i] + boot * m);
+                y.fill(batch.tr.reward[i] + boot * m);
             }
         }
     }

@@ -7,10 +7,11 @@
 //! config type so that they can only differ where the YAML says so.
 
 use super::branching_net::TargetMode;
+use super::kind::AgentKind;
 use crate::nn::loss::LossKind;
 use serde::{Deserialize, Serialize};
 
-/// One agent's configuration.
+/// One agent's configuration; the variant is the agent's kind ([`AgentConfig::kind`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum AgentConfig {
@@ -139,13 +140,17 @@ impl Default for BranchingConfig {
     }
 }
 
-/// DDPG hyperparameters ("OurDDPG" of the TD3 authors).
+/// DDPG and TD3 hyperparameters (TD3 author code `TD3.py` / `OurDDPG.py`): the keys the
+/// two share, with what sets the kind apart in `extras` ([`DdpgExtras`]: nothing,
+/// [`Td3Extras`]: target smoothing and the delayed actor). The extras sit between
+/// `exploration_noise` and `train_every` so that the serialised key order, and with it
+/// every job's config hash, is that of the YAML keys as they always were.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct DdpgConfig {
+pub struct ActorCriticConfig<X> {
     /// Actor hidden widths (256, 256).
     pub actor_hidden: Vec<usize>,
-    /// Critic hidden widths (256, 256).
+    /// Critic hidden widths, each of the critics (256, 256).
     pub critic_hidden: Vec<usize>,
     /// Actor learning rate (3e-4).
     pub actor_lr: f64,
@@ -166,13 +171,21 @@ pub struct DdpgConfig {
     pub start_steps: usize,
     /// Exploration noise std as a fraction of the half action range (0.1).
     pub exploration_noise: f64,
+    /// The keys of this kind only.
+    #[serde(flatten)]
+    pub extras: X,
     /// One update every this many env steps (1).
     pub train_every: usize,
 }
 
-impl Default for DdpgConfig {
+/// DDPG ("OurDDPG" of the TD3 authors).
+pub type DdpgConfig = ActorCriticConfig<DdpgExtras>;
+/// TD3 (Fujimoto et al. 2018).
+pub type Td3Config = ActorCriticConfig<Td3Extras>;
+
+impl<X: Default> Default for ActorCriticConfig<X> {
     fn default() -> Self {
-        DdpgConfig {
+        ActorCriticConfig {
             actor_hidden: vec![256, 256],
             critic_hidden: vec![256, 256],
             actor_lr: 3e-4,
@@ -184,149 +197,65 @@ impl Default for DdpgConfig {
             buffer_size: 1_000_000,
             start_steps: 25_000,
             exploration_noise: 0.1,
+            extras: X::default(),
             train_every: 1,
         }
     }
 }
 
-/// TD3 hyperparameters (author code `TD3.py`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// What TD3 adds to DDPG (author code `TD3.py`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct Td3Config {
-    /// Actor hidden widths (256, 256).
-    pub actor_hidden: Vec<usize>,
-    /// Critic hidden widths, each of the twins (256, 256).
-    pub critic_hidden: Vec<usize>,
-    /// Actor learning rate (3e-4).
-    pub actor_lr: f64,
-    /// Critic learning rate (3e-4).
-    pub critic_lr: f64,
-    /// Adam epsilon (1e-8).
-    pub adam_eps: f64,
-    /// Discount (0.99).
-    pub gamma: f64,
-    /// Polyak factor (0.005).
-    pub tau: f64,
-    /// Minibatch size (256).
-    pub batch_size: usize,
-    /// Replay capacity (1e6).
-    pub buffer_size: usize,
-    /// Uniformly random actions first; updates start after them (25 000).
-    pub start_steps: usize,
-    /// Exploration noise std, fraction of the half range (0.1).
-    pub exploration_noise: f64,
+pub struct Td3Extras {
     /// Target policy smoothing noise std, fraction of the half range (0.2).
     pub policy_noise: f64,
     /// Clip of the smoothing noise, fraction of the half range (0.5).
     pub noise_clip: f64,
     /// Actor and target updates every this many critic updates (2).
     pub policy_delay: usize,
-    /// One update every this many env steps (1).
-    pub train_every: usize,
 }
 
-impl Default for Td3Config {
+impl Default for Td3Extras {
     fn default() -> Self {
-        Td3Config {
-            actor_hidden: vec![256, 256],
-            critic_hidden: vec![256, 256],
-            actor_lr: 3e-4,
-            critic_lr: 3e-4,
-            adam_eps: 1e-8,
-            gamma: 0.99,
-            tau: 0.005,
-            batch_size: 256,
-            buffer_size: 1_000_000,
-            start_steps: 25_000,
-            exploration_noise: 0.1,
+        Td3Extras {
             policy_noise: 0.2,
             noise_clip: 0.5,
             policy_delay: 2,
-            train_every: 1,
         }
     }
 }
 
-/// DDPG and TD3 in one shape: DDPG is TD3 with one critic, no smoothing, no delay.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ActorCriticParams {
-    /// Actor hidden widths.
-    pub actor_hidden: Vec<usize>,
-    /// Critic hidden widths.
-    pub critic_hidden: Vec<usize>,
-    /// Actor learning rate.
-    pub actor_lr: f64,
-    /// Critic learning rate.
-    pub critic_lr: f64,
-    /// Adam epsilon.
-    pub adam_eps: f64,
-    /// Discount.
-    pub gamma: f64,
-    /// Polyak factor.
-    pub tau: f64,
-    /// Minibatch size.
-    pub batch_size: usize,
-    /// Replay capacity.
-    pub buffer_size: usize,
-    /// Random steps before learning.
-    pub start_steps: usize,
-    /// Exploration noise (fraction of half range).
-    pub exploration_noise: f64,
-    /// Target smoothing noise (0 for DDPG).
-    pub policy_noise: f64,
-    /// Smoothing noise clip.
-    pub noise_clip: f64,
-    /// Actor delay (1 for DDPG).
-    pub policy_delay: usize,
-    /// Env steps per update.
-    pub train_every: usize,
+/// DDPG has no keys of its own: it is TD3 with one critic, no smoothing, no delay.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct DdpgExtras {}
+
+/// DDPG or TD3: what the one actor-critic agent needs to know of its kind.
+pub trait ActorCriticKind: Clone + Send + 'static {
+    /// The kind (the tag of saved weights and states).
+    const KIND: AgentKind;
     /// Two critics and the clipped double-Q target (TD3) or one (DDPG).
-    pub twin: bool,
+    const TWIN: bool;
+    /// Smoothing noise, its clip and the actor delay (DDPG: 0, 0, 1: none of them).
+    fn td3(&self) -> Td3Extras;
 }
 
-impl From<&DdpgConfig> for ActorCriticParams {
-    fn from(c: &DdpgConfig) -> Self {
-        ActorCriticParams {
-            actor_hidden: c.actor_hidden.clone(),
-            critic_hidden: c.critic_hidden.clone(),
-            actor_lr: c.actor_lr,
-            critic_lr: c.critic_lr,
-            adam_eps: c.adam_eps,
-            gamma: c.gamma,
-            tau: c.tau,
-            batch_size: c.batch_size,
-            buffer_size: c.buffer_size,
-            start_steps: c.start_steps,
-            exploration_noise: c.exploration_noise,
+impl ActorCriticKind for DdpgExtras {
+    const KIND: AgentKind = AgentKind::Ddpg;
+    const TWIN: bool = false;
+    fn td3(&self) -> Td3Extras {
+        Td3Extras {
             policy_noise: 0.0,
             noise_clip: 0.0,
             policy_delay: 1,
-            train_every: c.train_every,
-            twin: false,
         }
     }
 }
 
-impl From<&Td3Config> for ActorCriticParams {
-    fn from(c: &Td3Config) -> Self {
-        ActorCriticParams {
-            actor_hidden: c.actor_hidden.clone(),
-            critic_hidden: c.critic_hidden.clone(),
-            actor_lr: c.actor_lr,
-            critic_lr: c.critic_lr,
-            adam_eps: c.adam_eps,
-            gamma: c.gamma,
-            tau: c.tau,
-            batch_size: c.batch_size,
-            buffer_size: c.buffer_size,
-            start_steps: c.start_steps,
-            exploration_noise: c.exploration_noise,
-            policy_noise: c.policy_noise,
-            noise_clip: c.noise_clip,
-            policy_delay: c.policy_delay,
-            train_every: c.train_every,
-            twin: true,
-        }
+impl ActorCriticKind for Td3Extras {
+    const KIND: AgentKind = AgentKind::Td3;
+    const TWIN: bool = true;
+    fn td3(&self) -> Td3Extras {
+        *self
     }
 }
 
@@ -404,7 +333,7 @@ impl BranchingConfig {
     }
 }
 
-impl ActorCriticParams {
+impl<X: ActorCriticKind> ActorCriticConfig<X> {
     fn validate(&self) -> Result<(), String> {
         widths("actor_hidden", &self.actor_hidden)?;
         widths("critic_hidden", &self.critic_hidden)?;
@@ -416,11 +345,32 @@ impl ActorCriticParams {
         at_least("batch_size", self.batch_size, 1)?;
         at_least("buffer_size", self.buffer_size, 1)?;
         at_least("train_every", self.train_every, 1)?;
-        at_least("policy_delay", self.policy_delay, 1)?;
+        let td3 = self.extras.td3();
+        at_least("policy_delay", td3.policy_delay, 1)?;
         non_negative("exploration_noise", self.exploration_noise)?;
-        non_negative("policy_noise", self.policy_noise)?;
-        non_negative("noise_clip", self.noise_clip)
+        non_negative("policy_noise", td3.policy_noise)?;
+        non_negative("noise_clip", td3.noise_clip)
     }
+
+    /// The replay keys, by reference.
+    fn replay_keys_mut(&mut self) -> ReplayKeysMut<'_> {
+        ReplayKeysMut {
+            buffer_size: &mut self.buffer_size,
+            batch_size: &mut self.batch_size,
+            learning_start: &mut self.start_steps,
+        }
+    }
+}
+
+/// The replay keys every kind has, by reference (DDPG and TD3 call the learning start
+/// `start_steps`, ABQ and BDQ `learning_starts`).
+pub struct ReplayKeysMut<'a> {
+    /// `buffer_size`.
+    pub buffer_size: &'a mut usize,
+    /// `batch_size`.
+    pub batch_size: &'a mut usize,
+    /// Env steps (DDPG/TD3) or stored transitions (ABQ/BDQ) before the first update.
+    pub learning_start: &'a mut usize,
 }
 
 impl AgentConfig {
@@ -428,30 +378,45 @@ impl AgentConfig {
     pub fn validate(&self) -> Result<(), String> {
         match self {
             AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.validate(),
-            AgentConfig::Ddpg(c) => ActorCriticParams::from(c).validate(),
-            AgentConfig::Td3(c) => ActorCriticParams::from(c).validate(),
+            AgentConfig::Ddpg(c) => c.validate(),
+            AgentConfig::Td3(c) => c.validate(),
         }
     }
 
-    /// `abq`, `bdq`, `ddpg` or `td3`.
-    pub fn kind_name(&self) -> &'static str {
+    /// Which agent this configures.
+    pub fn kind(&self) -> AgentKind {
         match self {
-            AgentConfig::Abq(_) => "abq",
-            AgentConfig::Bdq(_) => "bdq",
-            AgentConfig::Ddpg(_) => "ddpg",
-            AgentConfig::Td3(_) => "td3",
+            AgentConfig::Abq(_) => AgentKind::Abq,
+            AgentConfig::Bdq(_) => AgentKind::Bdq,
+            AgentConfig::Ddpg(_) => AgentKind::Ddpg,
+            AgentConfig::Td3(_) => AgentKind::Td3,
         }
     }
 
-    /// The defaults of an agent kind (`abq`, `bdq`, `ddpg`, `td3`).
-    pub fn default_for(kind: &str) -> Option<AgentConfig> {
-        Some(match kind {
-            "abq" => AgentConfig::Abq(BranchingConfig::default()),
-            "bdq" => AgentConfig::Bdq(BranchingConfig::default()),
-            "ddpg" => AgentConfig::Ddpg(DdpgConfig::default()),
-            "td3" => AgentConfig::Td3(Td3Config::default()),
-            _ => return None,
-        })
+    /// `abq`, `bdq`, `ddpg` or `td3` (the name of [`AgentConfig::kind`]).
+    pub fn kind_name(&self) -> &'static str {
+        self.kind().name()
+    }
+
+    /// Bins per action dimension (ABQ and BDQ).
+    pub fn bins(&self) -> Option<usize> {
+        match self {
+            AgentConfig::Abq(c) | AgentConfig::Bdq(c) => Some(c.bins),
+            AgentConfig::Ddpg(_) | AgentConfig::Td3(_) => None,
+        }
+    }
+
+    /// The replay keys every kind has, to read or change them whatever the kind.
+    pub fn replay_keys_mut(&mut self) -> ReplayKeysMut<'_> {
+        match self {
+            AgentConfig::Abq(c) | AgentConfig::Bdq(c) => ReplayKeysMut {
+                buffer_size: &mut c.buffer_size,
+                batch_size: &mut c.batch_size,
+                learning_start: &mut c.learning_starts,
+            },
+            AgentConfig::Ddpg(c) => c.replay_keys_mut(),
+            AgentConfig::Td3(c) => c.replay_keys_mut(),
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 //! networks with their copies, and batch activations. `validate`/`run` refuse a sweep that
 //! cannot fit before anything starts, and `slurm` asks for this much per task.
 
+use super::config::{ActorCriticConfig, ActorCriticKind};
 use super::replay::{ActionStorage, ReplayBuffer};
 use super::AgentConfig;
 
@@ -44,18 +45,22 @@ fn mlp(inp: usize, hidden: &[usize], out: usize) -> u64 {
 
 /// (capacity, storage, parameters, batch, summed layer widths) of DDPG (one critic) or
 /// TD3 (two).
-fn actor_critic(
+fn actor_critic<X: ActorCriticKind>(
     obs_dim: usize,
     action_dim: usize,
-    actor: &[usize],
-    critic: &[usize],
-    critics: u64,
-    capacity: usize,
-    batch: usize,
+    c: &ActorCriticConfig<X>,
 ) -> (usize, ActionStorage, u64, usize, usize) {
+    let critics = if X::TWIN { 2 } else { 1 };
+    let (actor, critic) = (&c.actor_hidden, &c.critic_hidden);
     let params = mlp(obs_dim, actor, action_dim) + critics * mlp(obs_dim + action_dim, critic, 1);
     let widths = actor.iter().sum::<usize>() + critics as usize * critic.iter().sum::<usize>();
-    (capacity, ActionStorage::Continuous, params, batch, widths)
+    (
+        c.buffer_size,
+        ActionStorage::Continuous,
+        params,
+        c.batch_size,
+        widths,
+    )
 }
 
 /// Memory of one job of `cfg` on an env with `obs_dim` observations and `action_dim`
@@ -81,24 +86,8 @@ pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> Memor
                 widths,
             )
         }
-        AgentConfig::Ddpg(c) => actor_critic(
-            obs_dim,
-            action_dim,
-            &c.actor_hidden,
-            &c.critic_hidden,
-            1,
-            c.buffer_size,
-            c.batch_size,
-        ),
-        AgentConfig::Td3(c) => actor_critic(
-            obs_dim,
-            action_dim,
-            &c.actor_hidden,
-            &c.critic_hidden,
-            2,
-            c.buffer_size,
-            c.batch_size,
-        ),
+        AgentConfig::Ddpg(c) => actor_critic(obs_dim, action_dim, c),
+        AgentConfig::Td3(c) => actor_critic(obs_dim, action_dim, c),
     };
     let buffer_bytes = (capacity as u64)
         .saturating_mul(ReplayBuffer::bytes_per_transition(obs_dim, action_dim, storage) as u64);
@@ -150,17 +139,18 @@ pub fn human_bytes(b: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::agent::AgentKind;
 
     #[test]
     fn humanoid_buffer_is_about_3_1_gb() {
         // Humanoid-v4: 376 observations, 17 action dimensions.
-        let td3 = AgentConfig::default_for("td3").unwrap();
+        let td3 = AgentKind::Td3.default_config();
         let m = job_memory(&td3, 376, 17);
         assert_eq!(m.buffer_bytes, 1_000_000 * 3081);
         assert!(m.nets_bytes < 50 << 20, "{m:?}");
         let gib = m.request_mib as f64 / 1024.0;
         assert!((3.0..4.0).contains(&gib), "{m:?}");
-        let abq = job_memory(&AgentConfig::default_for("abq").unwrap(), 376, 17);
+        let abq = job_memory(&AgentKind::Abq.default_config(), 376, 17);
         assert_eq!(abq.buffer_bytes, 1_000_000 * 3030);
         // Pendulum: 3 observations, 1 action: the buffer is small, the base dominates.
         let p = job_memory(&td3, 3, 1);
@@ -169,7 +159,7 @@ mod tests {
 
     #[test]
     fn absurd_sizes_saturate_instead_of_overflowing() {
-        let mut c = AgentConfig::default_for("abq").unwrap();
+        let mut c = AgentKind::Abq.default_config();
         if let AgentConfig::Abq(b) = &mut c {
             b.buffer_size = usize::MAX;
             b.trunk = vec![usize::MAX / 2];

@@ -6,16 +6,20 @@ pub mod actor_critic_net;
 pub mod branching;
 pub mod branching_net;
 pub mod config;
+pub mod kind;
 pub mod memory;
 pub mod replay;
 pub mod state;
 
 pub use branching_net::{Aggregation, TargetMode};
 pub use config::{
-    AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, TargetUnit, TargetUpdate,
-    Td3Config,
+    ActorCriticConfig, AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, TargetUnit,
+    TargetUpdate, Td3Config,
 };
+pub use kind::AgentKind;
 
+use actor_critic::ActorCriticAgent;
+use branching::BranchingAgent;
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;
 
@@ -46,6 +50,8 @@ pub enum AgentError {
 
 /// What the run loop (paper Algorithm 1) drives.
 pub trait Agent: Send {
+    /// Which algorithm this is (the tag its weights and states carry).
+    fn kind(&self) -> AgentKind;
     /// Writes the env action for `obs` into `action`; explore=false is greedy (no
     /// exploration noise, no state change beyond caches).
     fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]);
@@ -63,6 +69,11 @@ pub trait Agent: Send {
     /// Called once per env step after observe; does the learning update(s) when due;
     /// returns the loss if it updated. Err on NaN/inf in loss or weights.
     fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError>;
+    /// One learning update on a minibatch sampled now, whatever the schedule says
+    /// (benchmarks, tests); returns the loss. The buffer must not be empty.
+    fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError>;
+    /// Trainable parameters of the online networks.
+    fn num_params(&self) -> usize;
     /// Called at the end of every training episode (episode index from 0): epsilon
     /// schedule, hard target copy every T episodes, etc.
     fn end_episode(&mut self, episode: usize);
@@ -115,38 +126,27 @@ pub fn make_agent(
     if obs_dim == 0 {
         return Err(AgentError::ActionSpace("observation length 0".into()));
     }
+    let (low, high) = (action_low, action_high);
     Ok(match cfg {
-        AgentConfig::Abq(c) => Box::new(branching::BranchingAgent::new(
-            c,
-            Aggregation::Abq,
-            obs_dim,
-            action_low,
-            action_high,
-            rng,
-        )),
-        AgentConfig::Bdq(c) => Box::new(branching::BranchingAgent::new(
-            c,
-            Aggregation::Bdq,
-            obs_dim,
-            action_low,
-            action_high,
-            rng,
-        )),
-        AgentConfig::Ddpg(c) => Box::new(actor_critic::ActorCriticAgent::new(
-            &c.into(),
-            obs_dim,
-            action_low,
-            action_high,
-            rng,
-        )),
-        AgentConfig::Td3(c) => Box::new(actor_critic::ActorCriticAgent::new(
-            &c.into(),
-            obs_dim,
-            action_low,
-            action_high,
-            rng,
-        )),
+        AgentConfig::Abq(c) | AgentConfig::Bdq(c) => {
+            let aggregation = match cfg.kind() {
+                AgentKind::Abq => Aggregation::Abq,
+                _ => Aggregation::Bdq,
+            };
+            Box::new(BranchingAgent::new(c, aggregation, obs_dim, low, high, rng))
+        }
+        AgentConfig::Ddpg(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
+        AgentConfig::Td3(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
     })
+}
+
+/// [`make_agent`] for the observation and action spaces of an env.
+pub fn make_agent_for(
+    cfg: &AgentConfig,
+    spec: &crate::env::EnvSpec,
+    rng: &mut ChaCha8Rng,
+) -> Result<Box<dyn Agent>, AgentError> {
+    make_agent(cfg, spec.obs_dim, &spec.action_low, &spec.action_high, rng)
 }
 
 #[cfg(test)]

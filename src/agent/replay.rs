@@ -6,7 +6,8 @@
 //! `(2 obs_dim + action_dim + 2) 4` bound. Storage is allocated zeroed at construction
 //! (the OS maps pages lazily, so an unfilled 1e6 buffer costs only what is written).
 
-use ndarray::{ArrayViewMut1, ArrayViewMut2};
+use crate::nn::Scalar;
+use ndarray::{Array1, Array2, ArrayViewMut1, ArrayViewMut2};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::io::{Read, Write};
@@ -153,6 +154,29 @@ impl ReplayBuffer {
         for i in idx.iter_mut() {
             *i = rng.gen_range(0..self.len);
         }
+    }
+
+    /// Algorithm 1 line 22: a uniform minibatch (with replacement) of `idx.len()` rows into
+    /// `tr` and the actions into `bins` or `actions` (see [`ReplayBuffer::gather`]); `idx`
+    /// receives the indices.
+    pub fn sample(
+        &self,
+        rng: &mut ChaCha8Rng,
+        idx: &mut [usize],
+        tr: &mut Transitions<f32>,
+        bins: Option<&mut [u8]>,
+        actions: Option<ArrayViewMut2<f32>>,
+    ) {
+        self.sample_indices(rng, idx);
+        self.gather(
+            idx,
+            tr.obs.view_mut(),
+            tr.next_obs.view_mut(),
+            tr.reward.view_mut(),
+            tr.terminated.view_mut(),
+            bins,
+            actions,
+        );
     }
 
     /// Copies the transitions `idx` into batch rows (obs, next obs, reward, termination
@@ -333,10 +357,69 @@ impl ReplayBuffer {
     }
 }
 
+/// The part of a minibatch that every agent's batch has, whatever its actions are:
+/// (s, r, terminated, s') by rows.
+#[derive(Debug, Clone)]
+pub struct Transitions<F> {
+    /// Observations.
+    pub obs: Array2<F>,
+    /// Next observations.
+    pub next_obs: Array2<F>,
+    /// Rewards.
+    pub reward: Array1<F>,
+    /// 1 where the episode terminated (truncation is stored as 0 and bootstraps).
+    pub terminated: Array1<F>,
+}
+
+impl<F: Scalar> Transitions<F> {
+    /// Zeroed rows.
+    pub fn zeros(batch: usize, obs_dim: usize) -> Transitions<F> {
+        Transitions {
+            obs: Array2::zeros((batch, obs_dim)),
+            next_obs: Array2::zeros((batch, obs_dim)),
+            reward: Array1::zeros(batch),
+            terminated: Array1::zeros(batch),
+        }
+    }
+}
+
+/// A gathered minibatch of a bins buffer: obs, next obs, rewards, terminated flags, bins.
+#[cfg(test)]
+pub(crate) type GatheredBins = (
+    ndarray::Array2<f32>,
+    ndarray::Array2<f32>,
+    ndarray::Array1<f32>,
+    ndarray::Array1<f32>,
+    Vec<u8>,
+);
+
+#[cfg(test)]
+impl ReplayBuffer {
+    /// The transitions at `idx` of a bins buffer, in fresh arrays (tests).
+    pub(crate) fn gather_bins(&self, idx: &[usize]) -> GatheredBins {
+        let n = idx.len();
+        let (mut o, mut next) = (
+            ndarray::Array2::zeros((n, self.obs_dim)),
+            ndarray::Array2::zeros((n, self.obs_dim)),
+        );
+        let (mut r, mut d) = (ndarray::Array1::zeros(n), ndarray::Array1::zeros(n));
+        let mut bins = vec![0u8; n * self.action_dim];
+        self.gather(
+            idx,
+            o.view_mut(),
+            next.view_mut(),
+            r.view_mut(),
+            d.view_mut(),
+            Some(&mut bins),
+            None,
+        );
+        (o, next, r, d, bins)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ndarray::{Array1, Array2};
     use rand::SeedableRng;
 
     #[test]
@@ -350,18 +433,7 @@ mod tests {
         assert_eq!(b.len(), 3);
         // Slot 0 holds t=3, slot 1 t=4, slot 2 t=2.
         let idx = [1usize, 2, 0];
-        let (mut o, mut n) = (Array2::zeros((3, 2)), Array2::zeros((3, 2)));
-        let (mut r, mut d) = (Array1::zeros(3), Array1::zeros(3));
-        let mut bins = [0u8; 6];
-        b.gather(
-            &idx,
-            o.view_mut(),
-            n.view_mut(),
-            r.view_mut(),
-            d.view_mut(),
-            Some(&mut bins),
-            None,
-        );
+        let (o, n, r, d, bins) = b.gather_bins(&idx);
         assert_eq!(o.column(0).to_vec(), vec![4.0, 2.0, 3.0]);
         assert_eq!(n.column(0).to_vec(), vec![5.0, 3.0, 4.0]);
         assert_eq!(r.to_vec(), vec![2.0, 1.0, 1.5]);

@@ -1,7 +1,7 @@
 //! The scalar part of an agent's checkpoint state: counters and schedule positions kept
 //! in the safetensors metadata (strings), floats by their bits so they come back exactly.
 
-use super::AgentError;
+use super::{AgentError, AgentKind};
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -14,9 +14,9 @@ pub struct StateMeta(pub HashMap<String, String>);
 
 impl StateMeta {
     /// Metadata for an agent of `kind`.
-    pub fn new(kind: &str) -> StateMeta {
+    pub fn new(kind: AgentKind) -> StateMeta {
         let mut m = StateMeta::default();
-        m.0.insert(KIND_KEY.into(), kind.into());
+        m.0.insert(KIND_KEY.into(), kind.name().into());
         m.0.insert("format".into(), "abq-bench agent state 1".into());
         m
     }
@@ -34,10 +34,11 @@ impl StateMeta {
 
 /// Refuses weights or a state written by another kind of agent (the `agent` tag of the
 /// file's metadata): ABQ weights fit a BDQ network shape for shape, and must not load.
+/// Every load of an agent goes through here.
 pub fn check_kind<'a>(
     path: &'a Path,
     bytes: &[u8],
-    kind: &str,
+    kind: AgentKind,
 ) -> Result<ReadMeta<'a>, AgentError> {
     let meta = ReadMeta {
         path,
@@ -68,9 +69,9 @@ impl ReadMeta<'_> {
     }
 
     /// Refuses a state written by another kind of agent.
-    pub fn expect_kind(&self, kind: &str) -> Result<(), AgentError> {
+    fn expect_kind(&self, kind: AgentKind) -> Result<(), AgentError> {
         match self.get(KIND_KEY)? {
-            k if k == kind => Ok(()),
+            k if k == kind.name() => Ok(()),
             k => Err(self.bad(
                 KIND_KEY,
                 &format!("written by agent kind {k}, this agent is {kind}"),
@@ -102,5 +103,46 @@ impl ReadMeta<'_> {
         u64::from_str_radix(s, 16)
             .map(f64::from_bits)
             .map_err(|_| self.bad(key, &format!("expected 16 hex digits, found {s:?}")))
+    }
+}
+
+/// The counters both agent types keep, saved and restored together.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Progress {
+    /// Env steps observed (training).
+    pub env_steps: usize,
+    /// Learning updates done.
+    pub updates: usize,
+    /// Training episodes ended.
+    pub episodes: usize,
+}
+
+impl Progress {
+    /// Writes the counters into `m`.
+    pub fn put(&self, m: &mut StateMeta) {
+        m.put_u64("env_steps", self.env_steps as u64);
+        m.put_u64("updates", self.updates as u64);
+        m.put_u64("episodes", self.episodes as u64);
+    }
+
+    /// Reads counters written by [`Progress::put`].
+    pub fn read(meta: &ReadMeta<'_>) -> Result<Progress, AgentError> {
+        Ok(Progress {
+            env_steps: meta.usize("env_steps")?,
+            updates: meta.usize("updates")?,
+            episodes: meta.usize("episodes")?,
+        })
+    }
+
+    /// Refuses loaded weights with a NaN or inf (`finite` says whether they are all finite).
+    pub fn check_loaded(&self, finite: bool) -> Result<(), AgentError> {
+        if finite {
+            Ok(())
+        } else {
+            Err(AgentError::NonFinite {
+                what: "loaded weights",
+                update: self.updates,
+            })
+        }
     }
 }

@@ -8,9 +8,9 @@ use crate::nn::Network;
 use rand::SeedableRng;
 
 /// Small, fast configs of each kind that do update within a few episodes.
-fn small(kind: &str) -> AgentConfig {
+fn small(kind: AgentKind) -> AgentConfig {
     match kind {
-        "abq" | "bdq" => {
+        AgentKind::Abq | AgentKind::Bdq => {
             let c = BranchingConfig {
                 bins: 5,
                 trunk: vec![16, 8],
@@ -25,20 +25,20 @@ fn small(kind: &str) -> AgentConfig {
                 },
                 ..BranchingConfig::default()
             };
-            if kind == "abq" {
+            if kind == AgentKind::Abq {
                 AgentConfig::Abq(c)
             } else {
                 AgentConfig::Bdq(c)
             }
         }
-        "ddpg" => AgentConfig::Ddpg(DdpgConfig {
+        AgentKind::Ddpg => AgentConfig::Ddpg(DdpgConfig {
             actor_hidden: vec![16, 16],
             critic_hidden: vec![16, 16],
             batch_size: 16,
             start_steps: 50,
             ..DdpgConfig::default()
         }),
-        _ => AgentConfig::Td3(Td3Config {
+        AgentKind::Td3 => AgentConfig::Td3(Td3Config {
             actor_hidden: vec![16, 16],
             critic_hidden: vec![16, 16],
             batch_size: 16,
@@ -93,7 +93,7 @@ fn short_run(cfg: &AgentConfig, seed: u64) -> (Vec<f64>, Box<dyn Agent>) {
 
 #[test]
 fn same_seed_same_returns_bit_for_bit_and_another_seed_differs() {
-    for kind in ["abq", "bdq", "ddpg", "td3"] {
+    for kind in AgentKind::ALL {
         let cfg = small(kind);
         let (a, _) = short_run(&cfg, 3);
         let (b, _) = short_run(&cfg, 3);
@@ -115,7 +115,7 @@ fn same_seed_same_returns_bit_for_bit_and_another_seed_differs() {
 #[test]
 fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
     let dir = tempfile::tempdir().expect("tempdir");
-    for kind in ["abq", "ddpg", "td3"] {
+    for kind in [AgentKind::Abq, AgentKind::Ddpg, AgentKind::Td3] {
         let cfg = small(kind);
         let (_, trained) = short_run(&cfg, 5);
         let path = dir.path().join(format!("{kind}.safetensors"));
@@ -132,12 +132,18 @@ fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
         fresh.act(&obs, false, &mut rng, &mut a2);
         assert_eq!(a1, a2, "{kind}: greedy action differs after load");
         assert!(
-            kind == "abq" || before != a2,
+            kind == AgentKind::Abq || before != a2,
             "{kind}: load changed nothing"
         );
         // A file of another network does not load.
-        let other =
-            make_agent(&small("bdq"), 4, &[-1.0, -1.0], &[1.0, 1.0], &mut rng).expect("agent");
+        let other = make_agent(
+            &small(AgentKind::Bdq),
+            4,
+            &[-1.0, -1.0],
+            &[1.0, 1.0],
+            &mut rng,
+        )
+        .expect("agent");
         let p2 = dir.path().join("other.safetensors");
         other.save(&p2).expect("save");
         assert!(
@@ -147,16 +153,16 @@ fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
     }
     // ABQ weights fit a BDQ network tensor for tensor, and still do not load into it.
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let abq = make_agent(&small("abq"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    let abq = make_agent(&small(AgentKind::Abq), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     let p3 = dir.path().join("abq.safetensors");
     abq.save(&p3).expect("save");
-    let mut bdq = make_agent(&small("bdq"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    let mut bdq = make_agent(&small(AgentKind::Bdq), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     let err = bdq.load(&p3).unwrap_err().to_string();
     assert!(
         err.contains("written by agent kind abq, this agent is bdq"),
         "{err}"
     );
-    let mut a = make_agent(&small("td3"), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    let mut a = make_agent(&small(AgentKind::Td3), 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     let err = a.load(&dir.path().join("missing.safetensors")).unwrap_err();
     assert!(err.to_string().contains("missing.safetensors"), "{err}");
 }
@@ -164,7 +170,7 @@ fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
 #[test]
 fn epsilon_decays_linearly_per_episode_and_greedy_acts_do_not_explore() {
     let mut rng = ChaCha8Rng::seed_from_u64(0);
-    let cfg = small("abq");
+    let cfg = small(AgentKind::Abq);
     let mut a = make_agent(&cfg, 3, &[-2.0], &[2.0], &mut rng).expect("agent");
     assert_eq!(a.exploration(), 1.0);
     a.end_episode(0);
@@ -185,32 +191,72 @@ fn epsilon_decays_linearly_per_episode_and_greedy_acts_do_not_explore() {
     assert!([-2.0, -1.0, 0.0, 1.0, 2.0].contains(&first[0]));
 }
 
-#[test]
-fn td3_updates_the_actor_every_second_step_and_ddpg_every_step() {
-    for (cfg, delay) in [(small("td3"), 2usize), (small("ddpg"), 1)] {
-        let p = match &cfg {
-            AgentConfig::Td3(c) => config::ActorCriticParams::from(c),
-            AgentConfig::Ddpg(c) => config::ActorCriticParams::from(c),
-            _ => unreachable!("actor-critic configs only"),
-        };
-        let mut rng = ChaCha8Rng::seed_from_u64(2);
-        let mut a = actor_critic::ActorCriticAgent::new(&p, 3, &[-2.0], &[2.0], &mut rng);
-        for t in 0..64 {
-            let o = [t as f32 * 0.01, 0.5, -0.2];
-            a.buffer_mut().push_continuous(&o, &[0.1], -1.0, &o, false);
-        }
-        let snapshot = |a: &actor_critic::ActorCriticAgent| {
-            a.nets().actor.linears().next().map(|l| l.w.clone())
-        };
-        for step in 1..=6 {
+/// Whether the actor changed at each of six updates on a filled buffer.
+fn actor_changes<X: config::ActorCriticKind>(c: &ActorCriticConfig<X>) -> Vec<bool> {
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut a = actor_critic::ActorCriticAgent::new(c, 3, &[-2.0], &[2.0], &mut rng);
+    for t in 0..64 {
+        let o = [t as f32 * 0.01, 0.5, -0.2];
+        a.replay_mut().push_continuous(&o, &[0.1], -1.0, &o, false);
+    }
+    let snapshot = |a: &actor_critic::ActorCriticAgent<X>| {
+        a.nets().actor.linears().next().map(|l| l.w.clone())
+    };
+    (1..=6)
+        .map(|_| {
             let before = snapshot(&a);
             a.train_step(&mut rng).expect("update");
-            let changed = before != snapshot(&a);
-            assert_eq!(
-                changed,
-                step % delay == 0,
-                "delay {delay}: actor change at update {step}"
-            );
+            before != snapshot(&a)
+        })
+        .collect()
+}
+
+#[test]
+fn td3_updates_the_actor_every_second_step_and_ddpg_every_step() {
+    let changes = match (small(AgentKind::Td3), small(AgentKind::Ddpg)) {
+        (AgentConfig::Td3(t), AgentConfig::Ddpg(d)) => (actor_changes(&t), actor_changes(&d)),
+        _ => unreachable!("actor-critic configs"),
+    };
+    assert_eq!(
+        changes.0,
+        [false, true, false, true, false, true],
+        "TD3, delay 2"
+    );
+    assert_eq!(changes.1, [true; 6], "DDPG, no delay");
+}
+
+#[test]
+fn weights_and_states_of_another_kind_are_refused_on_every_load() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let mut agents: Vec<Box<dyn Agent>> = AgentKind::ALL
+        .iter()
+        .map(|&k| make_agent(&small(k), 3, &[-2.0], &[2.0], &mut rng).expect("agent"))
+        .collect();
+    for a in &agents {
+        a.save(&dir.path().join(format!("{}.safetensors", a.kind())))
+            .expect("save");
+    }
+    let states: Vec<Vec<u8>> = agents
+        .iter()
+        .map(|a| a.save_state().expect("state"))
+        .collect();
+    for (i, writer) in AgentKind::ALL.iter().enumerate() {
+        let weights = dir.path().join(format!("{writer}.safetensors"));
+        for reader in agents.iter_mut() {
+            let kind = reader.kind();
+            let by_weights = reader.load(&weights);
+            let by_state = reader.load_state(&weights, &states[i]);
+            if kind == *writer {
+                by_weights.expect("own weights load");
+                by_state.expect("own state loads");
+                continue;
+            }
+            let want = format!("written by agent kind {writer}, this agent is {kind}");
+            for r in [by_weights, by_state] {
+                let e = r.expect_err("another kind's file loaded").to_string();
+                assert!(e.contains(&want), "{writer} into {kind}: {e}");
+            }
         }
     }
 }
@@ -225,7 +271,7 @@ fn make_agent_rejects_bad_spaces_and_configs() {
     assert!(
         matches!(make_agent(&bad_cfg, 3, &[-1.0], &[1.0], &mut rng), Err(AgentError::InvalidConfig(m)) if m.contains("bins"))
     );
-    let cfg = small("td3");
+    let cfg = small(AgentKind::Td3);
     assert!(make_agent(&cfg, 3, &[1.0], &[1.0], &mut rng).is_err());
     assert!(make_agent(&cfg, 3, &[-1.0, -1.0], &[1.0], &mut rng).is_err());
     assert!(make_agent(&cfg, 3, &[f64::NEG_INFINITY], &[1.0], &mut rng).is_err());
@@ -268,22 +314,8 @@ fn gaussian_exploration_stays_in_bounds_and_stores_the_nearest_bin() {
         "the noise rarely moved the action: {off_grid}"
     );
     // Stored bins are the nearest grid points of the continuous actions.
-    let mut bins = vec![0u8; 2 * 200];
     let idx: Vec<usize> = (0..200).collect();
-    let (mut o, mut n) = (
-        ndarray::Array2::zeros((200, 3)),
-        ndarray::Array2::zeros((200, 3)),
-    );
-    let (mut r, mut d) = (ndarray::Array1::zeros(200), ndarray::Array1::zeros(200));
-    a.buffer().gather(
-        &idx,
-        o.view_mut(),
-        n.view_mut(),
-        r.view_mut(),
-        d.view_mut(),
-        Some(&mut bins),
-        None,
-    );
+    let (_, _, _, _, bins) = a.replay().gather_bins(&idx);
     assert!(bins.iter().all(|&b| b < 5));
     assert!(
         bins.chunks(2).any(|c| c[0] != bins[0]),

@@ -6,10 +6,10 @@
 
 use super::machine::MachineInfo;
 use super::rollout::{run_episode, RolloutError};
-use crate::agent::actor_critic::ActorCriticAgent;
-use crate::agent::branching::BranchingAgent;
-use crate::agent::config::{ActorCriticParams, BranchingConfig, DdpgConfig, Td3Config};
-use crate::agent::{make_agent, Agent, AgentConfig, AgentError, Aggregation};
+use crate::agent::replay::ReplayBuffer;
+use crate::agent::{
+    make_agent, make_agent_for, Agent, AgentConfig, AgentError, AgentKind, Td3Config,
+};
 use crate::env::{self, EnvError, ModelSource};
 use crate::nn::gemm;
 use rand::{Rng, SeedableRng};
@@ -18,36 +18,39 @@ use serde::Serialize;
 use std::fmt;
 use std::time::Instant;
 
-/// What to measure.
-#[derive(Debug, Clone)]
+/// What to measure; also the options of `abq-bench bench agent` (their defaults are these).
+#[derive(Debug, Clone, clap::Args)]
 pub struct AgentBenchOptions {
     /// Timed updates per repetition of each (agent, shape).
+    #[arg(long, default_value_t = 300)]
     pub updates: usize,
-    /// Timed repetitions per (agent, shape); the best is reported, with the spread.
+    /// Timed repetitions per (agent, shape) (the best is reported, with the spread).
+    #[arg(long, default_value_t = 3)]
     pub reps: usize,
-    /// Untimed updates before (warms caches and Adam).
+    /// Untimed warm-up updates.
+    #[arg(long, default_value_t = 20)]
     pub warmup: usize,
     /// Timed greedy actions per (agent, shape).
+    #[arg(long, default_value_t = 2000)]
     pub acts: usize,
-    /// Side of the square large GEMM.
+    /// Side of the square reference GEMM.
+    #[arg(long, default_value_t = 1024)]
     pub gemm_size: usize,
-    /// Env steps of TD3 training timed on HalfCheetah-v4 (0: skip).
+    /// Env steps of TD3 training timed on HalfCheetah-v4 (0 skips it).
+    #[arg(long, default_value_t = 2000)]
     pub td3_train_steps: usize,
-    /// Agents to measure (`abq`, `bdq`, `ddpg`, `td3`; empty: all).
-    pub agents: Vec<String>,
+    /// Only these agents (default: all).
+    #[arg(long = "agent", value_enum)]
+    pub agents: Vec<AgentKind>,
 }
 
 impl Default for AgentBenchOptions {
+    /// The defaults of the command line, which is where they are written.
     fn default() -> Self {
-        AgentBenchOptions {
-            updates: 300,
-            reps: 3,
-            warmup: 20,
-            acts: 2000,
-            gemm_size: 1024,
-            td3_train_steps: 2000,
-            agents: Vec::new(),
-        }
+        use clap::{Args, FromArgMatches};
+        let cmd = AgentBenchOptions::augment_args(clap::Command::new("bench-agent"));
+        AgentBenchOptions::from_arg_matches(&cmd.get_matches_from(["bench-agent"]))
+            .expect("the defaults parse")
     }
 }
 
@@ -72,7 +75,7 @@ pub enum BenchError {
 #[derive(Debug, Clone, Serialize)]
 pub struct AgentBenchEntry {
     /// abq, bdq, ddpg, td3.
-    pub agent: String,
+    pub agent: &'static str,
     /// HalfCheetah or Humanoid.
     pub shape: String,
     /// Observation length.
@@ -214,101 +217,77 @@ fn time_acts(
     t.elapsed().as_secs_f64() / opts.acts as f64 * 1e6
 }
 
+/// Random transitions for `bench_one` to sample from (bin indices below `bins` for the
+/// branching agents, actions in [-1, 1) for DDPG/TD3).
+fn fill_random(
+    buffer: &mut ReplayBuffer,
+    (obs_dim, action_dim): (usize, usize),
+    n: usize,
+    bins: Option<usize>,
+    rng: &mut ChaCha8Rng,
+) {
+    let mut obs = vec![0.0f32; obs_dim];
+    let mut next = vec![0.0f32; obs_dim];
+    let mut bin = vec![0u8; action_dim];
+    let mut act = vec![0.0f32; action_dim];
+    for t in 0..n {
+        random_obs(rng, &mut obs);
+        random_obs(rng, &mut next);
+        let terminated = t % 100 == 99;
+        match bins {
+            Some(k) => {
+                bin.iter_mut().for_each(|b| *b = rng.gen_range(0..k) as u8);
+                let r = rng.gen_range(-1.0..1.0);
+                buffer.push_bins(&obs, &bin, r, &next, terminated);
+            }
+            None => {
+                random_obs(rng, &mut act);
+                let r = rng.gen_range(-1.0..1.0);
+                buffer.push_continuous(&obs, &act, r, &next, terminated);
+            }
+        }
+    }
+}
+
+/// The measured entry of `kind` on one shape.
 fn bench_one(
     opts: &AgentBenchOptions,
-    kind: &str,
+    kind: AgentKind,
     shape: &str,
     obs_dim: usize,
     action_dim: usize,
-    gemm_size: usize,
 ) -> Result<AgentBenchEntry, AgentError> {
     // The reference right before the entry: load on the other core changes both alike.
-    let large = MachineInfo::measure(gemm_size, 5).large_sgemm_gflops;
+    let large = MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops;
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let low = vec![-1.0; action_dim];
-    let high = vec![1.0; action_dim];
     // Enough random transitions to sample from; the capacity does not change update cost.
     let fill = 5000;
-    let mut obs = vec![0.0f32; obs_dim];
-    let mut next = vec![0.0f32; obs_dim];
-    let (timing, act_us, batch, bins, params) = match kind {
-        "abq" | "bdq" => {
-            let cfg = BranchingConfig {
-                buffer_size: fill,
-                ..BranchingConfig::default()
-            };
-            let agg = if kind == "abq" {
-                Aggregation::Abq
-            } else {
-                Aggregation::Bdq
-            };
-            let mut a = BranchingAgent::new(&cfg, agg, obs_dim, &low, &high, &mut rng);
-            let mut bins = vec![0u8; action_dim];
-            for t in 0..fill {
-                random_obs(&mut rng, &mut obs);
-                random_obs(&mut rng, &mut next);
-                bins.iter_mut()
-                    .for_each(|b| *b = rng.gen_range(0..cfg.bins) as u8);
-                a.buffer_mut().push_bins(
-                    &obs,
-                    &bins,
-                    rng.gen_range(-1.0..1.0),
-                    &next,
-                    t % 100 == 99,
-                );
-            }
-            let mut r2 = ChaCha8Rng::seed_from_u64(2);
-            let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
-            let act = time_acts(opts, &mut a, obs_dim, action_dim);
-            let params = crate::nn::Network::num_params(a.online());
-            (timing, act, cfg.batch_size, Some(cfg.bins), params)
-        }
-        _ => {
-            let p: ActorCriticParams = if kind == "td3" {
-                (&Td3Config {
-                    buffer_size: fill,
-                    ..Td3Config::default()
-                })
-                    .into()
-            } else {
-                (&DdpgConfig {
-                    buffer_size: fill,
-                    ..DdpgConfig::default()
-                })
-                    .into()
-            };
-            let mut a = ActorCriticAgent::new(&p, obs_dim, &low, &high, &mut rng);
-            let mut act = vec![0.0f32; action_dim];
-            for t in 0..fill {
-                random_obs(&mut rng, &mut obs);
-                random_obs(&mut rng, &mut next);
-                random_obs(&mut rng, &mut act);
-                a.buffer_mut().push_continuous(
-                    &obs,
-                    &act,
-                    rng.gen_range(-1.0..1.0),
-                    &next,
-                    t % 100 == 99,
-                );
-            }
-            let mut r2 = ChaCha8Rng::seed_from_u64(2);
-            let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
-            let act_us = time_acts(opts, &mut a, obs_dim, action_dim);
-            let params = a.nets().num_params();
-            (timing, act_us, p.batch_size, None, params)
-        }
-    };
+    let mut cfg = kind.default_config();
+    *cfg.replay_keys_mut().buffer_size = fill;
+    let batch = *cfg.replay_keys_mut().batch_size;
+    let (low, high) = (vec![-1.0; action_dim], vec![1.0; action_dim]);
+    let mut a = make_agent(&cfg, obs_dim, &low, &high, &mut rng)?;
+    fill_random(
+        a.replay_mut(),
+        (obs_dim, action_dim),
+        fill,
+        cfg.bins(),
+        &mut rng,
+    );
+    let mut r2 = ChaCha8Rng::seed_from_u64(2);
+    let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
+    let act_us = time_acts(opts, a.as_mut(), obs_dim, action_dim);
     let (secs, flops) = (timing.best(), timing.flops);
     let slowest = timing.reps.iter().cloned().fold(0.0, f64::max);
     let gflops = flops / secs / 1e9;
     Ok(AgentBenchEntry {
-        agent: kind.to_string(),
+        agent: kind.name(),
         shape: shape.to_string(),
         obs_dim,
         action_dim,
-        bins,
+        bins: cfg.bins(),
         batch,
-        params,
+        params: a.num_params(),
         updates_per_s: 1.0 / secs,
         ms_per_update: secs * 1e3,
         ms_per_update_reps: timing.reps.iter().map(|s| s * 1e3).collect(),
@@ -338,40 +317,21 @@ fn td3_training(hidden: &[usize], label: &str, steps: usize) -> Result<TrainRate
         ..Td3Config::default()
     });
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let mut agent = make_agent(
-        &cfg,
-        spec.obs_dim,
-        &spec.action_low,
-        &spec.action_high,
-        &mut rng,
-    )?;
+    let mut agent = make_agent_for(&cfg, &spec, &mut rng)?;
     // Random start steps first (untimed), then whole training episodes timed.
-    let mut done = 0;
     let mut episode_seed = 0;
-    while done < start {
-        done += run_episode(
-            env.as_mut(),
-            agent.as_mut(),
-            true,
-            Some(episode_seed),
-            &mut rng,
-        )?
-        .length;
-        episode_seed += 1;
-    }
+    let mut train_for = |steps: usize| -> Result<usize, RolloutError> {
+        let mut done = 0;
+        while done < steps {
+            let seed = Some(episode_seed);
+            done += run_episode(env.as_mut(), agent.as_mut(), true, seed, &mut rng)?.length;
+            episode_seed += 1;
+        }
+        Ok(done)
+    };
+    train_for(start)?;
     let t = Instant::now();
-    let mut timed = 0;
-    while timed < steps {
-        timed += run_episode(
-            env.as_mut(),
-            agent.as_mut(),
-            true,
-            Some(episode_seed),
-            &mut rng,
-        )?
-        .length;
-        episode_seed += 1;
-    }
+    let timed = train_for(steps)?;
     Ok(TrainRate {
         label: label.to_string(),
         hidden: hidden.to_vec(),
@@ -391,18 +351,10 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
     let machine = MachineInfo::measure(opts.gemm_size, 3);
     let mut entries = Vec::new();
     for (shape, obs_dim, action_dim) in [("HalfCheetah", 17, 6), ("Humanoid", 376, 17)] {
-        for kind in ["abq", "bdq", "ddpg", "td3"] {
-            if !opts.agents.is_empty() && !opts.agents.iter().any(|a| a == kind) {
-                continue;
+        for kind in AgentKind::ALL {
+            if opts.agents.is_empty() || opts.agents.contains(&kind) {
+                entries.push(bench_one(opts, kind, shape, obs_dim, action_dim)?);
             }
-            entries.push(bench_one(
-                opts,
-                kind,
-                shape,
-                obs_dim,
-                action_dim,
-                opts.gemm_size,
-            )?);
         }
     }
     let mut td3 = Vec::new();
@@ -425,14 +377,24 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
     })
 }
 
+/// The machine line, then the head of a markdown table of `columns` (`a | b | c`): what
+/// the reports of `bench agent` and `bench sweep` start with.
+pub(super) fn write_report_head(
+    f: &mut fmt::Formatter<'_>,
+    machine: &MachineInfo,
+    columns: &str,
+) -> fmt::Result {
+    writeln!(f, "{}", machine.describe())?;
+    writeln!(f, "| {columns} |")?;
+    writeln!(f, "|{}", "---|".repeat(columns.split(" | ").count()))
+}
+
+/// The columns of the `bench agent` table.
+const AGENT_COLUMNS: &str = "agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | spread";
+
 impl fmt::Display for AgentBenchReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "{}", self.machine.describe())?;
-        writeln!(
-            f,
-            "| agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | spread |"
-        )?;
-        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|---|---|")?;
+        write_report_head(f, &self.machine, AGENT_COLUMNS)?;
         for e in &self.entries {
             writeln!(
                 f,

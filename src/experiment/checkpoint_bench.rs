@@ -5,7 +5,7 @@
 
 use super::checkpoint::{self, JobState};
 use super::config::JobConfig;
-use crate::agent::make_agent;
+use crate::agent::make_agent_for;
 use crate::env::{self, ModelSource};
 use crate::results::TrainRow;
 use rand::{Rng, SeedableRng};
@@ -38,16 +38,8 @@ pub fn bench_checkpoint(
     let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(|e| e.to_string())?;
     let spec = env.spec().clone();
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    let make = |rng: &mut ChaCha8Rng| {
-        make_agent(
-            &cfg.agent,
-            spec.obs_dim,
-            &spec.action_low,
-            &spec.action_high,
-            rng,
-        )
-        .map_err(|e| e.to_string())
-    };
+    let make =
+        |rng: &mut ChaCha8Rng| make_agent_for(&cfg.agent, &spec, rng).map_err(|e| e.to_string());
     let mut agent = make(&mut rng)?;
     let reachable = cfg.train_episodes.saturating_mul(spec.time_limit);
     let n = agent.replay().capacity().min(reachable);

@@ -9,16 +9,18 @@
 //! episode early in the window; where one did (Ant, Humanoid, BipedalWalker), the job
 //! projection is an upper bound, marked as such.
 
+use super::agent_bench::write_report_head;
 use super::config::JobConfig;
 use super::machine::MachineInfo;
-use crate::agent::{make_agent, Agent, AgentConfig};
+use crate::agent::{make_agent_for, Agent};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{self, JobStatus};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
+use std::collections::HashSet;
 use std::fmt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// What to measure.
@@ -142,23 +144,6 @@ pub struct SweepBenchReport {
     pub measured: Vec<MeasuredJob>,
 }
 
-/// Env steps before the first update of `cfg`.
-fn learning_start(cfg: &AgentConfig) -> usize {
-    match cfg {
-        AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.learning_starts,
-        AgentConfig::Ddpg(c) => c.start_steps,
-        AgentConfig::Td3(c) => c.start_steps,
-    }
-}
-
-fn set_learning_start(cfg: &mut AgentConfig, n: usize) {
-    match cfg {
-        AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.learning_starts = n,
-        AgentConfig::Ddpg(c) => c.start_steps = n,
-        AgentConfig::Td3(c) => c.start_steps = n,
-    }
-}
-
 /// The run loop of [`super::rollout::run_episode`] cut into windows of steps.
 struct Walker {
     obs: Vec<f32>,
@@ -213,28 +198,22 @@ impl Walker {
 }
 
 /// Times the windows of `job` (its env, its agent settings, its seed).
-pub fn time_pair(
+fn time_pair(
     job: &JobConfig,
     models: &ModelSource,
     opts: &SweepBenchOptions,
 ) -> Result<PairTiming, String> {
     let mut env = env::make(&job.env, &job.env_kwargs, models).map_err(|e| e.to_string())?;
     let spec = env.spec().clone();
-    let start = learning_start(&job.agent);
     // Learning starts after the pre-learning window instead of the job's own start: what
     // a step costs does not depend on when the updates began.
-    let pre = opts.pre_steps.min(start).max(1);
     let mut cfg = job.agent.clone();
-    set_learning_start(&mut cfg, pre);
+    let keys = cfg.replay_keys_mut();
+    let start = *keys.learning_start;
+    let pre = opts.pre_steps.min(start).max(1);
+    *keys.learning_start = pre;
     let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
-    let mut agent = make_agent(
-        &cfg,
-        spec.obs_dim,
-        &spec.action_low,
-        &spec.action_high,
-        &mut rng,
-    )
-    .map_err(|e| e.to_string())?;
+    let mut agent = make_agent_for(&cfg, &spec, &mut rng).map_err(|e| e.to_string())?;
     let o = env.reset(Some(job.seed)).map_err(|e| e.to_string())?;
     let mut w = Walker {
         obs: o.iter().map(|&x| x as f32).collect(),
@@ -301,16 +280,10 @@ pub fn bench_sweep(
             pairs.push(time_pair(j, models, opts).map_err(|e| format!("{}: {e}", j.key()))?);
         }
     }
-    let pair = |env: &str, algo: &str| {
-        pairs
-            .iter()
-            .find(|p| p.env == env && p.algo == algo)
-            .expect("every job's pair was timed")
-    };
     let projections: Vec<JobProjection> = jobs
         .iter()
         .map(|j| {
-            let p = pair(&j.env, &j.algo);
+            let p = pair_of(&pairs, j);
             let train_steps = j.train_episodes * p.time_limit;
             JobProjection {
                 job: j.key(),
@@ -321,49 +294,18 @@ pub fn bench_sweep(
         })
         .collect();
     let secs: Vec<f64> = projections.iter().map(|p| p.seconds).collect();
-    let mut measured = Vec::new();
-    let mut remaining_wall_hours = None;
-    if let Some(root) = &opts.results {
-        let entries = results::scan(root).map_err(|e| e.to_string())?;
-        let mut done = std::collections::HashSet::new();
-        for e in &entries {
-            let key = format!("{}/{}/seed-{}", e.env, e.algo, e.seed);
-            let Some(job) = jobs.iter().find(|j| j.key() == key) else {
-                continue;
-            };
-            let p = pair(&job.env, &job.algo);
-            let (status, train_steps, test_steps, seconds) = match &e.status {
-                JobStatus::Done(s) => {
-                    done.insert(key.clone());
-                    let tests = job.test_episodes * p.time_limit;
-                    ("done", s.env_steps as usize, tests, s.wall_seconds)
-                }
-                JobStatus::Unfinished => {
-                    match e.train_rows().ok().and_then(|r| r.last().cloned()) {
-                        Some(r) => ("running", r.env_steps as usize, 0, r.wall_seconds),
-                        None => continue,
-                    }
-                }
-                JobStatus::Failed(_) => continue,
-            };
-            let projected = p.seconds(train_steps, test_steps);
-            measured.push(MeasuredJob {
-                job: key,
-                status: status.into(),
-                train_steps,
-                test_steps,
-                measured_seconds: seconds,
-                projected_seconds: projected,
-                error: projected / seconds - 1.0,
-            });
+    let (measured, remaining_wall_hours) = match &opts.results {
+        Some(root) => {
+            let (measured, done) = measure_jobs(root, jobs, &pairs)?;
+            let left: Vec<f64> = projections
+                .iter()
+                .filter(|p| !done.contains(&p.job))
+                .map(|p| p.seconds)
+                .collect();
+            (measured, Some(wall_time(&left, opts.jobs) / 3600.0))
         }
-        let left: Vec<f64> = projections
-            .iter()
-            .filter(|p| !done.contains(&p.job))
-            .map(|p| p.seconds)
-            .collect();
-        remaining_wall_hours = Some(wall_time(&left, opts.jobs) / 3600.0);
-    }
+        None => (Vec::new(), None),
+    };
     Ok(SweepBenchReport {
         sweep: sweep.to_string(),
         machine,
@@ -377,14 +319,62 @@ pub fn bench_sweep(
     })
 }
 
+/// The timing of `job`'s (env, algorithm).
+fn pair_of<'a>(pairs: &'a [PairTiming], job: &JobConfig) -> &'a PairTiming {
+    pairs
+        .iter()
+        .find(|p| p.env == job.env && p.algo == job.algo)
+        .expect("every job's pair was timed")
+}
+
+/// The jobs of the results folder `root` with a measured time, set beside their
+/// projection, and the keys of the done ones.
+fn measure_jobs(
+    root: &Path,
+    jobs: &[JobConfig],
+    pairs: &[PairTiming],
+) -> Result<(Vec<MeasuredJob>, HashSet<String>), String> {
+    let entries = results::scan(root).map_err(|e| e.to_string())?;
+    let mut done = HashSet::new();
+    let mut measured = Vec::new();
+    for e in &entries {
+        let key = format!("{}/{}/seed-{}", e.env, e.algo, e.seed);
+        let Some(job) = jobs.iter().find(|j| j.key() == key) else {
+            continue;
+        };
+        let p = pair_of(pairs, job);
+        let (status, train_steps, test_steps, seconds) = match &e.status {
+            JobStatus::Done(s) => {
+                done.insert(key.clone());
+                let tests = job.test_episodes * p.time_limit;
+                ("done", s.env_steps as usize, tests, s.wall_seconds)
+            }
+            JobStatus::Unfinished => match e.train_rows().ok().and_then(|r| r.last().cloned()) {
+                Some(r) => ("running", r.env_steps as usize, 0, r.wall_seconds),
+                None => continue,
+            },
+            JobStatus::Failed(_) => continue,
+        };
+        let projected = p.seconds(train_steps, test_steps);
+        measured.push(MeasuredJob {
+            job: key,
+            status: status.into(),
+            train_steps,
+            test_steps,
+            measured_seconds: seconds,
+            projected_seconds: projected,
+            error: projected / seconds - 1.0,
+        });
+    }
+    Ok((measured, done))
+}
+
+/// The columns of the per-(env, algo) table.
+const PAIR_COLUMNS: &str = "env | algo | learning starts | ms/step before | ms/step training | ms/step test | updates/step | job (h) | jobs";
+
 impl fmt::Display for SweepBenchReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "{}", self.machine.describe())?;
-        writeln!(
-            f,
-            "| env | algo | learning starts | ms/step before | ms/step training | ms/step test | updates/step | job (h) | jobs |"
-        )?;
-        writeln!(f, "|---|---|---|---|---|---|---|---|---|")?;
+        write_report_head(f, &self.machine, PAIR_COLUMNS)?;
         for p in &self.pairs {
             let jobs: Vec<&JobProjection> = self
                 .jobs

@@ -1,0 +1,87 @@
+//! An agent's identity, typed: [`AgentKind`] is the one place where a kind's name (YAML
+//! `kind:`, CLI `--agent`, the tag of saved weights and states) and its default config
+//! are tied to it. [`super::make_agent`] builds the agent of each kind.
+
+use super::branching_net::Aggregation;
+use super::config::{AgentConfig, BranchingConfig, DdpgConfig, Td3Config};
+use std::fmt;
+
+/// Which algorithm an agent runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum AgentKind {
+    /// Advantage Branching Dueling Q-network (the paper).
+    Abq,
+    /// Branching Dueling Q-network (Tavakoli et al. 2018).
+    Bdq,
+    /// DDPG as in the TD3 authors' "OurDDPG".
+    Ddpg,
+    /// TD3 (Fujimoto et al. 2018).
+    Td3,
+}
+
+impl AgentKind {
+    /// Every kind, in the order benchmarks and tables list them.
+    pub const ALL: [AgentKind; 4] = [
+        AgentKind::Abq,
+        AgentKind::Bdq,
+        AgentKind::Ddpg,
+        AgentKind::Td3,
+    ];
+
+    /// `abq`, `bdq`, `ddpg` or `td3`: the YAML `kind`, the CLI value and the file tag.
+    pub fn name(self) -> &'static str {
+        match self {
+            AgentKind::Abq => "abq",
+            AgentKind::Bdq => "bdq",
+            AgentKind::Ddpg => "ddpg",
+            AgentKind::Td3 => "td3",
+        }
+    }
+
+    /// The documented defaults of this kind (what a YAML entry with only `kind:` gives).
+    pub fn default_config(self) -> AgentConfig {
+        match self {
+            AgentKind::Abq => AgentConfig::Abq(BranchingConfig::default()),
+            AgentKind::Bdq => AgentConfig::Bdq(BranchingConfig::default()),
+            AgentKind::Ddpg => AgentConfig::Ddpg(DdpgConfig::default()),
+            AgentKind::Td3 => AgentConfig::Td3(Td3Config::default()),
+        }
+    }
+}
+
+impl fmt::Display for AgentKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl Aggregation {
+    /// The kind whose network aggregates this way (ABQ and BDQ differ only here).
+    pub fn kind(self) -> AgentKind {
+        match self {
+            Aggregation::Abq => AgentKind::Abq,
+            Aggregation::Bdq => AgentKind::Bdq,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    #[test]
+    fn a_kind_has_one_name_in_yaml_on_the_command_line_and_in_files() {
+        for kind in AgentKind::ALL {
+            let cfg = kind.default_config();
+            assert_eq!(cfg.kind(), kind);
+            let yaml = serde_yaml::to_value(&cfg).expect("serialises");
+            assert_eq!(yaml["kind"].as_str(), Some(kind.name()), "{kind:?}");
+            let cli = kind.to_possible_value().expect("every kind is a CLI value");
+            assert_eq!(cli.get_name(), kind.name());
+            assert_eq!(AgentKind::from_str(kind.name(), false), Ok(kind));
+        }
+        assert_eq!(Aggregation::Abq.kind(), AgentKind::Abq);
+        assert_eq!(Aggregation::Bdq.kind(), AgentKind::Bdq);
+    }
+}
