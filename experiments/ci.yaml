@@ -30,6 +30,8 @@ shared:
     start_steps: 1000
 
 algorithms:
+  # abq takes its default per-branch TD target (bdq: the mean); with Pendulum's one
+  # action dimension the two targets, and so the two agents, are the same.
   abq: {<<: *branching, kind: abq}
   bdq: {<<: *branching, kind: bdq}
   ddpg: {<<: *actor_critic, kind: ddpg}

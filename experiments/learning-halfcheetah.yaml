@@ -15,6 +15,8 @@
 #   same, target_mode independent:              abq 363.4 (605),        bdq 382.8 (624)
 #   same, batch 128 and lr 3e-4:                abq 192.9 (434: fails), bdq 387.9 (629)
 #   epsilon 0.5 -> 0.05 over 15 (kept):         abq 400.8 (642),        bdq 649.0 (890)
+#   kept, abq at its default target_mode, independent (the rows that do not name it ran
+#   with mean, the default of both agents until abq's became the paper's): abq 604.8 (846)
 #   ddpg 1286.4 (margin 1528, 228 s), td3 3532.3 (margin 3774, 275 s).
 # Earlier ABQ variants (before the final agent code): epsilon decay over 10 episodes
 # 287.8, lr 1e-3 54.0 (fails), BDQ-style Gaussian exploration sigma 0.2 72.0 (fails).

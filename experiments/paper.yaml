@@ -36,7 +36,8 @@ shared:
     # [paper] Eq. 7 defines the TD error of branch i from branch i's own next-state value,
     # so the per-branch ("independent") target is the paper's; BDQ's reference averages
     # the branches' targets ("mean"). Both agents use the paper's, as the paper says they
-    # share every hyperparameter. `target_mode: mean` gives BDQ's original.
+    # share every hyperparameter. `target_mode: mean` gives BDQ's original. (Without the
+    # key, abq takes `independent` and bdq `mean`; set here so both use the paper's.)
     target_mode: independent
     loss: squared_error       # [BDQ] squared error averaged over branches and batch
     grad_clip_norm: 10.0      # [BDQ] each variable's gradient clipped to norm 10

@@ -4,7 +4,8 @@
 //! come from the ABQ paper (Sec. 3.3, Algorithm 1); what the paper leaves open comes from
 //! BDQ's reference code (atavakol/action-branching-agents) for ABQ/BDQ, and from the TD3
 //! author code (sfujim/TD3, `TD3.py` / `OurDDPG.py`) for TD3/DDPG. ABQ and BDQ share one
-//! config type so that they can only differ where the YAML says so.
+//! config type so that they can only differ where the YAML says so, and in one default:
+//! ABQ's TD target is the paper's per-branch one (Eq. 7), BDQ's its reference's mean.
 
 use super::branching_net::TargetMode;
 use super::kind::AgentKind;
@@ -15,8 +16,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum AgentConfig {
-    /// Advantage Branching Dueling Q-network (the paper).
-    Abq(BranchingConfig),
+    /// Advantage Branching Dueling Q-network (the paper); without a `target_mode` key it
+    /// takes the paper's per-branch target ([`ABQ_TARGET_MODE`]).
+    Abq(#[serde(deserialize_with = "abq_config")] BranchingConfig),
     /// Branching Dueling Q-network (Tavakoli et al. 2018).
     Bdq(BranchingConfig),
     /// DDPG as in the TD3 authors' "OurDDPG".
@@ -93,7 +95,8 @@ pub struct BranchingConfig {
     pub learning_starts: usize,
     /// One update every this many env steps (BDQ: 1).
     pub train_every: usize,
-    /// Shared (BDQ, `mean`) or per-branch (paper Eq. 7, `independent`) TD target.
+    /// Shared (`mean`, BDQ's reference and BDQ's default) or per-branch (`independent`,
+    /// the paper's Eq. 7 and ABQ's default) TD target.
     pub target_mode: TargetMode,
     /// Regression loss (BDQ: squared error).
     pub loss: LossKind,
@@ -108,7 +111,26 @@ pub struct BranchingConfig {
     pub target_update: TargetUpdate,
 }
 
+/// ABQ's `target_mode` when the YAML does not set it: the paper's per-branch TD target
+/// (Eq. 7, one target per branch d from `Q-_d(s', argmax_a Q_d(s', a))`).
+pub const ABQ_TARGET_MODE: TargetMode = TargetMode::Independent;
+
+/// An ABQ config: [`BranchingConfig`] with [`ABQ_TARGET_MODE`] for a missing `target_mode`
+/// (the one default in which ABQ and BDQ differ); every other key as for BDQ.
+fn abq_config<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BranchingConfig, D::Error> {
+    use serde::de::Error;
+    let mut v = serde_yaml::Value::deserialize(d)?;
+    if let serde_yaml::Value::Mapping(m) = &mut v {
+        if !m.contains_key("target_mode") {
+            let mode = serde_yaml::to_value(ABQ_TARGET_MODE).map_err(D::Error::custom)?;
+            m.insert("target_mode".into(), mode);
+        }
+    }
+    BranchingConfig::deserialize(v).map_err(D::Error::custom)
+}
+
 impl Default for BranchingConfig {
+    /// BDQ's defaults (ABQ's are these with [`ABQ_TARGET_MODE`]).
     fn default() -> Self {
         BranchingConfig {
             bins: 25,
@@ -453,6 +475,29 @@ mod tests {
                 ..Td3Config::default()
             })
         );
+    }
+
+    #[test]
+    fn abq_defaults_to_the_papers_per_branch_target_and_bdq_to_the_mean() {
+        let mode = |y: &str| match serde_yaml::from_str::<AgentConfig>(y).expect("parses") {
+            AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.target_mode,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(mode("kind: abq\n"), TargetMode::Independent);
+        assert_eq!(mode("kind: abq\nlr: 0.01\n"), TargetMode::Independent);
+        assert_eq!(mode("kind: abq\ntarget_mode: mean\n"), TargetMode::Mean);
+        assert_eq!(mode("kind: bdq\n"), TargetMode::Mean);
+        assert_eq!(
+            mode("kind: bdq\ntarget_mode: independent\n"),
+            TargetMode::Independent
+        );
+        // The resolved value is written out, so a job's config says which target it used.
+        let json = serde_json::to_string(&AgentKind::Abq.default_config()).expect("json");
+        assert!(json.contains(r#""target_mode":"independent""#), "{json}");
+        let back: AgentConfig = serde_json::from_str(&json).expect("reads back");
+        assert_eq!(back, AgentKind::Abq.default_config());
+        let e = serde_yaml::from_str::<AgentConfig>("kind: abq\nlrr: 1\n").unwrap_err();
+        assert!(e.to_string().contains("unknown field `lrr`"), "{e}");
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! are tied to it. [`super::make_agent`] builds the agent of each kind.
 
 use super::branching_net::Aggregation;
-use super::config::{AgentConfig, BranchingConfig, DdpgConfig, Td3Config};
+use super::config::{AgentConfig, BranchingConfig, DdpgConfig, Td3Config, ABQ_TARGET_MODE};
 use std::fmt;
 
 /// Which algorithm an agent runs.
@@ -41,7 +41,10 @@ impl AgentKind {
     /// The documented defaults of this kind (what a YAML entry with only `kind:` gives).
     pub fn default_config(self) -> AgentConfig {
         match self {
-            AgentKind::Abq => AgentConfig::Abq(BranchingConfig::default()),
+            AgentKind::Abq => AgentConfig::Abq(BranchingConfig {
+                target_mode: ABQ_TARGET_MODE,
+                ..BranchingConfig::default()
+            }),
             AgentKind::Bdq => AgentConfig::Bdq(BranchingConfig::default()),
             AgentKind::Ddpg => AgentConfig::Ddpg(DdpgConfig::default()),
             AgentKind::Td3 => AgentConfig::Td3(Td3Config::default()),
@@ -80,6 +83,12 @@ mod tests {
             let cli = kind.to_possible_value().expect("every kind is a CLI value");
             assert_eq!(cli.get_name(), kind.name());
             assert_eq!(AgentKind::from_str(kind.name(), false), Ok(kind));
+            let only_kind: AgentConfig =
+                serde_yaml::from_str(&format!("kind: {kind}\n")).expect("parses");
+            assert_eq!(
+                only_kind, cfg,
+                "{kind}: YAML defaults differ from default_config"
+            );
         }
         assert_eq!(Aggregation::Abq.kind(), AgentKind::Abq);
         assert_eq!(Aggregation::Bdq.kind(), AgentKind::Bdq);
