@@ -693,13 +693,10 @@ fn draw_estimates(path: &Path, table: &Table, colours: &[RGBColor]) -> DrawResul
         ("Optimality gap", |a| a.optimality_gap),
     ];
     for (k, (panel, (name, get))) in panels.iter().zip(metrics).enumerate() {
-        let rows: Vec<IntervalRow> = agg
-            .algos
-            .iter()
-            .zip(colours)
-            .map(|(a, c)| IntervalRow {
-                label: algo_label(&a.algo),
-                colour: *c,
+        let rows: Vec<IntervalRow> = styled(agg, colours)
+            .map(|(a, label, colour)| IntervalRow {
+                label,
+                colour,
                 estimate: get(a),
             })
             .collect();
@@ -1010,16 +1007,24 @@ fn write_aggregate_plots(
     Ok(written)
 }
 
+/// Each aggregated algorithm with its legend label and colour.
+fn styled<'a>(
+    agg: &'a super::Aggregate,
+    colours: &'a [RGBColor],
+) -> impl Iterator<Item = (&'a super::AlgoAggregate, String, RGBColor)> + 'a {
+    agg.algos
+        .iter()
+        .zip(colours)
+        .map(|(a, c)| (a, algo_label(&a.algo), *c))
+}
+
 /// The performance profile: fraction of runs above each normalised score, per algorithm.
 fn draw_profile(path: &Path, table: &Table, colours: &[RGBColor]) -> DrawResult {
     let agg = &table.aggregate;
-    let series: Vec<Series> = agg
-        .algos
-        .iter()
-        .zip(colours)
-        .map(|(a, c)| Series {
-            label: algo_label(&a.algo),
-            colour: *c,
+    let series: Vec<Series> = styled(agg, colours)
+        .map(|(a, label, colour)| Series {
+            label,
+            colour,
             x: agg.profile_taus.clone(),
             y: a.profile.clone(),
             ci: a.profile_ci95.clone(),
