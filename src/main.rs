@@ -1,6 +1,5 @@
 //! The abq-bench command line: parses arguments, calls the library, maps outcomes to
-//! exit codes once, in `main` (0 ok, 1 a check or job failed, 2 unusable input, 3 stopped and resumable
-//! (time budget, SIGTERM, --max-episodes), 130 interrupted by Ctrl-C).
+//! the exit codes of [`exit`]; every unusable input becomes exit 2 once, in `main`.
 
 use abq_bench::env::{self, bench::bench_env, replay, tables, EnvInfo, ModelSource};
 use abq_bench::experiment::config::{parse_duration, Sweep};
@@ -17,6 +16,18 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Duration;
+
+/// The exit codes of every command, in one place.
+mod exit {
+    /// Something ran and failed: a job, a regression check, a trace that does not conform.
+    pub const FAILED: u8 = 1;
+    /// Unusable input (file, option, folder): nothing ran.
+    pub const UNUSABLE: u8 = 2;
+    /// Stopped on purpose with work left, resumable (time budget, SIGTERM, --max-episodes).
+    pub const STOPPED: u8 = 3;
+    /// Interrupted by Ctrl-C (128 + SIGINT, the shell's convention).
+    pub const INTERRUPTED: u8 = 130;
+}
 
 #[derive(Parser)]
 #[command(
@@ -364,11 +375,11 @@ fn env_replay(
             "{unusable} of {} traces could not be replayed",
             traces.len()
         );
-        ExitCode::from(2)
+        ExitCode::from(exit::UNUSABLE)
     } else if all_ok {
         ExitCode::SUCCESS
     } else {
-        ExitCode::from(1)
+        ExitCode::from(exit::FAILED)
     })
 }
 
@@ -565,7 +576,7 @@ fn watch_signals(stop: Arc<StopSignal>) -> Result<()> {
                 // exit handlers (MuJoCo's, OpenBLAS's buffers) under the workers still
                 // stepping and updating, which crashed the process (SIGSEGV) instead of
                 // leaving with 130.
-                signal_hook::low_level::exit(130);
+                signal_hook::low_level::exit(exit::INTERRUPTED.into());
             }
             eprintln!("\ninterrupt: stopping after the current episodes, writing checkpoints (Ctrl-C again to quit now)");
             stop.request(StopReason::Interrupted);
@@ -602,10 +613,10 @@ fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> E
     let left = stopped + not_started;
     if outcome.stopped == Some(StopReason::Interrupted) {
         println!("interrupted: re-run the same command to resume the {left} unfinished jobs");
-        return ExitCode::from(130);
+        return ExitCode::from(exit::INTERRUPTED);
     }
     if failed > 0 {
-        return ExitCode::from(1);
+        return ExitCode::from(exit::FAILED);
     }
     if left > 0 {
         let why = match outcome.stopped {
@@ -622,11 +633,11 @@ fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> E
             })
             .sum();
         println!("stopped ({why}), resumable: {stopped} jobs stopped with {eps} training episodes left, {not_started} not started; re-run the same command to continue (`abq-bench status {}` shows where each is)", opts.out.display());
-        return ExitCode::from(3);
+        return ExitCode::from(exit::STOPPED);
     }
     if busy > 0 && done + skipped == 0 {
         eprintln!("error: none of the jobs could run: all are busy or conflicting");
-        return ExitCode::from(2);
+        return ExitCode::from(exit::UNUSABLE);
     }
     ExitCode::SUCCESS
 }
@@ -694,7 +705,7 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
                 print!("{}", r.render_table());
             }
             Ok(if r.regressed() {
-                ExitCode::from(1)
+                ExitCode::from(exit::FAILED)
             } else {
                 ExitCode::SUCCESS
             })
@@ -780,7 +791,7 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         Err(e @ SubmitError::Missing) => Err(e.into()),
         Err(e) => {
             eprintln!("error: {e}");
-            Ok(ExitCode::from(1))
+            Ok(ExitCode::from(exit::FAILED))
         }
     }
 }
@@ -846,26 +857,17 @@ fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<Ex
 
 fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
     use abq_bench::experiment::sweep_bench::{self, SweepBenchOptions};
-    let sweep = match Sweep::load(&a.file) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return Ok(ExitCode::from(2));
-        }
+    let sweep = Sweep::load_with(&a.file, models)?;
+    let jobs = match &a.only {
+        Some(p) => sweep.filter(p),
+        None => sweep.jobs.clone(),
     };
-    let jobs: Vec<_> = sweep
-        .jobs
-        .iter()
-        .filter(|j| {
-            a.only
-                .as_deref()
-                .is_none_or(|p| abq_bench::experiment::config::matches_pattern(&j.key(), p))
-        })
-        .cloned()
-        .collect();
     if jobs.is_empty() {
-        eprintln!("error: no job of {} matches", a.file.display());
-        return Ok(ExitCode::from(2));
+        anyhow::bail!(
+            "no job of {} matches --only {:?}",
+            a.file.display(),
+            a.only.as_deref().unwrap_or("")
+        );
     }
     let mut opts = SweepBenchOptions {
         steps: a.steps.max(1),
@@ -933,7 +935,7 @@ fn main() -> ExitCode {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {}", describe(&e));
-            ExitCode::from(2)
+            ExitCode::from(exit::UNUSABLE)
         }
     }
 }
