@@ -4,6 +4,10 @@
   algo: abq
   seed: 0
   test_mean: 5722.357620269097
+- env: HalfCheetah-v4
+  algo: bdq
+  seed: 0
+  test_mean: 6514.51609971871
 - env: Pendulum-v1
   algo: abq
   seed: 0
