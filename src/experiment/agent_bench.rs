@@ -302,11 +302,8 @@ fn bench_one(
 }
 
 fn td3_training(hidden: &[usize], label: &str, steps: usize) -> Result<TrainRate, BenchError> {
-    let mut env = env::make(
-        "HalfCheetah-v4",
-        &serde_json::Value::Null,
-        &ModelSource::Embedded,
-    )?;
+    let mut env =
+        env::registry::HALF_CHEETAH.make(&serde_json::Value::Null, &ModelSource::Embedded)?;
     let spec = env.spec().clone();
     let start = 1000;
     let cfg = AgentConfig::Td3(Td3Config {
