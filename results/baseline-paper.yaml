@@ -1,5 +1,9 @@
 # abq-bench regression baseline: the mean greedy test return of each job.
 # `abq-bench check DIR --baseline FILE` fails when a job falls below it.
+- env: Ant-v4
+  algo: abq
+  seed: 0
+  test_mean: 1496.3436159626735
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
