@@ -12,6 +12,10 @@
   algo: bdq
   seed: 0
   test_mean: 6514.51609971871
+- env: HalfCheetah-v4
+  algo: td3
+  seed: 0
+  test_mean: 11075.283040119079
 - env: Pendulum-v1
   algo: abq
   seed: 0
