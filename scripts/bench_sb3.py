@@ -4,7 +4,7 @@
 Not a dependency of abq-bench: the reference for the last lines of `bench agent` ("TD3
 training on HalfCheetah-v4 (env + act + store + update per step)"), run in the same sitting
 (issue 10). Needs `pip install stable-baselines3==2.9.2 gymnasium==0.29.1 mujoco==2.3.3
-torch==2.15.0`. One thread; the same schedule as abq-bench's measurement: 1000 random start
+"imageio>=2.14.1" torch==2.15.0`. One thread; the same schedule as abq-bench's measurement: 1000 random start
 steps untimed, then --steps training steps (one update of batch 256 per env step) timed.
 
     python3 scripts/bench_sb3.py [--steps 2000] [--json]
