@@ -880,11 +880,15 @@ pub fn write_plots(
         source,
     })?;
     let colours = colours(&table.algos);
-    let train = TrainRuns::read(&done)?;
-    let mut written = write_env_plots(table, &train, &colours, out_dir, window)?;
-    written.extend(write_aggregate_plots(
-        table, &train, &colours, out_dir, window,
-    )?);
+    let plots = Plots {
+        table,
+        train: TrainRuns::read(&done)?,
+        colours,
+        out_dir,
+        window,
+    };
+    let mut written = plots.write_env_plots()?;
+    written.extend(plots.write_aggregate_plots()?);
     Ok(written)
 }
 
@@ -911,70 +915,82 @@ impl<'a> TrainRuns<'a> {
     }
 }
 
-/// Per env: the returns against episodes and against env steps, one curve per algorithm.
-fn write_env_plots(
-    table: &Table,
-    train: &TrainRuns,
-    colours: &[RGBColor],
-    out_dir: &Path,
+/// What the plots of one report are drawn from, and where they go.
+struct Plots<'a> {
+    table: &'a Table,
+    train: TrainRuns<'a>,
+    colours: Vec<RGBColor>,
+    out_dir: &'a Path,
     window: usize,
-) -> Result<Vec<PathBuf>, ReportError> {
-    let bootstrap = table.bootstrap;
-    let mut written = Vec::new();
-    for row in &table.rows {
-        let mut by_episode = Vec::new();
-        let mut by_steps = Vec::new();
-        for (col, colour) in table.algos.iter().zip(colours) {
-            let runs = train.of(&row.env, &col.name);
-            if runs.is_empty() {
-                continue;
-            }
-            let seeds = if runs.len() == 1 { "seed" } else { "seeds" };
-            let label = format!("{} ({} {seeds})", algo_label(&col.name), runs.len());
-            by_episode.push(episode_curve(
-                label.clone(),
-                *colour,
-                &runs,
-                window,
-                &bootstrap,
-            ));
-            by_steps.push(steps_curve(label, *colour, &runs, window, &bootstrap));
-        }
-        if by_episode.is_empty() {
-            continue;
-        }
-        let (ep_name, steps_name) = plot_file_names(&row.env);
-        for (name, x_desc, curves) in [
-            (ep_name, "Episode", &by_episode),
-            (steps_name, "Environment steps", &by_steps),
-        ] {
-            let path = out_dir.join(name);
-            draw_env(&path, &row.env, x_desc, curves, window).map_err(plot_err(&path))?;
-            written.push(path);
-        }
-    }
-    Ok(written)
 }
 
-/// Across envs: the sample-efficiency curve (where the runs' steps overlap), the
-/// aggregate estimates, the probabilities of improvement and the performance profile.
-fn write_aggregate_plots(
-    table: &Table,
-    train: &TrainRuns,
-    colours: &[RGBColor],
-    out_dir: &Path,
-    window: usize,
-) -> Result<Vec<PathBuf>, ReportError> {
-    let bootstrap = table.bootstrap;
-    let runs_of = |env: &str, algo: &str| train.of(env, algo);
-    let [curve_name, estimates_name, improvement_name, profile_name] = aggregate_plot_names();
-    let agg = &table.aggregate;
-    let mut written = Vec::new();
-    if !agg.algos.is_empty() {
-        let envs = agg.envs.join(", ");
-        if let Some((series, _)) = sample_efficiency(table, &runs_of, colours, window, &bootstrap) {
-            let path = out_dir.join(curve_name);
-            let plot = LinesPlot {
+impl Plots<'_> {
+    fn parts(&self) -> (&Table, &TrainRuns<'_>, &[RGBColor], &Path, usize) {
+        (
+            self.table,
+            &self.train,
+            &self.colours,
+            self.out_dir,
+            self.window,
+        )
+    }
+
+    /// Per env: the returns against episodes and against env steps, one curve per algorithm.
+    fn write_env_plots(&self) -> Result<Vec<PathBuf>, ReportError> {
+        let (table, train, colours, out_dir, window) = self.parts();
+        let bootstrap = table.bootstrap;
+        let mut written = Vec::new();
+        for row in &table.rows {
+            let mut by_episode = Vec::new();
+            let mut by_steps = Vec::new();
+            for (col, colour) in table.algos.iter().zip(colours) {
+                let runs = train.of(&row.env, &col.name);
+                if runs.is_empty() {
+                    continue;
+                }
+                let seeds = if runs.len() == 1 { "seed" } else { "seeds" };
+                let label = format!("{} ({} {seeds})", algo_label(&col.name), runs.len());
+                by_episode.push(episode_curve(
+                    label.clone(),
+                    *colour,
+                    &runs,
+                    window,
+                    &bootstrap,
+                ));
+                by_steps.push(steps_curve(label, *colour, &runs, window, &bootstrap));
+            }
+            if by_episode.is_empty() {
+                continue;
+            }
+            let (ep_name, steps_name) = plot_file_names(&row.env);
+            for (name, x_desc, curves) in [
+                (ep_name, "Episode", &by_episode),
+                (steps_name, "Environment steps", &by_steps),
+            ] {
+                let path = out_dir.join(name);
+                draw_env(&path, &row.env, x_desc, curves, window).map_err(plot_err(&path))?;
+                written.push(path);
+            }
+        }
+        Ok(written)
+    }
+
+    /// Across envs: the sample-efficiency curve (where the runs' steps overlap), the
+    /// aggregate estimates, the probabilities of improvement and the performance profile.
+    fn write_aggregate_plots(&self) -> Result<Vec<PathBuf>, ReportError> {
+        let (table, train, colours, out_dir, window) = self.parts();
+        let bootstrap = table.bootstrap;
+        let runs_of = |env: &str, algo: &str| train.of(env, algo);
+        let [curve_name, estimates_name, improvement_name, profile_name] = aggregate_plot_names();
+        let agg = &table.aggregate;
+        let mut written = Vec::new();
+        if !agg.algos.is_empty() {
+            let envs = agg.envs.join(", ");
+            if let Some((series, _)) =
+                sample_efficiency(table, &runs_of, colours, window, &bootstrap)
+            {
+                let path = out_dir.join(curve_name);
+                let plot = LinesPlot {
                 title: "Sample efficiency: IQM of normalised training return",
                 x_desc: "Environment steps (the range every run of every env covers)",
                 y_desc: "IQM of normalised score",
@@ -987,24 +1003,25 @@ fn write_aggregate_plots(
                 legend: SeriesLabelPosition::LowerRight,
                 steps: false,
             };
-            draw_lines(&path, plot, &series).map_err(plot_err(&path))?;
+                draw_lines(&path, plot, &series).map_err(plot_err(&path))?;
+                written.push(path);
+            }
+            let path = out_dir.join(estimates_name);
+            draw_estimates(&path, table, colours).map_err(plot_err(&path))?;
             written.push(path);
         }
-        let path = out_dir.join(estimates_name);
-        draw_estimates(&path, table, colours).map_err(plot_err(&path))?;
-        written.push(path);
+        if !table.improvement.is_empty() {
+            let path = out_dir.join(improvement_name);
+            draw_improvement(&path, table, colours).map_err(plot_err(&path))?;
+            written.push(path);
+        }
+        if !agg.algos.is_empty() {
+            let path = out_dir.join(profile_name);
+            draw_profile(&path, table, colours).map_err(plot_err(&path))?;
+            written.push(path);
+        }
+        Ok(written)
     }
-    if !table.improvement.is_empty() {
-        let path = out_dir.join(improvement_name);
-        draw_improvement(&path, table, colours).map_err(plot_err(&path))?;
-        written.push(path);
-    }
-    if !agg.algos.is_empty() {
-        let path = out_dir.join(profile_name);
-        draw_profile(&path, table, colours).map_err(plot_err(&path))?;
-        written.push(path);
-    }
-    Ok(written)
 }
 
 /// Each aggregated algorithm with its legend label and colour.
