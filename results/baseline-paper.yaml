@@ -4,6 +4,10 @@
   algo: abq
   seed: 0
   test_mean: 1496.3436159626735
+- env: Ant-v4
+  algo: bdq
+  seed: 0
+  test_mean: 1116.7316910342126
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
