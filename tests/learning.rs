@@ -239,11 +239,11 @@ fn learning_files_are_valid_sweeps_with_every_agent() {
         assert_eq!(algos, ["abq", "bdq", "ddpg", "td3"], "{f}");
         for j in &sweep.jobs {
             assert_eq!(
-                j.agent.kind_name(),
+                j.agent.kind().name(),
                 j.algo,
                 "{f}: {} has kind {}",
                 j.algo,
-                j.agent.kind_name()
+                j.agent.kind().name()
             );
         }
     }

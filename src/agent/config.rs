@@ -415,11 +415,6 @@ impl AgentConfig {
         }
     }
 
-    /// `abq`, `bdq`, `ddpg` or `td3` (the name of [`AgentConfig::kind`]).
-    pub fn kind_name(&self) -> &'static str {
-        self.kind().name()
-    }
-
     /// Bins per action dimension (ABQ and BDQ).
     pub fn bins(&self) -> Option<usize> {
         match self {
@@ -466,7 +461,7 @@ mod tests {
             }
         );
         assert!(c.validate().is_ok());
-        assert_eq!(c.kind_name(), "abq");
+        assert_eq!(c.kind().name(), "abq");
         let t: AgentConfig = serde_yaml::from_str("kind: td3\nstart_steps: 1000\n").expect("valid");
         assert_eq!(
             t,

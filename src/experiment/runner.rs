@@ -789,7 +789,7 @@ fn finish_job(
     let summary = Summary {
         env: cfg.env.clone(),
         algo: cfg.algo.clone(),
-        kind: Some(cfg.agent.kind_name().to_string()),
+        kind: Some(cfg.agent.kind().name().to_string()),
         seed: cfg.seed,
         train_episodes: cfg.train_episodes,
         env_steps,
