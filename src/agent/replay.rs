@@ -148,6 +148,34 @@ impl ReplayBuffer {
         self.actions[i * self.action_dim..(i + 1) * self.action_dim].copy_from_slice(action);
     }
 
+    /// Grows the buffer to `n` transitions (at most the capacity) with copies of the ones
+    /// stored, in order: `bench sweep` times a job's updates at its mid-run memory
+    /// footprint this way (what a sampled row costs depends on where it sits in the
+    /// memory hierarchy, not on its values). Does nothing before the first push or once
+    /// the ring has wrapped.
+    pub fn replicate_to(&mut self, n: usize) {
+        let (od, ad, n0) = (self.obs_dim, self.action_dim, self.len);
+        if n0 == 0 || self.pos != n0 {
+            return;
+        }
+        let n = n.min(self.capacity);
+        for j in n0..n {
+            let i = j % n0;
+            self.obs.copy_within(i * od..(i + 1) * od, j * od);
+            self.next_obs.copy_within(i * od..(i + 1) * od, j * od);
+            match self.storage {
+                ActionStorage::Bins => self.bins.copy_within(i * ad..(i + 1) * ad, j * ad),
+                ActionStorage::Continuous => self.actions.copy_within(i * ad..(i + 1) * ad, j * ad),
+            }
+            self.rewards[j] = self.rewards[i];
+            self.terminated[j] = self.terminated[i];
+        }
+        if n > n0 {
+            self.len = n;
+            self.pos = n % self.capacity;
+        }
+    }
+
     /// Draws `idx.len()` indices uniformly (with replacement) from the stored transitions.
     pub fn sample_indices(&self, rng: &mut ChaCha8Rng, idx: &mut [usize]) {
         assert!(self.len > 0, "sampling from an empty replay buffer");
@@ -195,6 +223,13 @@ impl ReplayBuffer {
     ) {
         let (od, ad) = (self.obs_dim, self.action_dim);
         for (r, &i) in idx.iter().enumerate() {
+            // The rows are random, so each one is a run of cache misses the hardware
+            // prefetcher only catches up with halfway; asking for a few rows ahead keeps
+            // several rows in flight (Humanoid: 2 x 1.5 KB a row; 7% of an ABQ update).
+            if let Some(&ahead) = idx.get(r + PREFETCH_ROWS) {
+                prefetch(&self.obs[ahead * od..(ahead + 1) * od]);
+                prefetch(&self.next_obs[ahead * od..(ahead + 1) * od]);
+            }
             for (dst, src) in obs
                 .row_mut(r)
                 .iter_mut()
@@ -229,6 +264,25 @@ impl ReplayBuffer {
             }
         }
     }
+}
+
+/// How many rows ahead [`ReplayBuffer::gather`] prefetches.
+const PREFETCH_ROWS: usize = 4;
+
+/// Asks the CPU to bring `xs` into cache (a hint: no effect on results).
+#[inline]
+fn prefetch(xs: &[f32]) {
+    #[cfg(target_arch = "x86_64")]
+    for line in xs.chunks(16) {
+        // SAFETY: a prefetch only hints the cache; it never faults or changes memory, and
+        // the address is inside `xs` anyway.
+        unsafe {
+            use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+            _mm_prefetch::<_MM_HINT_T0>(line.as_ptr().cast());
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = xs;
 }
 
 /// Values staged per write or read call when (de)serialising.
@@ -444,6 +498,26 @@ mod tests {
         b.sample_indices(&mut rng, &mut ix);
         assert!(ix.iter().all(|&i| i < 3));
         assert!((0..3).all(|k| ix.contains(&k)));
+    }
+
+    #[test]
+    fn replicate_to_repeats_the_stored_rows_up_to_the_capacity() {
+        let mut b = ReplayBuffer::new(7, 1, 1, ActionStorage::Bins);
+        for t in 0..3u8 {
+            b.push_bins(&[t as f32], &[t], t as f64, &[t as f32 + 0.5], t == 2);
+        }
+        b.replicate_to(100);
+        assert_eq!((b.len(), b.pos), (7, 0));
+        let (o, n, r, d, bins) = b.gather_bins(&[0, 1, 2, 3, 4, 5, 6]);
+        assert_eq!(o.column(0).to_vec(), [0.0, 1.0, 2.0, 0.0, 1.0, 2.0, 0.0]);
+        assert_eq!(n.column(0).to_vec(), [0.5, 1.5, 2.5, 0.5, 1.5, 2.5, 0.5]);
+        assert_eq!(r.to_vec(), [0.0, 1.0, 2.0, 0.0, 1.0, 2.0, 0.0]);
+        assert_eq!(d.to_vec(), [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0]);
+        assert_eq!(bins, [0, 1, 2, 0, 1, 2, 0]);
+        // A wrapped ring is left alone.
+        b.push_bins(&[9.0], &[9], 9.0, &[9.5], false);
+        b.replicate_to(7);
+        assert_eq!((b.len(), b.pos), (7, 1));
     }
 
     #[test]
