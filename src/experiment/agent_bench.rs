@@ -42,6 +42,34 @@ pub struct AgentBenchOptions {
     /// Only these agents (default: all).
     #[arg(long = "agent", value_enum)]
     pub agents: Vec<AgentKind>,
+    /// Only these network shapes (default: both).
+    #[arg(long = "shape", value_enum)]
+    pub shapes: Vec<BenchShape>,
+}
+
+/// The network shapes `bench agent` measures: the smallest and the largest paper env.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BenchShape {
+    /// HalfCheetah-v4: 17 observations, 6 action dimensions.
+    #[value(name = "halfcheetah")]
+    HalfCheetah,
+    /// Humanoid-v4: 376 observations, 17 action dimensions.
+    #[value(name = "humanoid")]
+    Humanoid,
+}
+
+impl BenchShape {
+    const ALL: [BenchShape; 2] = [BenchShape::HalfCheetah, BenchShape::Humanoid];
+
+    /// Label, observation length and action dimensions.
+    fn dims(self) -> (&'static str, usize, usize) {
+        let env = match self {
+            BenchShape::HalfCheetah => &env::registry::HALF_CHEETAH,
+            BenchShape::Humanoid => &env::registry::HUMANOID,
+        };
+        let label = env.id.split('-').next().expect("ids are Name-vN");
+        (label, env.obs_dim, env.action_dim)
+    }
 }
 
 impl Default for AgentBenchOptions {
@@ -347,7 +375,11 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
     }
     let machine = MachineInfo::measure(opts.gemm_size, 3);
     let mut entries = Vec::new();
-    for (shape, obs_dim, action_dim) in [("HalfCheetah", 17, 6), ("Humanoid", 376, 17)] {
+    for shape in BenchShape::ALL {
+        if !(opts.shapes.is_empty() || opts.shapes.contains(&shape)) {
+            continue;
+        }
+        let (shape, obs_dim, action_dim) = shape.dims();
         for kind in AgentKind::ALL {
             if opts.agents.is_empty() || opts.agents.contains(&kind) {
                 entries.push(bench_one(opts, kind, shape, obs_dim, action_dim)?);

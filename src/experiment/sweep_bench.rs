@@ -34,7 +34,10 @@ pub struct SweepBenchOptions {
     pub steps: usize,
     /// Timed greedy (test) steps.
     pub test_steps: usize,
-    /// Jobs run at a time (for the wall-time projection).
+    /// Jobs run at a time: each (env, algorithm) is timed with this many copies running
+    /// at once, as `run --jobs N` would run them (cores that share caches, memory
+    /// bandwidth or a host's SIMD units slow each other down), and the wall time is
+    /// projected on this many slots.
     pub jobs: usize,
     /// A results folder of this sweep whose jobs' measured times are compared.
     pub results: Option<PathBuf>,
@@ -222,6 +225,11 @@ fn time_pair(
         ends_early: false,
     };
     let (pre_secs, _) = w.run(env.as_mut(), agent.as_mut(), &mut rng, pre, true)?;
+    // The replay buffer at mid-run size: sampled rows then come from where the job's own
+    // come from (RAM rather than cache), the larger part of the gap between a short
+    // window and a long job.
+    let mid_run = job.train_episodes / 2 * spec.time_limit;
+    agent.replay_mut().replicate_to(mid_run);
     // The exploration of mid-training (epsilon decayed, greedy forwards on most steps).
     agent.end_episode(job.train_episodes / 2);
     w.run(env.as_mut(), agent.as_mut(), &mut rng, opts.warmup, true)?;
@@ -253,6 +261,37 @@ fn time_pair(
     })
 }
 
+/// [`time_pair`] with `opts.jobs` copies running at once, one thread each; the per-step
+/// costs are their means (what a step costs while that many jobs share the machine).
+fn time_pair_at_once(
+    job: &JobConfig,
+    models: &ModelSource,
+    opts: &SweepBenchOptions,
+) -> Result<PairTiming, String> {
+    let copies: Vec<Result<PairTiming, String>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..opts.jobs.max(1))
+            .map(|_| s.spawn(|| time_pair(job, models, opts)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err("a timing thread panicked".into()))
+            })
+            .collect()
+    });
+    let copies = copies.into_iter().collect::<Result<Vec<_>, _>>()?;
+    let n = copies.len() as f64;
+    let mean = |f: fn(&PairTiming) -> f64| copies.iter().map(f).sum::<f64>() / n;
+    Ok(PairTiming {
+        pre_ms_per_step: mean(|p| p.pre_ms_per_step),
+        train_ms_per_step: mean(|p| p.train_ms_per_step),
+        test_ms_per_step: mean(|p| p.test_ms_per_step),
+        ends_early: copies.iter().any(|p| p.ends_early),
+        ..copies[0].clone()
+    })
+}
+
 /// Wall time of `secs` (in run order) on `slots` workers, each job starting on the first
 /// slot to free up (what `run --jobs N` does).
 pub fn wall_time(secs: &[f64], slots: usize) -> f64 {
@@ -277,7 +316,8 @@ pub fn bench_sweep(
     let mut pairs: Vec<PairTiming> = Vec::new();
     for j in jobs {
         if !pairs.iter().any(|p| p.env == j.env && p.algo == j.algo) {
-            pairs.push(time_pair(j, models, opts).map_err(|e| format!("{}: {e}", j.key()))?);
+            pairs
+                .push(time_pair_at_once(j, models, opts).map_err(|e| format!("{}: {e}", j.key()))?);
         }
     }
     let projections: Vec<JobProjection> = jobs

@@ -162,8 +162,10 @@ fn as_slices<'a, F: Scalar, D: ndarray::Dimension>(
 }
 
 /// `m <- b1 m + (1-b1) g; v <- b2 v + (1-b2) g^2; p <- p - step m / (sqrt(v)/sqrt(bc2) + eps)`
-/// with `g` scaled by the clip factor `s`.
-#[inline]
+/// with `g` scaled by the clip factor `s`. Compiled for AVX-512 and AVX2 as well and
+/// picked at run time (the crate's baseline is SSE2 for portability): the same IEEE
+/// operations in the same order, so every lane gives the bits the scalar loop gives.
+#[multiversion::multiversion(targets = "simd")]
 fn adam_slice<F: Scalar>(
     (p, g, m, v): Slices<'_, F>,
     s: F,
@@ -181,8 +183,21 @@ fn adam_slice<F: Scalar>(
 }
 
 /// The factor that brings the gradient to at most `clip` in L2 norm (1 without clipping);
-/// None if the gradient is not finite.
+/// None if the gradient is not finite. Multiversioned like [`adam_slice`]; the 16
+/// partial sums are the same in every version.
 fn clip_scale<F: Scalar>(g: &[F], clip: Option<f64>) -> Option<F> {
+    let sq = sum_of_squares(g);
+    if !sq.is_finite() {
+        return None;
+    }
+    Some(match clip {
+        Some(c) if sq.sqrt() > c => F::of(c / sq.sqrt()),
+        _ => F::one(),
+    })
+}
+
+#[multiversion::multiversion(targets = "simd")]
+fn sum_of_squares<F: Scalar>(g: &[F]) -> f64 {
     // 16 independent partial sums: a single running sum is a serial dependency chain
     // that cost more than the whole Adam update.
     let mut acc = [F::zero(); 16];
@@ -193,13 +208,5 @@ fn clip_scale<F: Scalar>(g: &[F], clip: Option<f64>) -> Option<F> {
             acc[k] = acc[k] + c[k] * c[k];
         }
     }
-    let sq = acc.iter().fold(0.0, |s, a| s + a.f64())
-        + rest.iter().map(|x| x.f64() * x.f64()).sum::<f64>();
-    if !sq.is_finite() {
-        return None;
-    }
-    Some(match clip {
-        Some(c) if sq.sqrt() > c => F::of(c / sq.sqrt()),
-        _ => F::one(),
-    })
+    acc.iter().fold(0.0, |s, a| s + a.f64()) + rest.iter().map(|x| x.f64() * x.f64()).sum::<f64>()
 }

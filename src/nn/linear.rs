@@ -24,9 +24,7 @@ impl Activation {
         match self {
             Activation::Identity => {}
             Activation::Relu => match y.as_slice_mut() {
-                Some(ys) => ys
-                    .iter_mut()
-                    .for_each(|v| *v = if *v > F::zero() { *v } else { F::zero() }),
+                Some(ys) => relu(ys),
                 None => y.mapv_inplace(|v| v.max(F::zero())),
             },
             Activation::Tanh => y.mapv_inplace(|v| v.tanh()),
@@ -42,11 +40,7 @@ impl Activation {
         if let (Some(ys), Some(ds)) = (y.as_slice(), dy.as_slice_mut()) {
             match self {
                 Activation::Identity => {}
-                Activation::Relu => {
-                    for (d, &y) in ds.iter_mut().zip(ys) {
-                        *d = if y > F::zero() { *d } else { F::zero() };
-                    }
-                }
+                Activation::Relu => relu_backward(ys, ds),
                 Activation::Tanh => {
                     for (d, &y) in ds.iter_mut().zip(ys) {
                         *d = *d * (F::one() - y * y);
@@ -66,6 +60,31 @@ impl Activation {
                 .and(y)
                 .for_each(|d, &y| *d = *d * (F::one() - y * y)),
         }
+    }
+}
+
+// The element-wise loops of every update, compiled for AVX-512 and AVX2 as well and
+// picked at run time (the crate's baseline is SSE2): exact operations, so every version
+// gives the same bits.
+
+#[multiversion::multiversion(targets = "simd")]
+fn relu<F: Scalar>(ys: &mut [F]) {
+    ys.iter_mut()
+        .for_each(|v| *v = if *v > F::zero() { *v } else { F::zero() });
+}
+
+#[multiversion::multiversion(targets = "simd")]
+fn relu_backward<F: Scalar>(ys: &[F], ds: &mut [F]) {
+    for (d, &y) in ds.iter_mut().zip(ys) {
+        *d = if y > F::zero() { *d } else { F::zero() };
+    }
+}
+
+/// `gb <- sum of the rows of dy` (rows of length `gb.len()`, in order).
+#[multiversion::multiversion(targets = "simd")]
+fn add_rows<F: Scalar>(gb: &mut [F], dy: &[F]) {
+    for r in dy.chunks_exact(gb.len()) {
+        gb.iter_mut().zip(r).for_each(|(g, &d)| *g = *g + d);
     }
 }
 
@@ -127,6 +146,9 @@ impl<F: Scalar> Linear<F> {
         gemm(F::one(), &x.t(), dy, F::zero(), &mut self.gw.view_mut());
         self.gb.fill(F::zero());
         let gb = self.gb.as_slice_mut().expect("owned bias is contiguous");
+        if let Some(d) = dy.as_slice() {
+            return add_rows(gb, d);
+        }
         for row in dy.rows() {
             match row.as_slice() {
                 Some(r) => gb.iter_mut().zip(r).for_each(|(g, &d)| *g = *g + d),

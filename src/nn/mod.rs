@@ -51,8 +51,27 @@ pub fn hard_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N) {
 /// Soft (Polyak) target update: `target <- tau * online + (1 - tau) * target`.
 pub fn soft_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N, tau: F) {
     let keep = F::one() - tau;
+    const C: &str = "owned arrays are contiguous";
     for (t, o) in target.linears_mut().zip(online.linears()) {
-        t.w.zip_mut_with(&o.w, |t, &o| *t = keep * *t + tau * o);
-        t.b.zip_mut_with(&o.b, |t, &o| *t = keep * *t + tau * o);
+        polyak(
+            t.w.as_slice_mut().expect(C),
+            o.w.as_slice().expect(C),
+            tau,
+            keep,
+        );
+        polyak(
+            t.b.as_slice_mut().expect(C),
+            o.b.as_slice().expect(C),
+            tau,
+            keep,
+        );
     }
+}
+
+/// `t <- keep t + tau o`, multiversioned like the update loops (same bits in every version).
+#[multiversion::multiversion(targets = "simd")]
+fn polyak<F: Scalar>(t: &mut [F], o: &[F], tau: F, keep: F) {
+    t.iter_mut()
+        .zip(o)
+        .for_each(|(t, &o)| *t = keep * *t + tau * o);
 }
