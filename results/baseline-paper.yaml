@@ -20,6 +20,10 @@
   algo: td3
   seed: 0
   test_mean: 11075.283040119079
+- env: Humanoid-v4
+  algo: abq
+  seed: 0
+  test_mean: 613.4433042385541
 - env: Pendulum-v1
   algo: abq
   seed: 0
