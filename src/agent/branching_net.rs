@@ -159,15 +159,17 @@ impl<F: Scalar> BranchingNet<F> {
         self.batch = batch;
         self.body.forward(batch);
         let h = self.body.output();
-        self.value.forward(
+        self.value.forward_act(
             &h.slice(s![.., self.value_cols()]),
             &mut self.v.slice_mut(s![..batch, ..]),
+            Activation::Identity,
         );
         for d in 0..n {
             let cols = self.branch_cols(d);
-            self.heads[d].forward(
+            self.heads[d].forward_act(
                 &h.slice(s![.., cols]),
                 &mut self.adv.slice_mut(s![..batch, d * bins..(d + 1) * bins]),
+                Activation::Identity,
             );
         }
         let inv_bins = F::one() / F::of(bins as f64);

@@ -132,9 +132,10 @@ pub struct AgentBenchEntry {
     pub flops_per_update: f64,
     /// Achieved GFLOP/s of the matrix products over the whole update time.
     pub gflops: f64,
-    /// The large-SGEMM rate measured just before this entry (best of 5), GFLOP/s.
+    /// The large-SGEMM rate measured just before and just after this entry (the better of
+    /// the two, each the best of 5), GFLOP/s.
     pub large_gemm_gflops_here: f64,
-    /// `gflops` over the large-GEMM rate measured just before this entry: the figure to
+    /// `gflops` over the large-GEMM rate measured around this entry: the figure to
     /// compare across machines and loads.
     pub fraction_of_large_gemm: f64,
     /// Slowest over fastest repetition, minus 1 (the noise of this entry).
@@ -305,6 +306,9 @@ fn bench_one(
     let mut r2 = ChaCha8Rng::seed_from_u64(2);
     let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
     let act_us = time_acts(opts, a.as_mut(), obs_dim, action_dim);
+    // And right after: a burst of other load during one reference would otherwise pass
+    // for a slow machine and flatter the ratio (seen here: 67 against 135 GFLOP/s).
+    let large = large.max(MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops);
     let (secs, flops) = (timing.best(), timing.flops);
     let slowest = timing.reps.iter().cloned().fold(0.0, f64::max);
     let gflops = flops / secs / 1e9;

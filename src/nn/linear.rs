@@ -80,6 +80,25 @@ fn relu_backward<F: Scalar>(ys: &[F], ds: &mut [F]) {
     }
 }
 
+/// `y <- max(y + b, 0)` for each row of `ys` (rows of length `b.len()`).
+#[multiversion::multiversion(targets = "simd")]
+fn add_bias_relu<F: Scalar>(ys: &mut [F], b: &[F]) {
+    for r in ys.chunks_exact_mut(b.len()) {
+        for (v, &bi) in r.iter_mut().zip(b) {
+            let z = *v + bi;
+            *v = if z > F::zero() { z } else { F::zero() };
+        }
+    }
+}
+
+/// `y <- y + b` for each row of `ys`.
+#[multiversion::multiversion(targets = "simd")]
+fn add_bias<F: Scalar>(ys: &mut [F], b: &[F]) {
+    for r in ys.chunks_exact_mut(b.len()) {
+        r.iter_mut().zip(b).for_each(|(v, &bi)| *v = *v + bi);
+    }
+}
+
 /// `gb <- sum of the rows of dy` (rows of length `gb.len()`, in order).
 #[multiversion::multiversion(targets = "simd")]
 fn add_rows<F: Scalar>(gb: &mut [F], dy: &[F]) {
@@ -140,6 +159,40 @@ impl<F: Scalar> Linear<F> {
         gemm(F::one(), x, &self.w.view(), F::one(), y);
     }
 
+    /// `y <- act(x W + b)` in one pass over `y` after the product (the bias is added
+    /// to the product instead of the product to the bias: the same sum, so the same bits
+    /// as [`Linear::forward`] then [`Activation::forward`], with one pass less).
+    pub fn forward_act(&self, x: &ArrayView2<F>, y: &mut ArrayViewMut2<F>, act: Activation) {
+        if x.nrows() == 1 {
+            // One row is a chain of row additions onto the bias (see `gemm`): keep the
+            // bias first, or the greedy actions of a continuous policy change in the last bit.
+            self.forward(x, y);
+            return act.forward(y);
+        }
+        gemm(F::one(), x, &self.w.view(), F::zero(), y);
+        let b = self.b.as_slice().expect("owned bias is contiguous");
+        let pass = |ys: &mut [F]| match act {
+            Activation::Relu => add_bias_relu(ys, b),
+            Activation::Identity => add_bias(ys, b),
+            Activation::Tanh => {
+                add_bias(ys, b);
+                ys.iter_mut().for_each(|v| *v = v.tanh());
+            }
+        };
+        match y.as_slice_mut() {
+            Some(ys) => pass(ys),
+            // A column block of a wider buffer (a branch's head): row by row.
+            None => {
+                for mut row in y.rows_mut() {
+                    pass(
+                        row.as_slice_mut()
+                            .expect("rows of row-major buffers are contiguous"),
+                    );
+                }
+            }
+        }
+    }
+
     /// Parameter gradients from the layer input `x` and the output gradient `dy`:
     /// `gw <- x^T dy`, `gb <- sum_rows dy` (overwritten, not accumulated).
     pub fn backward_params(&mut self, x: &ArrayView2<F>, dy: &ArrayView2<F>) {
@@ -178,6 +231,35 @@ impl<F: Scalar> Linear<F> {
             b: self.b.map(c),
             gw: Array2::zeros(self.gw.dim()),
             gb: Array1::zeros(self.gb.dim()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ndarray::s;
+    use rand::SeedableRng;
+
+    #[test]
+    fn forward_act_gives_the_bits_of_forward_then_the_activation() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let layer = Linear::<f32>::new(37, 29, &mut rng);
+        for rows in [1, 2, 64] {
+            let x = Array2::from_shape_simple_fn((rows, 37), || rng.gen_range(-2.0f32..2.0));
+            for act in [Activation::Identity, Activation::Relu, Activation::Tanh] {
+                let mut want = Array2::zeros((rows, 29));
+                layer.forward(&x.view(), &mut want.view_mut());
+                act.forward(&mut want.view_mut());
+                let mut got = Array2::zeros((rows, 29));
+                layer.forward_act(&x.view(), &mut got.view_mut(), act);
+                assert_eq!(got, want, "{rows} rows, {act:?}");
+                // Into a column block of a wider buffer (a branch head's output).
+                let mut wide = Array2::from_elem((rows, 40), 7.0f32);
+                layer.forward_act(&x.view(), &mut wide.slice_mut(s![.., 5..34]), act);
+                assert_eq!(wide.slice(s![.., 5..34]), want);
+                assert!(wide.slice(s![.., ..5]).iter().all(|&v| v == 7.0));
+            }
         }
     }
 }

@@ -81,8 +81,7 @@ impl<F: Scalar> Mlp<F> {
             let (lo, hi) = self.ys.split_at_mut(l + 1);
             let x = lo[l].slice(s![..batch, ..]);
             let mut y = hi[0].slice_mut(s![..batch, ..]);
-            layer.forward(&x, &mut y);
-            self.acts[l].forward(&mut y);
+            layer.forward_act(&x, &mut y, self.acts[l]);
         }
         self.output()
     }
