@@ -24,6 +24,10 @@
   algo: abq
   seed: 0
   test_mean: 613.4433042385541
+- env: Humanoid-v4
+  algo: bdq
+  seed: 0
+  test_mean: 549.3424044159148
 - env: Pendulum-v1
   algo: abq
   seed: 0
