@@ -444,11 +444,13 @@ impl fmt::Display for SweepBenchReport {
         };
         writeln!(
             f,
-            "\n{}: {} jobs, {:.1} core-hours{bound}; {:.1} h wall at {} jobs at a time",
+            "\n{}: {} jobs, {:.1} core-hours{bound}; {:.1} h wall at {} jobs at a time \
+             (steps timed with {} copies running at once)",
             self.sweep,
             self.jobs.len(),
             self.core_hours,
             self.wall_hours,
+            self.parallel_jobs,
             self.parallel_jobs
         )?;
         if let Some(r) = self.remaining_wall_hours {
