@@ -28,6 +28,10 @@
   algo: bdq
   seed: 0
   test_mean: 549.3424044159148
+- env: Humanoid-v4
+  algo: td3
+  seed: 0
+  test_mean: 160.11368028207144
 - env: Pendulum-v1
   algo: abq
   seed: 0
