@@ -4,7 +4,7 @@
 //! and TD3's end-to-end training rate on HalfCheetah-v4. It lives in `experiment` because
 //! that last part drives an env and an agent together.
 
-use super::machine::MachineInfo;
+use super::machine::{thread_cpu_ns, MachineInfo};
 use super::rollout::{run_episode, RolloutError};
 use crate::agent::replay::ReplayBuffer;
 use crate::agent::{
@@ -122,7 +122,7 @@ pub struct AgentBenchEntry {
     pub ms_per_update: f64,
     /// Milliseconds per update of every repetition.
     pub ms_per_update_reps: Vec<f64>,
-    /// Milliseconds per update the thread spent on a CPU (Linux schedstat; robust to
+    /// Milliseconds per update the thread spent on a CPU (CLOCK_THREAD_CPUTIME_ID; robust to
     /// other processes sharing the cores, unlike the wall clock).
     pub cpu_ms_per_update: Option<f64>,
     /// Mean greedy-action latency in microseconds (batch 1 forward + arg-max/scale).
@@ -172,12 +172,6 @@ fn random_obs(rng: &mut ChaCha8Rng, out: &mut [f32]) {
     for x in out.iter_mut() {
         *x = rng.gen_range(-1.0f32..1.0);
     }
-}
-
-/// Nanoseconds this thread has run on a CPU (first field of Linux's schedstat).
-fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
 }
 
 /// Per-call timing of the updates.

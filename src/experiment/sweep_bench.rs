@@ -11,7 +11,7 @@
 
 use super::agent_bench::write_report_head;
 use super::config::JobConfig;
-use super::machine::MachineInfo;
+use super::machine::{thread_cpu_ns, MachineInfo};
 use crate::agent::{make_agent_for, Agent};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{self, JobStatus};
@@ -157,7 +157,9 @@ struct Walker {
 
 impl Walker {
     /// Runs `n` steps (training: explore, store, update; else greedy); returns seconds and
-    /// the number of updates.
+    /// the number of updates. The seconds are this thread's CPU time where Linux reports
+    /// it (the wall clock otherwise): a window measured while other jobs share the cores,
+    /// e.g. the sweep it projects, is then not stretched by waiting for a core.
     fn run(
         &mut self,
         env: &mut dyn Env,
@@ -168,7 +170,7 @@ impl Walker {
     ) -> Result<(f64, usize), String> {
         let time_limit = env.spec().time_limit;
         let mut updates = 0;
-        let t = Instant::now();
+        let (t, cpu0) = (Instant::now(), thread_cpu_ns());
         for _ in 0..n {
             agent.act(&self.obs, train, rng, &mut self.action);
             let out = env.step(&self.action).map_err(|e| e.to_string())?;
@@ -196,7 +198,11 @@ impl Walker {
                 std::mem::swap(&mut self.obs, &mut self.next);
             }
         }
-        Ok((t.elapsed().as_secs_f64(), updates))
+        let secs = match (cpu0, thread_cpu_ns()) {
+            (Some(a), Some(b)) => (b - a) as f64 * 1e-9,
+            _ => t.elapsed().as_secs_f64(),
+        };
+        Ok((secs, updates))
     }
 }
 
