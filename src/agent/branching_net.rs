@@ -173,11 +173,15 @@ impl<F: Scalar> BranchingNet<F> {
             );
         }
         let inv_bins = F::one() / F::of(bins as f64);
+        let nb = n * bins;
+        let adv = self.adv.as_slice().expect(OWNED);
+        let q = self.q.as_slice_mut().expect(OWNED);
+        let means = self.means.as_slice_mut().expect(OWNED);
         for i in 0..batch {
-            let adv = self.adv.row(i);
-            let mut means = self.means.row_mut(i);
-            for d in 0..n {
-                means[d] = adv.slice(s![d * bins..(d + 1) * bins]).sum() * inv_bins;
+            let adv = &adv[i * nb..(i + 1) * nb];
+            let means = &mut means[i * n..(i + 1) * n];
+            for (d, m) in means.iter_mut().enumerate() {
+                *m = sum(&adv[d * bins..(d + 1) * bins]) * inv_bins;
             }
             // ABQ's baseline B = max_d mean_a A_d (Eq. 5); ties go to the first branch.
             let mut best = 0;
@@ -188,15 +192,19 @@ impl<F: Scalar> BranchingNet<F> {
             }
             self.best[i] = best;
             let v = self.v[[i, 0]];
-            let mut q = self.q.row_mut(i);
+            let q = &mut q[i * nb..(i + 1) * nb];
             for d in 0..n {
                 let baseline = match self.aggregation {
                     Aggregation::Bdq => means[d],
                     Aggregation::Abq => means[best],
                 };
                 // Eq. 6 (ABQ) / BDQ's dueling aggregation.
-                for a in d * bins..(d + 1) * bins {
-                    q[a] = v + adv[a] - baseline;
+                let (qd, ad) = (
+                    &mut q[d * bins..(d + 1) * bins],
+                    &adv[d * bins..(d + 1) * bins],
+                );
+                for (q, &a) in qd.iter_mut().zip(ad) {
+                    *q = v + a - baseline;
                 }
             }
         }
@@ -208,8 +216,9 @@ impl<F: Scalar> BranchingNet<F> {
     }
 
     /// Row `i` of the last forward's Q values.
-    pub fn q_row(&self, i: usize) -> ArrayView1<'_, F> {
-        self.q.row(i)
+    pub fn q_row(&self, i: usize) -> &[F] {
+        let nb = self.q.ncols();
+        &self.q.as_slice().expect(OWNED)[i * nb..(i + 1) * nb]
     }
 
     /// State values of the last forward.
@@ -225,9 +234,9 @@ impl<F: Scalar> BranchingNet<F> {
     /// Per-branch arg-max of row `i` of the last forward, written to `out`.
     pub fn greedy_row(&self, i: usize, out: &mut [u8]) {
         let bins = self.shape.bins;
-        let q = self.q.row(i);
+        let q = self.q_row(i);
         for (d, o) in out.iter_mut().enumerate() {
-            *o = argmax(q.slice(s![d * bins..(d + 1) * bins])) as u8;
+            *o = argmax(&q[d * bins..(d + 1) * bins]) as u8;
         }
     }
 
@@ -241,27 +250,32 @@ impl<F: Scalar> BranchingNet<F> {
     pub fn backward(&mut self, batch: usize, trunk_scale: F) {
         let (n, bins) = (self.shape.branches, self.shape.bins);
         let inv_bins = F::one() / F::of(bins as f64);
+        let nb = n * bins;
+        let dq_all = self.dq.as_slice().expect(OWNED);
+        let dadv_all = self.dadv.as_slice_mut().expect(OWNED);
         for i in 0..batch {
-            let dq = self.dq.row(i);
-            let mut dadv = self.dadv.row_mut(i);
+            let dq = &dq_all[i * nb..(i + 1) * nb];
+            let dadv = &mut dadv_all[i * nb..(i + 1) * nb];
             // dQ_d,a/dV = 1 for every (d, a).
-            self.dv[[i, 0]] = dq.sum();
-            dadv.assign(&dq);
+            self.dv[[i, 0]] = sum(dq);
+            dadv.copy_from_slice(dq);
             match self.aggregation {
                 Aggregation::Bdq => {
                     // Each branch's mean subtracts (1/N) sum_a dQ_d,a from its own advantages.
                     for d in 0..n {
-                        let g = dq.slice(s![d * bins..(d + 1) * bins]).sum() * inv_bins;
-                        dadv.slice_mut(s![d * bins..(d + 1) * bins])
-                            .mapv_inplace(|x| x - g);
+                        let g = sum(&dq[d * bins..(d + 1) * bins]) * inv_bins;
+                        dadv[d * bins..(d + 1) * bins]
+                            .iter_mut()
+                            .for_each(|x| *x = *x - g);
                     }
                 }
                 Aggregation::Abq => {
                     // B is subtracted from every Q, and B is the arg-max branch's mean.
-                    let g = dq.sum() * inv_bins;
+                    let g = sum(dq) * inv_bins;
                     let b = self.best[i];
-                    dadv.slice_mut(s![b * bins..(b + 1) * bins])
-                        .mapv_inplace(|x| x - g);
+                    dadv[b * bins..(b + 1) * bins]
+                        .iter_mut()
+                        .for_each(|x| *x = *x - g);
                 }
             }
         }
@@ -319,7 +333,7 @@ impl<F: Scalar> Network<F> for BranchingNet<F> {
 }
 
 /// Index of the largest value (the first on ties).
-pub fn argmax<F: Scalar>(x: ArrayView1<F>) -> usize {
+pub fn argmax<F: Scalar>(x: &[F]) -> usize {
     let mut best = 0;
     for (i, &v) in x.iter().enumerate() {
         if v > x[best] {
@@ -328,6 +342,14 @@ pub fn argmax<F: Scalar>(x: ArrayView1<F>) -> usize {
     }
     best
 }
+
+/// ndarray's sum of a slice (its 8-way unrolled fold), so the bits are those of
+/// `ArrayView1::sum` wherever a row is summed.
+fn sum<F: Scalar>(x: &[F]) -> F {
+    ArrayView1::from(x).sum()
+}
+
+const OWNED: &str = "owned buffers are contiguous";
 
 /// A minibatch for the TD loss: `batch` rows of s, s', bins (row-major, batch x n), r and
 /// the termination flag (1 = no bootstrap).
@@ -407,7 +429,7 @@ pub fn td_loss<F: Scalar>(
     for i in 0..b {
         let q = online.q_row(b + i);
         for d in 0..n {
-            scratch.next_best[i * n + d] = argmax(q.slice(s![d * bins..(d + 1) * bins]));
+            scratch.next_best[i * n + d] = argmax(&q[d * bins..(d + 1) * bins]);
         }
     }
     // ...and the target network evaluates it.
