@@ -29,6 +29,10 @@
   seed: 0
   test_mean: 549.3424044159148
 - env: Humanoid-v4
+  algo: ddpg
+  seed: 0
+  test_mean: 79.67788414524709
+- env: Humanoid-v4
   algo: td3
   seed: 0
   test_mean: 160.11368028207144
