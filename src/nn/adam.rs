@@ -92,13 +92,14 @@ impl<F: Scalar> Adam<F> {
                 .ok_or(NonFiniteGradient { layer })?;
             let scale_b = clip_scale(lin.gb.as_slice().expect(CONTIGUOUS), c.clip_norm)
                 .ok_or(NonFiniteGradient { layer })?;
+            let (w, gw, b, gb) = lin.take_grads();
             adam_slice(
-                as_slices(&mut lin.w, &lin.gw, &mut m.mw, &mut m.vw),
+                as_slices(w, gw, &mut m.mw, &mut m.vw),
                 scale_w,
                 (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
             );
             adam_slice(
-                as_slices(&mut lin.b, &lin.gb, &mut m.mb, &mut m.vb),
+                as_slices(b, gb, &mut m.mb, &mut m.vb),
                 scale_b,
                 (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
             );
@@ -142,27 +143,27 @@ impl<F: Scalar> Adam<F> {
 
 const CONTIGUOUS: &str = "owned arrays are contiguous";
 
-type Slices<'a, F> = (&'a mut [F], &'a [F], &'a mut [F], &'a mut [F]);
+type Slices<'a, F> = (&'a mut [F], &'a mut [F], &'a mut [F], &'a mut [F]);
 
 /// Parameters, gradients and moments as plain slices (all are owned, contiguous arrays),
 /// so the update loop vectorises.
 fn as_slices<'a, F: Scalar, D: ndarray::Dimension>(
     p: &'a mut ndarray::Array<F, D>,
-    g: &'a ndarray::Array<F, D>,
+    g: &'a mut ndarray::Array<F, D>,
     m: &'a mut ndarray::Array<F, D>,
     v: &'a mut ndarray::Array<F, D>,
 ) -> Slices<'a, F> {
     const C: &str = "owned arrays are contiguous";
     (
         p.as_slice_mut().expect(C),
-        g.as_slice().expect(C),
+        g.as_slice_mut().expect(C),
         m.as_slice_mut().expect(C),
         v.as_slice_mut().expect(C),
     )
 }
 
 /// `m <- b1 m + (1-b1) g; v <- b2 v + (1-b2) g^2; p <- p - step m / (sqrt(v)/sqrt(bc2) + eps)`
-/// with `g` scaled by the clip factor `s`. Compiled for AVX-512 and AVX2 as well and
+/// with `g` scaled by the clip factor `s`, leaving `g` zero. Compiled for AVX-512 and AVX2 as well and
 /// picked at run time (the crate's baseline is SSE2 for portability): the same IEEE
 /// operations in the same order, so every lane gives the bits the scalar loop gives.
 #[multiversion::multiversion(targets = "simd")]
@@ -172,10 +173,11 @@ fn adam_slice<F: Scalar>(
     (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps): (F, F, F, F, F, F, F),
 ) {
     let n = p.len();
-    let (g, m, v) = (&g[..n], &mut m[..n], &mut v[..n]);
-    // Indexed over equal-length slices: no bounds checks, so the loop vectorises.
+    let (g, m, v) = (&mut g[..n], &mut m[..n], &mut v[..n]);
+    // Indexed over equal-length slices: no bounds checks, so the loop vectorises. The
+    // gradient is consumed: zeros are left for the next backward to add onto.
     for i in 0..n {
-        let g = g[i] * s;
+        let g = std::mem::replace(&mut g[i], F::zero()) * s;
         m[i] = b1 * m[i] + one_b1 * g;
         v[i] = b2 * v[i] + one_b2 * g * g;
         p[i] = p[i] - step * m[i] / (v[i].sqrt() / bc2_sqrt + eps);

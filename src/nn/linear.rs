@@ -118,6 +118,11 @@ pub struct Linear<F> {
     pub gw: Array2<F>,
     /// dLoss/db of the last backward.
     pub gb: Array1<F>,
+    /// `gw` holds zeros (new, or consumed by [`Linear::take_grads`]): the next
+    /// [`Linear::backward_params`] then adds onto it (beta = 1) and OpenBLAS skips its
+    /// pass that zeroes C for beta = 0 (4-5% of an update). Same sums, same bits (only
+    /// the sign of a zero may differ, which no later operation can see).
+    gw_is_zero: bool,
 }
 
 impl<F: Scalar> Linear<F> {
@@ -134,6 +139,7 @@ impl<F: Scalar> Linear<F> {
             gb: Array1::zeros(b.dim()),
             w,
             b,
+            gw_is_zero: true,
         }
     }
 
@@ -196,7 +202,9 @@ impl<F: Scalar> Linear<F> {
     /// Parameter gradients from the layer input `x` and the output gradient `dy`:
     /// `gw <- x^T dy`, `gb <- sum_rows dy` (overwritten, not accumulated).
     pub fn backward_params(&mut self, x: &ArrayView2<F>, dy: &ArrayView2<F>) {
-        gemm(F::one(), &x.t(), dy, F::zero(), &mut self.gw.view_mut());
+        let beta = if self.gw_is_zero { F::one() } else { F::zero() };
+        gemm(F::one(), &x.t(), dy, beta, &mut self.gw.view_mut());
+        self.gw_is_zero = false;
         self.gb.fill(F::zero());
         let gb = self.gb.as_slice_mut().expect("owned bias is contiguous");
         if let Some(d) = dy.as_slice() {
@@ -231,7 +239,22 @@ impl<F: Scalar> Linear<F> {
             b: self.b.map(c),
             gw: Array2::zeros(self.gw.dim()),
             gb: Array1::zeros(self.gb.dim()),
+            gw_is_zero: true,
         }
+    }
+
+    /// The weights with their gradients, for an optimizer step that leaves zeros in the
+    /// gradients (see `gw_is_zero`): `(w, gw, b, gb)`.
+    pub(crate) fn take_grads(
+        &mut self,
+    ) -> (
+        &mut Array2<F>,
+        &mut Array2<F>,
+        &mut Array1<F>,
+        &mut Array1<F>,
+    ) {
+        self.gw_is_zero = true;
+        (&mut self.w, &mut self.gw, &mut self.b, &mut self.gb)
     }
 }
 
@@ -240,6 +263,29 @@ mod tests {
     use super::*;
     use ndarray::s;
     use rand::SeedableRng;
+
+    #[test]
+    fn backward_params_overwrites_whether_or_not_a_step_consumed_the_gradient() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let layer = Linear::<f32>::new(9, 5, &mut rng);
+        let mut net = super::super::Mlp::from_layers(vec![layer], vec![Activation::Identity], 7);
+        let x = Array2::from_shape_simple_fn((7, 9), || rng.gen_range(-2.0f32..2.0));
+        let dy = Array2::from_shape_simple_fn((7, 5), || rng.gen_range(-2.0f32..2.0));
+        let want = x.t().dot(&dy);
+        // Fresh (zeros, beta = 1), again without a step (beta = 0), after a step (beta = 1).
+        for _ in 0..2 {
+            net.layers[0].backward_params(&x.view(), &dy.view());
+            assert_eq!(net.layers[0].gw, want);
+        }
+        let mut adam = super::super::Adam::new(super::super::AdamConfig::with_lr(1e-3), &net);
+        adam.step(&mut net).unwrap();
+        assert!(
+            net.layers[0].gw.iter().all(|&g| g == 0.0),
+            "the step leaves zeros"
+        );
+        net.layers[0].backward_params(&x.view(), &dy.view());
+        assert_eq!(net.layers[0].gw, want);
+    }
 
     #[test]
     fn forward_act_gives_the_bits_of_forward_then_the_activation() {
