@@ -17,6 +17,10 @@
   seed: 0
   test_mean: 6514.51609971871
 - env: HalfCheetah-v4
+  algo: ddpg
+  seed: 0
+  test_mean: 12541.115209135432
+- env: HalfCheetah-v4
   algo: td3
   seed: 0
   test_mean: 11075.283040119079
