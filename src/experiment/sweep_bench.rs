@@ -232,8 +232,8 @@ fn time_pair(
     };
     let (pre_secs, _) = w.run(env.as_mut(), agent.as_mut(), &mut rng, pre, true)?;
     // The replay buffer at mid-run size: sampled rows then come from where the job's own
-    // come from (RAM rather than cache), the larger part of the gap between a short
-    // window and a long job.
+    // come from (RAM rather than cache). It needs no more memory than the job's own
+    // buffer at that point, so a sweep that fits at --jobs N can be timed at N.
     let mid_run = job.train_episodes / 2 * spec.time_limit;
     agent.replay_mut().replicate_to(mid_run);
     // The exploration of mid-training (epsilon decayed, greedy forwards on most steps).
