@@ -195,16 +195,18 @@ impl ReplayBuffer {
         bins: Option<&mut [u8]>,
         actions: Option<ArrayViewMut2<f32>>,
     ) {
-        self.sample_indices(rng, idx);
-        self.gather(
-            idx,
-            tr.obs.view_mut(),
-            tr.next_obs.view_mut(),
-            tr.reward.view_mut(),
-            tr.terminated.view_mut(),
-            bins,
-            actions,
-        );
+        crate::nn::profile::timed(crate::nn::profile::Phase::Gather, || {
+            self.sample_indices(rng, idx);
+            self.gather(
+                idx,
+                tr.obs.view_mut(),
+                tr.next_obs.view_mut(),
+                tr.reward.view_mut(),
+                tr.terminated.view_mut(),
+                bins,
+                actions,
+            );
+        })
     }
 
     /// Copies the transitions `idx` into batch rows (obs, next obs, reward, termination

@@ -12,6 +12,7 @@ use crate::agent::{
 };
 use crate::env::{self, EnvError, ModelSource};
 use crate::nn::gemm;
+use crate::nn::profile::{self, Phase};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -140,6 +141,55 @@ pub struct AgentBenchEntry {
     pub fraction_of_large_gemm: f64,
     /// Slowest over fastest repetition, minus 1 (the noise of this entry).
     pub spread: f64,
+    /// Where the time of an update goes, from one more repetition with the phase clock on.
+    pub phases: PhaseShares,
+}
+
+/// Shares of an update's wall time (they sum to 1), and the products' own rate.
+#[derive(Debug, Clone, Serialize)]
+pub struct PhaseShares {
+    /// Matrix products, the backend's packing and C scaling included.
+    pub gemm: f64,
+    /// Adam steps.
+    pub adam: f64,
+    /// Minibatch sampling and gather.
+    pub gather: f64,
+    /// Target-network updates.
+    pub target: f64,
+    /// The rest: biases, activations, aggregation, losses, noise.
+    pub other: f64,
+    /// GFLOP/s of the products over their own time: the ceiling of `gflops` if every other
+    /// phase took no time.
+    pub gemm_gflops: f64,
+    /// `gemm_gflops` over the large-GEMM rate of the entry.
+    pub gemm_fraction_of_large_gemm: f64,
+}
+
+/// One repetition of `step` with the phase clock on, as shares of its wall time.
+fn profile_updates(
+    opts: &AgentBenchOptions,
+    large: f64,
+    mut step: impl FnMut() -> Result<(), AgentError>,
+) -> Result<PhaseShares, AgentError> {
+    gemm::reset_flops();
+    profile::set_enabled(true);
+    let t = Instant::now();
+    let ran = (0..opts.updates).try_for_each(|_| step());
+    let total = t.elapsed().as_nanos() as f64;
+    let ns = profile::totals();
+    profile::set_enabled(false);
+    ran?;
+    let share = |p: Phase| ns[p as usize] as f64 / total;
+    let gemm_gflops = gemm::flops() as f64 / ns[Phase::Gemm as usize] as f64;
+    Ok(PhaseShares {
+        gemm: share(Phase::Gemm),
+        adam: share(Phase::Adam),
+        gather: share(Phase::Gather),
+        target: share(Phase::Target),
+        other: 1.0 - ns.iter().sum::<u64>() as f64 / total,
+        gemm_gflops,
+        gemm_fraction_of_large_gemm: gemm_gflops / large,
+    })
 }
 
 /// TD3 end-to-end training rate (env + act + store + update) on HalfCheetah-v4.
@@ -299,10 +349,16 @@ fn bench_one(
     );
     let mut r2 = ChaCha8Rng::seed_from_u64(2);
     let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
+    let phases = profile_updates(opts, large, || a.train_step(&mut r2).map(|_| ()))?;
     let act_us = time_acts(opts, a.as_mut(), obs_dim, action_dim);
     // And right after: a burst of other load during one reference would otherwise pass
     // for a slow machine and flatter the ratio (seen here: 67 against 135 GFLOP/s).
-    let large = large.max(MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops);
+    let after = MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops;
+    let phases = PhaseShares {
+        gemm_fraction_of_large_gemm: phases.gemm_gflops / large.max(after),
+        ..phases
+    };
+    let large = large.max(after);
     let (secs, flops) = (timing.best(), timing.flops);
     let slowest = timing.reps.iter().cloned().fold(0.0, f64::max);
     let gflops = flops / secs / 1e9;
@@ -324,6 +380,7 @@ fn bench_one(
         large_gemm_gflops_here: large,
         fraction_of_large_gemm: gflops / large,
         spread: slowest / secs - 1.0,
+        phases,
     })
 }
 
@@ -419,6 +476,9 @@ pub(super) fn write_report_head(
 /// The columns of the `bench agent` table.
 const AGENT_COLUMNS: &str = "agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | spread";
 
+/// The columns of the phase table.
+const PHASE_COLUMNS: &str = "agent | shape | products | products GFLOP/s | products of large GEMM | Adam | gather | target update | other";
+
 impl fmt::Display for AgentBenchReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write_report_head(f, &self.machine, AGENT_COLUMNS)?;
@@ -442,6 +502,29 @@ impl fmt::Display for AgentBenchReport {
                 100.0 * e.fraction_of_large_gemm,
                 e.large_gemm_gflops_here,
                 100.0 * e.spread
+            )?;
+        }
+        writeln!(
+            f,
+            "\nWhere an update's time goes (one more repetition with the phase clock on):"
+        )?;
+        writeln!(f, "| {PHASE_COLUMNS} |")?;
+        writeln!(f, "|{}", "---|".repeat(PHASE_COLUMNS.split(" | ").count()))?;
+        for e in &self.entries {
+            let p = &e.phases;
+            let pc = |x: f64| format!("{:.0}%", 100.0 * x);
+            writeln!(
+                f,
+                "| {} | {} | {} | {:.1} | {} | {} | {} | {} | {} |",
+                e.agent,
+                e.shape,
+                pc(p.gemm),
+                p.gemm_gflops,
+                pc(p.gemm_fraction_of_large_gemm),
+                pc(p.adam),
+                pc(p.gather),
+                pc(p.target),
+                pc(p.other)
             )?;
         }
         if !self.td3_training.is_empty() {

@@ -77,6 +77,10 @@ impl<F: Scalar> Adam<F> {
 
     /// One step on the gradients stored in `net`'s layers.
     pub fn step<N: Network<F>>(&mut self, net: &mut N) -> Result<(), NonFiniteGradient> {
+        super::profile::timed(super::profile::Phase::Adam, || self.step_untimed(net))
+    }
+
+    fn step_untimed<N: Network<F>>(&mut self, net: &mut N) -> Result<(), NonFiniteGradient> {
         self.t += 1;
         let c = self.cfg;
         let (b1, b2) = (F::of(c.beta1), F::of(c.beta2));

@@ -106,7 +106,8 @@ pub fn init() {
     });
 }
 
-/// `c <- alpha * a * b + beta * c`, counting 2 m k n FLOPs.
+/// `c <- alpha * a * b + beta * c`, counting 2 m k n FLOPs (and its time, see
+/// [`super::profile`]).
 #[inline]
 pub fn gemm<F: Scalar>(
     alpha: F,
@@ -118,6 +119,19 @@ pub fn gemm<F: Scalar>(
     let (m, k) = a.dim();
     let n = b.ncols();
     FLOPS.with(|f| f.set(f.get() + 2 * (m * k * n) as u64));
+    super::profile::timed(super::profile::Phase::Gemm, || {
+        product(alpha, a, b, beta, c)
+    });
+}
+
+fn product<F: Scalar>(
+    alpha: F,
+    a: &ArrayView2<F>,
+    b: &ArrayView2<F>,
+    beta: F,
+    c: &mut ArrayViewMut2<F>,
+) {
+    let m = a.nrows();
     if m == 1 {
         if let (Some(x), Some(y)) = (a.as_slice(), c.as_slice_mut()) {
             if b.is_standard_layout() {

@@ -13,6 +13,7 @@ pub mod io;
 pub mod linear;
 pub mod loss;
 pub mod mlp;
+pub mod profile;
 pub mod scalar;
 
 pub use adam::{Adam, AdamConfig};
@@ -42,30 +43,34 @@ pub trait Network<F: Scalar> {
 
 /// Hard target update: `target <- online`.
 pub fn hard_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N) {
-    for (t, o) in target.linears_mut().zip(online.linears()) {
-        t.w.assign(&o.w);
-        t.b.assign(&o.b);
-    }
+    profile::timed(profile::Phase::Target, || {
+        for (t, o) in target.linears_mut().zip(online.linears()) {
+            t.w.assign(&o.w);
+            t.b.assign(&o.b);
+        }
+    })
 }
 
 /// Soft (Polyak) target update: `target <- tau * online + (1 - tau) * target`.
 pub fn soft_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N, tau: F) {
     let keep = F::one() - tau;
     const C: &str = "owned arrays are contiguous";
-    for (t, o) in target.linears_mut().zip(online.linears()) {
-        polyak(
-            t.w.as_slice_mut().expect(C),
-            o.w.as_slice().expect(C),
-            tau,
-            keep,
-        );
-        polyak(
-            t.b.as_slice_mut().expect(C),
-            o.b.as_slice().expect(C),
-            tau,
-            keep,
-        );
-    }
+    profile::timed(profile::Phase::Target, || {
+        for (t, o) in target.linears_mut().zip(online.linears()) {
+            polyak(
+                t.w.as_slice_mut().expect(C),
+                o.w.as_slice().expect(C),
+                tau,
+                keep,
+            );
+            polyak(
+                t.b.as_slice_mut().expect(C),
+                o.b.as_slice().expect(C),
+                tau,
+                keep,
+            );
+        }
+    })
 }
 
 /// `t <- keep t + tau o`, multiversioned like the update loops (same bits in every version).

@@ -1,0 +1,85 @@
+//! Where an update's time goes: a per-thread clock that the matrix products, Adam, the
+//! replay gather and the target updates charge while it is switched on. `bench agent`
+//! switches it on for one extra repetition after the timed ones; everything else never
+//! does, and then a phase costs one thread-local read.
+//!
+//! The phases do not nest (no product runs inside Adam, the gather or a target update), so
+//! their sum is at most the update's time and the remainder is the crate's own loops:
+//! biases, activations, aggregation, losses, noise.
+
+use std::cell::Cell;
+use std::time::Instant;
+
+/// A timed part of an update.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Matrix products (every call of [`super::gemm::gemm`], the backend's packing and
+    /// C scaling included).
+    Gemm = 0,
+    /// Adam steps (clipping included).
+    Adam = 1,
+    /// Minibatch sampling and the replay rows' gather.
+    Gather = 2,
+    /// Hard and soft target updates.
+    Target = 3,
+}
+
+/// Number of [`Phase`]s.
+pub const PHASES: usize = 4;
+
+thread_local! {
+    static ON: Cell<bool> = const { Cell::new(false) };
+    static NANOS: [Cell<u64>; PHASES] = const {
+        [Cell::new(0), Cell::new(0), Cell::new(0), Cell::new(0)]
+    };
+}
+
+/// Switches this thread's clock on (with zeroed totals) or off.
+pub fn set_enabled(on: bool) {
+    NANOS.with(|n| n.iter().for_each(|c| c.set(0)));
+    ON.with(|c| c.set(on));
+}
+
+/// Nanoseconds charged to each phase (in [`Phase`] order) since [`set_enabled`].
+pub fn totals() -> [u64; PHASES] {
+    NANOS.with(|n| std::array::from_fn(|i| n[i].get()))
+}
+
+/// Runs `f`, charging its wall time to `phase` when the clock is on.
+#[inline]
+pub fn timed<R>(phase: Phase, f: impl FnOnce() -> R) -> R {
+    if !ON.with(Cell::get) {
+        return f();
+    }
+    let t = Instant::now();
+    let r = f();
+    let ns = t.elapsed().as_nanos() as u64;
+    NANOS.with(|n| {
+        let c = &n[phase as usize];
+        c.set(c.get() + ns);
+    });
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn charges_only_while_on_and_only_the_named_phase() {
+        let spin = || {
+            let t = Instant::now();
+            while t.elapsed().as_micros() < 200 {}
+        };
+        set_enabled(false);
+        timed(Phase::Adam, spin);
+        assert_eq!(totals(), [0; PHASES]);
+        set_enabled(true);
+        timed(Phase::Adam, spin);
+        let t = totals();
+        assert!(t[Phase::Adam as usize] >= 200_000, "{t:?}");
+        assert_eq!(t[Phase::Gemm as usize] + t[Phase::Gather as usize], 0);
+        set_enabled(false);
+        assert_eq!(totals(), [0; PHASES]);
+    }
+}
