@@ -8,6 +8,14 @@
   algo: bdq
   seed: 0
   test_mean: 1116.7316910342126
+- env: Ant-v4
+  algo: ddpg
+  seed: 0
+  test_mean: 614.0341839885268
+- env: Ant-v4
+  algo: td3
+  seed: 0
+  test_mean: 5997.937778205521
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
