@@ -145,30 +145,46 @@ pub struct AgentBenchEntry {
     pub phases: PhaseShares,
 }
 
-/// Shares of an update's wall time (they sum to 1), and the products' own rate.
+/// Where an update's time goes, and what bounds it.
 #[derive(Debug, Clone, Serialize)]
 pub struct PhaseShares {
-    /// Matrix products, the backend's packing and C scaling included.
+    /// Share of the update's wall time in the matrix products, the backend's packing and C
+    /// scaling included (the shares sum to 1).
     pub gemm: f64,
-    /// Adam steps.
+    /// Share in Adam steps.
     pub adam: f64,
-    /// Minibatch sampling and gather.
+    /// Share in minibatch sampling and gather.
     pub gather: f64,
-    /// Target-network updates.
+    /// Share in target-network updates.
     pub target: f64,
     /// The rest: biases, activations, aggregation, losses, noise.
     pub other: f64,
-    /// GFLOP/s of the products over their own time: the ceiling of `gflops` if every other
-    /// phase took no time.
+    /// GFLOP/s of the products over their own time in the update: the ceiling of the
+    /// update's rate if every other phase took no time.
     pub gemm_gflops: f64,
     /// `gemm_gflops` over the large-GEMM rate of the entry.
     pub gemm_fraction_of_large_gemm: f64,
+    /// GFLOP/s of the same products replayed alone (`gemm::replay_products`): the caches
+    /// to themselves, nothing between them.
+    pub products_alone_gflops: f64,
+    /// `products_alone_gflops` over the large-GEMM rate.
+    pub products_alone_fraction_of_large_gemm: f64,
+    /// Milliseconds of Adam per update, measured in the update.
+    pub adam_ms: f64,
+    /// Milliseconds that moving Adam's bytes takes at best (`adam::memory_floor_seconds`
+    /// for the parameters stepped per update).
+    pub adam_floor_ms: f64,
+    /// GFLOP/s of an update that were only its products at their alone rate plus Adam at
+    /// its memory floor: no implementation on this BLAS and this memory does better.
+    pub ceiling_gflops: f64,
+    /// `ceiling_gflops` over the large-GEMM rate.
+    pub ceiling_fraction_of_large_gemm: f64,
 }
 
-/// One repetition of `step` with the phase clock on, as shares of its wall time.
+/// One repetition of `step` with the phase clock on, then one update's products replayed
+/// alone and Adam's memory floor.
 fn profile_updates(
     opts: &AgentBenchOptions,
-    large: f64,
     mut step: impl FnMut() -> Result<(), AgentError>,
 ) -> Result<PhaseShares, AgentError> {
     gemm::reset_flops();
@@ -177,10 +193,26 @@ fn profile_updates(
     let ran = (0..opts.updates).try_for_each(|_| step());
     let total = t.elapsed().as_nanos() as f64;
     let ns = profile::totals();
+    let stepped = profile::params_stepped() as f64 / opts.updates as f64;
     profile::set_enabled(false);
     ran?;
+    let flops = gemm::flops() as f64 / opts.updates as f64;
+    // Two updates: TD3's delayed actor steps every other one.
+    const CYCLE: usize = 2;
+    profile::set_recording(true);
+    let ran = (0..CYCLE).try_for_each(|_| step());
+    let products = profile::take_products();
+    ran?;
+    let alone = gemm::replay_products(&products, 20) / CYCLE as f64;
+    let alone_flops = products
+        .iter()
+        .map(|p| 2.0 * (p.m * p.k * p.n) as f64)
+        .sum::<f64>()
+        / CYCLE as f64;
+    let adam_floor = crate::nn::adam::memory_floor_seconds(stepped.round() as usize, 20);
     let share = |p: Phase| ns[p as usize] as f64 / total;
-    let gemm_gflops = gemm::flops() as f64 / ns[Phase::Gemm as usize] as f64;
+    let gemm_gflops = flops / ns[Phase::Gemm as usize] as f64 * opts.updates as f64;
+    let products_alone_gflops = alone_flops / alone / 1e9;
     Ok(PhaseShares {
         gemm: share(Phase::Gemm),
         adam: share(Phase::Adam),
@@ -188,8 +220,25 @@ fn profile_updates(
         target: share(Phase::Target),
         other: 1.0 - ns.iter().sum::<u64>() as f64 / total,
         gemm_gflops,
-        gemm_fraction_of_large_gemm: gemm_gflops / large,
+        products_alone_gflops,
+        adam_ms: ns[Phase::Adam as usize] as f64 / opts.updates as f64 / 1e6,
+        adam_floor_ms: adam_floor * 1e3,
+        ceiling_gflops: alone_flops / (alone + adam_floor) / 1e9,
+        // Read against the entry's reference by `against`.
+        gemm_fraction_of_large_gemm: f64::NAN,
+        products_alone_fraction_of_large_gemm: f64::NAN,
+        ceiling_fraction_of_large_gemm: f64::NAN,
     })
+}
+
+/// `shares` read against `large` GFLOP/s, once the entry's reference is known.
+fn against(shares: PhaseShares, large: f64) -> PhaseShares {
+    PhaseShares {
+        gemm_fraction_of_large_gemm: shares.gemm_gflops / large,
+        products_alone_fraction_of_large_gemm: shares.products_alone_gflops / large,
+        ceiling_fraction_of_large_gemm: shares.ceiling_gflops / large,
+        ..shares
+    }
 }
 
 /// TD3 end-to-end training rate (env + act + store + update) on HalfCheetah-v4.
@@ -349,15 +398,12 @@ fn bench_one(
     );
     let mut r2 = ChaCha8Rng::seed_from_u64(2);
     let timing = time_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
-    let phases = profile_updates(opts, large, || a.train_step(&mut r2).map(|_| ()))?;
+    let phases = profile_updates(opts, || a.train_step(&mut r2).map(|_| ()))?;
     let act_us = time_acts(opts, a.as_mut(), obs_dim, action_dim);
     // And right after: a burst of other load during one reference would otherwise pass
     // for a slow machine and flatter the ratio (seen here: 67 against 135 GFLOP/s).
     let after = MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops;
-    let phases = PhaseShares {
-        gemm_fraction_of_large_gemm: phases.gemm_gflops / large.max(after),
-        ..phases
-    };
+    let phases = against(phases, large.max(after));
     let large = large.max(after);
     let (secs, flops) = (timing.best(), timing.flops);
     let slowest = timing.reps.iter().cloned().fold(0.0, f64::max);
@@ -477,7 +523,7 @@ pub(super) fn write_report_head(
 const AGENT_COLUMNS: &str = "agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | spread";
 
 /// The columns of the phase table.
-const PHASE_COLUMNS: &str = "agent | shape | products | products GFLOP/s | products of large GEMM | Adam | gather | target update | other";
+const PHASE_COLUMNS: &str = "agent | shape | products | Adam | gather | target update | other | products' rate in the update | products alone | Adam ms (floor) | ceiling";
 
 impl fmt::Display for AgentBenchReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -506,7 +552,8 @@ impl fmt::Display for AgentBenchReport {
         }
         writeln!(
             f,
-            "\nWhere an update's time goes (one more repetition with the phase clock on):"
+            "\nWhere an update's time goes (one more repetition with the phase clock on), and its ceiling \
+             (the products replayed alone plus Adam's memory floor), as shares of the large GEMM:"
         )?;
         writeln!(f, "| {PHASE_COLUMNS} |")?;
         writeln!(f, "|{}", "---|".repeat(PHASE_COLUMNS.split(" | ").count()))?;
@@ -515,16 +562,21 @@ impl fmt::Display for AgentBenchReport {
             let pc = |x: f64| format!("{:.0}%", 100.0 * x);
             writeln!(
                 f,
-                "| {} | {} | {} | {:.1} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {:.0} GFLOP/s, {} | {:.0} GFLOP/s, {} | {:.3} ({:.3}) | {} |",
                 e.agent,
                 e.shape,
                 pc(p.gemm),
-                p.gemm_gflops,
-                pc(p.gemm_fraction_of_large_gemm),
                 pc(p.adam),
                 pc(p.gather),
                 pc(p.target),
-                pc(p.other)
+                pc(p.other),
+                p.gemm_gflops,
+                pc(p.gemm_fraction_of_large_gemm),
+                p.products_alone_gflops,
+                pc(p.products_alone_fraction_of_large_gemm),
+                p.adam_ms,
+                p.adam_floor_ms,
+                pc(p.ceiling_fraction_of_large_gemm)
             )?;
         }
         if !self.td3_training.is_empty() {

@@ -77,6 +77,7 @@ impl<F: Scalar> Adam<F> {
 
     /// One step on the gradients stored in `net`'s layers.
     pub fn step<N: Network<F>>(&mut self, net: &mut N) -> Result<(), NonFiniteGradient> {
+        super::profile::count_params_stepped(net.num_params());
         super::profile::timed(super::profile::Phase::Adam, || self.step_untimed(net))
     }
 
@@ -185,6 +186,44 @@ fn adam_slice<F: Scalar>(
         m[i] = b1 * m[i] + one_b1 * g;
         v[i] = b2 * v[i] + one_b2 * g * g;
         p[i] = p[i] - step * m[i] / (v[i].sqrt() / bc2_sqrt + eps);
+    }
+}
+
+/// Seconds that moving Adam's bytes for `params` parameters takes at best: read weight,
+/// gradient and both moments, write them back (32 bytes a parameter, what
+/// [`adam_slice`] moves), with no arithmetic beyond an add, on a working set of the same
+/// size (the best of `reps` passes after one warm-up). `bench agent` sets Adam's measured
+/// time beside it: when the two are close, Adam is bound by memory and only fewer bytes
+/// would make it faster.
+pub fn memory_floor_seconds(params: usize, reps: usize) -> f64 {
+    let n = params.max(1);
+    let (mut p, mut g, mut m, mut v) = (
+        vec![1.0f32; n],
+        vec![0.0f32; n],
+        vec![1.0f32; n],
+        vec![1.0f32; n],
+    );
+    let mut best = f64::INFINITY;
+    for rep in 0..=reps.max(1) {
+        let t = std::time::Instant::now();
+        touch_like_adam(&mut p, &mut g, &mut m, &mut v);
+        std::hint::black_box((&p, &g, &m, &v));
+        if rep > 0 {
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+    }
+    best
+}
+
+#[multiversion::multiversion(targets = "simd")]
+fn touch_like_adam(p: &mut [f32], g: &mut [f32], m: &mut [f32], v: &mut [f32]) {
+    let n = p.len();
+    let (g, m, v) = (&mut g[..n], &mut m[..n], &mut v[..n]);
+    for i in 0..n {
+        let gi = std::mem::replace(&mut g[i], 0.0);
+        m[i] += gi;
+        v[i] += gi;
+        p[i] += gi;
     }
 }
 

@@ -17,9 +17,9 @@
 //!
 //! Batch-1 products (greedy actions) bypass both: see [`gemm`].
 
+use super::profile::ProductShape;
 use super::Scalar;
 use ndarray::linalg::general_mat_mul;
-#[cfg(feature = "openblas")]
 use ndarray::ShapeBuilder;
 use ndarray::{ArrayView2, ArrayViewMut2};
 use std::cell::Cell;
@@ -119,6 +119,22 @@ pub fn gemm<F: Scalar>(
     let (m, k) = a.dim();
     let n = b.ncols();
     FLOPS.with(|f| f.set(f.get() + 2 * (m * k * n) as u64));
+    super::profile::note_product(|| ProductShape {
+        m,
+        k,
+        n,
+        strides: [
+            strides_of(a.strides()),
+            strides_of(b.strides()),
+            strides_of(c.strides()),
+        ],
+        addrs: [
+            a.as_ptr() as usize,
+            b.as_ptr() as usize,
+            c.as_ptr() as usize,
+        ],
+        beta_zero: beta == F::zero(),
+    });
     super::profile::timed(super::profile::Phase::Gemm, || {
         product(alpha, a, b, beta, c)
     });
@@ -211,6 +227,85 @@ fn row_times_matrix<F: Scalar>(alpha: F, x: &[F], b: &ArrayView2<F>, beta: F, y:
     }
 }
 
+fn strides_of(s: &[isize]) -> (usize, usize) {
+    (s[0].unsigned_abs(), s[1].unsigned_abs())
+}
+
+/// Seconds that one pass over `products` (recorded from f32 products) takes with nothing
+/// else running: the best of `reps` passes after one warm-up. The operands live in fresh
+/// buffers laid out as the recorded ones were: operands whose recorded memory overlapped
+/// share one buffer at the same offsets, with the same strides. So one layer's output is
+/// the next one's input, column blocks are column blocks, and the working set is the
+/// update's; only the work between the products is gone. `bench agent` replays one
+/// update's products this way: the rate the products reach with the caches to themselves.
+pub fn replay_products(products: &[ProductShape], reps: usize) -> f64 {
+    const ELEM: usize = std::mem::size_of::<f32>();
+    let extent = |(r, c): (usize, usize), (s0, s1): (usize, usize)| (r - 1) * s0 + (c - 1) * s1 + 1;
+    // Every operand's byte range, merged where ranges overlap.
+    let operands: Vec<(usize, usize, (usize, usize), (usize, usize))> = products
+        .iter()
+        .flat_map(|p| {
+            let dims = [(p.m, p.k), (p.k, p.n), (p.m, p.n)];
+            (0..3).map(move |i| {
+                (
+                    p.addrs[i],
+                    extent(dims[i], p.strides[i]) * ELEM,
+                    dims[i],
+                    p.strides[i],
+                )
+            })
+        })
+        .collect();
+    let mut ranges: Vec<(usize, usize)> = operands.iter().map(|o| (o.0, o.0 + o.1)).collect();
+    ranges.sort_unstable();
+    let mut regions: Vec<(usize, usize)> = Vec::new();
+    for (start, end) in ranges {
+        match regions.last_mut() {
+            Some(last) if start < last.1 => last.1 = last.1.max(end),
+            _ => regions.push((start, end)),
+        }
+    }
+    // Small nonzero values: the rate does not depend on them.
+    let mut bufs: Vec<Vec<f32>> = regions
+        .iter()
+        .map(|&(s, e)| {
+            (0..(e - s).div_ceil(ELEM))
+                .map(|i| ((i % 7) as f32 - 3.0) * 1e-2)
+                .collect()
+        })
+        .collect();
+    let ptrs: Vec<*mut f32> = bufs.iter_mut().map(|b| b.as_mut_ptr()).collect();
+    let locate = |addr: usize| -> *mut f32 {
+        let r = regions.partition_point(|&(s, _)| s <= addr) - 1;
+        // The recorded offset is a whole number of elements: views step in elements.
+        ptrs[r].wrapping_add((addr - regions[r].0) / ELEM)
+    };
+    let mut best = f64::INFINITY;
+    for rep in 0..=reps.max(1) {
+        let t = std::time::Instant::now();
+        for (p, ops) in products.iter().zip(operands.chunks_exact(3)) {
+            let [a, b, c] = [0, 1, 2].map(|i| (locate(ops[i].0), ops[i].2, ops[i].3));
+            // SAFETY: each view lies inside its region's buffer (the region spans the
+            // operand's recorded extent at the recorded offset), the buffers outlive the
+            // views, and `c` overlaps neither `a` nor `b`, because the recorded views did
+            // not: safe code held `&a`, `&b` and `&mut c` at once when it issued the call.
+            let (a, b, mut c) = unsafe {
+                (
+                    ArrayView2::from_shape_ptr(a.1.strides(a.2), a.0 as *const f32),
+                    ArrayView2::from_shape_ptr(b.1.strides(b.2), b.0 as *const f32),
+                    ArrayViewMut2::from_shape_ptr(c.1.strides(c.2), c.0),
+                )
+            };
+            gemm(1.0f32, &a, &b, if p.beta_zero { 0.0 } else { 1.0 }, &mut c);
+        }
+        if rep > 0 {
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+    }
+    drop(bufs);
+    best
+}
+
 /// FLOPs of matrix products issued by this thread since the last [`reset_flops`].
 pub fn flops() -> u64 {
     FLOPS.with(|f| f.get())
@@ -219,4 +314,53 @@ pub fn flops() -> u64 {
 /// Resets this thread's FLOP counter.
 pub fn reset_flops() {
     FLOPS.with(|f| f.set(0));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nn::profile;
+    use ndarray::Array2;
+
+    #[test]
+    fn products_are_listed_with_their_memory_and_replay_on_shared_buffers() {
+        let (x, w1, w2) = (
+            Array2::<f32>::ones((8, 5)),
+            Array2::<f32>::ones((5, 3)),
+            Array2::<f32>::ones((3, 2)),
+        );
+        let (mut y, mut z) = (Array2::<f32>::zeros((8, 3)), Array2::<f32>::zeros((8, 2)));
+        profile::set_recording(true);
+        gemm(1.0, &x.view(), &w1.view(), 0.0, &mut y.view_mut());
+        gemm(1.0, &y.view(), &w2.view(), 1.0, &mut z.view_mut());
+        let p = profile::take_products();
+        assert!(
+            profile::take_products().is_empty(),
+            "taking stops the listing"
+        );
+        assert_eq!(p.len(), 2);
+        assert_eq!((p[0].m, p[0].k, p[0].n, p[0].beta_zero), (8, 5, 3, true));
+        assert_eq!((p[1].m, p[1].k, p[1].n, p[1].beta_zero), (8, 3, 2, false));
+        // The first product's output is the second one's input.
+        assert_eq!(p[1].addrs[0], p[0].addrs[2]);
+        assert_eq!(p[1].strides[0], (3, 1));
+        assert_eq!(z, Array2::from_elem((8, 2), 15.0));
+        let secs = replay_products(&p, 3);
+        assert!(secs > 0.0 && secs.is_finite());
+        // A transposed operand and a column block keep their strides in the replay.
+        profile::set_recording(true);
+        let wide = Array2::<f32>::ones((8, 6));
+        let mut g = Array2::<f32>::zeros((5, 3));
+        gemm(
+            1.0,
+            &x.t(),
+            &wide.slice(ndarray::s![.., 3..]),
+            0.0,
+            &mut g.view_mut(),
+        );
+        let p = profile::take_products();
+        assert_eq!(p[0].strides[0], (1, 5));
+        assert_eq!(p[0].strides[1], (6, 1));
+        assert!(replay_products(&p, 2).is_finite());
+    }
 }

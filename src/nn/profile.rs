@@ -7,7 +7,7 @@
 //! their sum is at most the update's time and the remainder is the crate's own loops:
 //! biases, activations, aggregation, losses, noise.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::time::Instant;
 
 /// A timed part of an update.
@@ -27,17 +27,74 @@ pub enum Phase {
 /// Number of [`Phase`]s.
 pub const PHASES: usize = 4;
 
+/// One matrix product as the update issued it: `c (m x n) <- a (m x k) b (k x n)`, with
+/// the element strides (row, column) of each operand and whether `beta` was zero.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ProductShape {
+    /// Rows of `a` and `c`.
+    pub m: usize,
+    /// Columns of `a`, rows of `b`.
+    pub k: usize,
+    /// Columns of `b` and `c`.
+    pub n: usize,
+    /// Strides of `a`, `b` and `c` (transposed views and column blocks keep theirs).
+    pub strides: [(usize, usize); 3],
+    /// Addresses of the first elements of `a`, `b` and `c`, so that a replay can share
+    /// memory between products the way the update did (one layer's output is the next
+    /// one's input).
+    pub addrs: [usize; 3],
+    /// `c` was overwritten (beta = 0) rather than added onto.
+    pub beta_zero: bool,
+}
+
 thread_local! {
     static ON: Cell<bool> = const { Cell::new(false) };
+    static PRODUCTS: RefCell<Option<Vec<ProductShape>>> = const { RefCell::new(None) };
+    static PARAMS_STEPPED: Cell<u64> = const { Cell::new(0) };
     static NANOS: [Cell<u64>; PHASES] = const {
         [Cell::new(0), Cell::new(0), Cell::new(0), Cell::new(0)]
     };
 }
 
-/// Switches this thread's clock on (with zeroed totals) or off.
+/// Switches this thread's clock on (with zeroed totals and counts) or off.
 pub fn set_enabled(on: bool) {
     NANOS.with(|n| n.iter().for_each(|c| c.set(0)));
+    PARAMS_STEPPED.with(|c| c.set(0));
     ON.with(|c| c.set(on));
+}
+
+/// Starts (with an empty list) or stops listing this thread's matrix products. Listing
+/// allocates, so only benchmarks turn it on.
+pub fn set_recording(on: bool) {
+    PRODUCTS.with(|p| *p.borrow_mut() = on.then(Vec::new));
+}
+
+/// The products listed since [`set_recording`]`(true)`; listing stops.
+pub fn take_products() -> Vec<ProductShape> {
+    PRODUCTS.with(|p| p.borrow_mut().take()).unwrap_or_default()
+}
+
+/// Lists `shape` if listing is on (called by the GEMM wrapper).
+#[inline]
+pub fn note_product(shape: impl FnOnce() -> ProductShape) {
+    PRODUCTS.with(|p| {
+        if let Some(list) = p.borrow_mut().as_mut() {
+            list.push(shape());
+        }
+    });
+}
+
+/// Counts `n` parameters stepped by an optimiser while the clock is on.
+#[inline]
+pub fn count_params_stepped(n: usize) {
+    if ON.with(Cell::get) {
+        PARAMS_STEPPED.with(|c| c.set(c.get() + n as u64));
+    }
+}
+
+/// Parameters stepped since [`set_enabled`]`(true)`.
+pub fn params_stepped() -> u64 {
+    PARAMS_STEPPED.with(Cell::get)
 }
 
 /// Nanoseconds charged to each phase (in [`Phase`] order) since [`set_enabled`].
