@@ -231,6 +231,9 @@ fn strides_of(s: &[isize]) -> (usize, usize) {
     (s[0].unsigned_abs(), s[1].unsigned_abs())
 }
 
+/// A recorded operand: address, length in bytes, shape, strides.
+type Operand = (usize, usize, (usize, usize), (usize, usize));
+
 /// Seconds that one pass over `products` (recorded from f32 products) takes with nothing
 /// else running: the best of `reps` passes after one warm-up. The operands live in fresh
 /// buffers laid out as the recorded ones were: operands whose recorded memory overlapped
@@ -241,8 +244,8 @@ fn strides_of(s: &[isize]) -> (usize, usize) {
 pub fn replay_products(products: &[ProductShape], reps: usize) -> f64 {
     const ELEM: usize = std::mem::size_of::<f32>();
     let extent = |(r, c): (usize, usize), (s0, s1): (usize, usize)| (r - 1) * s0 + (c - 1) * s1 + 1;
-    // Every operand's byte range, merged where ranges overlap.
-    let operands: Vec<(usize, usize, (usize, usize), (usize, usize))> = products
+    // Every operand's (address, bytes, shape, strides); byte ranges merged where they overlap.
+    let operands: Vec<Operand> = products
         .iter()
         .flat_map(|p| {
             let dims = [(p.m, p.k), (p.k, p.n), (p.m, p.n)];
