@@ -17,11 +17,33 @@ fn fail(msg: &str) -> ! {
     std::process::exit(1);
 }
 
+/// The `mkl` feature links Intel's single dynamic library (`libmkl_rt.so`, Debian non-free
+/// `libmkl-rt`), which carries `cblas_sgemm` and the threading-layer setter; the `openblas`
+/// feature links through `openblas-src` instead. One of the two, not both.
+fn link_blas() {
+    let mkl = env::var_os("CARGO_FEATURE_MKL").is_some();
+    if mkl && env::var_os("CARGO_FEATURE_OPENBLAS").is_some() {
+        fail("features `mkl` and `openblas` both provide cblas_sgemm: build with `--no-default-features --features mkl,box2d`");
+    }
+    if mkl {
+        let lib = Path::new(DEBIAN_LIB).join("libmkl_rt.so");
+        if !lib.exists() {
+            fail(&format!(
+                "feature `mkl`: {} not found: install Debian's libmkl-rt (non-free; `ABQ_BLAS=mkl scripts/setup.sh` does it)",
+                lib.display()
+            ));
+        }
+        println!("cargo:rustc-link-search=native={DEBIAN_LIB}");
+        println!("cargo:rustc-link-lib=dylib=mkl_rt");
+    }
+}
+
 fn main() {
     println!("cargo:rerun-if-env-changed=MUJOCO_INCLUDE_DIR");
     println!("cargo:rerun-if-env-changed=MUJOCO_LIB_DIR");
     println!("cargo:rerun-if-changed=csrc/mj_guard.c");
     println!("cargo:rerun-if-changed=build.rs");
+    link_blas();
 
     let include_dir = env::var("MUJOCO_INCLUDE_DIR").unwrap_or_else(|_| DEBIAN_INCLUDE.into());
     let lib_dir = env::var("MUJOCO_LIB_DIR").unwrap_or_else(|_| DEBIAN_LIB.into());

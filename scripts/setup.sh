@@ -6,12 +6,18 @@
 #   libopenblas-dev single-threaded SGEMM for the networks
 # With ABQ_WITH_SLURM=1 also (for the local-cluster test, scripts/slurm-local.sh):
 #   slurm-wlm, munge   Slurm's daemons and client tools, and its authentication
+# With ABQ_BLAS=mkl also (for the `mkl` build, faster on Intel CPUs; README, Performance):
+#   libmkl-rt          Intel MKL from Debian's non-free component, which this enables
 # Uses sudo only when not root. Set ABQ_SKIP_APT=1 to skip (packages already present).
 set -euo pipefail
 
 PACKAGES=(libmujoco-dev libclang-dev pkg-config build-essential cmake libopenblas-dev)
 if [ "${ABQ_WITH_SLURM:-0}" = "1" ]; then
   PACKAGES+=(slurm-wlm munge)
+fi
+
+if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
+  PACKAGES+=(libmkl-rt)
 fi
 
 if [ "${ABQ_SKIP_APT:-0}" = "1" ]; then
@@ -30,6 +36,12 @@ if [ ${#missing[@]} -gt 0 ]; then
     SUDO="sudo"
   fi
   echo "setup.sh: installing ${missing[*]}"
+  nonfree=/etc/apt/sources.list.d/abq-bench-non-free.sources
+  if [ "${ABQ_BLAS:-openblas}" = "mkl" ] && [ ! -e "$nonfree" ]; then
+    . /etc/os-release
+    printf 'Types: deb\nURIs: http://deb.debian.org/debian\nSuites: %s %s-updates\nComponents: non-free\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
+      "$VERSION_CODENAME" "$VERSION_CODENAME" | $SUDO tee "$nonfree" >/dev/null
+  fi
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi

@@ -147,7 +147,7 @@ mod tests {
         assert_eq!(m.large_sgemm_reps_gflops.len(), 2);
         assert!(m.large_sgemm_gflops > 0.0);
         assert!(m.large_sgemm_gflops >= m.large_sgemm_reps_gflops[0]);
-        if cfg!(feature = "openblas") {
+        if cfg!(any(feature = "openblas", feature = "mkl")) {
             assert!(
                 m.blas_kernel.as_deref().is_some_and(|k| !k.is_empty()),
                 "{m:?}"

@@ -34,8 +34,99 @@ thread_local! {
 pub fn backend_name() -> &'static str {
     if cfg!(feature = "openblas") {
         "openblas (ndarray blas feature, cblas_sgemm, 1 thread)"
+    } else if cfg!(feature = "mkl") {
+        "mkl (ndarray blas feature, cblas_sgemm, sequential)"
     } else {
         "matrixmultiply (ndarray default)"
+    }
+}
+
+/// The backend and the kernel it picked, for the provenance of results
+/// (`openblas SkylakeX`, `mkl Intel(R) Advanced Vector Extensions 512 ...`).
+pub fn provenance() -> String {
+    let name = backend_name().split(' ').next().unwrap_or_default();
+    match blas_kernel() {
+        Some(k) => format!("{name} {k}"),
+        None => name.to_string(),
+    }
+}
+
+#[cfg(feature = "mkl")]
+mod mkl {
+    use std::ffi::{c_char, c_int};
+
+    /// MKL's `MKLVersion` (mkl_types.h).
+    #[repr(C)]
+    struct MklVersion {
+        major: c_int,
+        minor: c_int,
+        update: c_int,
+        product_status: *const c_char,
+        build: *const c_char,
+        processor: *const c_char,
+        platform: *const c_char,
+    }
+
+    extern "C" {
+        fn MKL_Set_Threading_Layer(code: c_int) -> c_int;
+        fn MKL_Set_Num_Threads(n: c_int);
+        fn MKL_Get_Version(v: *mut MklVersion);
+    }
+
+    /// `MKL_THREADING_SEQUENTIAL` of mkl_service.h.
+    const SEQUENTIAL: c_int = 1;
+
+    fn version() -> MklVersion {
+        let mut v = MklVersion {
+            major: 0,
+            minor: 0,
+            update: 0,
+            product_status: std::ptr::null(),
+            build: std::ptr::null(),
+            processor: std::ptr::null(),
+            platform: std::ptr::null(),
+        };
+        // SAFETY: MKL fills the struct it is given; the string pointers it writes point to
+        // its own static storage.
+        unsafe { MKL_Get_Version(&mut v) };
+        v
+    }
+
+    fn owned(p: *const c_char) -> Option<String> {
+        // SAFETY: null, or a NUL-terminated string in MKL's static storage (see `version`).
+        (!p.is_null()).then(|| {
+            unsafe { std::ffi::CStr::from_ptr(p) }
+                .to_string_lossy()
+                .trim()
+                .to_string()
+        })
+    }
+
+    /// The code path MKL dispatched to, e.g. "Intel(R) Advanced Vector Extensions 512 ...".
+    pub fn processor() -> Option<String> {
+        owned(version().processor)
+    }
+
+    /// Version, build and platform.
+    pub fn config() -> Option<String> {
+        let v = version();
+        Some(format!(
+            "MKL {}.{}.{} build {} {}",
+            v.major,
+            v.minor,
+            v.update,
+            owned(v.build).unwrap_or_default(),
+            owned(v.platform).unwrap_or_default()
+        ))
+    }
+
+    pub fn single_thread() {
+        // SAFETY: plain setters without pointers, called once (under `Once`) before any
+        // product, which is when MKL accepts a threading layer. Each job uses one core.
+        unsafe {
+            MKL_Set_Threading_Layer(SEQUENTIAL);
+            MKL_Set_Num_Threads(1);
+        }
     }
 }
 
@@ -83,7 +174,9 @@ mod openblas {
 pub fn blas_kernel() -> Option<String> {
     #[cfg(feature = "openblas")]
     return openblas::corename();
-    #[cfg(not(feature = "openblas"))]
+    #[cfg(feature = "mkl")]
+    return mkl::processor();
+    #[cfg(not(any(feature = "openblas", feature = "mkl")))]
     None
 }
 
@@ -91,7 +184,9 @@ pub fn blas_kernel() -> Option<String> {
 pub fn blas_config() -> Option<String> {
     #[cfg(feature = "openblas")]
     return openblas::config();
-    #[cfg(not(feature = "openblas"))]
+    #[cfg(feature = "mkl")]
+    return mkl::config();
+    #[cfg(not(any(feature = "openblas", feature = "mkl")))]
     None
 }
 
@@ -103,6 +198,8 @@ pub fn init() {
     INIT.call_once(|| {
         #[cfg(feature = "openblas")]
         openblas::single_thread();
+        #[cfg(feature = "mkl")]
+        mkl::single_thread();
     });
 }
 
@@ -155,7 +252,7 @@ fn product<F: Scalar>(
             }
         }
     }
-    #[cfg(feature = "openblas")]
+    #[cfg(any(feature = "openblas", feature = "mkl"))]
     {
         // ndarray hands a product to BLAS only if every operand has positive strides, but
         // it gives length-1 axes stride 0 (a value or critic output column, its gradient,
@@ -166,13 +263,13 @@ fn product<F: Scalar>(
         let mut c = blas_strides_mut(c);
         general_mat_mul(alpha, &a, &b, beta, &mut c);
     }
-    #[cfg(not(feature = "openblas"))]
+    #[cfg(not(any(feature = "openblas", feature = "mkl")))]
     general_mat_mul(alpha, a, b, beta, c);
 }
 
 /// BLAS-acceptable strides for the axes of length 1 (1, or the other axis's extent when
 /// the other axis has unit stride), the rest unchanged.
-#[cfg(feature = "openblas")]
+#[cfg(any(feature = "openblas", feature = "mkl"))]
 fn fixed_strides(dim: (usize, usize), strides: &[isize]) -> Option<(usize, usize)> {
     let (mut s0, mut s1) = (strides[0], strides[1]);
     if dim.0 == 1 {
@@ -185,7 +282,7 @@ fn fixed_strides(dim: (usize, usize), strides: &[isize]) -> Option<(usize, usize
     (!unchanged && s0 > 0 && s1 > 0 && dim.0 > 0 && dim.1 > 0).then_some((s0 as usize, s1 as usize))
 }
 
-#[cfg(feature = "openblas")]
+#[cfg(any(feature = "openblas", feature = "mkl"))]
 fn blas_strides<'a, F: Scalar>(v: &ArrayView2<'a, F>) -> ArrayView2<'a, F> {
     match fixed_strides(v.dim(), v.strides()) {
         // SAFETY: same pointer and shape; only the strides of length-1 axes change, and
@@ -196,7 +293,7 @@ fn blas_strides<'a, F: Scalar>(v: &ArrayView2<'a, F>) -> ArrayView2<'a, F> {
     }
 }
 
-#[cfg(feature = "openblas")]
+#[cfg(any(feature = "openblas", feature = "mkl"))]
 fn blas_strides_mut<'a, F: Scalar>(v: &'a mut ArrayViewMut2<'_, F>) -> ArrayViewMut2<'a, F> {
     match fixed_strides(v.dim(), v.strides()) {
         // SAFETY: as in `blas_strides`; the new view borrows `v` mutably for its lifetime,
