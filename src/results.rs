@@ -95,6 +95,11 @@ pub struct Summary {
     pub abq_bench_version: String,
     /// MuJoCo library version used ("2.2.2").
     pub mujoco_version: String,
+    /// The matrix-product backend and its kernel (`openblas SkylakeX`, `mkl ...`): results
+    /// of different backends differ in the last bits. Absent in summaries written before
+    /// it was recorded (all of them OpenBLAS).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub blas: Option<String>,
     /// Hash of the resolved job config (hex); a re-run with another config is refused.
     pub config_hash: String,
 }

@@ -58,6 +58,14 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
     for algo in ["abq", "td3"] {
         let s = summary(&out, algo, 0);
         assert_eq!(s["train_episodes"], 3);
+        // Which matrix-product backend made it (the default build: OpenBLAS).
+        let blas = s["blas"].as_str().unwrap_or_default();
+        let expect = if cfg!(feature = "mkl") {
+            "mkl"
+        } else {
+            "openblas"
+        };
+        assert!(blas.starts_with(expect), "blas = {blas:?}");
         assert_eq!(s["env_steps"], 600);
         assert_eq!(s["test_returns"].as_array().unwrap().len(), 2);
         assert_eq!(s["mujoco_version"], "2.2.2");

@@ -24,6 +24,7 @@ fn summary(env: &str, algo: &str, seed: u64, test_mean: f64) -> Summary {
         wall_seconds: 1.0,
         abq_bench_version: "0.1.0".into(),
         mujoco_version: "2.2.2".into(),
+        blas: None,
         config_hash: "abc".into(),
     }
 }

@@ -799,6 +799,7 @@ fn finish_job(
         wall_seconds,
         abq_bench_version: env!("CARGO_PKG_VERSION").to_string(),
         mujoco_version: crate::mujoco::version_string(),
+        blas: Some(crate::nn::gemm::provenance()),
         config_hash: cfg.hash(),
     };
     let json = serde_json::to_vec_pretty(&summary).unwrap_or_default();
