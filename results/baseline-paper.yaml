@@ -16,6 +16,10 @@
   algo: td3
   seed: 0
   test_mean: 5997.937778205521
+- env: BipedalWalker-v3
+  algo: abq
+  seed: 0
+  test_mean: 221.48306166852763
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
