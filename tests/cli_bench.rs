@@ -1,0 +1,59 @@
+//! `abq-bench bench agent` end to end: a tiny run whose JSON must say where an update's time
+//! goes and what bounds it.
+
+mod common;
+
+#[test]
+fn bench_agent_json_says_where_an_update_goes_and_its_ceiling() {
+    let o = common::run(&[
+        "bench",
+        "agent",
+        "--agent",
+        "abq",
+        "--agent",
+        "td3",
+        "--shape",
+        "halfcheetah",
+        "--updates",
+        "6",
+        "--reps",
+        "1",
+        "--warmup",
+        "2",
+        "--acts",
+        "5",
+        "--gemm-size",
+        "128",
+        "--td3-train-steps",
+        "0",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", common::text(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let entries = r["entries"].as_array().unwrap();
+    assert_eq!(entries.len(), 2);
+    for e in entries {
+        let p = &e["phases"];
+        let f = |k: &str| p[k].as_f64().unwrap_or_else(|| panic!("{k} in {p}"));
+        let shares = ["gemm", "adam", "gather", "target", "other"].map(f);
+        assert!((shares.iter().sum::<f64>() - 1.0).abs() < 1e-9, "{p}");
+        // The products, Adam and the gather all take time; "other" is what is left.
+        assert!(shares[..3].iter().all(|&s| s > 0.0 && s < 1.0), "{p}");
+        assert!(shares[4] >= 0.0, "{p}");
+        for k in [
+            "gemm_gflops",
+            "products_alone_gflops",
+            "adam_ms",
+            "adam_floor_ms",
+            "ceiling_gflops",
+        ] {
+            assert!(f(k) > 0.0 && f(k).is_finite(), "{k}: {p}");
+        }
+        // The ceiling adds Adam's floor to the products alone, so it is below their rate.
+        assert!(f("ceiling_gflops") < f("products_alone_gflops"), "{p}");
+        let large = e["large_gemm_gflops_here"].as_f64().unwrap();
+        assert!((f("ceiling_fraction_of_large_gemm") - f("ceiling_gflops") / large).abs() < 1e-9);
+    }
+    // TD3 steps its target nets by Polyak every other update: that time is charged too.
+    assert!(entries[1]["phases"]["target"].as_f64().unwrap() > 0.0);
+}
