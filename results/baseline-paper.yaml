@@ -20,6 +20,10 @@
   algo: abq
   seed: 0
   test_mean: 221.48306166852763
+- env: BipedalWalker-v3
+  algo: bdq
+  seed: 0
+  test_mean: -76.36934340591404
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
