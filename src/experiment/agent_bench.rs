@@ -1,7 +1,9 @@
 //! `abq-bench bench agent`: update throughput, greedy-action latency and FLOP rate of
 //! each agent on the HalfCheetah (17 -> 6 x 25) and Humanoid (376 -> 17 x 25) shapes,
 //! next to a large GEMM measured in the same process (the machine's practical limit),
-//! and TD3's end-to-end training rate on HalfCheetah-v4. It lives in `experiment` because
+//! and TD3's end-to-end training rate on HalfCheetah-v4; then, per entry, where an update's
+//! time goes (`nn::profile`) and its ceiling (the products replayed alone plus Adam's memory
+//! floor). It lives in `experiment` because
 //! that last part drives an env and an agent together.
 
 use super::machine::{thread_cpu_ns, MachineInfo};
@@ -142,12 +144,12 @@ pub struct AgentBenchEntry {
     /// Slowest over fastest repetition, minus 1 (the noise of this entry).
     pub spread: f64,
     /// Where the time of an update goes, from one more repetition with the phase clock on.
-    pub phases: PhaseShares,
+    pub phases: UpdateProfile,
 }
 
 /// Where an update's time goes, and what bounds it.
 #[derive(Debug, Clone, Serialize)]
-pub struct PhaseShares {
+pub struct UpdateProfile {
     /// Share of the update's wall time in the matrix products, the backend's packing and C
     /// scaling included (the shares sum to 1).
     pub gemm: f64,
@@ -175,7 +177,8 @@ pub struct PhaseShares {
     /// for the parameters stepped per update).
     pub adam_floor_ms: f64,
     /// GFLOP/s of an update that were only its products at their alone rate plus Adam at
-    /// its memory floor: no implementation on this BLAS and this memory does better.
+    /// its memory floor: no implementation that issues these products to this BLAS, on this
+    /// memory, does better.
     pub ceiling_gflops: f64,
     /// `ceiling_gflops` over the large-GEMM rate.
     pub ceiling_fraction_of_large_gemm: f64,
@@ -186,7 +189,7 @@ pub struct PhaseShares {
 fn profile_updates(
     opts: &AgentBenchOptions,
     mut step: impl FnMut() -> Result<(), AgentError>,
-) -> Result<PhaseShares, AgentError> {
+) -> Result<UpdateProfile, AgentError> {
     gemm::reset_flops();
     profile::set_enabled(true);
     let t = Instant::now();
@@ -213,7 +216,7 @@ fn profile_updates(
     let share = |p: Phase| ns[p as usize] as f64 / total;
     let gemm_gflops = flops / ns[Phase::Gemm as usize] as f64 * opts.updates as f64;
     let products_alone_gflops = alone_flops / alone / 1e9;
-    Ok(PhaseShares {
+    Ok(UpdateProfile {
         gemm: share(Phase::Gemm),
         adam: share(Phase::Adam),
         gather: share(Phase::Gather),
@@ -231,13 +234,13 @@ fn profile_updates(
     })
 }
 
-/// `shares` read against `large` GFLOP/s, once the entry's reference is known.
-fn against(shares: PhaseShares, large: f64) -> PhaseShares {
-    PhaseShares {
-        gemm_fraction_of_large_gemm: shares.gemm_gflops / large,
-        products_alone_fraction_of_large_gemm: shares.products_alone_gflops / large,
-        ceiling_fraction_of_large_gemm: shares.ceiling_gflops / large,
-        ..shares
+/// `profile` read against `large` GFLOP/s, once the entry's reference is known.
+fn against(profile: UpdateProfile, large: f64) -> UpdateProfile {
+    UpdateProfile {
+        gemm_fraction_of_large_gemm: profile.gemm_gflops / large,
+        products_alone_fraction_of_large_gemm: profile.products_alone_gflops / large,
+        ceiling_fraction_of_large_gemm: profile.ceiling_gflops / large,
+        ..profile
     }
 }
 
