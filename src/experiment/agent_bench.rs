@@ -3,8 +3,8 @@
 //! next to a large GEMM measured in the same process (the machine's practical limit),
 //! and TD3's end-to-end training rate on HalfCheetah-v4; then, per entry, where an update's
 //! time goes (`nn::profile`) and its ceiling (the products replayed alone plus Adam's memory
-//! floor). It lives in `experiment` because
-//! that last part drives an env and an agent together.
+//! floor). It lives in `experiment` because the TD3 training rate drives an env and an
+//! agent together.
 
 use super::machine::{thread_cpu_ns, MachineInfo};
 use super::rollout::{run_episode, RolloutError};
