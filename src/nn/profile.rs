@@ -49,6 +49,7 @@ pub struct ProductShape {
 
 thread_local! {
     static ON: Cell<bool> = const { Cell::new(false) };
+    static RECORDING: Cell<bool> = const { Cell::new(false) };
     static PRODUCTS: RefCell<Option<Vec<ProductShape>>> = const { RefCell::new(None) };
     static PARAMS_STEPPED: Cell<u64> = const { Cell::new(0) };
     static NANOS: [Cell<u64>; PHASES] = const {
@@ -67,16 +68,21 @@ pub fn set_enabled(on: bool) {
 /// allocates, so only benchmarks turn it on.
 pub fn set_recording(on: bool) {
     PRODUCTS.with(|p| *p.borrow_mut() = on.then(Vec::new));
+    RECORDING.with(|r| r.set(on));
 }
 
 /// The products listed since [`set_recording`]`(true)`; listing stops.
 pub fn take_products() -> Vec<ProductShape> {
+    RECORDING.with(|r| r.set(false));
     PRODUCTS.with(|p| p.borrow_mut().take()).unwrap_or_default()
 }
 
 /// Lists `shape` if listing is on (called by the GEMM wrapper).
 #[inline]
 pub fn note_product(shape: impl FnOnce() -> ProductShape) {
+    if !RECORDING.with(Cell::get) {
+        return;
+    }
     PRODUCTS.with(|p| {
         if let Some(list) = p.borrow_mut().as_mut() {
             list.push(shape());
