@@ -54,6 +54,22 @@ pub fn provenance() -> String {
     }
 }
 
+/// A copy of the C string at `p`, trimmed; None for null.
+///
+/// # Safety
+/// `p` is null or points to a NUL-terminated string that stays valid while it is read
+/// (the BLAS libraries' static strings).
+#[cfg(any(feature = "openblas", feature = "mkl"))]
+unsafe fn static_c_str(p: *const std::ffi::c_char) -> Option<String> {
+    // SAFETY: the caller's contract.
+    (!p.is_null()).then(|| {
+        unsafe { std::ffi::CStr::from_ptr(p) }
+            .to_string_lossy()
+            .trim()
+            .to_string()
+    })
+}
+
 #[cfg(feature = "mkl")]
 mod mkl {
     use std::ffi::{c_char, c_int};
@@ -95,19 +111,10 @@ mod mkl {
         v
     }
 
-    fn owned(p: *const c_char) -> Option<String> {
-        // SAFETY: null, or a NUL-terminated string in MKL's static storage (see `version`).
-        (!p.is_null()).then(|| {
-            unsafe { std::ffi::CStr::from_ptr(p) }
-                .to_string_lossy()
-                .trim()
-                .to_string()
-        })
-    }
-
     /// The code path MKL dispatched to, e.g. "Intel(R) Advanced Vector Extensions 512 ...".
     pub fn processor() -> Option<String> {
-        owned(version().processor)
+        // SAFETY: null or MKL's static storage (see `version`).
+        unsafe { super::static_c_str(version().processor) }
     }
 
     /// Version, build and platform.
@@ -118,8 +125,9 @@ mod mkl {
             v.major,
             v.minor,
             v.update,
-            owned(v.build).unwrap_or_default(),
-            owned(v.platform).unwrap_or_default()
+            // SAFETY: as in `processor`.
+            unsafe { super::static_c_str(v.build) }.unwrap_or_default(),
+            unsafe { super::static_c_str(v.platform) }.unwrap_or_default()
         ))
     }
 
@@ -145,13 +153,9 @@ mod openblas {
     }
 
     fn owned(p: *const std::ffi::c_char) -> Option<String> {
-        if p.is_null() {
-            return None;
-        }
         // SAFETY: OpenBLAS returns a pointer to a NUL-terminated string in its own static
-        // storage, valid for the life of the process; it is only read and copied here.
-        let s = unsafe { std::ffi::CStr::from_ptr(p) };
-        Some(s.to_string_lossy().trim().to_string())
+        // storage, valid for the life of the process.
+        unsafe { super::static_c_str(p) }
     }
 
     pub fn corename() -> Option<String> {
