@@ -24,6 +24,10 @@
   algo: bdq
   seed: 0
   test_mean: -76.36934340591404
+- env: BipedalWalker-v3
+  algo: ddpg
+  seed: 0
+  test_mean: 235.91765871205683
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
