@@ -28,6 +28,10 @@
   algo: ddpg
   seed: 0
   test_mean: 235.91765871205683
+- env: BipedalWalker-v3
+  algo: td3
+  seed: 0
+  test_mean: 310.7020141297463
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
