@@ -90,11 +90,12 @@ pub fn note_product(shape: impl FnOnce() -> ProductShape) {
     });
 }
 
-/// Counts `n` parameters stepped by an optimiser while the clock is on.
+/// Counts the parameters an optimiser steps (`n`, asked only while the clock is on, so
+/// that the update never pays for counting).
 #[inline]
-pub fn count_params_stepped(n: usize) {
+pub fn count_params_stepped(n: impl FnOnce() -> usize) {
     if ON.with(Cell::get) {
-        PARAMS_STEPPED.with(|c| c.set(c.get() + n as u64));
+        PARAMS_STEPPED.with(|c| c.set(c.get() + n() as u64));
     }
 }
 
