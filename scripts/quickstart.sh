@@ -13,7 +13,5 @@ bin=target/release/abq-bench
 "$bin" env replay tests/data/conformance/HalfCheetah-v4_seed0_grid25.json tests/data/conformance/Humanoid-v4_seed0_uniform.json | tail -n 1
 "$bin" run experiments/quick.yaml --out results/quick
 # A 10-episode moving average: the quick runs are 40-100 episodes, too short for the
-# paper's 100.
+# paper's 100. The report's last line is its one-line reading.
 "$bin" report results/quick --plots results/quick/plots --window 10 | tee results/quick/report.md
-echo
-tail -n 1 results/quick/report.md

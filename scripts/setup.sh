@@ -24,6 +24,24 @@ if [ "${ABQ_SKIP_APT:-0}" = "1" ]; then
   exit 0
 fi
 
+# The first URI the machine's apt sources use for suite $1 (deb822 .sources files, then
+# one-line .list files), e.g. http://deb.debian.org/debian or a local mirror.
+debian_archive_uri() {
+  local suite=$1 f
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] || continue
+    awk -v suite="$suite" '
+      /^[ \t]*#/ { next }
+      /^[ \t]*$/ { if (uri != "" && ok) { print uri; exit } uri = ""; ok = 0; next }
+      tolower($1) == "uris:" { uri = $2 }
+      tolower($1) == "suites:" { for (i = 2; i <= NF; i++) if ($i == suite) ok = 1 }
+      END { if (uri != "" && ok) print uri }' "$f" | head -n1
+  done | head -n1 | grep . && return 0
+  cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null |
+    awk -v suite="$suite" '$1 == "deb" { for (i = 2; i <= NF; i++) if ($i !~ /^\[/ && $i ~ /:\/\//) { if ($(i+1) == suite) { print $i; exit } } }' |
+    head -n1
+}
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -39,8 +57,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   nonfree=/etc/apt/sources.list.d/abq-bench-non-free.sources
   if [ "${ABQ_BLAS:-openblas}" = "mkl" ] && [ ! -e "$nonfree" ]; then
     . /etc/os-release
-    printf 'Types: deb\nURIs: http://deb.debian.org/debian\nSuites: %s %s-updates\nComponents: non-free\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-      "$VERSION_CODENAME" "$VERSION_CODENAME" | $SUDO tee "$nonfree" >/dev/null
+    # The machine's own mirror (or proxy) for the main archive, from its apt sources, so
+    # that the non-free component comes from where everything else does.
+    uri=$(debian_archive_uri "$VERSION_CODENAME")
+    if [ -z "$uri" ]; then
+      echo "setup.sh: no apt source serves suite $VERSION_CODENAME; add the non-free component by hand" >&2
+      exit 1
+    fi
+    printf 'Types: deb\nURIs: %s\nSuites: %s %s-updates\nComponents: non-free\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
+      "$uri" "$VERSION_CODENAME" "$VERSION_CODENAME" | $SUDO tee "$nonfree" >/dev/null
   fi
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,6 +1,9 @@
 //! The abq-bench command line: parses arguments, calls the library, maps outcomes to
 //! the exit codes of [`exit`]; every unusable input becomes exit 2 once, in `main`.
 
+#[macro_use]
+mod cli;
+
 use abq_bench::env::{self, bench::bench_env, replay, tables, EnvInfo, ModelSource};
 use abq_bench::experiment::config::{parse_duration, Sweep};
 use abq_bench::experiment::machine::MachineInfo;
@@ -25,6 +28,9 @@ mod exit {
     pub const UNUSABLE: u8 = 2;
     /// Stopped on purpose with work left, resumable (time budget, SIGTERM, --max-episodes).
     pub const STOPPED: u8 = 3;
+    /// Stopped with work left that re-running as is will not resume: a checkpoint could
+    /// not be written, or a job made no progress in several runs in a row.
+    pub const STUCK: u8 = 4;
     /// Interrupted by Ctrl-C (128 + SIGINT, the shell's convention).
     pub const INTERRUPTED: u8 = 130;
 }
@@ -168,17 +174,19 @@ struct RunArgs {
     #[arg(long)]
     no_weights: bool,
     /// Stop every job at its next episode boundary once this much wall time is spent
-    /// (`90s`, `45m`, `2h30m`), write checkpoints, exit 3; the next run resumes.
-    #[arg(long, value_name = "DURATION", value_parser = parse_duration)]
+    /// (`90s`, `45m`, `2h30m`), write checkpoints, exit 3; the next run resumes. Each job
+    /// a run starts finishes at least one episode first, so every run makes progress.
+    #[arg(long, value_name = "DURATION", value_parser = parse_duration, allow_hyphen_values = true)]
     max_time: Option<Duration>,
     /// Wall time between checkpoints of a running job (default: the file's
     /// `checkpoint_every`, else 10m; `0`: only when stopping).
-    #[arg(long, value_name = "DURATION", value_parser = parse_duration)]
+    #[arg(long, value_name = "DURATION", value_parser = parse_duration, allow_hyphen_values = true)]
     checkpoint_every: Option<Duration>,
     /// Keep checkpoints under DIR/<env>/<algo>/seed-<k> instead of inside each job's folder.
     #[arg(long, value_name = "DIR")]
     checkpoint_dir: Option<PathBuf>,
-    /// Train at most N episodes of each job in this run, then checkpoint and exit 3.
+    /// Run at most N episodes (training or test) of each job in this run, then checkpoint
+    /// and exit 3.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
     max_episodes: Option<u64>,
     /// Run only job K of the file (0-based, in `validate --jobs` order: env, then
@@ -323,9 +331,9 @@ fn env_list(models: &ModelSource, bins: usize, json: bool) -> Result<ExitCode> {
         rows.push(EnvInfo::of(e.spec(), bins));
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        outln!("{}", serde_json::to_string_pretty(&rows)?)?;
     } else {
-        print!("{}", tables::EnvList { rows: &rows, bins });
+        out!("{}", tables::EnvList { rows: &rows, bins })?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -350,28 +358,28 @@ fn env_replay(
         match replay::replay_file(path, models, tol) {
             Ok(r) => reports.push(r),
             Err(e) => {
-                eprintln!("error: {e}");
+                errln!("error: {e}");
                 unusable += 1;
             }
         }
     }
     let all_ok = reports.iter().all(|r| r.conforms());
     if json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(
                 &serde_json::json!({ "tolerance": tol, "conforms": all_ok, "traces": reports })
             )?
-        );
+        )?;
     } else {
         let text = tables::ReplayReports {
             reports: &reports,
             tol,
         };
-        print!("{text}");
+        out!("{text}")?;
     }
     Ok(if unusable > 0 {
-        eprintln!(
+        errln!(
             "{unusable} of {} traces could not be replayed",
             traces.len()
         );
@@ -401,7 +409,7 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
             }
         }
     }
-    print!("{}", tables::RandomScores(&scores));
+    out!("{}", tables::RandomScores(&scores))?;
     let Some(path) = &a.write else {
         return Ok(ExitCode::SUCCESS);
     };
@@ -433,7 +441,7 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
     if let Err(e) = norm.save(path) {
         anyhow::bail!("{e}");
     }
-    println!("wrote {}", path.display());
+    outln!("wrote {}", path.display())?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -450,10 +458,10 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     }
     if a.json {
         let v = serde_json::json!({ "machine": machine, "envs": out });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?)?;
     } else {
-        println!("{}", machine.describe());
-        print!("{}", tables::EnvBenches(&out));
+        outln!("{}", machine.describe())?;
+        out!("{}", tables::EnvBenches(&out))?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -463,7 +471,7 @@ fn validate(models: &ModelSource, file: &std::path::Path, list: bool) -> Result<
         Ok(s) => {
             if list {
                 for (i, j) in s.jobs.iter().enumerate() {
-                    println!("{i}\t{}\t{}", j.key(), j.hash());
+                    outln!("{i}\t{}\t{}", j.key(), j.hash())?;
                 }
             }
             let envs: std::collections::BTreeSet<&str> =
@@ -475,7 +483,7 @@ fn validate(models: &ModelSource, file: &std::path::Path, list: bool) -> Result<
                 .iter()
                 .map(|j| j.train_episodes + j.test_episodes)
                 .sum();
-            println!("{}: valid; sweep '{}' has {} jobs ({} envs x {} algorithms x seeds), {} episodes in all", file.display(), s.name, s.jobs.len(), envs.len(), algos.len(), episodes);
+            outln!("{}: valid; sweep '{}' has {} jobs ({} envs x {} algorithms x seeds), {} episodes in all", file.display(), s.name, s.jobs.len(), envs.len(), algos.len(), episodes)?;
             Ok(ExitCode::SUCCESS)
         }
         Err(e) => Err(e.into()),
@@ -483,6 +491,15 @@ fn validate(models: &ModelSource, file: &std::path::Path, list: bool) -> Result<
 }
 
 fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
+    if a.jobs == Some(0) {
+        anyhow::bail!("--jobs 0: at least one job must run at a time");
+    }
+    if a.only.as_deref().is_some_and(|p| p.trim().is_empty()) {
+        anyhow::bail!("--only '': empty pattern (give a pattern such as 'Ant-v4/*', or leave --only out to run every job)");
+    }
+    if a.max_time.is_some_and(|t| t.is_zero()) {
+        anyhow::bail!("--max-time 0: no time to run anything (leave --max-time out for no budget)");
+    }
     let sweep = Sweep::load_with(&a.file, &models)?;
     let jobs = match (&a.only, a.job_index) {
         (Some(p), _) => sweep.filter(p),
@@ -515,7 +532,7 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
             .unwrap_or_else(|| PathBuf::from("results").join(&sweep.name)),
         models,
     );
-    opts.jobs = a.jobs.unwrap_or(cores).max(1);
+    opts.jobs = a.jobs.unwrap_or(cores);
     opts.force = a.force;
     opts.save_weights = !a.no_weights;
     opts.checkpoint_dir = a.checkpoint_dir.clone();
@@ -555,18 +572,20 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     Ok(summarise(&sweep.name, &opts, &outcome))
 }
 
-/// SIGTERM: stop at the next episode boundary with checkpoints (exit 3). Ctrl-C: the
-/// same, exit 130; a second Ctrl-C leaves at once (every file is written atomically, so
+/// SIGTERM or SIGHUP: stop at the next episode boundary with checkpoints (exit 3).
+/// Ctrl-C: the same, exit 130; a second Ctrl-C leaves at once (every file is written atomically, so
 /// nothing is torn either way; the jobs resume from their last checkpoints).
 fn watch_signals(stop: Arc<StopSignal>) -> Result<()> {
-    use signal_hook::consts::{SIGINT, SIGTERM};
-    let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM])
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])
         .context("installing the signal handlers")?;
     std::thread::spawn(move || {
         let mut interrupts = 0;
         for sig in signals.forever() {
-            if sig == SIGTERM {
-                eprintln!("\nSIGTERM: stopping every job at its next episode boundary, writing checkpoints");
+            // A closed terminal (SIGHUP) is a request to terminate like SIGTERM.
+            if sig == SIGTERM || sig == SIGHUP {
+                let name = if sig == SIGTERM { "SIGTERM" } else { "SIGHUP" };
+                errln!("\n{name}: stopping every job at its next episode boundary, writing checkpoints");
                 stop.request(StopReason::Terminated);
                 continue;
             }
@@ -578,7 +597,7 @@ fn watch_signals(stop: Arc<StopSignal>) -> Result<()> {
                 // leaving with 130.
                 signal_hook::low_level::exit(exit::INTERRUPTED.into());
             }
-            eprintln!("\ninterrupt: stopping after the current episodes, writing checkpoints (Ctrl-C again to quit now)");
+            errln!("\ninterrupt: stopping after the current episodes, writing checkpoints (Ctrl-C again to quit now)");
             stop.request(StopReason::Interrupted);
         }
     });
@@ -595,48 +614,65 @@ fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> E
     let stopped = count(|o| matches!(o, JobOutcome::Stopped { .. }));
     let not_started = count(|o| matches!(o, JobOutcome::NotStarted));
     let busy = count(|o| matches!(o, JobOutcome::Busy(_) | JobOutcome::Conflict(_)));
+    let mut stuck = 0;
     for (key, o) in &outcome.jobs {
         match o {
-            JobOutcome::Failed(f) => eprintln!("failed: {key}: {}", f.error),
-            JobOutcome::Busy(who) => eprintln!("busy: {key}: being run by {who}; skipped"),
-            JobOutcome::Conflict(e) => eprintln!("skipped: {key}: {e}"),
+            JobOutcome::Failed(f) => errln!("failed: {key}: {}", f.error),
+            JobOutcome::Busy(who) => errln!("busy: {key}: being run by {who}; skipped"),
+            JobOutcome::Conflict(e) => errln!("skipped: {key}: {e}"),
             JobOutcome::Stopped {
                 episode,
                 of,
                 checkpoint: false,
                 ..
-            } => eprintln!("stopped: {key} at episode {episode} of {of} WITHOUT a checkpoint: it starts over next time"),
+            } => {
+                stuck += 1;
+                errln!("stopped: {key} at episode {episode} of {of} WITHOUT a checkpoint (see the note above): it starts over next time");
+            }
+            JobOutcome::Stopped { stalled_runs, .. } if *stalled_runs >= runner::STALL_LIMIT => {
+                stuck += 1;
+                errln!("stopped: {key} made no progress in {stalled_runs} runs in a row: each run's time (--max-time, or the Slurm allocation's --time less --grace) ends before it can load its checkpoint and finish one episode; give it more time");
+            }
             _ => {}
         }
     }
-    println!("{name}: {done} done, {skipped} skipped (already done), {failed} failed, {stopped} stopped, {not_started} not started, {busy} busy; results in {}", opts.out.display());
+    sayln!("{name}: {done} done, {skipped} skipped (already done), {failed} failed, {stopped} stopped, {not_started} not started, {busy} busy; results in {}", opts.out.display());
     let left = stopped + not_started;
     if outcome.stopped == Some(StopReason::Interrupted) {
-        println!("interrupted: re-run the same command to resume the {left} unfinished jobs");
+        sayln!("interrupted: re-run the same command to resume the {left} unfinished jobs");
         return ExitCode::from(exit::INTERRUPTED);
     }
     if failed > 0 {
         return ExitCode::from(exit::FAILED);
     }
+    if stuck > 0 {
+        return ExitCode::from(exit::STUCK);
+    }
     if left > 0 {
         let why = match outcome.stopped {
             Some(StopReason::TimeBudget) => "time budget spent",
-            Some(StopReason::Terminated) => "SIGTERM",
+            Some(StopReason::Terminated) => "signal to terminate",
             _ => "episode budget reached",
         };
-        let eps: usize = outcome
+        let (train_left, test_left) = outcome
             .jobs
             .iter()
             .map(|(_, o)| match o {
-                JobOutcome::Stopped { episode, of, .. } => of - episode,
-                _ => 0,
+                JobOutcome::Stopped {
+                    episode,
+                    of,
+                    test_episode,
+                    tests_of,
+                    ..
+                } => (of - episode, tests_of - test_episode),
+                _ => (0, 0),
             })
-            .sum();
-        println!("stopped ({why}), resumable: {stopped} jobs stopped with {eps} training episodes left, {not_started} not started; re-run the same command to continue (`abq-bench status {}` shows where each is)", opts.out.display());
+            .fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+        sayln!("stopped ({why}), resumable: {stopped} jobs stopped with {train_left} training and {test_left} test episodes left, {not_started} not started; re-run the same command to continue (`abq-bench status {}` shows where each is)", opts.out.display());
         return ExitCode::from(exit::STOPPED);
     }
     if busy > 0 && done + skipped == 0 {
-        eprintln!("error: none of the jobs could run: all are busy or conflicting");
+        errln!("error: none of the jobs could run: all are busy or conflicting");
         return ExitCode::from(exit::UNUSABLE);
     }
     ExitCode::SUCCESS
@@ -646,9 +682,9 @@ fn status_cmd(a: &StatusArgs) -> Result<ExitCode> {
     match status::status(&a.dir, a.checkpoint_dir.as_deref()) {
         Ok(r) => {
             if a.json {
-                println!("{}", serde_json::to_string_pretty(&r)?);
+                outln!("{}", serde_json::to_string_pretty(&r)?)?;
             } else {
-                print!("{}", r.render());
+                out!("{}", r.render())?;
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -669,12 +705,12 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
     };
     match report::report(&a.dir, &opts) {
         Ok(out) => {
-            print!("{}", out.text);
+            out!("{}", out.text)?;
             for p in &out.plots {
-                eprintln!("plot: {}", p.display());
+                errln!("plot: {}", p.display());
             }
             for n in &out.notes {
-                eprintln!("note: {n}");
+                errln!("note: {n}");
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -687,7 +723,7 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
         let jobs = abq_bench::results::scan(&a.dir)?;
         return match report::baseline_from(&jobs).save(out) {
             Ok(()) => {
-                println!("wrote baseline {} from {}", out.display(), a.dir.display());
+                outln!("wrote baseline {} from {}", out.display(), a.dir.display())?;
                 Ok(ExitCode::SUCCESS)
             }
             Err(e) => Err(e.into()),
@@ -700,9 +736,9 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
     match report::check_dir(&a.dir, baseline, &opts) {
         Ok(r) => {
             if a.json {
-                println!("{}", r.to_json());
+                outln!("{}", r.to_json())?;
             } else {
-                print!("{}", r.render_table());
+                out!("{}", r.render_table())?;
             }
             Ok(if r.regressed() {
                 ExitCode::from(exit::FAILED)
@@ -748,14 +784,14 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         .iter()
         .filter(|r| r.state == slurm::TaskState::Done)
         .count();
-    println!(
+    outln!(
         "{}: {} jobs in the file, {done} done, {queued} to run; task index -> job in {}",
         sweep.name,
         plan.rows.len(),
         written.jobs_tsv.display()
-    );
+    )?;
     let Some(script) = written.script else {
-        println!("nothing to submit: every selected job is done");
+        outln!("nothing to submit: every selected job is done")?;
         return Ok(ExitCode::SUCCESS);
     };
     if let Some(big) = plan.largest() {
@@ -769,28 +805,28 @@ fn slurm_cmd(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
                 abq_bench::agent::memory::human_bytes(big.memory.nets_bytes)
             )
         };
-        println!("memory per task: {}M ({explained})", plan.mem_mib);
+        outln!("memory per task: {}M ({explained})", plan.mem_mib)?;
     }
-    println!("wrote {}", script.display());
+    outln!("wrote {}", script.display())?;
     if !a.submit {
-        println!("submit with: sbatch {}", script.display());
+        outln!("submit with: sbatch {}", script.display())?;
         return Ok(ExitCode::SUCCESS);
     }
     match slurm::submit(&script) {
         Ok(id) => {
-            println!(
+            outln!(
                 "submitted array {id} ({queued} tasks); logs in {}",
                 written.logs.display()
-            );
-            println!(
+            )?;
+            outln!(
                 "watch with: squeue -j {id}   or   abq-bench status {}",
                 opts.out.display()
-            );
+            )?;
             Ok(ExitCode::SUCCESS)
         }
         Err(e @ SubmitError::Missing) => Err(e.into()),
         Err(e) => {
-            eprintln!("error: {e}");
+            errln!("error: {e}");
             Ok(ExitCode::from(exit::FAILED))
         }
     }
@@ -807,9 +843,9 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
     }
     let report = abq_bench::experiment::agent_bench::run_agent_bench(&a.opts)?;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
-        print!("{report}");
+        out!("{report}")?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -838,19 +874,19 @@ fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<Ex
             let share = every.map_or("-".into(), |e| {
                 format!("{:.2}%", 100.0 * b.write_seconds / e.as_secs_f64())
             });
-            println!(
+            outln!(
                 "{:<28} {:>9} transitions {:>9.1} MB  write {:>6.2} s  read {:>6.2} s  {share} of the checkpoint interval",
                 b.job,
                 b.transitions,
                 b.bytes as f64 / 1e6,
                 b.write_seconds,
                 b.read_seconds
-            );
+            )?;
         }
         out.push(b);
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        outln!("{}", serde_json::to_string_pretty(&out)?)?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -883,9 +919,9 @@ fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
     let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)
         .map_err(|e| anyhow::anyhow!(e))?;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
-        print!("{report}");
+        out!("{report}")?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -929,13 +965,32 @@ fn describe(e: &anyhow::Error) -> String {
 
 /// Every unusable input comes back here as an error: exit 2, said once. Outcomes (a
 /// failed check 1, stopped 3, interrupted 130) are exit codes the commands return.
+/// Output errors are the exception: a closed stdout (`| head`) ends the command quietly
+/// with 0, a full one with 1.
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(cli) {
-        Ok(code) => code,
-        Err(e) => {
-            eprintln!("error: {}", describe(&e));
-            ExitCode::from(exit::UNUSABLE)
-        }
+    let result = run(cli);
+    // Whatever is still buffered is written now, where a full disk can be reported; a
+    // command that already chose its exit code (a stopped sweep's 3) keeps it.
+    let flushed = std::io::Write::flush(&mut std::io::stdout());
+    match result {
+        Ok(code) => match flushed {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe && code == ExitCode::SUCCESS => {
+                errln!("error: {}", cli::output::StdoutError(e));
+                ExitCode::from(exit::FAILED)
+            }
+            _ => code,
+        },
+        Err(e) => match e.downcast_ref::<cli::output::StdoutError>() {
+            Some(out) if out.is_broken_pipe() => ExitCode::SUCCESS,
+            Some(out) => {
+                errln!("error: {out}");
+                ExitCode::from(exit::FAILED)
+            }
+            None => {
+                errln!("error: {}", describe(&e));
+                ExitCode::from(exit::UNUSABLE)
+            }
+        },
     }
 }

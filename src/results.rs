@@ -262,7 +262,18 @@ const KIND_NAMES: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
 pub fn job_status(dir: &Path) -> Result<JobStatus, ResultsError> {
     let summary = dir.join("summary.json");
     if summary.exists() {
-        return Ok(JobStatus::Done(read_json(&summary)?));
+        let s: Summary = read_json(&summary)?;
+        // summary.json is written last: without the files before it the folder was
+        // damaged after the job finished, and its numbers cannot be trusted alone.
+        for name in ["train.csv", "test.csv"] {
+            if !dir.join(name).is_file() {
+                return Err(ResultsError::Corrupt {
+                    path: dir.join(name).display().to_string(),
+                    message: "missing, though summary.json says the job is done: the folder is incomplete (restore the file, or delete the job folder to run it again)".into(),
+                });
+            }
+        }
+        return Ok(JobStatus::Done(s));
     }
     let failure = dir.join("failure.json");
     if failure.exists() {
@@ -313,6 +324,13 @@ pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
                 else {
                     continue;
                 };
+                // An empty folder (made by hand, or by a tool gone wrong) is not a job.
+                let is_job = ["config.yaml", "summary.json", "failure.json", "train.csv"]
+                    .iter()
+                    .any(|f| seed_dir.join(f).exists());
+                if !is_job {
+                    continue;
+                }
                 let status = job_status(&seed_dir)?;
                 let name_of = |p: &Path| {
                     p.file_name()

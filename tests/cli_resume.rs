@@ -1,25 +1,33 @@
-//! Jobs that outlive their process: a job stopped at episode boundaries (--max-episodes,
-//! --max-time, SIGTERM, Ctrl-C, kill -9) and resumed, once or many times, ends with the
-//! same files as an uninterrupted run, for every agent on a MuJoCo env and on
-//! BipedalWalker-v3; bad checkpoints are refused by name; two runs on one folder train
-//! each job once.
+//! Jobs that outlive their process: a job stopped at episode boundaries of its training or
+//! of its test phase (--max-episodes, --max-time, SIGTERM, Ctrl-C, kill -9) and resumed,
+//! once or many times, ends with the same files as an uninterrupted run, for every agent
+//! on a MuJoCo env and on BipedalWalker-v3; every run makes progress, however short its
+//! budget; bad checkpoints are refused by name; two runs on one folder train each job once.
+//!
+//! No test here assumes how fast the machine is: signals are sent once the test has seen
+//! a checkpoint move on, and a time budget is either shorter than any episode (its own
+//! behaviour is what is tested) or derived from the uninterrupted run's measured time.
 
 mod common;
 
 use common::{assert_same_results, bin, run_into, text, walk, write};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Stdio};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// Every agent on HalfCheetah-v4 and BipedalWalker-v3 with tiny networks and a small
 /// replay buffer that wraps around (so the ring position matters); updates start inside
 /// the first episodes; BDQ copies its target by steps, ABQ by episodes.
 fn sweep(train: usize) -> String {
+    sweep_with_tests(train, 2)
+}
+
+fn sweep_with_tests(train: usize, tests: usize) -> String {
     format!(
         "name: resume
 seeds: [0]
 train_episodes: {train}
-test_episodes: 2
+test_episodes: {tests}
 algorithms:
   abq: {{kind: abq, trunk: [16], value_hidden: 8, branch_hidden: 8, learning_starts: 300, batch_size: 8, buffer_size: 2500, lr: 1.0e-3, exploration: {{kind: epsilon_greedy, start: 1.0, end: 0.05, decay_episodes: 3}}}}
   bdq: {{kind: bdq, trunk: [16], value_hidden: 8, branch_hidden: 8, learning_starts: 300, batch_size: 8, buffer_size: 2500, lr: 1.0e-3, target_update: {{every: 700, unit: steps}}}}
@@ -37,14 +45,24 @@ struct Case {
     file: PathBuf,
     reference: PathBuf,
     out: PathBuf,
+    /// Wall time of the uninterrupted run.
+    took: Duration,
+    /// Training plus test episodes of all jobs.
+    episodes: usize,
 }
 
 /// A sweep file and its uninterrupted run.
 fn case(train: usize) -> Case {
+    case_with_tests(train, 2)
+}
+
+fn case_with_tests(train: usize, tests: usize) -> Case {
     let dir = tempfile::tempdir().unwrap();
-    let file = write(dir.path(), "resume.yaml", &sweep(train));
+    let file = write(dir.path(), "resume.yaml", &sweep_with_tests(train, tests));
     let reference = dir.path().join("reference");
+    let t = Instant::now();
     let o = run_into(&file, &reference, &["--quiet", "--jobs", "2"]);
+    let took = t.elapsed();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let out = dir.path().join("out");
     Case {
@@ -52,7 +70,34 @@ fn case(train: usize) -> Case {
         file,
         reference,
         out,
+        took,
+        episodes: 8 * (train + tests),
     }
+}
+
+/// How far the files under `out` say the sweep got: all of a finished job's episodes
+/// (counted as 1000), plus what each checkpoint holds (training and test episodes). It
+/// only grows while runs make progress.
+fn progress(out: &Path) -> usize {
+    walk(out)
+        .iter()
+        .map(|p| {
+            if p.ends_with("summary.json") {
+                return 1000;
+            }
+            if !p.ends_with("checkpoint.json") {
+                return 0;
+            }
+            let Ok(bytes) = std::fs::read(p) else {
+                return 0;
+            };
+            let Ok(v) = serde_json::from_slice::<serde_json::Value>(&bytes) else {
+                return 0;
+            };
+            let n = |x: &serde_json::Value| x.as_u64().unwrap_or(0) as usize;
+            n(&v["episode"]) + n(&v["test"]["episode"])
+        })
+        .sum()
 }
 
 fn spawn(file: &Path, out: &Path, extra: &[&str]) -> Child {
@@ -101,6 +146,34 @@ fn wait_until_catching(child: &Child) {
     common::wait_for(ready, Duration::from_secs(120));
 }
 
+/// Starts a run that checkpoints after every episode and returns once a checkpoint shows
+/// it has got further than the files before it (or it has finished): a signal sent then
+/// stops a run that made progress, on any machine.
+fn spawn_until_progress(c: &Case, extra: &[&str]) -> Child {
+    let before = progress(&c.out);
+    let mut args = vec!["--checkpoint-every", "1ms"];
+    args.extend_from_slice(extra);
+    let child = spawn(&c.file, &c.out, &args);
+    common::wait_for(
+        || progress(&c.out) > before || exited(&child),
+        Duration::from_secs(600),
+    );
+    child
+}
+
+/// The child has exited but is not reaped yet (a zombie still takes signals harmlessly).
+fn exited(child: &Child) -> bool {
+    std::fs::read_to_string(format!("/proc/{}/stat", child.id()))
+        .map(|s| {
+            s.rsplit(')')
+                .next()
+                .unwrap_or("")
+                .trim_start()
+                .starts_with('Z')
+        })
+        .unwrap_or(true)
+}
+
 fn signal(child: &Child, sig: &str) {
     let st = std::process::Command::new("kill")
         .args([sig, &child.id().to_string()])
@@ -117,37 +190,55 @@ fn checkpoints(out: &Path) -> usize {
 }
 
 /// Stops the sweep with `stop` (which starts a run and returns its output) until a run
-/// exits 0; returns how many runs were stopped (exit `code`).
+/// exits 0; returns how many runs were stopped (exit `code`). Every stopped run must have
+/// made progress, so the sweep ends within as many runs as it has episodes.
 fn stop_until_done(
     c: &Case,
     code: i32,
     mut stop: impl FnMut(&Case) -> std::process::Output,
 ) -> usize {
     let mut stopped = 0;
-    for _ in 0..60 {
+    for _ in 0..=c.episodes {
+        let before = progress(&c.out);
         let o = stop(c);
         match o.status.code() {
             Some(0) => return stopped,
             Some(x) if x == code => {
                 stopped += 1;
+                // (A signal that came as the last job finished stops nothing.)
+                let all_done = walk(&c.out)
+                    .iter()
+                    .filter(|p| p.ends_with("summary.json"))
+                    .count()
+                    == 8;
                 assert!(
-                    checkpoints(&c.out) > 0 || text(&o).contains("not started"),
+                    checkpoints(&c.out) > 0 || all_done,
                     "a stopped run leaves checkpoints: {}",
+                    text(&o)
+                );
+                let after = progress(&c.out);
+                assert!(
+                    after > before,
+                    "run {stopped} made no progress ({before} -> {after}): {}",
                     text(&o)
                 );
             }
             other => panic!("exit {other:?}: {}", text(&o)),
         }
     }
-    panic!("the sweep never finished");
+    panic!(
+        "the sweep did not finish in {} runs, though each made progress",
+        c.episodes + 1
+    );
 }
 
 #[test]
 fn stopped_at_every_few_episodes_and_resumed_gives_identical_files() {
     let c = case(5);
-    // 2 + 2 + 1 episodes: three runs, two stops at different episodes of every job.
+    // 5 training and 2 test episodes, 2 a run: four runs, three stops at different
+    // episodes of every job, the third in the test phase.
     let mut runs = Vec::new();
-    for _ in 0..3 {
+    for _ in 0..4 {
         let o = run_into(
             &c.file,
             &c.out,
@@ -176,7 +267,7 @@ fn stopped_at_every_few_episodes_and_resumed_gives_identical_files() {
             assert!(text(&t).contains("8 resumable"), "{}", text(&t));
         }
     }
-    assert_eq!(runs, [Some(3), Some(3), Some(0)]);
+    assert_eq!(runs, [Some(3), Some(3), Some(3), Some(0)]);
     assert_same_results(&c.reference, &c.out);
     assert_eq!(
         checkpoints(&c.out),
@@ -190,6 +281,24 @@ fn stopped_at_every_few_episodes_and_resumed_gives_identical_files() {
 #[test]
 fn max_time_stops_with_exit_3_and_resumes_to_identical_files() {
     let c = case(8);
+    // A tenth of what the whole sweep took here: several stops on any machine.
+    let budget = format!("{}ms", (c.took.as_millis() / 10).max(1));
+    let stops = stop_until_done(&c, 3, |c| {
+        run_into(
+            &c.file,
+            &c.out,
+            &["--quiet", "--jobs", "2", "--max-time", &budget],
+        )
+    });
+    assert!(stops >= 2, "stopped {stops} times with --max-time {budget}");
+    assert_same_results(&c.reference, &c.out);
+}
+
+/// The livelock this guards against: a job done training whose test phase is longer
+/// than the budget restarted its tests on every run, for ever.
+#[test]
+fn a_budget_shorter_than_any_episode_still_finishes_the_sweep() {
+    let c = case(8);
     let stops = stop_until_done(&c, 3, |c| {
         run_into(
             &c.file,
@@ -197,16 +306,83 @@ fn max_time_stops_with_exit_3_and_resumes_to_identical_files() {
             &["--quiet", "--jobs", "2", "--max-time", "400ms"],
         )
     });
-    assert!(stops >= 2, "stopped {stops} times");
     assert_same_results(&c.reference, &c.out);
+    // 1 ms passes within any episode: each run finishes exactly one episode per worker.
+    let short = c.out.with_file_name("short");
+    let mut runs = 0;
+    loop {
+        let o = run_into(
+            &c.file,
+            &short,
+            &["--quiet", "--jobs", "2", "--max-time", "1ms"],
+        );
+        runs += 1;
+        match o.status.code() {
+            Some(0) => break,
+            Some(3) => assert!(runs < c.episodes, "{runs} runs: {}", text(&o)),
+            other => panic!("exit {other:?}: {}", text(&o)),
+        }
+    }
+    assert_eq!(
+        runs,
+        c.episodes / 2,
+        "one episode per worker and run ({stops} stops at 400ms)"
+    );
+    assert_same_results(&c.reference, &short);
+}
+
+#[test]
+fn a_resume_in_the_test_phase_continues_at_the_next_test_episode() {
+    // 2 training and 3 test episodes, one episode per run: runs 3 and 4 stop between
+    // test episodes.
+    let c = case_with_tests(2, 3);
+    for run in 1..=5 {
+        let o = run_into(
+            &c.file,
+            &c.out,
+            &["--quiet", "--jobs", "2", "--max-episodes", "1"],
+        );
+        let t = text(&o);
+        if run < 5 {
+            assert_eq!(o.status.code(), Some(3), "run {run}: {t}");
+        } else {
+            assert_eq!(o.status.code(), Some(0), "run {run}: {t}");
+        }
+        if run >= 4 {
+            let k = run - 3;
+            assert_eq!(
+                t.matches(&format!("resuming at test episode {k} of 3"))
+                    .count(),
+                8,
+                "run {run}: every job resumes at test episode {k}: {t}"
+            );
+        }
+        if run == 3 || run == 4 {
+            let s = common::run(&["status", c.out.to_str().unwrap(), "--json"]);
+            let v: serde_json::Value = serde_json::from_slice(&s.stdout).unwrap();
+            for j in v["jobs"].as_array().unwrap() {
+                assert_eq!(j["state"], "resumable", "{j}");
+                assert_eq!(j["episode"], 2, "{j}");
+                assert_eq!(j["test_episode"], run - 2, "{j}");
+                assert!(j["seconds_left"].as_f64().unwrap() > 0.0, "tests left: {j}");
+            }
+            assert_eq!(v["test_episodes_done"], 8 * (run - 2));
+            assert_eq!(v["test_episodes_total"], 24);
+            assert!(
+                !walk(&c.out).iter().any(|p| p.ends_with("test.csv")),
+                "test.csv is written once, when the tests are done"
+            );
+        }
+    }
+    assert_same_results(&c.reference, &c.out);
+    assert_eq!(checkpoints(&c.out), 0);
 }
 
 #[test]
 fn sigterm_stops_with_exit_3_and_resumes_to_identical_files() {
     let c = case(8);
     let stops = stop_until_done(&c, 3, |c| {
-        let child = spawn(&c.file, &c.out, &[]);
-        std::thread::sleep(Duration::from_millis(500));
+        let child = spawn_until_progress(c, &[]);
         signal(&child, "-TERM");
         child.wait_with_output().unwrap()
     });
@@ -215,11 +391,25 @@ fn sigterm_stops_with_exit_3_and_resumes_to_identical_files() {
 }
 
 #[test]
+fn sighup_is_a_request_to_terminate_too() {
+    let c = case(3);
+    let child = spawn_until_progress(&c, &[]);
+    signal(&child, "-HUP");
+    let o = child.wait_with_output().unwrap();
+    if o.status.code() != Some(0) {
+        assert_eq!(o.status.code(), Some(3), "{:?}: {}", o.status, text(&o));
+        assert!(checkpoints(&c.out) > 0, "{}", text(&o));
+        let o = run_into(&c.file, &c.out, &["--quiet", "--jobs", "2"]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    }
+    assert_same_results(&c.reference, &c.out);
+}
+
+#[test]
 fn ctrl_c_stops_with_exit_130_and_resumes_to_identical_files() {
     let c = case(8);
     let stops = stop_until_done(&c, 130, |c| {
-        let child = spawn(&c.file, &c.out, &[]);
-        std::thread::sleep(Duration::from_millis(500));
+        let child = spawn_until_progress(c, &[]);
         signal(&child, "-INT");
         child.wait_with_output().unwrap()
     });
@@ -229,7 +419,7 @@ fn ctrl_c_stops_with_exit_130_and_resumes_to_identical_files() {
     // A second Ctrl-C leaves at once, still 130; the jobs resume from what was written.
     let again = c.out.with_file_name("again");
     let child = spawn(&c.file, &again, &["--checkpoint-every", "100ms"]);
-    std::thread::sleep(Duration::from_millis(700));
+    common::wait_for(|| checkpoints(&again) > 0, Duration::from_secs(600));
     signal(&child, "-INT");
     // Apart, so that the handler sees two (back to back they may coalesce into one);
     // the second leaves at once while the workers step and update, which once crashed.
@@ -312,13 +502,31 @@ fn corrupt_torn_and_foreign_checkpoints_are_refused_by_name() {
     let o = step(&c, job, "1");
     refused(&o, "checkpoint.json", "torn or corrupt");
 
-    // Written by another build.
+    // One digit of a counter changed: the manifest's digest no longer holds.
     let m = std::fs::read_to_string(&manifest).unwrap();
     let v: serde_json::Value = serde_json::from_str(&m).unwrap();
-    let id = v["build_id"].as_str().unwrap().to_string();
-    std::fs::write(&manifest, m.replace(&id, &"0".repeat(64))).unwrap();
+    let edited = m.replace(
+        &format!("\"env_steps\": {}", v["env_steps"]),
+        &format!("\"env_steps\": {}", v["env_steps"].as_u64().unwrap() + 1),
+    );
+    assert_ne!(edited, m);
+    std::fs::write(&manifest, edited).unwrap();
+    let o = step(&c, job, "1");
+    refused(&o, "checkpoint.json", "manifest digest mismatch");
+
+    // Written by another build (a manifest whose digest was made to match).
+    let m = std::fs::read_to_string(&manifest).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&m).unwrap();
+    v["build_id"] = "0".repeat(64).into();
+    std::fs::write(&manifest, sealed(v)).unwrap();
     let o = step(&c, job, "1");
     refused(&o, "checkpoint.json", "written by abq-bench");
+
+    // Not a manifest at all: a symlink to /dev/zero is refused before it is read.
+    std::fs::remove_file(&manifest).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", &manifest).unwrap();
+    let o = step(&c, job, "1");
+    refused(&o, "checkpoint.json", "not a regular file");
 
     // Another job's (another config's) checkpoint.
     let other = c.out.join("HalfCheetah-v4/bdq/seed-0/checkpoint");
@@ -341,6 +549,20 @@ fn corrupt_torn_and_foreign_checkpoints_are_refused_by_name() {
     let o = run_into(&c.file, &c.out, &["--quiet", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert_same_results(&c.reference, &c.out);
+}
+
+/// `v` with its `digest` recomputed the way abq-bench seals a manifest: SHA-256 of the
+/// compact JSON (keys sorted) with an empty digest.
+fn sealed(mut v: serde_json::Value) -> String {
+    use sha2::Digest;
+    v["digest"] = "".into();
+    let body = serde_json::to_vec(&v).unwrap();
+    let d: String = sha2::Sha256::digest(&body)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    v["digest"] = d.into();
+    serde_json::to_string_pretty(&v).unwrap()
 }
 
 /// The "N done" of a run's summary line; 0 when it was refused before running (exit 2).
@@ -473,7 +695,7 @@ fn checkpoint_dir_keeps_checkpoints_outside_the_results_and_cleans_up() {
         "--jobs",
         "2",
         "--max-episodes",
-        "2",
+        "3",
         "--checkpoint-dir",
         ck.to_str().unwrap(),
     ];

@@ -1,6 +1,6 @@
-//! Mid-job checkpoints: the whole state of a training job at an episode boundary, so that
-//! a job stopped (time budget, SIGTERM, Ctrl-C, kill -9) and resumed ends with exactly the
-//! files an uninterrupted run writes.
+//! Mid-job checkpoints: the whole state of a job at an episode boundary of its training or
+//! of its test phase, so that a job stopped (time budget, SIGTERM, Ctrl-C, kill -9) and
+//! resumed ends with exactly the files an uninterrupted run writes.
 //!
 //! A checkpoint is a folder (by default `<job>/checkpoint/`) holding
 //! - `state-<ep>.safetensors`: online and target networks, optimiser moments and step
@@ -8,20 +8,25 @@
 //! - `replay-<ep>.bin`: the filled part of the replay buffer and its ring position
 //!   ([`ReplayBuffer::write_to`]'s layout);
 //! - `train-<ep>.csv`: the train.csv rows so far;
+//! - `test-<ep>-<k>.csv`: in the test phase, the test.csv rows of the first k test episodes;
 //! - `checkpoint.json`: the manifest, written last (temp file, fsync, rename), so it is the
 //!   commit point: the job's config hash, the binary's version and build id, the episode
 //!   and step counters, both RNG streams (the run loop's: exploration, sampling, target
-//!   noise; the env's: reset noise), and each file's size and CRC-32.
+//!   noise; the env's: reset noise), in the test phase the test env's and test loop's
+//!   streams, each file's size and CRC-32, and a SHA-256 digest of the manifest's own body.
 //!
-//! A manifest that does not parse, names another config, job or binary, or whose files do
-//! not match their sizes and checksums is refused with the file and the reason; the job
-//! then starts from scratch. Only one checkpoint is kept: a new one replaces the old.
+//! A manifest that is not a small regular file, does not parse, fails its digest, names
+//! another config, job or binary, or whose files do not match their sizes and checksums is
+//! refused with the file and the reason; the job then starts from scratch. A checkpoint
+//! that cannot be read at all (permission denied, an I/O error) is kept and reported:
+//! [`CheckpointError::io`] tells the two apart. Only one checkpoint is kept: a new one
+//! replaces the old.
 //!
 //! [`ReplayBuffer::write_to`]: crate::agent::replay::ReplayBuffer::write_to
 
 use super::config::JobConfig;
 use crate::agent::Agent;
-use crate::results::{self, TrainRow};
+use crate::results::{self, TestRow, TrainRow};
 use crate::rng::RngState;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -33,7 +38,9 @@ use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 /// Name of the manifest inside a checkpoint folder.
 pub const MANIFEST: &str = "checkpoint.json";
-const FORMAT: u32 = 1;
+const FORMAT: u32 = 2;
+/// A manifest is a few kB; anything past this is not one (a symlink to /dev/zero, say).
+const MANIFEST_MAX_BYTES: u64 = 1 << 20;
 
 /// A checkpoint that cannot be written or is refused; names the file and the reason.
 #[derive(Debug, thiserror::Error)]
@@ -43,12 +50,23 @@ pub struct CheckpointError {
     pub path: String,
     /// What is wrong.
     pub message: String,
+    /// The file could not be read or written at all (permission, I/O): the checkpoint may
+    /// be good, so a reader keeps it rather than starting over.
+    pub io: bool,
 }
 
 fn err(path: &Path, message: impl Into<String>) -> CheckpointError {
     CheckpointError {
         path: path.display().to_string(),
         message: message.into(),
+        io: false,
+    }
+}
+
+fn io_err(path: &Path, e: std::io::Error) -> CheckpointError {
+    CheckpointError {
+        io: true,
+        ..err(path, e.to_string())
     }
 }
 
@@ -91,8 +109,67 @@ pub struct Manifest {
     pub rng: RngState,
     /// The training env's reset-noise RNG.
     pub env_rng: RngState,
+    /// In the test phase (training done): how far the tests got.
+    pub test: Option<TestProgress>,
+    /// Runs in a row that stopped this job without finishing an episode.
+    pub stalled_runs: u32,
     /// The data files.
     pub files: Vec<FileEntry>,
+    /// SHA-256 of this manifest's body (see `body_digest`): a changed digit of a counter
+    /// or an RNG position is refused like a corrupt data file.
+    pub digest: String,
+}
+
+/// The test phase's position in a manifest.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TestProgress {
+    /// Test episodes done (the next one to run).
+    pub episode: usize,
+    /// The test loop's RNG.
+    pub rng: RngState,
+    /// The test env's reset-noise RNG.
+    pub env_rng: RngState,
+}
+
+impl Manifest {
+    /// SHA-256 of the compact JSON of the manifest with an empty digest, keys sorted (a
+    /// `serde_json::Value` map), so any tool can recompute it.
+    fn body_digest(&self) -> String {
+        let body = Manifest {
+            digest: String::new(),
+            ..self.clone()
+        };
+        let canonical = serde_json::to_value(&body)
+            .and_then(|v| serde_json::to_vec(&v))
+            .unwrap_or_default();
+        hex(&Sha256::digest(canonical))
+    }
+
+    /// Training plus test episodes done: what a run must advance to make progress.
+    pub fn episodes_done(&self) -> usize {
+        self.episode + self.test.as_ref().map_or(0, |t| t.episode)
+    }
+}
+
+/// The test phase of a job to checkpoint.
+pub struct TestState<'a> {
+    /// test.csv rows so far.
+    pub rows: &'a [TestRow],
+    /// The test loop's RNG.
+    pub rng: &'a ChaCha8Rng,
+    /// The test env's reset-noise RNG.
+    pub env_rng: &'a ChaCha8Rng,
+}
+
+/// The test phase a resumed job continues.
+pub struct ResumedTest {
+    /// The test.csv rows so far.
+    pub rows: Vec<TestRow>,
+    /// The test loop's RNG.
+    pub rng: ChaCha8Rng,
+    /// The test env's reset-noise RNG.
+    pub env_rng: ChaCha8Rng,
 }
 
 /// What a resumed job continues from (the agent itself is restored in place).
@@ -105,6 +182,8 @@ pub struct Resumed {
     pub rng: ChaCha8Rng,
     /// The training env's reset-noise RNG.
     pub env_rng: ChaCha8Rng,
+    /// The test phase, when the checkpoint was taken in it.
+    pub test: Option<ResumedTest>,
 }
 
 /// The state of a job to checkpoint, besides the agent.
@@ -121,6 +200,10 @@ pub struct JobState<'a> {
     pub rng: &'a ChaCha8Rng,
     /// The training env's reset-noise RNG.
     pub env_rng: &'a ChaCha8Rng,
+    /// The test phase, once training is done.
+    pub test: Option<TestState<'a>>,
+    /// Runs in a row that stopped this job without finishing an episode.
+    pub stalled_runs: u32,
 }
 
 /// Size and time of one checkpoint write.
@@ -211,24 +294,34 @@ fn write_file(
 ) -> Result<FileEntry, CheckpointError> {
     let path = dir.join(&name);
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let io = |e: std::io::Error| err(&path, e.to_string());
-    let file = std::fs::File::create(&tmp).map_err(io)?;
-    let mut w = Hashing::new(BufWriter::with_capacity(1 << 20, file));
-    fill(&mut w).map_err(io)?;
-    w.flush().map_err(io)?;
-    let Hashing { inner, hash, bytes } = w;
-    let file = inner.into_inner().map_err(|e| io(e.into_error()))?;
-    file.sync_all().map_err(io)?;
-    drop(file);
-    std::fs::rename(&tmp, &path).map_err(io)?;
-    Ok(FileEntry {
-        name,
-        bytes,
-        crc32: crc_hex(hash),
-    })
+    let written = (|| {
+        let file = std::fs::File::create(&tmp)?;
+        let mut w = Hashing::new(BufWriter::with_capacity(1 << 20, file));
+        fill(&mut w)?;
+        w.flush()?;
+        let Hashing { inner, hash, bytes } = w;
+        let file = inner.into_inner().map_err(|e| e.into_error())?;
+        file.sync_all()?;
+        drop(file);
+        std::fs::rename(&tmp, &path)?;
+        Ok((hash, bytes))
+    })();
+    match written {
+        Ok((hash, bytes)) => Ok(FileEntry {
+            name,
+            bytes,
+            crc32: crc_hex(hash),
+        }),
+        Err(e) => {
+            // A failed write (full disk, a file in the way) leaves no temp file behind.
+            let _ = std::fs::remove_file(&tmp);
+            Err(io_err(&path, e))
+        }
+    }
 }
 
-/// Writes a checkpoint of `agent` and `job` into `dir`, replacing the one there.
+/// Writes a checkpoint of `agent` and `job` into `dir`, replacing the one there. On an
+/// error the previous checkpoint stays as it was and no new file is left behind.
 pub fn write(
     dir: &Path,
     cfg: &JobConfig,
@@ -236,46 +329,50 @@ pub fn write(
     agent: &dyn Agent,
 ) -> Result<Written, CheckpointError> {
     let started = Instant::now();
-    std::fs::create_dir_all(dir).map_err(|e| err(dir, e.to_string()))?;
-    let ep = job.episode;
-    let state = agent
-        .save_state()
-        .map_err(|e| err(&dir.join(format!("state-{ep}.safetensors")), e.to_string()))?;
-    let files = vec![
-        write_file(dir, format!("state-{ep}.safetensors"), |w| {
-            w.write_all(&state)
-        })?,
-        write_file(dir, format!("replay-{ep}.bin"), |mut w| {
-            agent.replay().write_to(&mut w)
-        })?,
-        write_file(dir, format!("train-{ep}.csv"), |w| {
-            w.write_all(&results::to_csv(job.rows))
-        })?,
-    ];
-    let manifest = Manifest {
-        format: FORMAT,
-        abq_bench_version: env!("CARGO_PKG_VERSION").to_string(),
-        build_id: build_id().to_string(),
-        job: cfg.key(),
-        config_hash: cfg.hash(),
-        episode: ep,
-        env_steps: job.env_steps,
-        wall_seconds: job.wall_seconds,
-        written_unix: SystemTime::now()
-            .duration_since(UNIX_EPOCH)
-            .map(|d| d.as_secs())
-            .unwrap_or(0),
-        rng: RngState::of(job.rng),
-        env_rng: RngState::of(job.env_rng),
-        files: files.clone(),
+    std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    // Every checkpoint names its files after its own position, so a new one never
+    // overwrites a file the committed manifest still lists.
+    let tag = match &job.test {
+        None => job.episode.to_string(),
+        Some(t) => format!("{}-test-{}", job.episode, t.rows.len()),
     };
-    let json = serde_json::to_vec_pretty(&manifest).unwrap_or_default();
-    let mpath = dir.join(MANIFEST);
-    results::write_atomic(&mpath, &json).map_err(|e| err(&mpath, e.to_string()))?;
-    // The renames are durable only once the folder itself is synced.
-    if let Ok(d) = std::fs::File::open(dir) {
-        let _ = d.sync_all();
-    }
+    let mut files = Vec::new();
+    let written = write_files(dir, &tag, job, agent, &mut files).and_then(|()| {
+        let manifest = Manifest {
+            format: FORMAT,
+            abq_bench_version: env!("CARGO_PKG_VERSION").to_string(),
+            build_id: build_id().to_string(),
+            job: cfg.key(),
+            config_hash: cfg.hash(),
+            episode: job.episode,
+            env_steps: job.env_steps,
+            wall_seconds: job.wall_seconds,
+            written_unix: SystemTime::now()
+                .duration_since(UNIX_EPOCH)
+                .map(|d| d.as_secs())
+                .unwrap_or(0),
+            rng: RngState::of(job.rng),
+            env_rng: RngState::of(job.env_rng),
+            test: job.test.as_ref().map(|t| TestProgress {
+                episode: t.rows.len(),
+                rng: RngState::of(t.rng),
+                env_rng: RngState::of(t.env_rng),
+            }),
+            stalled_runs: job.stalled_runs,
+            files: files.clone(),
+            digest: String::new(),
+        };
+        commit(dir, manifest)
+    });
+    let json_bytes = match written {
+        Ok(n) => n,
+        Err(e) => {
+            for f in &files {
+                let _ = std::fs::remove_file(dir.join(&f.name));
+            }
+            return Err(e);
+        }
+    };
     // The previous checkpoint's files are no longer referenced.
     if let Ok(entries) = std::fs::read_dir(dir) {
         for e in entries.flatten() {
@@ -286,21 +383,123 @@ pub fn write(
         }
     }
     Ok(Written {
-        bytes: files.iter().map(|f| f.bytes).sum::<u64>() + json.len() as u64,
+        bytes: files.iter().map(|f| f.bytes).sum::<u64>() + json_bytes,
         seconds: started.elapsed().as_secs_f64(),
     })
 }
 
-/// Reads the manifest of the checkpoint in `dir`; `Ok(None)` when there is none.
+/// The data files of a checkpoint at `tag`, pushed onto `files` as each is written.
+fn write_files(
+    dir: &Path,
+    tag: &str,
+    job: &JobState,
+    agent: &dyn Agent,
+    files: &mut Vec<FileEntry>,
+) -> Result<(), CheckpointError> {
+    let state = agent
+        .save_state()
+        .map_err(|e| err(&dir.join(format!("state-{tag}.safetensors")), e.to_string()))?;
+    files.push(write_file(dir, format!("state-{tag}.safetensors"), |w| {
+        w.write_all(&state)
+    })?);
+    files.push(write_file(dir, format!("replay-{tag}.bin"), |mut w| {
+        agent.replay().write_to(&mut w)
+    })?);
+    files.push(write_file(dir, format!("train-{tag}.csv"), |w| {
+        w.write_all(&results::to_csv(job.rows))
+    })?);
+    if let Some(t) = &job.test {
+        files.push(write_file(dir, format!("test-{tag}.csv"), |w| {
+            w.write_all(&results::to_csv(t.rows))
+        })?);
+    }
+    Ok(())
+}
+
+/// Seals `m` with its digest and writes it as the commit point; returns its size.
+fn commit(dir: &Path, mut m: Manifest) -> Result<u64, CheckpointError> {
+    m.digest = m.body_digest();
+    let json = serde_json::to_vec_pretty(&m).unwrap_or_default();
+    let mpath = dir.join(MANIFEST);
+    results::write_atomic(&mpath, &json).map_err(|e| CheckpointError {
+        io: true,
+        ..err(&mpath, e.to_string())
+    })?;
+    // The renames are durable only once the folder itself is synced.
+    if let Ok(d) = std::fs::File::open(dir) {
+        let _ = d.sync_all();
+    }
+    Ok(json.len() as u64)
+}
+
+/// Records in the checkpoint of `dir` that one more run stopped the job without finishing
+/// an episode (its data files stay as they are); returns the new count.
+pub fn mark_stalled(dir: &Path) -> Result<u32, CheckpointError> {
+    let Some(mut m) = read_manifest(dir)? else {
+        return Err(err(&dir.join(MANIFEST), "no checkpoint to mark"));
+    };
+    m.stalled_runs += 1;
+    let n = m.stalled_runs;
+    commit(dir, m)?;
+    Ok(n)
+}
+
+/// Reads the manifest of the checkpoint in `dir`; `Ok(None)` when there is none. Refuses
+/// what is not a small regular file before reading it, and a body that fails its digest.
 pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, CheckpointError> {
     let path = dir.join(MANIFEST);
-    match std::fs::read(&path) {
-        Ok(bytes) => serde_json::from_slice(&bytes)
-            .map(Some)
-            .map_err(|e| err(&path, format!("torn or corrupt manifest: {e}"))),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(err(&path, e.to_string())),
+    let meta = match std::fs::metadata(&path) {
+        Ok(m) => m,
+        // (A file where a folder of the path should be: no checkpoint can be there.)
+        Err(e)
+            if matches!(
+                e.kind(),
+                std::io::ErrorKind::NotFound | std::io::ErrorKind::NotADirectory
+            ) =>
+        {
+            return Ok(None)
+        }
+        Err(e) => return Err(io_err(&path, e)),
+    };
+    if !meta.is_file() {
+        return Err(err(&path, "not a regular file: not a manifest"));
     }
+    if meta.len() > MANIFEST_MAX_BYTES {
+        return Err(err(
+            &path,
+            format!(
+                "{} bytes, a manifest is at most {MANIFEST_MAX_BYTES}: not a manifest",
+                meta.len()
+            ),
+        ));
+    }
+    let bytes = std::fs::read(&path).map_err(|e| io_err(&path, e))?;
+    let corrupt = |e: serde_json::Error| err(&path, format!("torn or corrupt manifest: {e}"));
+    let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(corrupt)?;
+    // Another layout version is named as such, not as a parse error of its fields.
+    match value.get("format").and_then(|f| f.as_u64()) {
+        Some(f) if f == u64::from(FORMAT) => {}
+        Some(f) => {
+            return Err(err(
+                &path,
+                format!("checkpoint format {f}, this binary reads {FORMAT}"),
+            ))
+        }
+        None => return Err(err(&path, "torn or corrupt manifest: no format field")),
+    }
+    let m: Manifest = serde_json::from_value(value).map_err(corrupt)?;
+    let want = m.body_digest();
+    if m.digest != want {
+        return Err(err(
+            &path,
+            format!(
+                "manifest digest mismatch (sha256 of its body {}, it says {}): edited or corrupt",
+                short(&want),
+                short(&m.digest)
+            ),
+        ));
+    }
+    Ok(Some(m))
 }
 
 /// Opens a data file of `m` for reading through a checksum.
@@ -316,7 +515,10 @@ fn open_checked(
         .cloned()
         .ok_or_else(|| err(&dir.join(MANIFEST), format!("no {prefix}* file listed")))?;
     let path = dir.join(&entry.name);
-    let meta = std::fs::metadata(&path).map_err(|e| err(&path, e.to_string()))?;
+    let meta = std::fs::metadata(&path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => err(&path, "listed in the manifest but missing"),
+        _ => io_err(&path, e),
+    })?;
     if meta.len() != entry.bytes {
         return Err(err(
             &path,
@@ -336,7 +538,7 @@ fn read_verified<T>(
     entry: &FileEntry,
     f: impl FnOnce(&mut dyn Read) -> Result<T, String>,
 ) -> Result<T, CheckpointError> {
-    let file = std::fs::File::open(path).map_err(|e| err(path, e.to_string()))?;
+    let file = std::fs::File::open(path).map_err(|e| io_err(path, e))?;
     let mut r = Hashing::new(BufReader::with_capacity(1 << 20, file));
     let value = f(&mut r).map_err(|m| err(path, m))?;
     // Whatever `f` left unread still counts.
@@ -368,12 +570,6 @@ pub fn read(
     };
     let mpath = dir.join(MANIFEST);
     let refuse = |what: String| Err(err(&mpath, what));
-    if m.format != FORMAT {
-        return refuse(format!(
-            "checkpoint format {}, this binary reads {FORMAT}",
-            m.format
-        ));
-    }
     if m.job != cfg.key() || m.config_hash != cfg.hash() {
         return refuse(format!(
             "written for job {} with config {}, this is job {} with config {}",
@@ -430,12 +626,58 @@ pub fn read(
     }
     let rng = m.rng.restore().map_err(|e| err(&mpath, e))?;
     let env_rng = m.env_rng.restore().map_err(|e| err(&mpath, e))?;
+    let test = match &m.test {
+        None => None,
+        Some(t) => Some(read_test(dir, &m, t, cfg)?),
+    };
     Ok(Some(Resumed {
         manifest: m,
         rows,
         rng,
         env_rng,
+        test,
     }))
+}
+
+/// The test phase of a checkpoint taken after training: its rows and both streams.
+fn read_test(
+    dir: &Path,
+    m: &Manifest,
+    t: &TestProgress,
+    cfg: &JobConfig,
+) -> Result<ResumedTest, CheckpointError> {
+    let mpath = dir.join(MANIFEST);
+    if m.episode != cfg.train_episodes || t.episode > cfg.test_episodes {
+        return Err(err(
+            &mpath,
+            format!(
+                "test episode {} after training episode {}, the job has {} and {}",
+                t.episode, m.episode, cfg.test_episodes, cfg.train_episodes
+            ),
+        ));
+    }
+    let (path, entry) = open_checked(dir, m, "test-")?;
+    let rows: Vec<TestRow> = read_verified(&path, &entry, |r| {
+        csv::Reader::from_reader(r)
+            .deserialize()
+            .collect::<Result<_, _>>()
+            .map_err(|e| format!("test rows: {e}"))
+    })?;
+    if rows.len() != t.episode {
+        return Err(err(
+            &mpath,
+            format!(
+                "{} test rows, the manifest says {} test episodes",
+                rows.len(),
+                t.episode
+            ),
+        ));
+    }
+    Ok(ResumedTest {
+        rows,
+        rng: t.rng.restore().map_err(|e| err(&mpath, e))?,
+        env_rng: t.env_rng.restore().map_err(|e| err(&mpath, e))?,
+    })
 }
 
 fn short(id: &str) -> &str {

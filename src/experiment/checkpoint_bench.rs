@@ -80,6 +80,8 @@ pub fn bench_checkpoint(
             rows: &rows,
             rng: &rng,
             env_rng: env.reset_rng(),
+            test: None,
+            stalled_runs: 0,
         },
         agent.as_ref(),
     )

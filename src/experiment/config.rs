@@ -156,6 +156,9 @@ pub fn parse_duration(text: &str) -> Result<Duration, String> {
     if t == "0" {
         return Ok(Duration::ZERO);
     }
+    if t.starts_with('-') {
+        return Err(format!("a duration cannot be negative, found {text:?}"));
+    }
     humantime::parse_duration(t)
         .map_err(|e| format!("expected a duration such as 90s, 45m or 2h30m, found {text:?} ({e})"))
 }

@@ -4,6 +4,7 @@
 use super::config::JobConfig;
 use super::runner::{EpisodeEvent, JobOutcome, Phase, Progress};
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::Write;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -54,7 +55,12 @@ impl CliProgress {
 
     fn line(&self, text: String) {
         if self.mode == Mode::Lines {
-            eprintln!("[{:>7.1}s] {text}", self.started.elapsed().as_secs_f64());
+            // A log line must never end a sweep: a closed or full stderr drops it.
+            let _ = writeln!(
+                std::io::stderr(),
+                "[{:>7.1}s] {text}",
+                self.started.elapsed().as_secs_f64()
+            );
         }
     }
 
@@ -141,11 +147,18 @@ impl Progress for CliProgress {
             JobOutcome::Stopped {
                 episode,
                 of,
+                test_episode,
+                tests_of,
                 checkpoint,
                 ..
             } => format!(
-                "stopped {} at episode {episode} of {of}{}",
+                "stopped {} at {}{}",
                 job.key(),
+                if episode < of {
+                    format!("episode {episode} of {of}")
+                } else {
+                    format!("test episode {test_episode} of {tests_of}")
+                },
                 if *checkpoint {
                     ", checkpoint written"
                 } else {
@@ -174,7 +187,9 @@ impl Progress for CliProgress {
             }
             Mode::Lines => self.line(text),
             // Even quiet runs say when a checkpoint is refused or a lock taken over.
-            Mode::Quiet => eprintln!("note: {text}"),
+            Mode::Quiet => {
+                let _ = writeln!(std::io::stderr(), "note: {text}");
+            }
         }
     }
 }

@@ -13,6 +13,7 @@ use crate::results::{
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::cell::Cell;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -148,8 +149,17 @@ pub enum JobOutcome {
         episode: usize,
         /// Training episodes of the job.
         of: usize,
-        /// A checkpoint was written (false: the next run starts the job over).
+        /// Test episodes done.
+        test_episode: usize,
+        /// Test episodes of the job.
+        tests_of: usize,
+        /// A checkpoint holds the job's position (false: it could not be written, and
+        /// the next run starts the job over).
         checkpoint: bool,
+        /// Runs in a row, this one included, that stopped the job without it finishing
+        /// an episode (0: this run made progress); at [`STALL_LIMIT`] re-running as is
+        /// will not help.
+        stalled_runs: u32,
     },
     /// Not started: the sweep was stopped first.
     NotStarted,
@@ -297,21 +307,32 @@ pub fn run(
     std::thread::scope(|s| {
         for slot in 0..workers {
             let (next, results, to_run) = (&next, &results, &to_run);
-            s.spawn(move || loop {
-                let i = next.fetch_add(1, Ordering::SeqCst);
-                // An episode budget is per job; every other stop ends the sweep.
-                let sweep_stopped = stop
-                    .requested()
-                    .is_some_and(|r| r != StopReason::EpisodeBudget);
-                if i >= to_run.len() || sweep_stopped {
-                    break;
-                }
-                let job = to_run[i];
-                progress.job_started(slot, &job.config);
-                let outcome = run_locked(job, opts, slot, progress, stop);
-                progress.job_finished(slot, &job.config, &outcome);
-                if let Ok(mut r) = results.lock() {
-                    r[i] = Some(outcome);
+            s.spawn(move || {
+                let mut ran = 0usize;
+                loop {
+                    // An episode budget is per job; a time budget stops a worker once it has
+                    // run a job (each job it runs finishes an episode first), so every run
+                    // makes progress; a signal stops it at once.
+                    let sweep_stopped = stop.requested().is_some_and(|r| match r {
+                        StopReason::EpisodeBudget => false,
+                        StopReason::TimeBudget => ran > 0,
+                        _ => true,
+                    });
+                    if sweep_stopped {
+                        break;
+                    }
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    if i >= to_run.len() {
+                        break;
+                    }
+                    ran += 1;
+                    let job = to_run[i];
+                    progress.job_started(slot, &job.config);
+                    let outcome = run_locked(job, opts, slot, progress, stop);
+                    progress.job_finished(slot, &job.config, &outcome);
+                    if let Ok(mut r) = results.lock() {
+                        r[i] = Some(outcome);
+                    }
                 }
             });
         }
@@ -429,7 +450,13 @@ fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), String> {
     write_atomic(&dir.join("config.yaml"), yaml.as_bytes()).map_err(|e| e.to_string())
 }
 
-/// A job's training state between episodes: what a checkpoint holds.
+/// Runs in a row that may stop a job without it finishing an episode before a run says
+/// so and exits [`JobOutcome::Stopped`] with `stalled` set: a loop of requeues or re-runs
+/// that never gets through one episode ends instead of going on for ever.
+pub const STALL_LIMIT: u32 = 3;
+
+/// A job's state between episodes (of training or of the test phase): what a checkpoint
+/// holds.
 struct Training {
     train_env: Box<dyn Env>,
     agent: Box<dyn Agent>,
@@ -438,6 +465,33 @@ struct Training {
     env_steps: u64,
     /// Wall seconds of earlier runs of this job (resumed from a checkpoint).
     wall_before: f64,
+    /// The test phase, once training is done.
+    test: Option<Testing>,
+    /// Resumed from a checkpoint that is still on disk.
+    resumed: bool,
+    /// Runs in a row before this one that stopped the job without finishing an episode.
+    stalled_runs: u32,
+}
+
+/// The greedy test phase's own env, RNG stream and rows.
+struct Testing {
+    env: Box<dyn Env>,
+    rng: ChaCha8Rng,
+    rows: Vec<TestRow>,
+}
+
+impl Testing {
+    /// The test env and stream of a job that has just finished training.
+    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Testing, String> {
+        let env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models).map_err(|e| e.to_string())?;
+        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        rng.set_stream(1);
+        Ok(Testing {
+            env,
+            rng,
+            rows: Vec::with_capacity(cfg.test_episodes),
+        })
+    }
 }
 
 impl Training {
@@ -462,11 +516,15 @@ impl Training {
             rows: Vec::with_capacity(cfg.train_episodes),
             env_steps: 0,
             wall_before: 0.0,
+            test: None,
+            resumed: false,
+            stalled_runs: 0,
         })
     }
 
     /// The job's state from its checkpoint when there is a good one, else fresh; a
-    /// refused checkpoint is reported and the job starts over.
+    /// refused checkpoint is reported and the job starts over; one that cannot be read
+    /// (permission, I/O) is kept and the job fails with the reason.
     fn start(
         cfg: &JobConfig,
         opts: &RunOptions,
@@ -478,12 +536,14 @@ impl Training {
             Ok(None) => Ok(t),
             Ok(Some(r)) => {
                 let m = &r.manifest;
+                let at = match &m.test {
+                    None => format!("episode {} of {}", m.episode, cfg.train_episodes),
+                    Some(p) => format!("test episode {} of {}", p.episode, cfg.test_episodes),
+                };
                 progress.note(
                     cfg,
                     &format!(
-                        "resuming at episode {} of {} (checkpoint written {})",
-                        m.episode,
-                        cfg.train_episodes,
+                        "resuming at {at} (checkpoint written {})",
                         super::status::ago(m.written_unix)
                     ),
                 );
@@ -491,9 +551,21 @@ impl Training {
                 t.rng = r.rng;
                 t.env_steps = m.env_steps;
                 t.wall_before = m.wall_seconds;
+                t.stalled_runs = m.stalled_runs;
+                t.resumed = true;
                 t.rows = r.rows;
+                if let Some(rt) = r.test {
+                    let mut test = Testing::fresh(cfg, opts)?;
+                    test.env.set_reset_rng(rt.env_rng);
+                    test.rng = rt.rng;
+                    test.rows = rt.rows;
+                    t.test = Some(test);
+                }
                 Ok(t)
             }
+            Err(e) if e.io => Err(format!(
+                "cannot read the checkpoint (kept as it is; fix the error and run again): {e}"
+            )),
             Err(e) => {
                 progress.note(cfg, &format!("checkpoint refused, starting over: {e}"));
                 Training::fresh(cfg, opts)
@@ -505,11 +577,17 @@ impl Training {
         self.rows.len()
     }
 
+    /// Training plus test episodes done: a checkpoint's position.
+    fn episodes_done(&self) -> usize {
+        self.rows.len() + self.test.as_ref().map_or(0, |t| t.rows.len())
+    }
+
     fn checkpoint(
         &self,
         cfg: &JobConfig,
         dir: &Path,
         wall: f64,
+        stalled_runs: u32,
     ) -> Result<checkpoint::Written, checkpoint::CheckpointError> {
         checkpoint::write(
             dir,
@@ -521,15 +599,21 @@ impl Training {
                 rows: &self.rows,
                 rng: &self.rng,
                 env_rng: self.train_env.reset_rng(),
+                test: self.test.as_ref().map(|t| checkpoint::TestState {
+                    rows: &t.rows,
+                    rng: &t.rng,
+                    env_rng: t.env.reset_rng(),
+                }),
+                stalled_runs,
             },
             self.agent.as_ref(),
         )
     }
 }
 
-/// One job: the paper's Algorithm 1 for `train_episodes` (resumed from a checkpoint when
-/// there is one), then greedy test episodes with no updates and an RNG stream of their
-/// own.
+/// One job: the paper's Algorithm 1 for `train_episodes`, then greedy test episodes with
+/// no updates and an env and RNG stream of their own; either phase resumes from a
+/// checkpoint when there is one.
 fn run_job(
     cfg: &JobConfig,
     dir: &Path,
@@ -547,6 +631,8 @@ fn run_job(
         stop,
         ckpt_dir: checkpoint::dir_for(dir, opts.checkpoint_dir.as_deref(), cfg),
         started: Instant::now(),
+        episodes_this_run: Cell::new(0),
+        saved_at: Cell::new(None),
     };
     if let Err(e) = prepare_dir(cfg, dir) {
         return fail_job(cfg, dir, None, e);
@@ -555,25 +641,26 @@ fn run_job(
         Ok(t) => t,
         Err(e) => return fail_job(cfg, dir, None, e),
     };
-    match job.train(&mut t) {
+    if t.test.is_none() {
+        match job.train(&mut t) {
+            Ok(None) => {}
+            Ok(Some(reason)) => return job.stopped(&t, reason),
+            Err((episode, e)) => return fail_job(cfg, dir, episode, e),
+        }
+    }
+    match job.test(&mut t) {
         Ok(None) => {}
         Ok(Some(reason)) => return job.stopped(&t, reason),
-        Err((episode, e)) => return fail_job(cfg, dir, episode, e),
-    }
-    let tests = match test_phase(cfg, opts, t.agent.as_mut(), slot, progress, stop) {
-        Ok(Some(tests)) => tests,
-        // Stopped among the test episodes: the agent is as training left it, so the
-        // checkpoint is the trained state and a resume runs the tests again.
-        Ok(None) => return job.stopped(&t, stop.requested().unwrap_or(StopReason::Interrupted)),
         Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
-    };
+    }
+    let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
     let outcome = finish_job(
         cfg,
         dir,
         opts,
         t.agent.as_ref(),
         t.env_steps,
-        &tests,
+        tests,
         job.wall(&t),
     );
     if matches!(outcome, JobOutcome::Done(_)) {
@@ -593,12 +680,55 @@ struct JobRun<'a> {
     stop: &'a StopSignal,
     ckpt_dir: PathBuf,
     started: Instant,
+    /// Episodes (training or test) this run has finished.
+    episodes_this_run: Cell<usize>,
+    /// The position (episodes done) of the last checkpoint this run wrote.
+    saved_at: Cell<Option<usize>>,
 }
 
 impl JobRun<'_> {
     /// Wall seconds of the job so far, earlier runs included.
     fn wall(&self, t: &Training) -> f64 {
         t.wall_before + self.started.elapsed().as_secs_f64()
+    }
+
+    /// Why to stop before the next episode, if at all. A time budget is honoured only
+    /// once this run has finished an episode of the job, so that no budget, however
+    /// short, can keep a sweep from progressing; signals are honoured at once.
+    fn stop_now(&self) -> Option<StopReason> {
+        let done = self.episodes_this_run.get();
+        if self.opts.max_episodes.is_some_and(|n| done >= n) {
+            return Some(StopReason::EpisodeBudget);
+        }
+        match self.stop.requested() {
+            Some(StopReason::TimeBudget) if done == 0 => None,
+            Some(StopReason::EpisodeBudget) => None,
+            r => r,
+        }
+    }
+
+    /// One more episode finished: count it, and checkpoint when one is due (not after
+    /// the last test episode: the job is about to write its results).
+    fn finished_episode(&self, t: &Training, last_ckpt: &mut Instant) {
+        self.episodes_this_run.set(self.episodes_this_run.get() + 1);
+        let cfg = self.cfg;
+        let last = t
+            .test
+            .as_ref()
+            .is_some_and(|x| x.rows.len() >= cfg.test_episodes);
+        let due = self
+            .opts
+            .checkpoint_every
+            .is_some_and(|every| last_ckpt.elapsed() >= every);
+        if due && !last {
+            match t.checkpoint(cfg, &self.ckpt_dir, self.wall(t), 0) {
+                Ok(_) => self.saved_at.set(Some(t.episodes_done())),
+                Err(e) => self
+                    .progress
+                    .note(cfg, &format!("could not write the checkpoint: {e}")),
+            }
+            *last_ckpt = Instant::now();
+        }
     }
 
     fn write_train(&self, rows: &[TrainRow]) -> Result<(), results::ResultsError> {
@@ -609,24 +739,20 @@ impl JobRun<'_> {
         }
     }
 
-    /// The training episodes left: `Ok(None)` when all are done, `Ok(Some(reason))` when
-    /// a stop came first (the caller checkpoints), `Err((episode, message))` on failure.
-    /// Flushes train.csv every 20 s and checkpoints every `checkpoint_every`.
+    /// The training episodes left: `Ok(None)` when all are done (the test phase is then
+    /// set up), `Ok(Some(reason))` when a stop came first (the caller checkpoints),
+    /// `Err((episode, message))` on failure. Flushes train.csv every 20 s.
     fn train(&self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, String)> {
         let cfg = self.cfg;
         // A resumed curve replaces whatever a killed run flushed after its checkpoint.
         self.write_train(&t.rows)
             .map_err(|e| (Some(t.episode()), e.to_string()))?;
-        let first = t.episode();
         let mut returns: Vec<f64> = t.rows.iter().map(|r| r.ret).collect();
         let (mut last_flush, mut last_ckpt) = (Instant::now(), Instant::now());
         while t.episode() < cfg.train_episodes {
             let ep = t.episode();
-            if let Some(reason) = self.stop.requested() {
+            if let Some(reason) = self.stop_now() {
                 return Ok(Some(reason));
-            }
-            if self.opts.max_episodes.is_some_and(|n| ep - first >= n) {
-                return Ok(Some(StopReason::EpisodeBudget));
             }
             if let Err(e) = self.train_episode(t, &mut returns) {
                 let _ = self.write_train(&t.rows);
@@ -638,20 +764,15 @@ impl JobRun<'_> {
                     .map_err(|e| (Some(ep), e.to_string()))?;
                 last_flush = Instant::now();
             }
-            let due = self
-                .opts
-                .checkpoint_every
-                .is_some_and(|every| last_ckpt.elapsed() >= every);
-            if due && t.episode() < cfg.train_episodes {
-                if let Err(e) = t.checkpoint(cfg, &self.ckpt_dir, self.wall(t)) {
-                    self.progress
-                        .note(cfg, &format!("could not write the checkpoint: {e}"));
-                }
-                last_ckpt = Instant::now();
+            if t.episode() < cfg.train_episodes {
+                self.finished_episode(t, &mut last_ckpt);
+            } else {
+                self.episodes_this_run.set(self.episodes_this_run.get() + 1);
             }
         }
         self.write_train(&t.rows)
             .map_err(|e| (None, e.to_string()))?;
+        t.test = Some(Testing::fresh(cfg, self.opts).map_err(|e| (None, e))?);
         Ok(None)
     }
 
@@ -696,11 +817,69 @@ impl JobRun<'_> {
         Ok(())
     }
 
-    /// Stopped on purpose: flush the curve, write the checkpoint, say how far it got.
+    /// The greedy test episodes left (the test env's own seed on the first): `Ok(None)`
+    /// when all are done, `Ok(Some(reason))` when a stop came first.
+    fn test(&self, t: &mut Training) -> Result<Option<StopReason>, String> {
+        let cfg = self.cfg;
+        if t.test.is_none() {
+            t.test = Some(Testing::fresh(cfg, self.opts)?);
+        }
+        let mut returns: Vec<f64> = t.test.iter().flat_map(|x| &x.rows).map(|r| r.ret).collect();
+        let (test_started, mut test_steps) = (Instant::now(), 0u64);
+        let mut last_ckpt = Instant::now();
+        loop {
+            let Some(x) = t.test.as_mut() else {
+                return Err("internal error: no test phase".into());
+            };
+            let ep = x.rows.len();
+            if ep >= cfg.test_episodes {
+                return Ok(None);
+            }
+            if let Some(reason) = self.stop_now() {
+                return Ok(Some(reason));
+            }
+            let seed = (ep == 0).then_some(cfg.seed + TEST_SEED_OFFSET);
+            let s = run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng)
+                .map_err(|e| format!("test episode {ep}: {e}"))?;
+            test_steps += s.length as u64;
+            x.rows.push(TestRow {
+                episode: ep,
+                ret: s.ret,
+                length: s.length,
+            });
+            returns.push(s.ret);
+            self.progress.episode_done(
+                self.slot,
+                cfg,
+                &EpisodeEvent {
+                    phase: Phase::Test,
+                    episode: ep,
+                    ret: s.ret,
+                    moving_avg: moving_avg(&returns, 100),
+                    steps_per_s: test_steps as f64 / test_started.elapsed().as_secs_f64().max(1e-9),
+                },
+            );
+            self.finished_episode(t, &mut last_ckpt);
+        }
+    }
+
+    /// Stopped on purpose: flush the curve, make sure a checkpoint holds the job's
+    /// position, say how far it got. A run that finished no episode of the job leaves its
+    /// checkpoint's data as it is and counts the stall in its manifest.
     fn stopped(&self, t: &Training, reason: StopReason) -> JobOutcome {
         let _ = self.write_train(&t.rows);
-        let checkpoint = match t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t)) {
-            Ok(_) => true,
+        let progressed = self.episodes_this_run.get() > 0;
+        let stalled_runs = if progressed { 0 } else { t.stalled_runs + 1 };
+        let saved = if !progressed && t.resumed {
+            checkpoint::mark_stalled(&self.ckpt_dir).map(|_| ())
+        } else if self.saved_at.get() == Some(t.episodes_done()) {
+            Ok(())
+        } else {
+            t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t), stalled_runs)
+                .map(|_| ())
+        };
+        let checkpoint = match saved {
+            Ok(()) => true,
             Err(e) => {
                 self.progress
                     .note(self.cfg, &format!("could not write the checkpoint: {e}"));
@@ -711,59 +890,12 @@ impl JobRun<'_> {
             reason,
             episode: t.episode(),
             of: self.cfg.train_episodes,
+            test_episode: t.test.as_ref().map_or(0, |x| x.rows.len()),
+            tests_of: self.cfg.test_episodes,
             checkpoint,
+            stalled_runs,
         }
     }
-}
-
-/// The greedy test episodes on their own env seed and RNG stream; `Ok(None)` when a stop
-/// came first.
-fn test_phase(
-    cfg: &JobConfig,
-    opts: &RunOptions,
-    agent: &mut dyn Agent,
-    slot: usize,
-    progress: &dyn Progress,
-    stop: &StopSignal,
-) -> Result<Option<Vec<TestRow>>, String> {
-    let mut test_env =
-        env::make(&cfg.env, &cfg.env_kwargs, &opts.models).map_err(|e| e.to_string())?;
-    let mut test_rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    test_rng.set_stream(1);
-    let mut tests = Vec::with_capacity(cfg.test_episodes);
-    let test_started = Instant::now();
-    let mut test_steps = 0u64;
-    let mut returns = Vec::with_capacity(cfg.test_episodes);
-    for ep in 0..cfg.test_episodes {
-        if stop
-            .requested()
-            .is_some_and(|r| r != StopReason::EpisodeBudget)
-        {
-            return Ok(None);
-        }
-        let seed = (ep == 0).then_some(cfg.seed + TEST_SEED_OFFSET);
-        let s = run_episode(test_env.as_mut(), agent, false, seed, &mut test_rng)
-            .map_err(|e| format!("test episode {ep}: {e}"))?;
-        test_steps += s.length as u64;
-        tests.push(TestRow {
-            episode: ep,
-            ret: s.ret,
-            length: s.length,
-        });
-        returns.push(s.ret);
-        progress.episode_done(
-            slot,
-            cfg,
-            &EpisodeEvent {
-                phase: Phase::Test,
-                episode: ep,
-                ret: s.ret,
-                moving_avg: moving_avg(&returns, 100),
-                steps_per_s: test_steps as f64 / test_started.elapsed().as_secs_f64().max(1e-9),
-            },
-        );
-    }
-    Ok(Some(tests))
 }
 
 /// Writes test.csv, the weights and, last, summary.json.

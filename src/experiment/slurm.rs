@@ -18,7 +18,10 @@
 //! requeues preempted jobs (`--requeue`) but never one that reached its time limit. On
 //! `scancel`, `scontrol requeue` and preemption Slurm signals every process of the job
 //! itself, so the trap forwards only while the job is still RUNNING (the time-limit
-//! warning), and the script requeues only then: a cancelled task stays cancelled.
+//! warning), and the script requeues only then: a cancelled task stays cancelled. A task
+//! whose job made no progress in [`runner::STALL_LIMIT`] allocations in a row (each one
+//! too short to load its checkpoint and finish an episode) gets exit 4 from abq-bench,
+//! with the job named, and is not requeued again.
 
 use super::config::{JobConfig, Sweep};
 use super::runner::{self, RunError, RunOptions};
@@ -620,6 +623,9 @@ if [ "$rc" -eq 3 ] && job_running; then
   # Slurm requeues preempted jobs itself, but never one that ran out of time.
   echo "abq-bench slurm: task $task: requeueing to resume from the checkpoint"
   scontrol requeue "$SLURM_JOB_ID" && exit 0
+fi
+if [ "$rc" -eq 4 ]; then
+  echo "abq-bench slurm: task $task: not requeued: its job cannot progress as it is (see above; raise --time)" >&2
 fi
 exit "$rc"
 "#,

@@ -104,6 +104,8 @@ pub enum JobState {
     Running {
         /// Training episodes done (train.csv rows flushed so far).
         episode: usize,
+        /// Test episodes done, as far as the last checkpoint knows.
+        test_episode: usize,
         /// Who runs it.
         holder: Option<Holder>,
     },
@@ -111,6 +113,11 @@ pub enum JobState {
     Resumable {
         /// Training episodes in the checkpoint.
         episode: usize,
+        /// Test episodes in the checkpoint (0 before the test phase).
+        test_episode: usize,
+        /// Env steps in the checkpoint.
+        #[serde(skip)]
+        env_steps: u64,
         /// When the checkpoint was written (Unix seconds).
         checkpoint_unix: u64,
     },
@@ -135,11 +142,15 @@ pub struct JobLine {
     pub key: String,
     /// Training episodes of the job.
     pub train_episodes: usize,
+    /// Test episodes of the job.
+    pub test_episodes: usize,
     /// Env steps trained so far.
     pub env_steps: u64,
-    /// Estimated env steps left (None: nothing measured for this env).
+    /// Estimated env steps left, test episodes included (None: nothing measured for this
+    /// env).
     pub steps_left: Option<u64>,
-    /// Projected seconds left on one core (None: nothing measured).
+    /// Projected seconds left on one core, test episodes included (None: nothing
+    /// measured).
     pub seconds_left: Option<f64>,
     /// Its state.
     #[serde(flatten)]
@@ -153,10 +164,14 @@ pub struct StatusReport {
     pub dir: String,
     /// Every job.
     pub jobs: Vec<JobLine>,
-    /// Training episodes done / in all.
+    /// Training episodes done.
     pub episodes_done: usize,
     /// Training episodes in all.
     pub episodes_total: usize,
+    /// Test episodes done.
+    pub test_episodes_done: usize,
+    /// Test episodes in all.
+    pub test_episodes_total: usize,
     /// Env steps trained so far.
     pub env_steps_done: u64,
     /// Estimated env steps left (jobs with a measurement only).
@@ -235,9 +250,17 @@ pub fn status(
 }
 
 fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::ResultsError> {
+    let manifest = checkpoint::read_manifest(ckpt).ok().flatten();
     if let Some(holder) = JobLock::holder(jd) {
         return Ok(JobState::Running {
-            episode: rows,
+            episode: manifest
+                .as_ref()
+                .filter(|m| m.test.is_some())
+                .map_or(rows, |m| m.episode),
+            test_episode: manifest
+                .as_ref()
+                .and_then(|m| m.test.as_ref())
+                .map_or(0, |t| t.episode),
             holder,
         });
     }
@@ -247,9 +270,11 @@ fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::R
             wall_seconds: s.wall_seconds,
         },
         JobStatus::Failed(f) => JobState::Failed { reason: f.error },
-        JobStatus::Unfinished => match checkpoint::read_manifest(ckpt) {
-            Ok(Some(m)) => JobState::Resumable {
+        JobStatus::Unfinished => match manifest {
+            Some(m) => JobState::Resumable {
                 episode: m.episode,
+                test_episode: m.test.as_ref().map_or(0, |t| t.episode),
+                env_steps: m.env_steps,
                 checkpoint_unix: m.written_unix,
             },
             _ if rows > 0 => JobState::Interrupted { episode: rows },
@@ -292,34 +317,52 @@ fn project(
         jobs: Vec::new(),
         episodes_done: 0,
         episodes_total: 0,
+        test_episodes_done: 0,
+        test_episodes_total: 0,
         env_steps_done: 0,
         env_steps_left: 0,
         core_hours_left: 0.0,
         unprojected: 0,
     };
     for ((e, state), m) in entries.iter().zip(states).zip(measured) {
-        let (done_eps, steps) = match &state {
-            JobState::Done { .. } => (e.train_episodes, m.as_ref().map_or(0, |m| m.steps())),
-            JobState::Resumable { episode, .. } => (
-                *episode,
-                m.as_ref()
-                    .and_then(|m| m.rows.get(episode.wrapping_sub(1)))
-                    .map_or(0, |r| r.env_steps),
+        // The checkpoint's own step count: train.csv is flushed only now and then, so
+        // after a kill -9 it may hold fewer rows than the checkpoint.
+        let (done_eps, done_tests, steps) = match &state {
+            JobState::Done { .. } => (
+                e.train_episodes,
+                e.test_episodes,
+                m.as_ref().map_or(0, |m| m.steps()),
             ),
-            JobState::Running { episode, .. } => (*episode, m.as_ref().map_or(0, |m| m.steps())),
-            _ => (0, 0),
+            JobState::Resumable {
+                episode,
+                test_episode,
+                env_steps,
+                ..
+            } => (*episode, *test_episode, *env_steps),
+            JobState::Running {
+                episode,
+                test_episode,
+                ..
+            } => (*episode, *test_episode, m.as_ref().map_or(0, |m| m.steps())),
+            _ => (0, 0, 0),
         };
         let left_eps = e.train_episodes.saturating_sub(done_eps);
-        let (steps_left, seconds_left) = match (left_eps, rate(e)) {
+        let left_tests = e.test_episodes.saturating_sub(done_tests);
+        // Test episodes are projected at the training rate per step: an upper bound, as
+        // they make no updates.
+        let (steps_left, seconds_left) = match (left_eps + left_tests, rate(e)) {
             (0, _) => (Some(0), Some(0.0)),
             (_, Some((sps, len))) => {
                 let s = (left_eps as f64 * len).round() as u64;
-                (Some(s), Some(s as f64 * sps))
+                let t = (left_tests as f64 * len).round() as u64;
+                (Some(s + t), Some((s + t) as f64 * sps))
             }
             (_, None) => (None, None),
         };
         report.episodes_done += done_eps;
         report.episodes_total += e.train_episodes;
+        report.test_episodes_done += done_tests;
+        report.test_episodes_total += e.test_episodes;
         report.env_steps_done += steps;
         match (steps_left, seconds_left) {
             (Some(s), Some(t)) => {
@@ -331,6 +374,7 @@ fn project(
         report.jobs.push(JobLine {
             key: e.key.clone(),
             train_episodes: e.train_episodes,
+            test_episodes: e.test_episodes,
             env_steps: steps,
             steps_left,
             seconds_left,
@@ -352,46 +396,56 @@ impl StatusReport {
             .unwrap_or(3)
             .max(3);
         out.push_str(&format!(
-            "{:<w$}  {:<10}  {:>13}  {:>10}  detail\n",
-            "job", "state", "episodes", "left"
+            "{:<w$}  {:<11}  {:>13}  {:>9}  {:>10}  detail\n",
+            "job", "state", "episodes", "tests", "left"
         ));
         for j in &self.jobs {
-            let (name, eps, detail) = match &j.state {
+            let (name, eps, tests, detail) = match &j.state {
                 JobState::Done {
                     test_mean,
                     wall_seconds,
                 } => (
                     "done",
                     j.train_episodes,
+                    j.test_episodes,
                     format!("test mean {test_mean:.1}, {}", duration(*wall_seconds)),
                 ),
-                JobState::Running { episode, holder } => (
+                JobState::Running {
+                    episode,
+                    test_episode,
+                    holder,
+                } => (
                     "running",
                     *episode,
+                    *test_episode,
                     holder
                         .as_ref()
                         .map_or("by another process".into(), |h| format!("by {h}")),
                 ),
                 JobState::Resumable {
                     episode,
+                    test_episode,
                     checkpoint_unix,
+                    ..
                 } => (
                     "resumable",
                     *episode,
+                    *test_episode,
                     format!("checkpoint written {}", ago(*checkpoint_unix)),
                 ),
-                JobState::Failed { reason } => ("failed", 0, reason.clone()),
+                JobState::Failed { reason } => ("failed", 0, 0, reason.clone()),
                 JobState::Interrupted { episode } => (
                     "restart",
                     *episode,
+                    0,
                     "interrupted without a checkpoint: starts over".into(),
                 ),
-                JobState::NotStarted => ("not started", 0, String::new()),
+                JobState::NotStarted => ("not started", 0, 0, String::new()),
             };
             let left = j.seconds_left.map_or("?".into(), duration);
             out.push_str(&format!(
-                "{:<w$}  {:<10}  {:>6}/{:<6}  {:>10}  {detail}\n",
-                j.key, name, eps, j.train_episodes, left
+                "{:<w$}  {:<11}  {:>6}/{:<6}  {:>4}/{:<4}  {:>10}  {detail}\n",
+                j.key, name, eps, j.train_episodes, tests, j.test_episodes, left
             ));
         }
         let count = |f: fn(&JobState) -> bool| self.jobs.iter().filter(|j| f(&j.state)).count();
@@ -405,11 +459,16 @@ impl StatusReport {
             count(|s| matches!(s, JobState::NotStarted | JobState::Interrupted { .. })),
         ));
         out.push_str(&format!(
-            "training episodes: {} of {} done; env steps: {} done, about {} left\n",
-            self.episodes_done, self.episodes_total, self.env_steps_done, self.env_steps_left
+            "training episodes: {} of {} done; test episodes: {} of {} done; env steps: {} done, about {} left\n",
+            self.episodes_done,
+            self.episodes_total,
+            self.test_episodes_done,
+            self.test_episodes_total,
+            self.env_steps_done,
+            self.env_steps_left
         ));
         out.push_str(&format!(
-            "projected: {:.2} core-hours left (from the seconds per env step measured so far{})\n",
+            "projected: {:.2} core-hours left (from the seconds per env step measured so far, test steps at the training rate{})\n",
             self.core_hours_left,
             if self.unprojected > 0 {
                 format!(

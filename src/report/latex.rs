@@ -2,8 +2,8 @@
 //! our columns), then the aggregates and the probabilities of improvement.
 
 use super::{
-    algo_label, fmt_mean, fmt_percent, fmt_spread, pair_label, paper_after, Cell, CellState,
-    Estimate, Exporter, Table, PAPER_CITATION,
+    algo_label, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label, paper_after, Cell,
+    CellState, Estimate, Exporter, Table, PAPER_CITATION,
 };
 
 /// A `tabular` (needs `booktabs`) preceded by a comment saying what the numbers are.
@@ -139,7 +139,7 @@ impl Exporter for LatexExporter {
                 cols.push(cell_text(c));
                 if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
                     let v = row.paper.as_ref().and_then(|p| p.value(k.name()));
-                    cols.push(v.map_or("--".to_string(), fmt_mean));
+                    cols.push(v.map_or("--".to_string(), fmt_paper));
                 }
             }
             cols.extend(row.abq_vs_bdq_percent.iter().map(|p| percent(*p)));

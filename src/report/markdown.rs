@@ -2,8 +2,8 @@
 //! per-env IQM; the aggregates of normalised scores; P(X > Y); a one-line reading.
 
 use super::{
-    algo_label, fmt_estimate, fmt_mean, fmt_percent, fmt_spread, pair_label, paper_after, reading,
-    Cell, CellState, Exporter, Table, PAPER_CITATION,
+    algo_label, fmt_estimate, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label,
+    paper_after, reading, Cell, CellState, Exporter, Table, PAPER_CITATION,
 };
 
 /// Markdown tables with legends, the failed/unfinished jobs, and the reading last.
@@ -73,7 +73,7 @@ fn table2(table: &Table, paper: bool, out: &mut String) {
                 cols.push(cell_text(c));
                 if let Some(k) = paper.then(|| paper_after(table, i)).flatten() {
                     let v = row.paper.as_ref().and_then(|p| p.value(k.name()));
-                    cols.push(v.map_or("—".to_string(), fmt_mean));
+                    cols.push(v.map_or("—".to_string(), fmt_paper));
                 }
             }
             for p in &row.abq_vs_bdq_percent {

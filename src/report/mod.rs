@@ -217,9 +217,15 @@ pub(crate) fn algo_label(algo: &str) -> String {
     }
 }
 
-/// The mean as the paper prints it (three decimals).
-pub(crate) fn fmt_mean(x: f64) -> String {
+/// The paper's published value as the paper prints it (three decimals).
+pub(crate) fn fmt_paper(x: f64) -> String {
     format!("{x:.3}")
+}
+
+/// Our mean test return, with the precision of its spread (one decimal), so a cell never
+/// mixes precisions.
+pub(crate) fn fmt_mean(x: f64) -> String {
+    format!("{x:.1}")
 }
 
 /// "± std [lo, hi]" of a cell with several seeds (one decimal).

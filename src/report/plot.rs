@@ -667,15 +667,17 @@ fn draw_estimates(path: &Path, table: &Table, colours: &[RGBColor]) -> DrawResul
         BitMapBackend::new(path, (1300, 200 + 60 * agg.algos.len() as u32)).into_drawing_area();
     root.fill(&WHITE)?;
     let (top, body) = root.split_vertically(50);
+    let most = agg
+        .algos
+        .iter()
+        .flat_map(|a| a.scores.iter().map(Vec::len))
+        .max()
+        .unwrap_or(0);
     top.draw(&Text::new(
         format!(
-            "Normalised score over {} ({} seeds per algorithm and env at most)",
+            "Normalised score over {} ({most} {} per algorithm and env at most)",
             agg.envs.join(", "),
-            agg.algos
-                .iter()
-                .flat_map(|a| a.scores.iter().map(Vec::len))
-                .max()
-                .unwrap_or(0)
+            if most == 1 { "seed" } else { "seeds" }
         ),
         (20, 14),
         (FAMILY, 22).into_font(),

@@ -1,0 +1,4 @@
+//! The command line's own helpers (the binary's, not the library's).
+
+#[macro_use]
+pub mod output;
