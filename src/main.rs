@@ -969,10 +969,16 @@ fn describe(e: &anyhow::Error) -> String {
 /// with 0, a full one with 1.
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // A sweep's own lines may be lost (its exit code says how it went); any other
+    // command's output is what it is for.
+    let lossy = matches!(cli.command, Command::Run(_));
     let result = run(cli);
     // Whatever is still buffered is written now, where a full disk can be reported; a
-    // command that already chose its exit code (a stopped sweep's 3) keeps it.
-    let flushed = std::io::Write::flush(&mut std::io::stdout());
+    // command that already chose its exit code keeps it.
+    let flushed = match std::io::Write::flush(&mut std::io::stdout()) {
+        Err(_) if lossy => Ok(()),
+        f => f,
+    };
     match result {
         Ok(code) => match flushed {
             Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe && code == ExitCode::SUCCESS => {

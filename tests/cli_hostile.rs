@@ -1,0 +1,374 @@
+//! What a hostile user does to a results folder, a checkpoint or the output streams, as
+//! cases: a closed or full stdout, a manifest that is not one, a checkpoint that cannot be
+//! written or read, a done job with a file missing, stray folders, options that make no
+//! sense. Each case asserts the exit code, a message naming the cause, and that what was
+//! already written is intact. None of them depends on how fast the machine is.
+
+mod common;
+
+use common::{run, run_into, text, walk, write};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const SWEEP: &str = "name: hostile
+seeds: [0]
+train_episodes: 3
+test_episodes: 2
+algorithms:
+  abq: {kind: abq, trunk: [8], value_hidden: 4, branch_hidden: 4, learning_starts: 50, batch_size: 4, buffer_size: 500}
+  td3: {kind: td3, actor_hidden: [8], critic_hidden: [8], start_steps: 100, batch_size: 4, buffer_size: 500}
+envs:
+  - id: Pendulum-v1
+";
+
+struct Folder {
+    _dir: tempfile::TempDir,
+    file: PathBuf,
+    out: PathBuf,
+}
+
+/// The sweep file, and its results when `finished`.
+fn folder(finished: bool) -> Folder {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(dir.path(), "hostile.yaml", SWEEP);
+    let out = dir.path().join("out");
+    if finished {
+        let o = run_into(&file, &out, &["--quiet"]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    }
+    Folder {
+        _dir: dir,
+        file,
+        out,
+    }
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Runs abq-bench with its stdout a pipe whose reader is gone before anything is written.
+fn with_closed_stdout(args: &[&str]) -> Output {
+    let mut child = common::bin()
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    let status = child.wait().unwrap();
+    Output {
+        status,
+        stdout: Vec::new(),
+        stderr: err.into_bytes(),
+    }
+}
+
+/// Runs abq-bench with its stdout on /dev/full.
+fn with_full_stdout(args: &[&str]) -> Output {
+    common::bin()
+        .args(args)
+        .stdout(std::fs::File::options().write(true).open("/dev/full").unwrap())
+        .output()
+        .unwrap()
+}
+
+fn no_panic(o: &Output, what: &str) {
+    assert!(
+        !text(o).contains("panicked") && o.status.code() != Some(101),
+        "{what}: {:?}: {}",
+        o.status,
+        text(o)
+    );
+}
+
+#[test]
+fn a_closed_stdout_ends_every_command_quietly_with_0() {
+    let f = folder(true);
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["env", "list"],
+        vec!["validate", path(&f.file), "--jobs"],
+        vec!["report", path(&f.out)],
+        vec!["report", path(&f.out), "--format", "json"],
+        vec!["status", path(&f.out)],
+    ];
+    for args in &cases {
+        let o = with_closed_stdout(args);
+        no_panic(&o, &args.join(" "));
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", text(&o));
+        assert!(o.stderr.is_empty(), "{args:?}: quiet: {}", text(&o));
+    }
+}
+
+#[test]
+fn a_full_stdout_is_exit_1_naming_the_cause() {
+    let f = folder(true);
+    for args in [
+        vec!["env", "list"],
+        vec!["report", path(&f.out)],
+        vec!["status", path(&f.out), "--json"],
+    ] {
+        let o = with_full_stdout(&args);
+        no_panic(&o, &args.join(" "));
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", text(&o));
+        assert!(
+            text(&o).contains("writing to standard output") && text(&o).contains("No space"),
+            "{args:?}: {}",
+            text(&o)
+        );
+    }
+}
+
+#[test]
+fn a_sweep_whose_log_reader_goes_away_still_finishes_its_jobs() {
+    let f = folder(false);
+    let reference = f.out.with_file_name("reference");
+    let o = run_into(&f.file, &reference, &["--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    // Progress lines on stderr and the summary on stdout, both closed from the start.
+    let mut child = common::bin()
+        .args(["run", path(&f.file), "--out", path(&f.out), "--jobs", "1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    drop(child.stderr.take());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(0), "{status:?}");
+    common::assert_same_results(&reference, &f.out);
+    // And on a full disk.
+    let full = f.out.with_file_name("full");
+    let o = common::bin()
+        .args(["run", path(&f.file), "--out", path(&full)])
+        .stdout(std::fs::File::options().write(true).open("/dev/full").unwrap())
+        .stderr(std::fs::File::options().write(true).open("/dev/full").unwrap())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{:?}", o.status);
+    common::assert_same_results(&reference, &full);
+}
+
+/// Stops every job after `n` episodes; returns the run's output.
+fn stop_after(f: &Folder, n: &str, extra: &[&str]) -> Output {
+    let mut args = vec!["--quiet", "--max-episodes", n];
+    args.extend_from_slice(extra);
+    run_into(&f.file, &f.out, &args)
+}
+
+#[test]
+fn a_manifest_of_absurd_size_is_refused_before_it_is_read() {
+    let f = folder(false);
+    assert_eq!(stop_after(&f, "1", &[]).status.code(), Some(3));
+    let m = f.out.join("Pendulum-v1/abq/seed-0/checkpoint/checkpoint.json");
+    std::fs::write(&m, vec![b' '; 3 << 20]).unwrap();
+    let o = stop_after(&f, "1", &[]);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    assert!(
+        text(&o).contains("checkpoint refused, starting over")
+            && text(&o).contains("a manifest is at most"),
+        "{}",
+        text(&o)
+    );
+}
+
+#[test]
+fn exit_3_means_a_checkpoint_exists_and_exit_4_that_none_could_be_written() {
+    let f = folder(false);
+    let blocked = write(f.out.parent().unwrap(), "a-file", "in the way");
+    let o = stop_after(&f, "1", &["--checkpoint-dir", path(&blocked)]);
+    assert_eq!(o.status.code(), Some(4), "{}", text(&o));
+    assert!(
+        text(&o).contains("could not write the checkpoint")
+            && text(&o).contains("WITHOUT a checkpoint"),
+        "{}",
+        text(&o)
+    );
+    assert_eq!(std::fs::read_to_string(&blocked).unwrap(), "in the way");
+    assert!(
+        !walk(f.out.parent().unwrap())
+            .iter()
+            .any(|p| p.to_string_lossy().ends_with(".tmp")),
+        "no temp file is left behind"
+    );
+    // The same with a checkpoint folder that works: 3, and the checkpoint is there.
+    let o = stop_after(&f, "1", &[]);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    assert!(f
+        .out
+        .join("Pendulum-v1/td3/seed-0/checkpoint/checkpoint.json")
+        .is_file());
+}
+
+#[test]
+fn an_unreadable_checkpoint_is_kept_and_reported_not_started_over() {
+    let f = folder(false);
+    assert_eq!(stop_after(&f, "2", &[]).status.code(), Some(3));
+    let ck = f.out.join("Pendulum-v1/abq/seed-0/checkpoint");
+    let state = walk(&ck)
+        .into_iter()
+        .find(|p| p.file_name().unwrap().to_string_lossy().starts_with("state-"))
+        .unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&state, std::fs::Permissions::from_mode(0o000)).unwrap();
+    let before = std::fs::read(ck.join("checkpoint.json")).unwrap();
+    // Root reads any file: run as an unprivileged user then, on a folder it may write.
+    let root = unsafe_is_root();
+    let mut cmd = if root {
+        let mut c = Command::new("setpriv");
+        c.args(["--reuid=65534", "--regid=65534", "--clear-groups"]);
+        c.arg(env!("CARGO_BIN_EXE_abq-bench"));
+        open_up(f.out.parent().unwrap());
+        c
+    } else {
+        common::bin()
+    };
+    let o = cmd
+        .args(["run", path(&f.file), "--out", path(&f.out), "--quiet"])
+        .args(["--only", "Pendulum-v1/abq/*"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(
+        text(&o).contains("cannot read the checkpoint (kept")
+            && text(&o).contains("Permission denied")
+            && !text(&o).contains("starting over"),
+        "{}",
+        text(&o)
+    );
+    assert_eq!(std::fs::read(ck.join("checkpoint.json")).unwrap(), before);
+    // Readable again: the job resumes from it.
+    std::fs::set_permissions(&state, std::fs::Permissions::from_mode(0o644)).unwrap();
+    let o = run_into(&f.file, &f.out, &["--only", "Pendulum-v1/abq/*"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("resuming at episode 2"), "{}", text(&o));
+}
+
+fn unsafe_is_root() -> bool {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("Uid:"))
+                .and_then(|l| l.split_whitespace().nth(2).map(|u| u == "0"))
+        })
+        .unwrap_or(false)
+}
+
+/// Every folder and file under `dir` writable by anyone (for the unprivileged run).
+fn open_up(dir: &Path) {
+    use std::os::unix::fs::PermissionsExt;
+    let mut all = vec![dir.to_path_buf()];
+    let mut i = 0;
+    while i < all.len() {
+        if let Ok(rd) = std::fs::read_dir(&all[i]) {
+            all.extend(rd.flatten().map(|e| e.path()));
+        }
+        i += 1;
+    }
+    for p in all {
+        let m = std::fs::metadata(&p).unwrap();
+        if m.permissions().mode() & 0o777 == 0 {
+            continue;
+        }
+        let mode = if m.is_dir() { 0o777 } else { 0o666 };
+        std::fs::set_permissions(&p, std::fs::Permissions::from_mode(mode)).unwrap();
+    }
+}
+
+#[test]
+fn status_takes_env_steps_from_the_checkpoint_when_train_csv_lags_behind() {
+    let f = folder(false);
+    assert_eq!(stop_after(&f, "2", &[]).status.code(), Some(3));
+    // What a kill -9 leaves: train.csv flushed earlier than the checkpoint.
+    let csv = f.out.join("Pendulum-v1/abq/seed-0/train.csv");
+    let t = std::fs::read_to_string(&csv).unwrap();
+    let first_two: Vec<&str> = t.lines().take(2).collect();
+    std::fs::write(&csv, first_two.join("\n") + "\n").unwrap();
+    let s = run(&["status", path(&f.out), "--json"]);
+    assert_eq!(s.status.code(), Some(0), "{}", text(&s));
+    let v: serde_json::Value = serde_json::from_slice(&s.stdout).unwrap();
+    let job = v["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["key"] == "Pendulum-v1/abq/seed-0")
+        .unwrap();
+    assert_eq!(job["state"], "resumable", "{job}");
+    assert_eq!(job["env_steps"], 400, "two 200-step episodes: {job}");
+}
+
+#[test]
+fn a_done_job_with_a_result_file_missing_is_refused_by_name() {
+    for missing in ["train.csv", "test.csv"] {
+        let f = folder(true);
+        let job = f.out.join("Pendulum-v1/td3/seed-0");
+        std::fs::remove_file(job.join(missing)).unwrap();
+        let baseline = f.out.with_file_name("baseline.yaml");
+        let w = run(&["check", path(&f.out), "--write-baseline", path(&baseline)]);
+        assert_eq!(w.status.code(), Some(2), "{}", text(&w));
+        for args in [
+            vec!["status", path(&f.out)],
+            vec!["report", path(&f.out)],
+            vec!["run", path(&f.file), "--out", path(&f.out), "--quiet"],
+        ] {
+            let o = run(&args);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o));
+            assert!(
+                text(&o).contains(&format!("seed-0/{missing}"))
+                    && text(&o).contains("missing, though summary.json says the job is done"),
+                "{args:?}: {}",
+                text(&o)
+            );
+        }
+        assert!(job.join("summary.json").is_file(), "nothing was deleted");
+    }
+}
+
+#[test]
+fn stray_empty_folders_are_not_jobs() {
+    let f = folder(true);
+    let clean = run(&["report", path(&f.out)]);
+    assert_eq!(clean.status.code(), Some(0), "{}", text(&clean));
+    for i in 0..300 {
+        std::fs::create_dir_all(f.out.join(format!("Pendulum-v1/phantom{i}/seed-0"))).unwrap();
+    }
+    std::fs::create_dir_all(f.out.join("Nowhere-v0/abq/seed-3")).unwrap();
+    for cmd in ["report", "status"] {
+        let o = run(&[cmd, path(&f.out)]);
+        assert_eq!(o.status.code(), Some(0), "{cmd}: {}", text(&o));
+        assert!(
+            !text(&o).contains("phantom") && !text(&o).contains("Nowhere"),
+            "{cmd}: {}",
+            text(&o)
+        );
+    }
+    assert_eq!(run(&["report", path(&f.out)]).stdout, clean.stdout);
+}
+
+#[test]
+fn options_that_make_no_sense_are_refused_with_exit_2() {
+    let f = folder(false);
+    for (args, words) in [
+        (vec!["--jobs", "0"], "--jobs 0"),
+        (vec!["--only", ""], "--only ''"),
+        (vec!["--max-time", "0"], "--max-time 0"),
+        (vec!["--max-time", "-1s"], "cannot be negative"),
+        (vec!["--checkpoint-every", "-5m"], "cannot be negative"),
+    ] {
+        let mut all = vec!["run", path(&f.file), "--out", path(&f.out)];
+        all.extend_from_slice(&args);
+        let o = run(&all);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o));
+        assert!(text(&o).contains(words), "{args:?}: {}", text(&o));
+        assert!(!f.out.exists(), "{args:?}: nothing written");
+    }
+}
