@@ -438,6 +438,9 @@ mod tests {
             let job = job_dir(dir.path(), "Pendulum-v1", algo, 0);
             std::fs::create_dir_all(&job).unwrap();
             std::fs::write(job.join("summary.json"), summary_json(algo, kind)).unwrap();
+            for f in ["train.csv", "test.csv"] {
+                std::fs::write(job.join(f), "episode\n").unwrap();
+            }
             if let Some(k) = config_kind {
                 let yaml = format!(
                     "experiment: x\nenv: Pendulum-v1\nenv_kwargs: {{g: 9.0}}\nalgo: {algo}\nagent:\n  kind: {k}\n  lr: 0.001\nseed: 0\n"

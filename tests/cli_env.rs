@@ -206,6 +206,16 @@ fn bench_sweep_projects_and_checks_against_a_results_folder() {
         "config_hash": "0"
     });
     std::fs::write(job.join("summary.json"), summary.to_string()).unwrap();
+    std::fs::write(
+        job.join("test.csv"),
+        "episode,return,length\n0,-150.0,200\n",
+    )
+    .unwrap();
+    std::fs::write(
+        job.join("train.csv"),
+        "episode,env_steps,return,length,exploration,loss,wall_seconds\n",
+    )
+    .unwrap();
     let results = dir.path().to_str().unwrap();
     let o = run(&[
         "bench",

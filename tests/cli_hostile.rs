@@ -76,7 +76,12 @@ fn with_closed_stdout(args: &[&str]) -> Output {
 fn with_full_stdout(args: &[&str]) -> Output {
     common::bin()
         .args(args)
-        .stdout(std::fs::File::options().write(true).open("/dev/full").unwrap())
+        .stdout(
+            std::fs::File::options()
+                .write(true)
+                .open("/dev/full")
+                .unwrap(),
+        )
         .output()
         .unwrap()
 }
@@ -149,8 +154,18 @@ fn a_sweep_whose_log_reader_goes_away_still_finishes_its_jobs() {
     let full = f.out.with_file_name("full");
     let o = common::bin()
         .args(["run", path(&f.file), "--out", path(&full)])
-        .stdout(std::fs::File::options().write(true).open("/dev/full").unwrap())
-        .stderr(std::fs::File::options().write(true).open("/dev/full").unwrap())
+        .stdout(
+            std::fs::File::options()
+                .write(true)
+                .open("/dev/full")
+                .unwrap(),
+        )
+        .stderr(
+            std::fs::File::options()
+                .write(true)
+                .open("/dev/full")
+                .unwrap(),
+        )
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(0), "{:?}", o.status);
@@ -168,7 +183,9 @@ fn stop_after(f: &Folder, n: &str, extra: &[&str]) -> Output {
 fn a_manifest_of_absurd_size_is_refused_before_it_is_read() {
     let f = folder(false);
     assert_eq!(stop_after(&f, "1", &[]).status.code(), Some(3));
-    let m = f.out.join("Pendulum-v1/abq/seed-0/checkpoint/checkpoint.json");
+    let m = f
+        .out
+        .join("Pendulum-v1/abq/seed-0/checkpoint/checkpoint.json");
     std::fs::write(&m, vec![b' '; 3 << 20]).unwrap();
     let o = stop_after(&f, "1", &[]);
     assert_eq!(o.status.code(), Some(3), "{}", text(&o));
@@ -215,7 +232,12 @@ fn an_unreadable_checkpoint_is_kept_and_reported_not_started_over() {
     let ck = f.out.join("Pendulum-v1/abq/seed-0/checkpoint");
     let state = walk(&ck)
         .into_iter()
-        .find(|p| p.file_name().unwrap().to_string_lossy().starts_with("state-"))
+        .find(|p| {
+            p.file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with("state-")
+        })
         .unwrap();
     use std::os::unix::fs::PermissionsExt;
     std::fs::set_permissions(&state, std::fs::Permissions::from_mode(0o000)).unwrap();

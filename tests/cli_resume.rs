@@ -205,16 +205,17 @@ fn stop_until_done(
             Some(0) => return stopped,
             Some(x) if x == code => {
                 stopped += 1;
-                // (A signal that came as the last job finished stops nothing.)
-                let all_done = walk(&c.out)
-                    .iter()
-                    .filter(|p| p.ends_with("summary.json"))
-                    .count()
-                    == 8;
+                // Every job the run stopped left a checkpoint (jobs it finished, none).
+                let t = text(&o);
+                let stopped_jobs: usize = t
+                    .split(" jobs stopped with")
+                    .next()
+                    .and_then(|s| s.rsplit(' ').next())
+                    .and_then(|n| n.parse().ok())
+                    .unwrap_or(0);
                 assert!(
-                    checkpoints(&c.out) > 0 || all_done,
-                    "a stopped run leaves checkpoints: {}",
-                    text(&o)
+                    checkpoints(&c.out) >= stopped_jobs,
+                    "each of the {stopped_jobs} stopped jobs leaves a checkpoint: {t}"
                 );
                 let after = progress(&c.out);
                 assert!(

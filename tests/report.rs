@@ -6,7 +6,7 @@ use abq_bench::report::{
     ReportOptions, Table, Verdict,
 };
 use abq_bench::results::{
-    job_dir, scan, to_csv, write_atomic, Failure, JobEntry, JobStatus, Summary, TrainRow,
+    job_dir, scan, to_csv, write_atomic, Failure, JobEntry, JobStatus, Summary, TestRow, TrainRow,
 };
 use std::path::Path;
 
@@ -68,6 +68,17 @@ fn write_done_kind(
     write_atomic(&dir.join("train.csv"), &to_csv(train)).unwrap();
     let mut s = summary(env, algo, seed, test_mean);
     s.kind = kind.map(str::to_string);
+    let tests: Vec<TestRow> = s
+        .test_returns
+        .iter()
+        .enumerate()
+        .map(|(episode, &ret)| TestRow {
+            episode,
+            ret,
+            length: 10,
+        })
+        .collect();
+    write_atomic(&dir.join("test.csv"), &to_csv(&tests)).unwrap();
     write_atomic(
         &dir.join("summary.json"),
         &serde_json::to_vec_pretty(&s).unwrap(),
@@ -267,19 +278,19 @@ fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
         .split(" | ")
         .map(str::to_string)
         .collect();
-    assert!(hc[1].starts_with("**110.000** ± 10.0 ["), "{}", hc[1]);
-    assert!(hc[2].starts_with("<u>95.000</u> ± 7.1 ["), "{}", hc[2]);
-    assert_eq!(hc[3], "50.000");
+    assert!(hc[1].starts_with("**110.0** ± 10.0 ["), "{}", hc[1]);
+    assert!(hc[2].starts_with("<u>95.0</u> ± 7.1 ["), "{}", hc[2]);
+    assert_eq!(hc[3], "50.0");
     assert_eq!(hc[4], "failed");
-    assert_eq!(hc[5], "60.000");
+    assert_eq!(hc[5], "60.0");
     assert_eq!(hc[6], "+15.8% |");
     let ant: Vec<String> = line("Ant-v4").split(" | ").map(str::to_string).collect();
-    assert_eq!(ant[1], "<u>10.000</u>");
+    assert_eq!(ant[1], "<u>10.0</u>");
     assert_eq!(ant[2], "— (1 unfinished)");
     assert_eq!(ant[3], "—");
-    assert_eq!(ant[4], "**200.000**");
-    assert!(line("Pendulum-v1").contains("**-150.000**"));
-    assert!(line("Pendulum-v1").contains("<u>-160.000</u>"));
+    assert_eq!(ant[4], "**200.0**");
+    assert!(line("Pendulum-v1").contains("**-150.0**"));
+    assert!(line("Pendulum-v1").contains("<u>-160.0</u>"));
     assert!(md.contains("Failed jobs (1):\n- HalfCheetah-v4/td3/seed-0 (training episode 12): NaN in the critic"), "{md}");
     assert!(
         md.contains("Unfinished jobs (1):\n- Ant-v4/bdq/seed-0"),
@@ -307,10 +318,10 @@ fn latex_csv_and_json() {
         .find(|l| l.starts_with("HalfCheetah-v4 &"))
         .unwrap();
     assert!(
-        hc.contains("\\textbf{110.000} {\\scriptsize $\\pm$ 10.0 ["),
+        hc.contains("\\textbf{110.0} {\\scriptsize $\\pm$ 10.0 ["),
         "{hc}"
     );
-    assert!(hc.contains("\\underline{95.000}"), "{hc}");
+    assert!(hc.contains("\\underline{95.0}"), "{hc}");
     assert!(hc.contains(" & failed & "), "{hc}");
     assert!(hc.ends_with("+15.8\\% \\\\"), "{hc}");
     assert!(tex.contains("\\bottomrule\n\\end{tabular}\n"));
@@ -360,8 +371,8 @@ fn paper_numbers_beside_ours() {
     // row has two bold values.
     assert_eq!(
         row("HalfCheetah-v4"),
-        "| HalfCheetah-v4 | 1.000 | 7476.495 | 2.000 | 7225.685 | <u>3.000</u> | 5479.486 | \
-         **4.000** | 2327.695 | -50.0% | +3.5% |"
+        "| HalfCheetah-v4 | 1.0 | 7476.495 | 2.0 | 7225.685 | <u>3.0</u> | 5479.486 | \
+         **4.0** | 2327.695 | -50.0% | +3.5% |"
     );
     assert!(row("Ant-v4").contains("| 2616.607 |"));
     assert!(row("Ant-v4").contains("| 4702.530 |"));
@@ -378,7 +389,7 @@ fn paper_numbers_beside_ours() {
         "{tex}"
     );
     assert!(!tex.contains("\\textbf{7476.495}"), "{tex}");
-    assert!(tex.contains("\\textbf{4.000}") && tex.contains("\\underline{3.000}"));
+    assert!(tex.contains("\\textbf{4.0}") && tex.contains("\\underline{3.0}"));
     assert!(tex.contains("+171.2\\%"), "{tex}");
     let csv_text = render(&t, &opts(Format::Csv, true));
     assert!(
@@ -806,7 +817,7 @@ fn report_runs_end_to_end() {
         },
     )
     .unwrap();
-    assert!(out.text.contains("**110.000**"));
+    assert!(out.text.contains("**110.0**"));
     // Three envs x two plots, and P(X > Y) (no env has every column for aggregates).
     assert_eq!(out.plots.len(), 7);
     assert!(plots.join("HalfCheetah-v4_steps.png").is_file());

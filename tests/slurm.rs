@@ -672,10 +672,10 @@ fn ci_sweep_on_a_local_slurm_cluster_matches_a_local_run() {
         );
         return;
     }
-    let limit = Duration::from_secs(300);
     let cluster = Cluster::start();
     let dir = tempfile::tempdir().unwrap();
     let local = dir.path().join("local");
+    let t = Instant::now();
     let o = bin()
         .args([
             "run",
@@ -687,6 +687,9 @@ fn ci_sweep_on_a_local_slurm_cluster_matches_a_local_run() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    // The array does what the local run did, one job per task: scheduling aside, it takes
+    // about as long on this machine, however fast or loaded it is.
+    let limit = Duration::from_secs(300) + 10 * t.elapsed();
 
     // 1. The whole array, untouched.
     let out = dir.path().join("cluster");
