@@ -53,9 +53,25 @@
   seed: 0
   test_mean: 613.4433042385541
 - env: Humanoid-v4
+  algo: abq
+  seed: 1
+  test_mean: 433.8830786408785
+- env: Humanoid-v4
+  algo: abq
+  seed: 2
+  test_mean: 572.3288348399291
+- env: Humanoid-v4
   algo: bdq
   seed: 0
   test_mean: 549.3424044159148
+- env: Humanoid-v4
+  algo: bdq
+  seed: 1
+  test_mean: 596.6994715125782
+- env: Humanoid-v4
+  algo: bdq
+  seed: 2
+  test_mean: 413.6866460118648
 - env: Humanoid-v4
   algo: ddpg
   seed: 0
@@ -69,9 +85,25 @@
   seed: 0
   test_mean: -150.04390552822215
 - env: Pendulum-v1
+  algo: abq
+  seed: 1
+  test_mean: -170.13393607287318
+- env: Pendulum-v1
+  algo: abq
+  seed: 2
+  test_mean: -145.8947406913299
+- env: Pendulum-v1
   algo: bdq
   seed: 0
   test_mean: -150.04390552822215
+- env: Pendulum-v1
+  algo: bdq
+  seed: 1
+  test_mean: -170.13393607287318
+- env: Pendulum-v1
+  algo: bdq
+  seed: 2
+  test_mean: -145.8947406913299
 - env: Pendulum-v1
   algo: ddpg
   seed: 0
