@@ -295,6 +295,14 @@ fn max_time_stops_with_exit_3_and_resumes_to_identical_files() {
     assert_same_results(&c.reference, &c.out);
 }
 
+/// The budget of the livelock report: 400 ms, shorter than loading a job and running its
+/// test phase on the machine it was found on. With the progress guarantee the sweep ends
+/// whatever the machine's speed; the test asserts progress, never timing.
+const ISSUE_BUDGET: &str = "400ms";
+/// Spent before any job has finished its first episode, on any machine (an episode is
+/// 1000 physics steps at least).
+const SHORTER_THAN_ANY_EPISODE: &str = "1ms";
+
 /// The livelock this guards against: a job done training whose test phase is longer
 /// than the budget restarted its tests on every run, for ever.
 #[test]
@@ -304,7 +312,7 @@ fn a_budget_shorter_than_any_episode_still_finishes_the_sweep() {
         run_into(
             &c.file,
             &c.out,
-            &["--quiet", "--jobs", "2", "--max-time", "400ms"],
+            &["--quiet", "--jobs", "2", "--max-time", ISSUE_BUDGET],
         )
     });
     assert_same_results(&c.reference, &c.out);
@@ -315,7 +323,13 @@ fn a_budget_shorter_than_any_episode_still_finishes_the_sweep() {
         let o = run_into(
             &c.file,
             &short,
-            &["--quiet", "--jobs", "2", "--max-time", "1ms"],
+            &[
+                "--quiet",
+                "--jobs",
+                "2",
+                "--max-time",
+                SHORTER_THAN_ANY_EPISODE,
+            ],
         );
         runs += 1;
         match o.status.code() {
@@ -419,15 +433,34 @@ fn ctrl_c_stops_with_exit_130_and_resumes_to_identical_files() {
 
     // A second Ctrl-C leaves at once, still 130; the jobs resume from what was written.
     let again = c.out.with_file_name("again");
-    let child = spawn(&c.file, &again, &["--checkpoint-every", "100ms"]);
+    let mut child = spawn(&c.file, &again, &["--checkpoint-every", "100ms"]);
     common::wait_for(|| checkpoints(&again) > 0, Duration::from_secs(600));
+    let stderr = child.stderr.take().unwrap();
+    let (seen, first_seen) = std::sync::mpsc::channel();
+    let reader = std::thread::spawn(move || {
+        use std::io::BufRead;
+        let mut all = String::new();
+        for line in std::io::BufReader::new(stderr)
+            .lines()
+            .map_while(Result::ok)
+        {
+            if line.contains("interrupt: stopping") {
+                let _ = seen.send(());
+            }
+            all.push_str(&line);
+            all.push('\n');
+        }
+        all
+    });
     signal(&child, "-INT");
-    // Apart, so that the handler sees two (back to back they may coalesce into one);
-    // the second leaves at once while the workers step and update, which once crashed.
-    std::thread::sleep(Duration::from_millis(30));
+    // The second once the handler has taken the first (back to back they may coalesce
+    // into one); it leaves at once while the workers step and update, which once
+    // crashed. (A run that ended first closes stderr, and the signal finds a zombie.)
+    let _ = first_seen.recv_timeout(Duration::from_secs(600));
     signal(&child, "-INT");
     let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(130), "{:?}: {}", o.status, text(&o));
+    let err = reader.join().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{:?}: {err}", o.status);
     let o = run_into(&c.file, &again, &["--quiet", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert_same_results(&c.reference, &again);
@@ -437,8 +470,7 @@ fn ctrl_c_stops_with_exit_130_and_resumes_to_identical_files() {
 fn kill_9_resumes_from_the_last_checkpoint_to_identical_files() {
     let c = case(8);
     let child = spawn(&c.file, &c.out, &["--checkpoint-every", "100ms"]);
-    common::wait_for(|| checkpoints(&c.out) >= 2, Duration::from_secs(60));
-    std::thread::sleep(Duration::from_millis(150));
+    common::wait_for(|| checkpoints(&c.out) >= 2, Duration::from_secs(600));
     signal(&child, "-KILL");
     let killed = child.wait_with_output().unwrap();
     assert_eq!(killed.status.code(), None, "killed by the signal");

@@ -281,9 +281,8 @@ fn interrupted_then_resumed(signal: &str) {
             cut.join("Pendulum-v1/abq/seed-0/summary.json").exists()
                 && cut.join("Pendulum-v1/abq/seed-1/config.yaml").exists()
         },
-        Duration::from_secs(120),
+        Duration::from_secs(600),
     );
-    std::thread::sleep(Duration::from_millis(150));
     let st = Command::new("kill")
         .args([signal, &child.id().to_string()])
         .status()

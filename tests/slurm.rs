@@ -444,15 +444,15 @@ fn the_script_forwards_the_time_limit_term_to_abq_bench() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
+    // config.yaml is written once abq-bench has its signal handlers: mid-job from then.
     let t = Instant::now();
     while !out.join("Pendulum-v1/abq/seed-0/config.yaml").exists() {
         assert!(
-            t.elapsed() < Duration::from_secs(60),
+            t.elapsed() < Duration::from_secs(600),
             "the job never started"
         );
-        std::thread::sleep(Duration::from_millis(20));
+        std::thread::sleep(Duration::from_millis(20)); // poll
     }
-    std::thread::sleep(Duration::from_millis(300));
     // What `--signal=B:TERM@grace` does: TERM to the batch shell only.
     let st = Command::new("kill")
         .args(["-TERM", &child.id().to_string()])
@@ -581,7 +581,7 @@ fn wait_array(
             "array {array} not finished after {limit:?}: {s:?}\n{}",
             sh("squeue", &[])
         );
-        std::thread::sleep(Duration::from_millis(100));
+        std::thread::sleep(Duration::from_millis(100)); // poll squeue
     }
 }
 

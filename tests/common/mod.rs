@@ -48,7 +48,7 @@ pub fn wait_for(pred: impl Fn() -> bool, limit: Duration) {
     let t = Instant::now();
     while !pred() {
         assert!(t.elapsed() < limit, "timed out");
-        std::thread::sleep(Duration::from_millis(50));
+        std::thread::sleep(Duration::from_millis(50)); // poll interval
     }
 }
 
