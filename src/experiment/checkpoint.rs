@@ -602,12 +602,7 @@ pub fn read(
     read_verified(&rpath, &rentry, |mut r| {
         agent.replay_mut().read_from(&mut r)
     })?;
-    let rows: Vec<TrainRow> = read_verified(&tpath, &tentry, |r| {
-        csv::Reader::from_reader(r)
-            .deserialize()
-            .collect::<Result<_, _>>()
-            .map_err(|e| format!("train rows: {e}"))
-    })?;
+    let rows: Vec<TrainRow> = read_rows(&tpath, &tentry, "train")?;
     if rows.len() != m.episode || rows.last().map_or(0, |r| r.env_steps) != m.env_steps {
         return refuse(format!(
             "{} rows ending at env step {}, the manifest says episode {} at step {}",
@@ -639,6 +634,20 @@ pub fn read(
     }))
 }
 
+/// The CSV rows of a checksummed data file (`what` names them in errors).
+fn read_rows<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    entry: &FileEntry,
+    what: &str,
+) -> Result<Vec<T>, CheckpointError> {
+    read_verified(path, entry, |r| {
+        csv::Reader::from_reader(r)
+            .deserialize()
+            .collect::<Result<_, _>>()
+            .map_err(|e| format!("{what} rows: {e}"))
+    })
+}
+
 /// The test phase of a checkpoint taken after training: its rows and both streams.
 fn read_test(
     dir: &Path,
@@ -657,12 +666,7 @@ fn read_test(
         ));
     }
     let (path, entry) = open_checked(dir, m, "test-")?;
-    let rows: Vec<TestRow> = read_verified(&path, &entry, |r| {
-        csv::Reader::from_reader(r)
-            .deserialize()
-            .collect::<Result<_, _>>()
-            .map_err(|e| format!("test rows: {e}"))
-    })?;
+    let rows: Vec<TestRow> = read_rows(&path, &entry, "test")?;
     if rows.len() != t.episode {
         return Err(err(
             &mpath,
