@@ -233,6 +233,10 @@ struct RandomScoreArgs {
     /// Only these envs (default: all).
     #[arg(long = "env")]
     envs: Vec<String>,
+    /// Gymnasium kwargs for every env, as JSON (e.g. '{"max_episode_steps": 200}',
+    /// `gym.make`'s time limit); default: none.
+    #[arg(long, value_name = "JSON")]
+    kwargs: Option<String>,
     /// Store the scores in this normalisation file (its references are kept).
     #[arg(long, value_name = "FILE")]
     write: Option<PathBuf>,
@@ -400,9 +404,14 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
     } else {
         a.envs.clone()
     };
+    let kwargs: serde_json::Value = match &a.kwargs {
+        None => serde_json::Value::Null,
+        Some(text) => serde_json::from_str(text)
+            .map_err(|e| anyhow::anyhow!("--kwargs {text:?}: not JSON: {e}"))?,
+    };
     let mut scores = Vec::new();
     for id in &ids {
-        match env::random_policy::random_score(id, a.episodes, a.seed, models) {
+        match env::random_policy::random_score(id, &kwargs, a.episodes, a.seed, models) {
             Ok(s) => scores.push(s),
             Err(e) => {
                 anyhow::bail!("{e}");
@@ -422,15 +431,22 @@ fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
             envs: Vec::new(),
         }
     };
-    let only: String = a.envs.iter().map(|e| format!(" --env {e}")).collect();
+    let mut only: String = a.envs.iter().map(|e| format!(" --env {e}")).collect();
+    if let Some(k) = &a.kwargs {
+        only.push_str(&format!(" --kwargs '{k}'"));
+    }
     norm.random_command = format!(
         "abq-bench env random-score --episodes {} --seed {}{only} --write {}",
         a.episodes,
         a.seed,
         path.display()
     );
+    let kwargs_text = match &a.kwargs {
+        None => "default env kwargs".to_string(),
+        Some(k) => format!("env kwargs {k}"),
+    };
     norm.random_policy = format!(
-        "uniform random actions in the action bounds, default env kwargs; {} episodes per \
+        "uniform random actions in the action bounds, {kwargs_text}; {} episodes per \
          env, the first reset seeded with {} (later resets continue the env's RNG), actions \
          from ChaCha8 seeded with {}",
         a.episodes, a.seed, a.seed

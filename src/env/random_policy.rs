@@ -19,16 +19,18 @@ pub struct RandomScore {
 }
 
 /// Runs `episodes` episodes of uniformly random actions (each dimension uniform in its
-/// bounds) on `env_id` with default kwargs. Reproducible: the env is reset with
+/// bounds) on `env_id` with Gymnasium `kwargs` (null: defaults; `max_episode_steps` is
+/// `gym.make`'s). Reproducible: the env is reset with
 /// `seed` once and then continues its own stream (Gymnasium's convention), and the
 /// actions come from a ChaCha8 RNG seeded with `seed`.
 pub fn random_score(
     env_id: &str,
+    kwargs: &serde_json::Value,
     episodes: usize,
     seed: u64,
     models: &ModelSource,
 ) -> Result<RandomScore, EnvError> {
-    let mut env = make(env_id, &serde_json::Value::Null, models)?;
+    let mut env = make(env_id, kwargs, models)?;
     let spec = env.spec().clone();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut action = vec![0.0; spec.action_dim()];
@@ -68,8 +70,22 @@ mod tests {
 
     #[test]
     fn pendulum_random_policy_is_reproducible_and_near_minus_1200() {
-        let a = random_score("Pendulum-v1", 5, 3, &ModelSource::Embedded).unwrap();
-        let b = random_score("Pendulum-v1", 5, 3, &ModelSource::Embedded).unwrap();
+        let a = random_score(
+            "Pendulum-v1",
+            &serde_json::Value::Null,
+            5,
+            3,
+            &ModelSource::Embedded,
+        )
+        .unwrap();
+        let b = random_score(
+            "Pendulum-v1",
+            &serde_json::Value::Null,
+            5,
+            3,
+            &ModelSource::Embedded,
+        )
+        .unwrap();
         assert_eq!(a, b);
         assert_eq!(a.returns.len(), 5);
         // Random torques on Pendulum: well known to score about -1200 (every return is
@@ -78,7 +94,14 @@ mod tests {
         assert!(a.returns.iter().all(|r| (-3254.0..=0.0).contains(r)));
         assert_ne!(
             a,
-            random_score("Pendulum-v1", 5, 4, &ModelSource::Embedded).unwrap()
+            random_score(
+                "Pendulum-v1",
+                &serde_json::Value::Null,
+                5,
+                4,
+                &ModelSource::Embedded
+            )
+            .unwrap()
         );
     }
 }

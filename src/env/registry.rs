@@ -5,7 +5,7 @@
 use super::bipedal::BipedalKwargs;
 use super::mujoco_envs::{AntKwargs, HalfCheetahKwargs, HumanoidKwargs, MujocoEnv, MujocoParams};
 use super::pendulum::{Pendulum, PendulumKwargs};
-use super::time_limit::TimeLimit;
+use super::time_limit::{TimeLimit, Unwrapped};
 use super::{Env, EnvError, EnvSpec};
 use crate::mujoco::Model;
 use serde::de::DeserializeOwned;
@@ -243,14 +243,36 @@ impl RegisteredEnv {
         }
     }
 
-    /// Parses Gymnasium constructor `kwargs` (a JSON object; null = defaults).
-    pub fn parse_kwargs(&self, value: &serde_json::Value) -> Result<EnvKwargs, EnvError> {
-        let defaults = serde_json::Value::Object(Default::default());
-        let value = if value.is_null() { &defaults } else { value };
-        (self.kwargs)(value).map_err(|e| EnvError::BadKwargs {
+    /// Parses Gymnasium constructor `kwargs` (a JSON object; null = defaults). The key
+    /// `max_episode_steps` is `gym.make`'s own argument, not the env's: it is taken out
+    /// and returned beside the kwargs (none: the registry's time limit).
+    pub fn parse_kwargs(
+        &self,
+        value: &serde_json::Value,
+    ) -> Result<(EnvKwargs, Option<usize>), EnvError> {
+        let bad = |message: String| EnvError::BadKwargs {
             id: self.id.into(),
-            message: e.to_string(),
-        })
+            message,
+        };
+        let mut object = match value {
+            serde_json::Value::Null => serde_json::Map::new(),
+            serde_json::Value::Object(m) => m.clone(),
+            other => return Err(bad(format!("expected a mapping of kwargs, found {other}"))),
+        };
+        let limit = match object.remove("max_episode_steps") {
+            None => None,
+            Some(v) => match v.as_u64() {
+                Some(n) if n >= 1 => Some(n as usize),
+                _ => {
+                    return Err(bad(format!(
+                        "max_episode_steps: expected an integer >= 1, found {v}"
+                    )))
+                }
+            },
+        };
+        let kwargs =
+            (self.kwargs)(&serde_json::Value::Object(object)).map_err(|e| bad(e.to_string()))?;
+        Ok((kwargs, limit))
     }
 
     /// Makes this env, inside its TimeLimit, with `kwargs` (a JSON object; null = defaults).
@@ -259,26 +281,32 @@ impl RegisteredEnv {
         kwargs: &serde_json::Value,
         models: &ModelSource,
     ) -> Result<Box<dyn Env>, EnvError> {
-        Ok(match self.parse_kwargs(kwargs)? {
-            EnvKwargs::Pendulum(k) => Box::new(TimeLimit::new(Pendulum::new(k))),
+        let (kwargs, limit) = self.parse_kwargs(kwargs)?;
+        Ok(match kwargs {
+            EnvKwargs::Pendulum(k) => Box::new(time_limit(Pendulum::new(k), limit)),
             EnvKwargs::Mujoco(params) => {
                 let file = self.model_file().ok_or_else(|| EnvError::Other {
                     id: self.id,
                     message: "MuJoCo kwargs for an env without a model file".into(),
                 })?;
-                Box::new(TimeLimit::new(MujocoEnv::new(
-                    &models.load(file)?,
-                    self,
-                    params,
-                )?))
+                let env = MujocoEnv::new(&models.load(file)?, self, params)?;
+                Box::new(time_limit(env, limit))
             }
             #[cfg(feature = "box2d")]
             EnvKwargs::BipedalWalker(k) => {
-                Box::new(TimeLimit::new(super::bipedal::BipedalWalker::new(k)))
+                Box::new(time_limit(super::bipedal::BipedalWalker::new(k), limit))
             }
             #[cfg(not(feature = "box2d"))]
             EnvKwargs::BipedalWalker(_) => return Err(EnvError::UnknownEnv { id: self.id.into() }),
         })
+    }
+}
+
+/// `env` in its TimeLimit: the registry's limit, or `max_episode_steps` when given.
+fn time_limit<E: Unwrapped>(env: E, max_episode_steps: Option<usize>) -> TimeLimit<E> {
+    match max_episode_steps {
+        Some(n) => TimeLimit::with_max_episode_steps(env, n),
+        None => TimeLimit::new(env),
     }
 }
 
@@ -390,5 +418,38 @@ mod tests {
         .unwrap();
         assert_eq!(env.spec().action_high[0], 0.4000000059604645);
         assert_eq!(env.spec().dt, 0.015);
+    }
+
+    #[test]
+    fn max_episode_steps_is_gym_makes_time_limit() {
+        let kwargs = serde_json::json!({"max_episode_steps": 7, "ctrl_cost_weight": 0.1});
+        let mut env = make("HalfCheetah-v4", &kwargs, &ModelSource::Embedded).unwrap();
+        assert_eq!(env.spec().time_limit, 7);
+        let zero = vec![0.0; env.spec().action_dim()];
+        env.reset(Some(0)).unwrap();
+        let truncated: Vec<bool> = (0..7).map(|_| env.step(&zero).unwrap().truncated).collect();
+        assert_eq!(truncated, [false, false, false, false, false, false, true]);
+        // The other kwargs still reach the env; without the key the registry's limit holds.
+        let default = make(
+            "Pendulum-v1",
+            &serde_json::Value::Null,
+            &ModelSource::Embedded,
+        );
+        assert_eq!(default.unwrap().spec().time_limit, 200);
+        for bad in [
+            serde_json::json!(0),
+            serde_json::json!(2.5),
+            serde_json::json!("9"),
+        ] {
+            let kwargs = serde_json::json!({ "max_episode_steps": bad });
+            let e = make("Pendulum-v1", &kwargs, &ModelSource::Embedded)
+                .err()
+                .unwrap()
+                .to_string();
+            assert!(
+                e.contains("max_episode_steps") && e.contains("Pendulum-v1"),
+                "{e}"
+            );
+        }
     }
 }

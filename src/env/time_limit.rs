@@ -29,6 +29,8 @@ pub trait Unwrapped {
 /// `TimeLimit(env, max_episode_steps = spec.time_limit)`, with the env's reset RNG.
 pub struct TimeLimit<E> {
     env: E,
+    /// The env's spec with this wrapper's time limit.
+    spec: EnvSpec,
     elapsed: usize,
     rng: ChaCha8Rng,
 }
@@ -37,10 +39,19 @@ impl<E: Unwrapped> TimeLimit<E> {
     /// Wraps `env`; its reset RNG starts from seed 0 until `reset(Some(seed))`.
     pub fn new(env: E) -> TimeLimit<E> {
         TimeLimit {
+            spec: env.spec().clone(),
             env,
             elapsed: 0,
             rng: ChaCha8Rng::seed_from_u64(0),
         }
+    }
+
+    /// Wraps `env` with `max_episode_steps` instead of the registry's limit
+    /// (`gym.make(id, max_episode_steps=n)`).
+    pub fn with_max_episode_steps(env: E, max_episode_steps: usize) -> TimeLimit<E> {
+        let mut wrapped = TimeLimit::new(env);
+        wrapped.spec.time_limit = max_episode_steps;
+        wrapped
     }
 
     /// The env inside (for what only that env can tell, e.g. BipedalWalker's bodies).
@@ -59,7 +70,7 @@ fn at_step(e: EnvError, step: usize) -> EnvError {
 
 impl<E: Unwrapped> Env for TimeLimit<E> {
     fn spec(&self) -> &EnvSpec {
-        self.env.spec()
+        &self.spec
     }
 
     fn reset(&mut self, seed: Option<u64>) -> Result<&[f64], EnvError> {
@@ -80,7 +91,7 @@ impl<E: Unwrapped> Env for TimeLimit<E> {
         Ok(StepOutcome {
             reward,
             terminated,
-            truncated: self.elapsed >= self.env.spec().time_limit,
+            truncated: self.elapsed >= self.spec.time_limit,
         })
     }
 
