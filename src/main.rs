@@ -134,18 +134,38 @@ struct ReportArgs {
 struct CheckArgs {
     /// Results folder.
     dir: PathBuf,
-    /// Baseline file (YAML list of {env, algo, seed, test_mean}).
+    /// Baseline file (YAML list of {env, algo, seed, test_mean}, one per seed).
     #[arg(long, required_unless_present = "write_baseline")]
     baseline: Option<PathBuf>,
-    /// Allowed drop relative to |baseline|.
-    #[arg(long, default_value_t = 0.05)]
-    rel_tol: f64,
-    /// Allowed absolute drop (the larger of the two applies).
-    #[arg(long, default_value_t = 1.0)]
-    abs_tol: f64,
-    /// Write a baseline from DIR's finished jobs to FILE instead of checking.
+    /// The statistical gate's minimum effect δ: a cell regresses when the 95% interval of
+    /// its normalised IQM difference lies below −δ (0: random policy, 1: the baseline's
+    /// mean). Default: the baseline file's `min_effect`, else 0.25.
+    #[arg(long, value_name = "DELTA", conflicts_with_all = ["exact", "rel_tol", "abs_tol"])]
+    min_effect: Option<f64>,
+    /// Random-policy scores for the normalisation (default: the embedded
+    /// results/normalization.yaml).
+    #[arg(long, value_name = "FILE")]
+    normalization: Option<PathBuf>,
+    /// Bit-for-bit equality of every baseline job's test mean (same binary, same machine
+    /// kind) instead of the statistical gate.
+    #[arg(long, conflicts_with_all = ["rel_tol", "abs_tol"])]
+    exact: bool,
+    /// Per-job tolerance mode: allowed drop relative to |baseline| (default 0 when only
+    /// --abs-tol is given).
+    #[arg(long)]
+    rel_tol: Option<f64>,
+    /// Per-job tolerance mode: allowed absolute drop (the larger of the two applies;
+    /// default 0 when only --rel-tol is given).
+    #[arg(long)]
+    abs_tol: Option<f64>,
+    /// Write a baseline from DIR's finished jobs to FILE instead of checking (with the
+    /// random policy's return per env from the normalisation, and --min-effect if given).
     #[arg(long, value_name = "FILE")]
     write_baseline: Option<PathBuf>,
+    /// Only jobs whose `env/algo/seed-k` matches, in the results and in the baseline
+    /// (`*` wildcards, else substring; as `run --only`).
+    #[arg(long, value_name = "PATTERN")]
+    only: Option<String>,
     /// Print the verdicts as JSON.
     #[arg(long)]
     json: bool,
@@ -499,7 +519,17 @@ fn validate(models: &ModelSource, file: &std::path::Path, list: bool) -> Result<
                 .iter()
                 .map(|j| j.train_episodes + j.test_episodes)
                 .sum();
-            outln!("{}: valid; sweep '{}' has {} jobs ({} envs x {} algorithms x seeds), {} episodes in all", file.display(), s.name, s.jobs.len(), envs.len(), algos.len(), episodes)?;
+            let seeds: std::collections::BTreeSet<u64> = s.jobs.iter().map(|j| j.seed).collect();
+            outln!(
+                "{}: valid; sweep '{}' has {} jobs ({} envs, {} algorithms, {} seeds), {} episodes in all",
+                file.display(),
+                s.name,
+                s.jobs.len(),
+                envs.len(),
+                algos.len(),
+                seeds.len(),
+                episodes
+            )?;
             Ok(ExitCode::SUCCESS)
         }
         Err(e) => Err(e.into()),
@@ -735,9 +765,30 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
 }
 
 fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
+    use abq_bench::experiment::config::matches_pattern;
+    if a.only.as_deref().is_some_and(|p| p.trim().is_empty()) {
+        anyhow::bail!("--only '': empty pattern (give a pattern such as 'Pendulum-v1/*', or leave --only out to check every job)");
+    }
+    let selected = |env: &str, algo: &str, seed: u64| {
+        a.only
+            .as_deref()
+            .is_none_or(|p| matches_pattern(&format!("{env}/{algo}/seed-{seed}"), p))
+    };
+    let norm = match &a.normalization {
+        Some(p) => Normalization::load(p)?,
+        None => Normalization::embedded()?,
+    };
+    let mut jobs = abq_bench::results::scan(&a.dir)?;
+    jobs.retain(|j| selected(&j.env, &j.algo, j.seed));
     if let Some(out) = &a.write_baseline {
-        let jobs = abq_bench::results::scan(&a.dir)?;
-        return match report::baseline_from(&jobs).save(out) {
+        let mut baseline = report::baseline_from(&jobs);
+        baseline.min_effect = a.min_effect;
+        for e in &baseline.entries {
+            if let Some(n) = norm.envs.iter().find(|n| n.env == e.env) {
+                baseline.random.insert(e.env.clone(), n.random);
+            }
+        }
+        return match baseline.save(out) {
             Ok(()) => {
                 outln!("wrote baseline {} from {}", out.display(), a.dir.display())?;
                 Ok(ExitCode::SUCCESS)
@@ -745,25 +796,55 @@ fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
             Err(e) => Err(e.into()),
         };
     }
-    let opts = CheckOptions::new(a.rel_tol, a.abs_tol).map_err(anyhow::Error::msg)?;
-    let Some(baseline) = &a.baseline else {
+    let Some(baseline_path) = &a.baseline else {
         anyhow::bail!("--baseline FILE is required");
     };
-    match report::check_dir(&a.dir, baseline, &opts) {
-        Ok(r) => {
-            if a.json {
-                outln!("{}", r.to_json())?;
-            } else {
-                out!("{}", r.render_table())?;
-            }
-            Ok(if r.regressed() {
-                ExitCode::from(exit::FAILED)
-            } else {
-                ExitCode::SUCCESS
-            })
-        }
-        Err(e) => Err(e.into()),
+    let mut baseline = report::Baseline::load(baseline_path)?;
+    baseline
+        .entries
+        .retain(|e| selected(&e.env, &e.algo, e.seed));
+    if baseline.entries.is_empty() {
+        anyhow::bail!(
+            "--only {:?}: no job of the baseline {} matches",
+            a.only.as_deref().unwrap_or(""),
+            baseline_path.display()
+        );
     }
+    let (regressed, table, json) = if a.exact {
+        let r = report::check_exact(&jobs, &baseline);
+        (r.regressed(), r.render_table(), r.to_json())
+    } else if a.rel_tol.is_some() || a.abs_tol.is_some() {
+        let opts = CheckOptions::new(a.rel_tol.unwrap_or(0.0), a.abs_tol.unwrap_or(0.0))
+            .map_err(anyhow::Error::msg)?;
+        let r = report::check(&jobs, &baseline, &opts);
+        (r.regressed(), r.render_table(), r.to_json())
+    } else {
+        let delta = a
+            .min_effect
+            .or(baseline.min_effect)
+            .unwrap_or(report::DEFAULT_MIN_EFFECT);
+        if !(delta.is_finite() && delta >= 0.0) {
+            anyhow::bail!("--min-effect: expected a finite number >= 0, found {delta}");
+        }
+        let r = report::gate(
+            &jobs,
+            &baseline,
+            &norm,
+            delta,
+            &report::Bootstrap::default(),
+        );
+        (r.regressed(), r.render_table(), r.to_json())
+    };
+    if a.json {
+        out!("{json}")?;
+    } else {
+        out!("{table}")?;
+    }
+    Ok(if regressed {
+        ExitCode::from(exit::FAILED)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 /// An absolute form of `p` (made absolute against the working directory; not resolved).

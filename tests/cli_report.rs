@@ -188,16 +188,29 @@ fn check_passes_on_its_own_baseline_and_fails_on_a_higher_one() {
         base.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
-    assert!(text(&o).contains("4 ok"), "{}", text(&o));
+    // The statistical gate judges the two cells (two seeds each); --exact the four jobs.
+    assert!(text(&o).contains("2 cells: 2 ok"), "{}", text(&o));
+    let o = run(&[
+        "check",
+        out.to_str().unwrap(),
+        "--baseline",
+        base.to_str().unwrap(),
+        "--exact",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("4 jobs: 4 ok"), "{}", text(&o));
 
-    // Raise one baseline value far above what the run reached: a regression, exit 1.
+    // Raise both seeds of the first cell far above what the run reached: a regression,
+    // exit 1. (One seed of two raised is not: resampling may draw the other twice.)
     let yaml = std::fs::read_to_string(&base).unwrap();
     let mut lines: Vec<String> = yaml.lines().map(String::from).collect();
-    let i = lines
-        .iter()
-        .position(|l| l.trim_start().starts_with("test_mean:"))
-        .unwrap();
-    lines[i] = "  test_mean: 5000.0".into();
+    let means: Vec<usize> = (0..lines.len())
+        .filter(|&i| lines[i].trim_start().starts_with("test_mean:"))
+        .collect();
+    assert!(lines[means[0] - 2].contains("algo: abq") && lines[means[1] - 2].contains("algo: abq"));
+    for &i in &means[..2] {
+        lines[i] = "  test_mean: 5000.0".into();
+    }
     let high = dir.path().join("high.yaml");
     std::fs::write(&high, lines.join("\n") + "\n").unwrap();
     let o = run(&[

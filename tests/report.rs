@@ -932,6 +932,8 @@ fn tolerance_edges_and_non_finite_results() {
             seed: 0,
             test_mean: 100.0,
         }],
+        min_effect: None,
+        random: Default::default(),
     };
     let v = |mean: f64| check(&[job(mean)], &base, &o).rows[0].verdict;
     assert_eq!(v(95.0), Verdict::Ok);

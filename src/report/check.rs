@@ -3,7 +3,7 @@
 use super::ReportError;
 use crate::results::{self, JobEntry, JobStatus};
 use serde::{Deserialize, Serialize};
-use std::collections::HashSet;
+use std::collections::{BTreeMap, HashSet};
 use std::path::Path;
 
 /// One job's expected test mean (an item of the baseline YAML list).
@@ -20,7 +20,7 @@ pub struct BaselineEntry {
     pub test_mean: f64,
 }
 
-/// A baseline file: a YAML list of [`BaselineEntry`], e.g.
+/// A baseline file: a YAML list of [`BaselineEntry`], one per seed, e.g.
 ///
 /// ```yaml
 /// - env: HalfCheetah-v4
@@ -29,13 +29,38 @@ pub struct BaselineEntry {
 ///   test_mean: -12.5
 /// ```
 ///
+/// or a mapping that also sets the statistical gate's minimum effect and the random
+/// policy's return per env (the 0 of its normalised score; default: the normalisation
+/// file's, measured at default kwargs):
+///
+/// ```yaml
+/// min_effect: 0.3
+/// random: {HalfCheetah-v4: -261.5}
+/// jobs:
+///   - {env: HalfCheetah-v4, algo: abq, seed: 0, test_mean: -12.5}
+/// ```
+///
 /// Unknown keys, missing keys, wrong types, non-finite means, duplicate jobs and an
 /// empty list are errors.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(transparent)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Baseline {
     /// The jobs, in file order.
     pub entries: Vec<BaselineEntry>,
+    /// The minimum effect the statistical gate fails for (normalised score), if set.
+    pub min_effect: Option<f64>,
+    /// The random policy's mean return per env id, where the file sets it.
+    pub random: BTreeMap<String, f64>,
+}
+
+/// The mapping form of a baseline file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BaselineMap {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    min_effect: Option<f64>,
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    random: BTreeMap<String, f64>,
+    jobs: Vec<BaselineEntry>,
 }
 
 /// serde_yaml ends most messages with the position; we print it as `file:line:column`.
@@ -70,11 +95,40 @@ impl Baseline {
 
     /// Parses and validates baseline YAML; `origin` names the file in errors.
     pub fn parse(text: &str, origin: &str) -> Result<Baseline, ReportError> {
-        let baseline: Baseline = serde_yaml::from_str(text).map_err(|e| yaml_error(origin, &e))?;
+        let is_map = matches!(
+            serde_yaml::from_str::<serde_yaml::Value>(text),
+            Ok(serde_yaml::Value::Mapping(_))
+        );
+        let baseline = if is_map {
+            let m: BaselineMap = serde_yaml::from_str(text).map_err(|e| yaml_error(origin, &e))?;
+            Baseline {
+                entries: m.jobs,
+                min_effect: m.min_effect,
+                random: m.random,
+            }
+        } else {
+            Baseline {
+                entries: serde_yaml::from_str(text).map_err(|e| yaml_error(origin, &e))?,
+                min_effect: None,
+                random: BTreeMap::new(),
+            }
+        };
         let invalid = |message: String| ReportError::BaselineInvalid {
             path: origin.to_string(),
             message,
         };
+        if let Some(d) = baseline.min_effect {
+            if !(d.is_finite() && d >= 0.0) {
+                return Err(invalid(format!(
+                    "min_effect must be a finite number >= 0, found {d}"
+                )));
+            }
+        }
+        if let Some((env, r)) = baseline.random.iter().find(|(_, r)| !r.is_finite()) {
+            return Err(invalid(format!(
+                "random.{env} must be a finite number, found {r}"
+            )));
+        }
         if baseline.entries.is_empty() {
             return Err(invalid(
                 "no entries; expected a list of {env, algo, seed, test_mean}".into(),
@@ -99,10 +153,20 @@ impl Baseline {
     /// The YAML text of this baseline, with a comment saying what it is.
     pub fn to_yaml(&self) -> String {
         // Plain strings and numbers always serialise.
-        let body = serde_yaml::to_string(self).expect("baseline serialises to YAML");
+        let body = if self.min_effect.is_none() && self.random.is_empty() {
+            serde_yaml::to_string(&self.entries)
+        } else {
+            serde_yaml::to_string(&BaselineMap {
+                min_effect: self.min_effect,
+                random: self.random.clone(),
+                jobs: self.entries.clone(),
+            })
+        }
+        .expect("baseline serialises to YAML");
         format!(
-            "# abq-bench regression baseline: the mean greedy test return of each job.\n\
-             # `abq-bench check DIR --baseline FILE` fails when a job falls below it.\n{body}"
+            "# abq-bench regression baseline: the mean greedy test return of each job (seed).\n\
+             # `abq-bench check DIR --baseline FILE` compares each (env, algo)'s seeds with\n\
+             # these as distributions (--exact: bit for bit; --rel-tol/--abs-tol: per job).\n{body}"
         )
     }
 
@@ -129,6 +193,8 @@ impl Baseline {
 /// unfinished jobs have none and are left out).
 pub fn baseline_from(jobs: &[JobEntry]) -> Baseline {
     Baseline {
+        min_effect: None,
+        random: BTreeMap::new(),
         entries: jobs
             .iter()
             .filter_map(|j| match &j.status {
@@ -191,6 +257,9 @@ pub enum Verdict {
     /// Below it (or not a finite number).
     #[serde(rename = "REGRESSED")]
     Regressed,
+    /// `--exact`: not the baseline's value bit for bit.
+    #[serde(rename = "DIFFERS")]
+    Differs,
     /// In the baseline, but not finished in the results (no folder or unfinished).
     #[serde(rename = "missing")]
     Missing,
@@ -207,7 +276,7 @@ impl Verdict {
     pub fn is_regression(self) -> bool {
         matches!(
             self,
-            Verdict::Regressed | Verdict::Missing | Verdict::Failed
+            Verdict::Regressed | Verdict::Differs | Verdict::Missing | Verdict::Failed
         )
     }
 
@@ -216,6 +285,7 @@ impl Verdict {
         match self {
             Verdict::Ok => "ok",
             Verdict::Regressed => "REGRESSED",
+            Verdict::Differs => "DIFFERS",
             Verdict::Missing => "missing",
             Verdict::Failed => "failed",
             Verdict::New => "new",
@@ -256,6 +326,9 @@ pub struct CheckRow {
 /// The result of a check.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CheckReport {
+    /// `--exact`: bit-for-bit equality instead of tolerances.
+    #[serde(default)]
+    pub exact: bool,
     /// Relative tolerance used.
     pub rel_tol: f64,
     /// Absolute tolerance used.
@@ -266,6 +339,26 @@ pub struct CheckReport {
 
 /// Judges every baseline job against the results, and lists the results' other jobs.
 pub fn check(jobs: &[JobEntry], baseline: &Baseline, opts: &CheckOptions) -> CheckReport {
+    check_jobs(jobs, baseline, opts, false)
+}
+
+/// `--exact`: every baseline job must have the same test mean bit for bit (the same
+/// binary on the same kind of machine reproduces its results exactly).
+pub fn check_exact(jobs: &[JobEntry], baseline: &Baseline) -> CheckReport {
+    check_jobs(
+        jobs,
+        baseline,
+        &CheckOptions::new(0.0, 0.0).unwrap_or_default(),
+        true,
+    )
+}
+
+fn check_jobs(
+    jobs: &[JobEntry],
+    baseline: &Baseline,
+    opts: &CheckOptions,
+    exact: bool,
+) -> CheckReport {
     let find = |env: &str, algo: &str, seed: u64| {
         jobs.iter()
             .find(|j| j.env == env && j.algo == algo && j.seed == seed)
@@ -291,7 +384,13 @@ pub fn check(jobs: &[JobEntry], baseline: &Baseline, opts: &CheckOptions) -> Che
                     row.ours = Some(s.test_mean);
                     row.diff = Some(s.test_mean - b.test_mean);
                     // Written so that a NaN test mean regresses.
-                    row.verdict = if s.test_mean >= lowest {
+                    row.verdict = if exact {
+                        if s.test_mean.to_bits() == b.test_mean.to_bits() {
+                            Verdict::Ok
+                        } else {
+                            Verdict::Differs
+                        }
+                    } else if s.test_mean >= lowest {
                         Verdict::Ok
                     } else {
                         Verdict::Regressed
@@ -328,10 +427,47 @@ pub fn check(jobs: &[JobEntry], baseline: &Baseline, opts: &CheckOptions) -> Che
         });
     }
     CheckReport {
+        exact,
         rel_tol: opts.rel_tol,
         abs_tol: opts.abs_tol,
         rows,
     }
+}
+
+/// Lines of cells as a table: columns padded to their widest cell, those in `numeric`
+/// right-aligned, the last one unpadded.
+pub(crate) fn align(lines: &[Vec<String>], numeric: std::ops::RangeInclusive<usize>) -> String {
+    let n = lines.first().map_or(0, Vec::len);
+    let widths: Vec<usize> = (0..n)
+        .map(|i| {
+            lines
+                .iter()
+                .map(|l| l[i].chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out = String::new();
+    for l in lines {
+        let cells: Vec<String> = l
+            .iter()
+            .zip(&widths)
+            .enumerate()
+            .map(|(i, (c, w))| {
+                let pad = w.saturating_sub(c.chars().count());
+                if numeric.contains(&i) {
+                    format!("{}{c}", " ".repeat(pad))
+                } else if i + 1 == l.len() {
+                    c.clone()
+                } else {
+                    format!("{c}{}", " ".repeat(pad))
+                }
+            })
+            .collect();
+        out.push_str(cells.join("  ").trim_end());
+        out.push('\n');
+    }
+    out
 }
 
 /// Scans `root`, loads the baseline at `baseline`, and checks.
@@ -389,47 +525,24 @@ impl CheckReport {
                 verdict,
             ]);
         }
-        let widths: Vec<usize> = (0..header.len())
-            .map(|i| {
-                lines
-                    .iter()
-                    .map(|l| l[i].chars().count())
-                    .max()
-                    .unwrap_or(0)
-            })
-            .collect();
-        let mut out = String::new();
-        for l in &lines {
-            let cells: Vec<String> = l
-                .iter()
-                .zip(&widths)
-                .enumerate()
-                .map(|(i, (c, w))| {
-                    let pad = w.saturating_sub(c.chars().count());
-                    // Numbers right-aligned, names left-aligned; the last column unpadded.
-                    if (2..=6).contains(&i) {
-                        format!("{}{c}", " ".repeat(pad))
-                    } else if i + 1 == l.len() {
-                        c.clone()
-                    } else {
-                        format!("{c}{}", " ".repeat(pad))
-                    }
-                })
-                .collect();
-            out.push_str(cells.join("  ").trim_end());
-            out.push('\n');
-        }
+        let mut out = align(&lines, 2..=6);
         out.push_str(&format!(
-            "\n{} jobs: {} ok, {} REGRESSED, {} missing, {} failed, {} new (not in baseline); \
-             tolerance max({}, {}·|baseline|): {}\n",
+            "\n{} jobs: {} ok, {} {}, {} missing, {} failed, {} new (not in baseline); {}: {}\n",
             self.rows.len(),
             self.count(Verdict::Ok),
-            self.count(Verdict::Regressed),
+            self.count(Verdict::Regressed) + self.count(Verdict::Differs),
+            if self.exact { "DIFFERS" } else { "REGRESSED" },
             self.count(Verdict::Missing),
             self.count(Verdict::Failed),
             self.count(Verdict::New),
-            self.abs_tol,
-            self.rel_tol,
+            if self.exact {
+                "exact: the same test mean bit for bit".to_string()
+            } else {
+                format!(
+                    "tolerance max({}, {}·|baseline|)",
+                    self.abs_tol, self.rel_tol
+                )
+            },
             if self.regressed() { "FAIL" } else { "pass" }
         ));
         out

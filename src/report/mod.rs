@@ -6,6 +6,7 @@
 
 mod check;
 mod csv;
+mod gate;
 mod json;
 mod latex;
 mod markdown;
@@ -16,9 +17,10 @@ pub mod stats;
 mod table;
 
 pub use check::{
-    baseline_from, check, check_dir, Baseline, BaselineEntry, CheckOptions, CheckReport, CheckRow,
-    Verdict,
+    baseline_from, check, check_dir, check_exact, Baseline, BaselineEntry, CheckOptions,
+    CheckReport, CheckRow, Verdict,
 };
+pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
 pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, PaperRow, PAPER_CITATION};
 pub use plot::{aggregate_plot_names, plot_file_names, write_plots};

@@ -123,7 +123,7 @@ pub fn percentile_sorted(sorted: &[f64], q: f64) -> f64 {
 }
 
 /// The central [`CONFIDENCE`] interval of bootstrap statistics.
-fn percentile_interval(stats: &mut [f64]) -> Interval {
+pub fn percentile_interval(stats: &mut [f64]) -> Interval {
     stats.sort_unstable_by(f64::total_cmp);
     let tail = (1.0 - CONFIDENCE) / 2.0;
     [
