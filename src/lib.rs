@@ -8,6 +8,7 @@ pub mod env;
 pub mod experiment;
 pub mod mujoco;
 pub mod nn;
+pub mod planted;
 pub mod report;
 pub mod results;
 pub mod rng;

@@ -339,6 +339,46 @@ fn td_target_uses_double_q_and_no_bootstrap_on_termination() {
     assert_ne!(base, all_terminal);
 }
 
+#[test]
+fn per_branch_targets_are_each_branchs_own_double_q_value() {
+    // Eq. 7, written out from the nets' own forwards: y_id = r_i + gamma (1 - term_i)
+    // Q-_d(s'_i, argmax_b Q_d(s'_i, b)), and the loss the mean of loss(Q_d(s_i, a_id) - y_id)
+    // over rows and branches. (A target taken from another branch, or the mean's, fails.)
+    for agg in [Aggregation::Abq, Aggregation::Bdq] {
+        let mut c = TdCase::new(agg, TargetMode::Independent, LossKind::SquaredError, 11);
+        let got = c.loss();
+        let b = c.batch.tr.obs.nrows();
+        let (n, bins) = (shape().branches, shape().bins);
+        c.online.input_mut(b).assign(&c.batch.tr.next_obs);
+        c.online.forward(b);
+        let best: Vec<usize> = (0..b * n)
+            .map(|k| {
+                let (i, d) = (k / n, k % n);
+                let q = &c.online.q_row(i)[d * bins..(d + 1) * bins];
+                (0..bins).fold(0, |m, j| if q[j] > q[m] { j } else { m })
+            })
+            .collect();
+        c.target.input_mut(b).assign(&c.batch.tr.next_obs);
+        c.target.forward(b);
+        c.online.input_mut(b).assign(&c.batch.tr.obs);
+        c.online.forward(b);
+        let mut want = 0.0;
+        for i in 0..b {
+            let boot = c.p.gamma * (1.0 - c.batch.tr.terminated[i]);
+            for d in 0..n {
+                let y = c.batch.tr.reward[i] + boot * c.target.q_row(i)[d * bins + best[i * n + d]];
+                let q = c.online.q_row(i)[d * bins + c.batch.bins[i * n + d] as usize];
+                want += LossKind::SquaredError.value_and_grad(q - y).0;
+            }
+        }
+        want /= (b * n) as f64;
+        assert!(
+            (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+            "{agg:?}: td_loss {got}, Eq. 7 by hand {want}"
+        );
+    }
+}
+
 struct AcCase {
     nets: ActorCriticNets<f64>,
     batch: AcBatch<f64>,

@@ -202,10 +202,20 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
                 return Err(nonfinite("actor loss", updates));
             }
             self.last_actor_loss = a;
+            if X::KIND == AgentKind::Ddpg
+                && crate::planted::active(crate::planted::Bug::DdpgActorSignFlipped)
+            {
+                for l in self.nets.actor.linears_mut() {
+                    l.gw.mapv_inplace(|g| -g);
+                    l.gb.mapv_inplace(|g| -g);
+                }
+            }
             self.actor_adam
                 .step(&mut self.nets.actor)
                 .map_err(|_| nonfinite("actor gradient", updates))?;
-            let tau = self.p.tau as f32;
+            let frozen = X::KIND == AgentKind::Td3
+                && crate::planted::active(crate::planted::Bug::Td3NoTargetUpdate);
+            let tau = if frozen { 0.0 } else { self.p.tau as f32 };
             soft_update(&mut self.nets.actor_target, &self.nets.actor, tau);
             for (t, c) in self
                 .nets

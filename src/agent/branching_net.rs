@@ -10,6 +10,7 @@
 use super::replay::Transitions;
 use crate::nn::loss::LossKind;
 use crate::nn::{Activation, Linear, Mlp, Network, Scalar};
+use crate::planted::{self, Bug};
 use ndarray::{s, Array2, ArrayView1, ArrayView2};
 use rand_chacha::ChaCha8Rng;
 
@@ -196,6 +197,7 @@ impl<F: Scalar> BranchingNet<F> {
             for d in 0..n {
                 let baseline = match self.aggregation {
                     Aggregation::Bdq => means[d],
+                    Aggregation::Abq if planted::active(Bug::AbqBaselineZero) => F::zero(),
                     Aggregation::Abq => means[best],
                 };
                 // Eq. 6 (ABQ) / BDQ's dueling aggregation.
@@ -269,6 +271,7 @@ impl<F: Scalar> BranchingNet<F> {
                             .for_each(|x| *x = *x - g);
                     }
                 }
+                Aggregation::Abq if planted::active(Bug::AbqBaselineZero) => {}
                 Aggregation::Abq => {
                     // B is subtracted from every Q, and B is the arg-max branch's mean.
                     let g = sum(dq) * inv_bins;
@@ -442,7 +445,13 @@ pub fn td_loss<F: Scalar>(
         let boot = gamma * (F::one() - batch.tr.terminated[i]);
         let mut y = scratch.y.row_mut(i);
         for d in 0..n {
-            y[d] = q[d * bins + scratch.next_best[i * n + d]];
+            // (planted: the next branch's value instead of this branch's)
+            let e = if planted::active(Bug::WrongBranchTarget) {
+                (d + 1) % n
+            } else {
+                d
+            };
+            y[d] = q[e * bins + scratch.next_best[i * n + e]];
         }
         match p.target_mode {
             TargetMode::Independent => y.mapv_inplace(|qd| batch.tr.reward[i] + boot * qd),

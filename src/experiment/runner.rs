@@ -5,7 +5,7 @@
 use super::checkpoint;
 use super::config::JobConfig;
 use super::lock::{JobLock, LockError};
-use super::rollout::{run_episode, RolloutError};
+use super::rollout::{run_episode, run_random_episode, RolloutError};
 use crate::agent::{make_agent, Agent};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{
@@ -839,8 +839,11 @@ impl JobRun<'_> {
                 return Ok(Some(reason));
             }
             let seed = (ep == 0).then_some(cfg.seed + TEST_SEED_OFFSET);
-            let s = run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng)
-                .map_err(|e| format!("test episode {ep}: {e}"))?;
+            let s = match crate::planted::weakened_test_episode(cfg.seed, ep) {
+                Some(mut r) => run_random_episode(x.env.as_mut(), seed, &mut r),
+                None => run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng),
+            }
+            .map_err(|e| format!("test episode {ep}: {e}"))?;
             test_steps += s.length as u64;
             x.rows.push(TestRow {
                 episode: ep,

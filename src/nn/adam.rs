@@ -89,7 +89,12 @@ impl<F: Scalar> Adam<F> {
         // Bias corrections folded into the step size and epsilon (PyTorch's algebra).
         let bc1 = 1.0 - c.beta1.powi(self.t);
         let bc2 = 1.0 - c.beta2.powi(self.t);
-        let step = F::of(c.lr / bc1);
+        let lr = if crate::planted::active(crate::planted::Bug::LrTenth) {
+            c.lr / 10.0
+        } else {
+            c.lr
+        };
+        let step = F::of(lr / bc1);
         let bc2_sqrt = F::of(bc2.sqrt());
         let eps = F::of(c.eps);
         for (layer, (lin, m)) in net.linears_mut().zip(self.moments.iter_mut()).enumerate() {

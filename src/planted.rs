@@ -1,0 +1,122 @@
+//! Known regressions, planted on purpose, that the statistical regression gate must catch
+//! (`scripts/gate_power.sh`, README "Regression check"), and one rounding-only change it
+//! must let through.
+//!
+//! They exist only in a build with the `planted-bugs` feature, where the environment
+//! variable `ABQ_PLANTED_BUG` names the one in force (unset or empty: none). In every other
+//! build [`active`] is the constant `false` and the code paths below compile away.
+
+/// One planted change. The names are what `ABQ_PLANTED_BUG` takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Bug {
+    /// ABQ's shared baseline B forced to 0 (forward and backward): Q_d = V + A_d.
+    AbqBaselineZero,
+    /// The branching agents' per-branch TD target takes the next branch's value
+    /// (branch d learns towards branch d+1's bootstrapped Q).
+    WrongBranchTarget,
+    /// Every Adam step uses a tenth of its configured learning rate.
+    LrTenth,
+    /// TD3's target networks never move from their initial copy.
+    Td3NoTargetUpdate,
+    /// DDPG's actor descends Q instead of ascending it (the policy gradient's sign).
+    DdpgActorSignFlipped,
+    /// 30% weaker by construction: each greedy test episode is, with probability 0.3, played
+    /// by the uniform random policy (the 0 of the gate's normalised score), so the expected
+    /// normalised score falls by 0.3 for every agent and env.
+    Weaker30,
+    /// Rounding only (must pass): the sum of a branch's advantages and the bias gradients
+    /// are accumulated in reverse order.
+    ReorderedSum,
+}
+
+impl Bug {
+    /// Every planted change, in the order the power script runs them.
+    pub const ALL: [Bug; 7] = [
+        Bug::AbqBaselineZero,
+        Bug::WrongBranchTarget,
+        Bug::LrTenth,
+        Bug::Td3NoTargetUpdate,
+        Bug::DdpgActorSignFlipped,
+        Bug::Weaker30,
+        Bug::ReorderedSum,
+    ];
+
+    /// The name `ABQ_PLANTED_BUG` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Bug::AbqBaselineZero => "abq-baseline-zero",
+            Bug::WrongBranchTarget => "wrong-branch-target",
+            Bug::LrTenth => "lr-tenth",
+            Bug::Td3NoTargetUpdate => "td3-no-target-update",
+            Bug::DdpgActorSignFlipped => "ddpg-actor-sign-flipped",
+            Bug::Weaker30 => "weaker-30",
+            Bug::ReorderedSum => "reordered-sum",
+        }
+    }
+}
+
+/// The planted change in force, read once from `ABQ_PLANTED_BUG`.
+///
+/// # Panics
+/// On a name that is not one of [`Bug::ALL`]'s (a typo must not run an unplanted sweep).
+#[cfg(feature = "planted-bugs")]
+pub fn planted() -> Option<Bug> {
+    static BUG: std::sync::OnceLock<Option<Bug>> = std::sync::OnceLock::new();
+    *BUG.get_or_init(|| {
+        let name = std::env::var("ABQ_PLANTED_BUG").unwrap_or_default();
+        if name.is_empty() {
+            return None;
+        }
+        let bug = Bug::ALL.into_iter().find(|b| b.name() == name);
+        if bug.is_none() {
+            let names: Vec<&str> = Bug::ALL.iter().map(|b| b.name()).collect();
+            panic!(
+                "ABQ_PLANTED_BUG={name}: not a planted change; expected one of {}",
+                names.join(", ")
+            );
+        }
+        bug
+    })
+}
+
+/// The planted change in force: none without the `planted-bugs` feature.
+#[cfg(not(feature = "planted-bugs"))]
+#[inline(always)]
+pub fn planted() -> Option<Bug> {
+    None
+}
+
+/// Whether `bug` is the planted change in force.
+#[inline(always)]
+pub fn active(bug: Bug) -> bool {
+    planted() == Some(bug)
+}
+
+/// [`Bug::Weaker30`]: whether test episode `episode` of the job seeded `seed` is played by
+/// the random policy, and the RNG of its actions (independent of every stream of the job).
+pub fn weakened_test_episode(seed: u64, episode: usize) -> Option<rand_chacha::ChaCha8Rng> {
+    use rand::{Rng, SeedableRng};
+    if !active(Bug::Weaker30) {
+        return None;
+    }
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(
+        seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ (episode as u64) ^ 0x5ca1_ab1e,
+    );
+    (rng.gen::<f64>() < 0.3).then_some(rng)
+}
+
+#[cfg(all(test, not(feature = "planted-bugs")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nothing_is_planted_in_a_normal_build_whatever_the_environment_says() {
+        std::env::set_var("ABQ_PLANTED_BUG", "lr-tenth");
+        assert_eq!(planted(), None);
+        assert!(Bug::ALL.iter().all(|&b| !active(b)));
+        assert!(weakened_test_episode(0, 0).is_none());
+        let mut names: Vec<&str> = Bug::ALL.iter().map(|b| b.name()).collect();
+        names.dedup();
+        assert_eq!(names.len(), Bug::ALL.len());
+    }
+}
