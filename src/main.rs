@@ -139,7 +139,7 @@ struct CheckArgs {
     baseline: Option<PathBuf>,
     /// The statistical gate's minimum effect δ: a cell regresses when the 95% interval of
     /// its normalised IQM difference lies below −δ (0: random policy, 1: the baseline's
-    /// mean). Default: the baseline file's `min_effect`, else 0.25.
+    /// mean). Default: the baseline file's `min_effect`, else 0.1.
     #[arg(long, value_name = "DELTA", conflicts_with_all = ["exact", "rel_tol", "abs_tol"])]
     min_effect: Option<f64>,
     /// Random-policy scores for the normalisation (default: the embedded

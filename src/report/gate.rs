@@ -24,9 +24,12 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-/// Minimum effect when neither the flag nor the baseline file sets one: a quarter of the
-/// baseline's gain over the random policy.
-pub const DEFAULT_MIN_EFFECT: f64 = 0.25;
+/// Minimum effect when neither the flag nor the baseline file sets one: a tenth of the
+/// baseline's gain over the random policy. On the CI sweep (five seeds a side) it gave no
+/// false alarm in 10 disjoint seed sets and caught every planted change that moves the
+/// returns; 0 gave 2 false alarms in 10, 0.25 missed a 30% loss in 2 of 3 (README,
+/// "Regression check").
+pub const DEFAULT_MIN_EFFECT: f64 = 0.1;
 
 /// One (env, algorithm) cell of the gate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
