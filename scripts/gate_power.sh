@@ -26,10 +26,12 @@ false_alarm_sets=${FALSE_ALARM_SETS:-10}
 bug_sets=${BUG_SETS:-3}
 jobs=${JOBS:-$(nproc)}
 normal=${NORMAL_BIN:-target/release/abq-bench}
-planted=${PLANTED_BIN:-target-planted/release/abq-bench}
+# The planted build's own target folder (its tests are built there too).
+planted_target=${PLANTED_TARGET:-target-planted}
+planted=${PLANTED_BIN:-$planted_target/release/abq-bench}
 if [ -z "${NORMAL_BIN:-}" ]; then cargo build --release --locked; fi
 if [ -z "${PLANTED_BIN:-}" ]; then
-  CARGO_TARGET_DIR=target-planted cargo build --release --locked --features planted-bugs
+  CARGO_TARGET_DIR=$planted_target cargo build --release --locked --features planted-bugs
 fi
 mkdir -p "$out"
 
@@ -87,14 +89,14 @@ unit_checks=(
 for entry in "${unit_checks[@]}"; do
   IFS='|' read -r bug target filter <<<"$entry"
   # shellcheck disable=SC2086 # $target is two words on purpose
-  if ABQ_PLANTED_BUG= CARGO_TARGET_DIR=target-planted cargo test --release --locked \
+  if ABQ_PLANTED_BUG= CARGO_TARGET_DIR=$planted_target cargo test --release --locked \
     --features planted-bugs $target -- "$filter" >"$out/unit-$bug-unplanted.txt" 2>&1; then
     clean=pass
   else
     clean=FAIL
   fi
   # shellcheck disable=SC2086
-  if ABQ_PLANTED_BUG=$bug CARGO_TARGET_DIR=target-planted cargo test --release --locked \
+  if ABQ_PLANTED_BUG=$bug CARGO_TARGET_DIR=$planted_target cargo test --release --locked \
     --features planted-bugs $target -- "$filter" >"$out/unit-$bug.txt" 2>&1; then
     planted_verdict=pass
   else
@@ -105,7 +107,7 @@ done
 
 # How often the gate fails each change, at the baseline's minimum effect and at others
 # (the stored runs checked again; checking takes a moment).
-deltas=${DELTAS:-0.05 0.1 0.25}
+deltas=${DELTAS:-0 0.05 0.1 0.25}
 pattern_of() {
   local entry
   for entry in "${bugs[@]}"; do

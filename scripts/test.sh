@@ -3,7 +3,7 @@
 # unit, conformance, gradient, CLI and end-to-end tests, then the fixed-seed CI sweep
 # checked against the committed baseline (the regression gate).
 # ABQ_BLAS=mkl tests the MKL build instead (feature `mkl`, in target-mkl/; not run by CI):
-# the same tests, without the CI-sweep gate, whose baseline holds OpenBLAS's bits.
+# the same tests and the same statistical gate (the baseline's bits are OpenBLAS's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The Slurm test (tests/slurm.rs) brings up a one-node cluster with scripts/slurm-local.sh,
@@ -25,19 +25,22 @@ if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
   features=(--no-default-features --features mkl,box2d)
   cargo build --release --locked "${features[@]}"
   cargo test --release --locked "${features[@]}"
-  # One seed of the CI sweep is chaotic under any change of rounding (TD3 on Pendulum:
-  # -125 to -557 over 12 seeds with OpenBLAS, -126 to -988 with MKL), so OpenBLAS's
-  # baseline does not gate MKL's bits; the committed results are checked as they are.
+  # MKL's bits differ from OpenBLAS's; the statistical gate judges them against the
+  # OpenBLAS baseline as distributions (README, "Regression check").
+  target-mkl/release/abq-bench run experiments/ci.yaml --out target-mkl/ci-results --force --quiet
+  target-mkl/release/abq-bench check target-mkl/ci-results --baseline results/baseline-ci.yaml
   target-mkl/release/abq-bench check results/paper --baseline results/baseline-paper.yaml
   exit 0
 fi
 cargo build --release --locked
 cargo test --release --locked
 bin=target/release/abq-bench
-# The gate: a broken agent (random policy, about -1200 on Pendulum) falls far below the
-# baseline; one seed's chaotic spread stays inside the 300 tolerance below it (seed 0 is
-# TD3's worst of 12 seeds here, -557; the others reach -125 to -391).
+# The gate (README, "Regression check"): five seeds of each (env, algo) of the CI sweep
+# against the baseline's five, as distributions; a cell fails when the 95% interval of its
+# normalised IQM difference lies below the baseline file's minimum effect.
 "$bin" run experiments/ci.yaml --out target/ci-results --force --quiet
-"$bin" check target/ci-results --baseline results/baseline-ci.yaml --abs-tol 300 --rel-tol 0
-# The published reproduction (results/paper/, finished jobs only) against its baseline.
+"$bin" check target/ci-results --baseline results/baseline-ci.yaml
+# The published reproduction (results/paper/, finished jobs only) against its baseline:
+# by the same statistical gate, and bit for bit (the baseline is written from these files).
 "$bin" check results/paper --baseline results/baseline-paper.yaml
+"$bin" check results/paper --baseline results/baseline-paper.yaml --exact

@@ -200,8 +200,8 @@ fn bench_sweep_projects_and_checks_against_a_results_folder() {
     let job = dir.path().join("Pendulum-v1/abq/seed-0");
     std::fs::create_dir_all(&job).unwrap();
     let summary = serde_json::json!({
-        "env": "Pendulum-v1", "algo": "abq", "seed": 0, "train_episodes": 40,
-        "env_steps": 8000, "test_returns": [-150.0], "test_mean": -150.0, "test_std": 0.0,
+        "env": "Pendulum-v1", "algo": "abq", "seed": 0, "train_episodes": 60,
+        "env_steps": 12000, "test_returns": [-150.0], "test_mean": -150.0, "test_std": 0.0,
         "wall_seconds": 1000.0, "abq_bench_version": "0.1.0", "mujoco_version": "2.2.2",
         "config_hash": "0"
     });
@@ -222,7 +222,7 @@ fn bench_sweep_projects_and_checks_against_a_results_folder() {
         "sweep",
         "experiments/ci.yaml",
         "--only",
-        "Pendulum-v1/abq/*",
+        "Pendulum-v1/abq/seed-0",
         "--steps",
         "51",
         "--jobs",
@@ -242,7 +242,7 @@ fn bench_sweep_projects_and_checks_against_a_results_folder() {
         "one update per step once learning runs"
     );
     let jobs = v["jobs"].as_array().unwrap();
-    assert_eq!(jobs[0]["train_steps"], 40 * 200);
+    assert_eq!(jobs[0]["train_steps"], 60 * 200);
     let core_h = v["core_hours"].as_f64().unwrap();
     let s: f64 = jobs.iter().map(|j| j["seconds"].as_f64().unwrap()).sum();
     assert!((core_h * 3600.0 - s).abs() < 1e-6 * s.max(1.0));

@@ -1,8 +1,8 @@
 //! `abq-bench slurm`: the array script and jobs.tsv it writes, resubmits that skip done
 //! jobs, sbatch missing or refusing, the script run as a task would run it; and, with
 //! ABQ_SLURM_TEST=1 (scripts/test.sh sets it when root), a real one-node cluster
-//! (scripts/slurm-local.sh) running experiments/ci.yaml as an array, with one task
-//! requeued mid-job, into the same files as a local `run`.
+//! (scripts/slurm-local.sh) running seed 0 of experiments/ci.yaml's Pendulum jobs as an
+//! array, with one task requeued mid-job, into the same files as a local `run`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -10,6 +10,8 @@ use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_abq-bench");
+/// The four jobs of experiments/ci.yaml the cluster test runs (Pendulum, seed 0).
+const CI_ONLY: &str = "Pendulum-v1/*/seed-0";
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn bin() -> Command {
@@ -590,6 +592,8 @@ fn submit_ci(out: &Path) -> String {
         .args([
             "slurm",
             &format!("{ROOT}/experiments/ci.yaml"),
+            "--only",
+            CI_ONLY,
             "--out",
             out.to_str().unwrap(),
             "--submit",
@@ -680,6 +684,8 @@ fn ci_sweep_on_a_local_slurm_cluster_matches_a_local_run() {
         .args([
             "run",
             &format!("{ROOT}/experiments/ci.yaml"),
+            "--only",
+            CI_ONLY,
             "--out",
             local.to_str().unwrap(),
             "--quiet",
@@ -770,6 +776,8 @@ fn slurm_args_ci(out: &Path) -> Output {
         .args([
             "slurm",
             &format!("{ROOT}/experiments/ci.yaml"),
+            "--only",
+            CI_ONLY,
             "--out",
             out.to_str().unwrap(),
         ])
