@@ -38,12 +38,31 @@ fn link_blas() {
     }
 }
 
+/// The `xsmm` feature links Debian's static libxsmm (`libxsmm-dev`: /usr/lib/libxsmm.a),
+/// whose BLAS fallback calls `sgemm_` from the OpenBLAS the feature also links.
+fn link_xsmm() {
+    if env::var_os("CARGO_FEATURE_XSMM").is_none() {
+        return;
+    }
+    let lib = Path::new("/usr/lib/libxsmm.a");
+    if !lib.exists() {
+        fail("feature `xsmm`: /usr/lib/libxsmm.a not found: install Debian's libxsmm-dev (`scripts/setup.sh` does it)");
+    }
+    println!("cargo:rerun-if-changed={}", lib.display());
+    println!("cargo:rustc-link-search=native=/usr/lib");
+    println!("cargo:rustc-link-lib=static=xsmm");
+    for dylib in ["openblas", "pthread", "dl", "rt", "m"] {
+        println!("cargo:rustc-link-lib=dylib={dylib}");
+    }
+}
+
 fn main() {
     println!("cargo:rerun-if-env-changed=MUJOCO_INCLUDE_DIR");
     println!("cargo:rerun-if-env-changed=MUJOCO_LIB_DIR");
     println!("cargo:rerun-if-changed=csrc/mj_guard.c");
     println!("cargo:rerun-if-changed=build.rs");
     link_blas();
+    link_xsmm();
 
     let include_dir = env::var("MUJOCO_INCLUDE_DIR").unwrap_or_else(|_| DEBIAN_INCLUDE.into());
     let lib_dir = env::var("MUJOCO_LIB_DIR").unwrap_or_else(|_| DEBIAN_LIB.into());

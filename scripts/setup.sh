@@ -4,6 +4,7 @@
 #   libclang-dev    libclang for bindgen in build.rs
 #   pkg-config, build-essential, cmake   C/C++ toolchain (Box2D is built with cmake)
 #   libopenblas-dev single-threaded SGEMM for the networks
+#   libxsmm-dev     libxsmm 1.17 (static), for the `xsmm` build's small-matrix kernels
 # With ABQ_WITH_SLURM=1 also (for the local-cluster test, scripts/slurm-local.sh):
 #   slurm-wlm, munge   Slurm's daemons and client tools, and its authentication
 # With ABQ_BLAS=mkl also (for the `mkl` build, faster on Intel CPUs; README, Performance):
@@ -11,7 +12,7 @@
 # Uses sudo only when not root. Set ABQ_SKIP_APT=1 to skip (packages already present).
 set -euo pipefail
 
-PACKAGES=(libmujoco-dev libclang-dev pkg-config build-essential cmake libopenblas-dev)
+PACKAGES=(libmujoco-dev libclang-dev pkg-config build-essential cmake libopenblas-dev libxsmm-dev)
 if [ "${ABQ_WITH_SLURM:-0}" = "1" ]; then
   PACKAGES+=(slurm-wlm munge)
 fi

@@ -35,7 +35,9 @@ thread_local! {
 
 /// The GEMM backend compiled in.
 pub fn backend_name() -> &'static str {
-    if cfg!(feature = "openblas") {
+    if cfg!(feature = "xsmm") {
+        "libxsmm (libxsmm_sgemm: JIT kernels for small f32 shapes, OpenBLAS for large ones and f64, 1 thread)"
+    } else if cfg!(feature = "openblas") {
         "openblas (ndarray blas feature, cblas_sgemm, 1 thread)"
     } else if cfg!(feature = "mkl") {
         "mkl (ndarray blas feature, cblas_sgemm, sequential)"
@@ -60,6 +62,7 @@ pub fn provenance() -> String {
 /// `p` is null or points to a NUL-terminated string that stays valid while it is read
 /// (the BLAS libraries' static strings).
 #[cfg(any(feature = "openblas", feature = "mkl"))]
+#[allow(dead_code)]
 unsafe fn static_c_str(p: *const std::ffi::c_char) -> Option<String> {
     // SAFETY: the caller's contract.
     (!p.is_null()).then(|| {
@@ -179,7 +182,13 @@ mod openblas {
 /// The kernel the BLAS picked at run time (OpenBLAS's core name, e.g. `SapphireRapids`,
 /// `Cooperlake`, `Haswell`), None for matrixmultiply. `OPENBLAS_CORETYPE` changes it.
 pub fn blas_kernel() -> Option<String> {
-    #[cfg(feature = "openblas")]
+    #[cfg(feature = "xsmm")]
+    return Some(format!(
+        "{} + openblas {}",
+        xsmm::target_arch().unwrap_or_else(|| "?".into()),
+        openblas::corename().unwrap_or_else(|| "?".into())
+    ));
+    #[cfg(all(feature = "openblas", not(feature = "xsmm")))]
     return openblas::corename();
     #[cfg(feature = "mkl")]
     return mkl::processor();
@@ -205,6 +214,8 @@ pub fn init() {
     INIT.call_once(|| {
         #[cfg(feature = "openblas")]
         openblas::single_thread();
+        #[cfg(feature = "xsmm")]
+        xsmm::init();
         #[cfg(feature = "mkl")]
         mkl::single_thread();
     });
@@ -259,6 +270,10 @@ fn product<F: Scalar>(
             }
         }
     }
+    #[cfg(feature = "xsmm")]
+    if xsmm::product(alpha, a, b, beta, c) {
+        return;
+    }
     #[cfg(any(feature = "openblas", feature = "mkl"))]
     {
         // ndarray hands a product to BLAS only if every operand has positive strides, but
@@ -272,6 +287,129 @@ fn product<F: Scalar>(
     }
     #[cfg(not(any(feature = "openblas", feature = "mkl")))]
     general_mat_mul(alpha, a, b, beta, c);
+}
+
+/// libxsmm's dispatched `libxsmm_sgemm` (Debian `libxsmm-dev` 1.17, linked statically):
+/// JIT-generated kernels for small shapes, its BLAS fallback (OpenBLAS's `sgemm_`) above
+/// its size threshold. Column-major (Fortran) like BLAS: a row-major `C = A B` is passed
+/// as `C^T = B^T A^T`.
+#[cfg(feature = "xsmm")]
+mod xsmm {
+    use super::Scalar;
+    use ndarray::{ArrayView2, ArrayViewMut2};
+    use std::ffi::{c_char, c_int};
+
+    extern "C" {
+        fn libxsmm_init();
+        fn libxsmm_get_target_arch() -> *const c_char;
+        #[allow(clippy::too_many_arguments)]
+        fn libxsmm_sgemm(
+            transa: *const c_char,
+            transb: *const c_char,
+            m: *const c_int,
+            n: *const c_int,
+            k: *const c_int,
+            alpha: *const f32,
+            a: *const f32,
+            lda: *const c_int,
+            b: *const f32,
+            ldb: *const c_int,
+            beta: *const f32,
+            c: *mut f32,
+            ldc: *const c_int,
+        );
+    }
+
+    pub fn init() {
+        // SAFETY: libxsmm_init takes no arguments and may be called more than once.
+        unsafe { libxsmm_init() }
+    }
+
+    /// The instruction set libxsmm generates for (e.g. `avx512_core`).
+    pub fn target_arch() -> Option<String> {
+        init();
+        // SAFETY: a static NUL-terminated string owned by libxsmm (or null).
+        unsafe { super::static_c_str(libxsmm_get_target_arch()) }
+    }
+
+    /// A 2-D operand as BLAS sees it: `(transposed, leading dimension)` of its column-major
+    /// storage, or None when neither axis has unit stride.
+    fn layout(dim: (usize, usize), strides: (usize, usize)) -> Option<(bool, usize)> {
+        let (rows, cols) = dim;
+        match strides {
+            // Row-major: as column-major it is the transpose, leading dimension = row stride.
+            (rs, 1) if rs >= cols.max(1) => Some((true, rs)),
+            (1, cs) if cs >= rows.max(1) => Some((false, cs)),
+            _ => None,
+        }
+    }
+
+    fn strides_of<F>(dim: (usize, usize), s: &[isize]) -> Option<(usize, usize)> {
+        let fixed = super::fixed_strides(dim, s).map(|(a, b)| (a as isize, b as isize));
+        let (s0, s1) = fixed.unwrap_or((s[0], s[1]));
+        (s0 > 0 && s1 > 0).then_some((s0 as usize, s1 as usize))
+    }
+
+    /// `c <- alpha a b + beta c` for f32 through libxsmm; false (nothing done) for f64, for
+    /// empty products and for operands without a unit-stride axis.
+    pub fn product<F: Scalar>(
+        alpha: F,
+        a: &ArrayView2<F>,
+        b: &ArrayView2<F>,
+        beta: F,
+        c: &mut ArrayViewMut2<F>,
+    ) -> bool {
+        if std::any::TypeId::of::<F>() != std::any::TypeId::of::<f32>() {
+            return false;
+        }
+        let ((m, k), n) = (a.dim(), b.ncols());
+        if m == 0 || n == 0 || k == 0 || m > i32::MAX as usize || n > i32::MAX as usize {
+            return false;
+        }
+        let (Some(sa), Some(sb), Some(sc)) = (
+            strides_of::<F>(a.dim(), a.strides()),
+            strides_of::<F>(b.dim(), b.strides()),
+            strides_of::<F>(c.dim(), c.strides()),
+        ) else {
+            return false;
+        };
+        // C must be row-major (C^T column-major); A and B either way.
+        let (Some((true, ldc)), Some((ta, lda)), Some((tb, ldb))) = (
+            layout(c.dim(), sc),
+            layout(a.dim(), sa),
+            layout(b.dim(), sb),
+        ) else {
+            return false;
+        };
+        // C^T (n x m) = op(B^T) (n x k) * op(A^T) (k x m): a row-major operand is its own
+        // transpose in column-major storage, so it goes in untransposed ('N').
+        let trans = |t: bool| if t { b'N' as c_char } else { b'T' as c_char };
+        let (tb_c, ta_c) = (trans(tb), trans(ta));
+        let dims = [n as c_int, m as c_int, k as c_int];
+        let lds = [ldb as c_int, lda as c_int, ldc as c_int];
+        let (al, be) = (alpha.f64() as f32, beta.f64() as f32);
+        // SAFETY: F is f32 (checked above), so the pointers are f32 buffers; every operand
+        // spans its extent with the strides and leading dimensions computed from its view;
+        // libxsmm reads a and b and writes only c's m x n elements.
+        unsafe {
+            libxsmm_sgemm(
+                &tb_c,
+                &ta_c,
+                &dims[0],
+                &dims[1],
+                &dims[2],
+                &al,
+                b.as_ptr() as *const f32,
+                &lds[0],
+                a.as_ptr() as *const f32,
+                &lds[1],
+                &be,
+                c.as_mut_ptr() as *mut f32,
+                &lds[2],
+            );
+        }
+        true
+    }
 }
 
 /// BLAS-acceptable strides for the axes of length 1 (1, or the other axis's extent when
@@ -469,5 +607,71 @@ mod tests {
         assert_eq!(p[0].strides[0], (1, 5));
         assert_eq!(p[0].strides[1], (6, 1));
         assert!(replay_products(&p, 2).is_finite());
+    }
+
+    /// Every layout the networks use (row-major, transposed views, column blocks of wider
+    /// buffers, length-1 axes, beta 0 and 1, 1 x n rows), in f32 against an f64 sum.
+    #[test]
+    fn every_operand_layout_gives_the_product() {
+        use ndarray::s;
+        let mut seed = 7u64;
+        let mut rand = |r: usize, c: usize| {
+            Array2::<f32>::from_shape_simple_fn((r, c), || {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((seed >> 40) as f32 / (1u64 << 24) as f32) - 0.5
+            })
+        };
+        for &(m, k, n) in &[
+            (1, 5, 3),
+            (7, 1, 4),
+            (64, 3, 1),
+            (33, 17, 25),
+            (128, 64, 150),
+        ] {
+            for &(ta, tb, block, beta) in &[
+                (false, false, false, 0.0f32),
+                (true, false, false, 1.0),
+                (false, true, true, 0.0),
+                (true, true, true, 1.0),
+            ] {
+                // A and B stored transposed when asked; C a column block of a wider buffer.
+                let a_store = if ta { rand(k, m) } else { rand(m, k) };
+                let b_store = if tb { rand(n, k) } else { rand(k, n) };
+                let a = if ta { a_store.t() } else { a_store.view() };
+                let b = if tb { b_store.t() } else { b_store.view() };
+                let mut c_store = rand(m, n + 3);
+                let c0 = c_store.slice(s![.., 2..2 + n]).to_owned();
+                let before = c_store.clone();
+                let mut want = Array2::<f64>::zeros((m, n));
+                for i in 0..m {
+                    for j in 0..n {
+                        let dot: f64 = (0..k).map(|l| a[[i, l]] as f64 * b[[l, j]] as f64).sum();
+                        want[[i, j]] = 0.5 * dot + beta as f64 * c0[[i, j]] as f64;
+                    }
+                }
+                let mut c_own = c0.clone();
+                let mut c = if block {
+                    c_store.slice_mut(s![.., 2..2 + n])
+                } else {
+                    c_own.view_mut()
+                };
+                gemm(0.5f32, &a, &b, beta, &mut c);
+                for ((i, j), &w) in want.indexed_iter() {
+                    let got = c[[i, j]] as f64;
+                    assert!(
+                        (got - w).abs() <= 1e-5 * (1.0 + w.abs()) * (k as f64).sqrt(),
+                        "{m}x{k}x{n} ta={ta} tb={tb} block={block} beta={beta} at ({i},{j}): {got} vs {w}"
+                    );
+                }
+                // The columns outside C's block are untouched.
+                assert_eq!(c_store.slice(s![.., ..2]), before.slice(s![.., ..2]));
+                assert_eq!(
+                    c_store.slice(s![.., 2 + n..]),
+                    before.slice(s![.., 2 + n..])
+                );
+            }
+        }
     }
 }
