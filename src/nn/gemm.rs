@@ -36,7 +36,7 @@ thread_local! {
 /// The GEMM backend compiled in.
 pub fn backend_name() -> &'static str {
     if cfg!(feature = "xsmm") {
-        "libxsmm (libxsmm_sgemm: JIT kernels for small f32 shapes, OpenBLAS for large ones and f64, 1 thread)"
+        "libxsmm (JIT kernels per f32 shape where libxsmm makes one, OpenBLAS for the rest and f64, 1 thread)"
     } else if cfg!(feature = "openblas") {
         "openblas (ndarray blas feature, cblas_sgemm, 1 thread)"
     } else if cfg!(feature = "mkl") {
@@ -289,10 +289,10 @@ fn product<F: Scalar>(
     general_mat_mul(alpha, a, b, beta, c);
 }
 
-/// libxsmm's dispatched `libxsmm_sgemm` (Debian `libxsmm-dev` 1.17, linked statically):
-/// JIT-generated kernels for small shapes, its BLAS fallback (OpenBLAS's `sgemm_`) above
-/// its size threshold. Column-major (Fortran) like BLAS: a row-major `C = A B` is passed
-/// as `C^T = B^T A^T`.
+/// libxsmm's JIT kernels (Debian `libxsmm-dev` 1.17, linked statically), one per f32
+/// shape and layout from `libxsmm_smmdispatch`, for the products it generates one for
+/// (small shapes, alpha 1, beta 0 or 1); OpenBLAS does the others. Column-major like
+/// BLAS: a row-major `C = A B` is passed as `C^T = B^T A^T`.
 #[cfg(feature = "xsmm")]
 mod xsmm {
     use super::Scalar;
@@ -303,21 +303,18 @@ mod xsmm {
         fn libxsmm_init();
         fn libxsmm_get_target_arch() -> *const c_char;
         #[allow(clippy::too_many_arguments)]
-        fn libxsmm_sgemm(
-            transa: *const c_char,
-            transb: *const c_char,
-            m: *const c_int,
-            n: *const c_int,
-            k: *const c_int,
-            alpha: *const f32,
-            a: *const f32,
+        fn libxsmm_smmdispatch(
+            m: c_int,
+            n: c_int,
+            k: c_int,
             lda: *const c_int,
-            b: *const f32,
             ldb: *const c_int,
-            beta: *const f32,
-            c: *mut f32,
             ldc: *const c_int,
-        );
+            alpha: *const f32,
+            beta: *const f32,
+            flags: *const c_int,
+            prefetch: *const c_int,
+        ) -> Option<Kernel>;
     }
 
     pub fn init() {
@@ -350,8 +347,10 @@ mod xsmm {
         (s0 > 0 && s1 > 0).then_some((s0 as usize, s1 as usize))
     }
 
-    /// `c <- alpha a b + beta c` for f32 through libxsmm; false (nothing done) for f64, for
-    /// empty products and for operands without a unit-stride axis.
+    /// `c <- alpha a b + beta c` for f32 through a libxsmm JIT kernel (generated once per
+    /// shape and layout, cached per thread); false (nothing done) for f64, for alpha != 1 or
+    /// beta not 0 or 1, for empty products, for operands without a unit-stride axis, and
+    /// where libxsmm generates no kernel: the caller's OpenBLAS path does those.
     pub fn product<F: Scalar>(
         alpha: F,
         a: &ArrayView2<F>,
@@ -382,33 +381,75 @@ mod xsmm {
             return false;
         };
         // C^T (n x m) = op(B^T) (n x k) * op(A^T) (k x m): a row-major operand is its own
-        // transpose in column-major storage, so it goes in untransposed ('N').
-        let trans = |t: bool| if t { b'N' as c_char } else { b'T' as c_char };
-        let (tb_c, ta_c) = (trans(tb), trans(ta));
-        let dims = [n as c_int, m as c_int, k as c_int];
-        let lds = [ldb as c_int, lda as c_int, ldc as c_int];
-        let (al, be) = (alpha.f64() as f32, beta.f64() as f32);
+        // transpose in column-major storage, so it goes in untransposed.
+        let one = F::one();
+        if alpha != one || !(beta == F::zero() || beta == one) {
+            return false;
+        }
+        let flags = if tb { 0 } else { FLAG_TRANS_A }
+            | if ta { 0 } else { FLAG_TRANS_B }
+            | if beta == F::zero() { FLAG_BETA_0 } else { 0 };
+        let key = [n, m, k, ldb, lda, ldc, flags as usize].map(|x| x as c_int);
+        let Some(kernel) = kernel(key) else {
+            return false;
+        };
         // SAFETY: F is f32 (checked above), so the pointers are f32 buffers; every operand
-        // spans its extent with the strides and leading dimensions computed from its view;
-        // libxsmm reads a and b and writes only c's m x n elements.
+        // spans its extent with the strides and leading dimensions the kernel was generated
+        // for; the kernel reads a and b and writes only c's m x n elements.
         unsafe {
-            libxsmm_sgemm(
-                &tb_c,
-                &ta_c,
-                &dims[0],
-                &dims[1],
-                &dims[2],
-                &al,
+            kernel(
                 b.as_ptr() as *const f32,
-                &lds[0],
                 a.as_ptr() as *const f32,
-                &lds[1],
-                &be,
                 c.as_mut_ptr() as *mut f32,
-                &lds[2],
             );
         }
         true
+    }
+
+    type Kernel = unsafe extern "C" fn(*const f32, *const f32, *mut f32, ...);
+
+    const FLAG_TRANS_A: c_int = 1;
+    const FLAG_TRANS_B: c_int = 2;
+    const FLAG_BETA_0: c_int = 16;
+
+    thread_local! {
+        /// JIT kernels by (m, n, k, lda, ldb, ldc, flags), None where libxsmm has none
+        /// (those products go to OpenBLAS).
+        static KERNELS: std::cell::RefCell<std::collections::HashMap<[c_int; 7], Option<Kernel>>> =
+            std::cell::RefCell::new(std::collections::HashMap::new());
+    }
+
+    fn kernel(key: [c_int; 7]) -> Option<Kernel> {
+        KERNELS.with(|cache| {
+            *cache.borrow_mut().entry(key).or_insert_with(|| {
+                let [m, n, k, lda, ldb, ldc, flags] = key;
+                let (alpha, beta) = (
+                    1.0f32,
+                    if flags & FLAG_BETA_0 != 0 {
+                        0.0f32
+                    } else {
+                        1.0
+                    },
+                );
+                // SAFETY: plain values and pointers to locals; libxsmm returns a kernel that
+                // lives as long as the process, or null.
+                let f = unsafe {
+                    libxsmm_smmdispatch(
+                        m,
+                        n,
+                        k,
+                        &lda,
+                        &ldb,
+                        &ldc,
+                        &alpha,
+                        &beta,
+                        &flags,
+                        std::ptr::null(),
+                    )
+                };
+                f
+            })
+        })
     }
 }
 
