@@ -1,5 +1,13 @@
-# abq-bench regression baseline: the mean greedy test return of each job.
-# `abq-bench check DIR --baseline FILE` fails when a job falls below it.
+# abq-bench regression baseline: the mean greedy test return of each job (seed).
+# `abq-bench check DIR --baseline FILE` compares each (env, algo)'s seeds with
+# these as distributions (--exact: bit for bit; --rel-tol/--abs-tol: per job).
+random:
+  Ant-v4: -65.7254727848398
+  BipedalWalker-v3: -98.62155666555834
+  HalfCheetah-v4: -261.4747345516666
+  Humanoid-v4: 119.90262260016029
+  Pendulum-v1: -1148.7208888429386
+jobs:
 - env: Ant-v4
   algo: abq
   seed: 0
@@ -20,6 +28,10 @@
   algo: abq
   seed: 0
   test_mean: 221.48306166852763
+- env: BipedalWalker-v3
+  algo: abq
+  seed: 1
+  test_mean: 60.282420335933345
 - env: BipedalWalker-v3
   algo: bdq
   seed: 0
