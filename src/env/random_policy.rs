@@ -1,6 +1,6 @@
 //! The uniform random policy's return: the 0 of the report's normalised scores.
 
-use super::{make, EnvError, ModelSource};
+use super::{make, Env, EnvError, ModelSource};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -31,26 +31,10 @@ pub fn random_score(
     models: &ModelSource,
 ) -> Result<RandomScore, EnvError> {
     let mut env = make(env_id, kwargs, models)?;
-    let spec = env.spec().clone();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut action = vec![0.0; spec.action_dim()];
     let mut returns = Vec::with_capacity(episodes);
     for i in 0..episodes {
-        env.reset((i == 0).then_some(seed))?;
-        let mut ret = 0.0;
-        loop {
-            for (a, (l, h)) in action
-                .iter_mut()
-                .zip(spec.action_low.iter().zip(&spec.action_high))
-            {
-                *a = rng.gen_range(*l..=*h);
-            }
-            let o = env.step(&action)?;
-            ret += o.reward;
-            if o.terminated || o.truncated {
-                break;
-            }
-        }
+        let (ret, _) = random_episode(env.as_mut(), (i == 0).then_some(seed), &mut rng)?;
         returns.push(ret);
     }
     let n = returns.len() as f64;
@@ -62,6 +46,33 @@ pub fn random_score(
         std,
         returns,
     })
+}
+
+/// One episode of uniformly random actions (each dimension uniform in its bounds, drawn
+/// from `rng`), the env reset with `seed` (None: its own stream); its return and length.
+pub fn random_episode(
+    env: &mut dyn Env,
+    seed: Option<u64>,
+    rng: &mut ChaCha8Rng,
+) -> Result<(f64, usize), EnvError> {
+    let spec = env.spec().clone();
+    let mut action = vec![0.0; spec.action_dim()];
+    env.reset(seed)?;
+    let (mut ret, mut length) = (0.0, 0);
+    loop {
+        for (a, (l, h)) in action
+            .iter_mut()
+            .zip(spec.action_low.iter().zip(&spec.action_high))
+        {
+            *a = rng.gen_range(*l..=*h);
+        }
+        let o = env.step(&action)?;
+        ret += o.reward;
+        length += 1;
+        if o.terminated || o.truncated {
+            return Ok((ret, length));
+        }
+    }
 }
 
 #[cfg(test)]

@@ -79,32 +79,14 @@ pub fn run_episode(
     })
 }
 
-/// One episode of uniformly random actions (each dimension uniform in its bounds, drawn
-/// from `rng`), for the planted `weaker-30` change (`crate::planted`).
+/// One episode of the uniform random policy (actions from `rng`), for the planted
+/// `weaker-30` change (`crate::planted`).
 pub fn run_random_episode(
     env: &mut dyn Env,
     seed: Option<u64>,
     rng: &mut ChaCha8Rng,
 ) -> Result<EpisodeStats, RolloutError> {
-    use rand::Rng;
-    let spec = env.spec().clone();
-    let mut action = vec![0.0f64; spec.action_dim()];
-    env.reset(seed)?;
-    let (mut ret, mut length) = (0.0, 0);
-    loop {
-        for (a, (l, h)) in action
-            .iter_mut()
-            .zip(spec.action_low.iter().zip(&spec.action_high))
-        {
-            *a = rng.gen_range(*l..=*h);
-        }
-        let out = env.step(&action)?;
-        ret += out.reward;
-        length += 1;
-        if out.terminated || out.truncated {
-            break;
-        }
-    }
+    let (ret, length) = crate::env::random_policy::random_episode(env, seed, rng)?;
     Ok(EpisodeStats {
         ret,
         length,

@@ -341,7 +341,7 @@ mod xsmm {
         }
     }
 
-    fn strides_of<F>(dim: (usize, usize), s: &[isize]) -> Option<(usize, usize)> {
+    fn positive_strides(dim: (usize, usize), s: &[isize]) -> Option<(usize, usize)> {
         let fixed = super::fixed_strides(dim, s).map(|(a, b)| (a as isize, b as isize));
         let (s0, s1) = fixed.unwrap_or((s[0], s[1]));
         (s0 > 0 && s1 > 0).then_some((s0 as usize, s1 as usize))
@@ -366,9 +366,9 @@ mod xsmm {
             return false;
         }
         let (Some(sa), Some(sb), Some(sc)) = (
-            strides_of::<F>(a.dim(), a.strides()),
-            strides_of::<F>(b.dim(), b.strides()),
-            strides_of::<F>(c.dim(), c.strides()),
+            positive_strides(a.dim(), a.strides()),
+            positive_strides(b.dim(), b.strides()),
+            positive_strides(c.dim(), c.strides()),
         ) else {
             return false;
         };
