@@ -60,6 +60,7 @@ fn main() {
     println!("cargo:rerun-if-env-changed=MUJOCO_INCLUDE_DIR");
     println!("cargo:rerun-if-env-changed=MUJOCO_LIB_DIR");
     println!("cargo:rerun-if-changed=csrc/mj_guard.c");
+    println!("cargo:rerun-if-changed=csrc/mj_render.c");
     println!("cargo:rerun-if-changed=build.rs");
     link_blas();
     link_xsmm();
@@ -101,6 +102,7 @@ fn main() {
 
     cc::Build::new()
         .file("csrc/mj_guard.c")
+        .file("csrc/mj_render.c")
         .include(&include_dir)
         .flag_if_supported("-std=c11")
         .warnings(true)

@@ -91,3 +91,6 @@ int abq_load_xml(const char *filename, const mjVFS *vfs, char *error, int error_
   *out = NULL;
   ABQ_GUARD(*out = mj_loadXML(filename, vfs, error, error_sz))
 }
+
+/* Any other call that can raise mju_error (the renderer's, in mj_render.c). */
+int abq_guarded_call(void (*fn)(void *), void *arg) { ABQ_GUARD(fn(arg)) }

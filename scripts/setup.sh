@@ -5,6 +5,12 @@
 #   pkg-config, build-essential, cmake   C/C++ toolchain (Box2D is built with cmake)
 #   libopenblas-dev single-threaded SGEMM for the networks
 #   libxsmm-dev     libxsmm 1.17 (static), for the `xsmm` build's small-matrix kernels
+#   libegl1 libegl-mesa0 libgl1-mesa-dri libegl-dev libgl-dev
+#                   `play --video`: a headless OpenGL context (Mesa's EGL, llvmpipe) for
+#                   MuJoCo's renderer, whose GL loader opens libEGL.so/libGL.so
+#   ffmpeg          `play --video out.mp4` (H.264), and ffprobe for the tests
+# With ABQ_TB_VENV=1 also (scripts/test.sh sets it): python3-venv, and target/tb-venv, a
+# venv with TensorBoard (pinned below) whose own reader checks the event files.
 # With ABQ_WITH_SLURM=1 also (for the local-cluster test, scripts/slurm-local.sh):
 #   slurm-wlm, munge   Slurm's daemons and client tools, and its authentication
 # With ABQ_BLAS=mkl also (for the `mkl` build, faster on Intel CPUs; README, Performance):
@@ -12,7 +18,12 @@
 # Uses sudo only when not root. Set ABQ_SKIP_APT=1 to skip (packages already present).
 set -euo pipefail
 
-PACKAGES=(libmujoco-dev libclang-dev pkg-config build-essential cmake libopenblas-dev libxsmm-dev)
+PACKAGES=(libmujoco-dev libclang-dev pkg-config build-essential cmake libopenblas-dev libxsmm-dev
+  libegl1 libegl-mesa0 libgl1-mesa-dri libegl-dev libgl-dev ffmpeg)
+TENSORBOARD_PIN="tensorboard==2.21.0"
+if [ "${ABQ_TB_VENV:-0}" = "1" ]; then
+  PACKAGES+=(python3-venv)
+fi
 if [ "${ABQ_WITH_SLURM:-0}" = "1" ]; then
   PACKAGES+=(slurm-wlm munge)
 fi
@@ -21,7 +32,22 @@ if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
   PACKAGES+=(libmkl-rt)
 fi
 
+# The TensorBoard venv (after the packages: it needs python3-venv).
+make_tb_venv() {
+  [ "${ABQ_TB_VENV:-0}" = "1" ] || return 0
+  local venv target_dir
+  target_dir=${CARGO_TARGET_DIR:-target}
+  venv="$target_dir/tb-venv"
+  if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import tensorboard" 2>/dev/null; then
+    return 0
+  fi
+  echo "setup.sh: making $venv ($TENSORBOARD_PIN)"
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check "$TENSORBOARD_PIN" "numpy<3"
+}
+
 if [ "${ABQ_SKIP_APT:-0}" = "1" ]; then
+  make_tb_venv
   exit 0
 fi
 
@@ -76,4 +102,5 @@ if ! command -v cargo >/dev/null; then
   echo "setup.sh: cargo not found; install Rust (rustup) first" >&2
   exit 1
 fi
+make_tb_venv
 echo "setup.sh: system packages ready (MuJoCo $(dpkg-query -W -f='${Version}' libmujoco-dev))"

@@ -19,7 +19,10 @@ else
   export ABQ_SLURM_TEST=0
   echo "test.sh: not root (or ABQ_SLURM_TEST=0): the local Slurm cluster test is skipped"
 fi
+# TensorBoard's own reader checks the event files the CI sweep writes (a venv in target/).
+export ABQ_TB_VENV=1
 scripts/setup.sh
+tb_python="${CARGO_TARGET_DIR:-target}/tb-venv/bin/python"
 if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
   export CARGO_TARGET_DIR=target-mkl
   features=(--no-default-features --features mkl,box2d)
@@ -29,6 +32,7 @@ if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
   # OpenBLAS baseline as distributions (README, "Regression check").
   target-mkl/release/abq-bench run experiments/ci.yaml --out target-mkl/ci-results --force --quiet
   target-mkl/release/abq-bench check target-mkl/ci-results --baseline results/baseline-ci.yaml
+  "$tb_python" scripts/check_tensorboard.py target-mkl/ci-results
   target-mkl/release/abq-bench check results/paper --baseline results/baseline-paper.yaml
   exit 0
 fi
@@ -40,6 +44,8 @@ bin=target/release/abq-bench
 # normalised IQM difference lies below the baseline file's minimum effect.
 "$bin" run experiments/ci.yaml --out target/ci-results --force --quiet
 "$bin" check target/ci-results --baseline results/baseline-ci.yaml
+# Every job's TensorBoard curves, read by TensorBoard itself, equal train.csv/test.csv.
+"$tb_python" scripts/check_tensorboard.py target/ci-results
 # The published reproduction (results/paper/, finished jobs only) against its baseline:
 # by the same statistical gate, and bit for bit (the baseline is written from these files).
 "$bin" check results/paper --baseline results/baseline-paper.yaml

@@ -49,7 +49,12 @@ pub struct TrainRow {
     pub exploration: f64,
     /// Mean training loss over the episode's updates (empty before learning starts).
     pub loss: Option<f64>,
-    /// Wall-clock seconds since the job started.
+    /// Mean over the episode's updates of the minibatch's mean Q (empty before learning
+    /// starts, and in files written before this column existed).
+    #[serde(default)]
+    pub mean_q: Option<f64>,
+    /// Wall-clock seconds since the job started (the last column: everything before it
+    /// is reproducible bit for bit).
     pub wall_seconds: f64,
 }
 
@@ -385,6 +390,7 @@ mod tests {
                 exploration: 1.0,
                 loss: None,
                 wall_seconds: 0.1,
+                mean_q: None,
             },
             TrainRow {
                 episode: 1,
@@ -394,6 +400,7 @@ mod tests {
                 exploration: 0.9,
                 loss: Some(0.5),
                 wall_seconds: 0.2,
+                mean_q: None,
             },
         ];
         let p = dir.path().join("a/b/train.csv");

@@ -46,6 +46,7 @@ fn curve(episodes: usize, start: f64, slope: f64, seed: u64) -> Vec<TrainRow> {
                 exploration: 1.0 / (1.0 + i as f64),
                 loss: (i > 0).then_some(0.5),
                 wall_seconds: i as f64 * 0.01,
+                mean_q: None,
             }
         })
         .collect()

@@ -4,6 +4,8 @@
 //! (scripts/slurm-local.sh) running seed 0 of experiments/ci.yaml's Pendulum jobs as an
 //! array, with one task requeued mid-job, into the same files as a local `run`.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -630,14 +632,6 @@ fn files(root: &Path, skip: &str) -> Vec<PathBuf> {
     v
 }
 
-/// train.csv without its wall_seconds column.
-fn without_wall(csv: &[u8]) -> Vec<String> {
-    String::from_utf8_lossy(csv)
-        .lines()
-        .map(|l| l.rsplit_once(',').unwrap().0.to_string())
-        .collect()
-}
-
 /// The two results folders hold the same files with the same bytes, wall-clock fields
 /// aside (`DIR/slurm/` is the array's own folder and not compared).
 fn assert_same_results(local: &Path, cluster: &Path) {
@@ -645,26 +639,12 @@ fn assert_same_results(local: &Path, cluster: &Path) {
     assert_eq!(a, b, "same file names");
     assert!(a.iter().filter(|p| p.ends_with("summary.json")).count() == 4);
     for rel in &a {
-        let (x, y) = (
-            std::fs::read(local.join(rel)).unwrap(),
-            std::fs::read(cluster.join(rel)).unwrap(),
+        let (x, y) = (local.join(rel), cluster.join(rel));
+        assert!(
+            common::comparable(&x) == common::comparable(&y),
+            "{} differs",
+            rel.display()
         );
-        if x == y {
-            continue;
-        }
-        let name = rel.file_name().unwrap().to_string_lossy().to_string();
-        match name.as_str() {
-            "train.csv" => assert_eq!(without_wall(&x), without_wall(&y), "{}", rel.display()),
-            "summary.json" => {
-                let strip = |b: &[u8]| {
-                    let mut v: serde_json::Value = serde_json::from_slice(b).unwrap();
-                    v.as_object_mut().unwrap().remove("wall_seconds");
-                    v
-                };
-                assert_eq!(strip(&x), strip(&y), "{}", rel.display());
-            }
-            _ => panic!("{} differs", rel.display()),
-        }
     }
 }
 

@@ -30,6 +30,9 @@ pub struct ActorCriticAgent<X> {
     u_store: Vec<f32>,
     progress: Progress,
     last_actor_loss: f32,
+    /// Mean Q_1(s, a) of the last critic minibatch (not checkpointed: the logs read it
+    /// only right after an update).
+    last_q: Option<f32>,
 }
 
 impl<X: ActorCriticKind> ActorCriticAgent<X> {
@@ -78,6 +81,7 @@ impl<X: ActorCriticKind> ActorCriticAgent<X> {
             u_store: vec![0.0; m],
             progress: Progress::default(),
             last_actor_loss: 0.0,
+            last_q: None,
         }
     }
 
@@ -183,6 +187,8 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
         if !loss.is_finite() {
             return Err(nonfinite("critic loss", updates));
         }
+        let q1 = self.nets.critics[0].output();
+        self.last_q = Some(q1.sum() / q1.len().max(1) as f32);
         for (c, adam) in self
             .nets
             .critics
@@ -240,6 +246,10 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
         } else {
             self.p.exploration_noise
         }
+    }
+
+    fn mean_q(&self) -> Option<f32> {
+        self.last_q
     }
 
     fn episodes_trained(&self) -> usize {

@@ -23,6 +23,9 @@ pub struct BranchingAgent {
     target: BranchingNet<f32>,
     adam: Adam<f32>,
     scratch: TdScratch<f32>,
+    /// Mean Q of the last update (not checkpointed: the logs read it only right after an
+    /// update).
+    last_q: Option<f32>,
     batch: BranchBatch<f32>,
     idx: Vec<usize>,
     buffer: ReplayBuffer,
@@ -87,6 +90,7 @@ impl BranchingAgent {
             target,
             adam,
             scratch: TdScratch::new(b, n),
+            last_q: None,
             batch: BranchBatch::zeros(b, obs_dim, n),
             idx: vec![0; b],
             buffer: ReplayBuffer::new(cfg.buffer_size, obs_dim, n, ActionStorage::Bins),
@@ -214,6 +218,7 @@ impl Agent for BranchingAgent {
                 update: self.progress.updates,
             })?;
         self.progress.updates += 1;
+        self.last_q = Some(self.scratch.q_mean);
         Ok(loss)
     }
 
@@ -245,6 +250,10 @@ impl Agent for BranchingAgent {
             BranchExploration::EpsilonGreedy { .. } => self.epsilon,
             BranchExploration::Gaussian { sigma } => sigma,
         }
+    }
+
+    fn mean_q(&self) -> Option<f32> {
+        self.last_q
     }
 
     fn episodes_trained(&self) -> usize {

@@ -393,6 +393,9 @@ pub struct TdLossParams {
 pub struct TdScratch<F> {
     next_best: Vec<usize>,
     y: Array2<F>,
+    /// Mean over the minibatch and the branches of `Q_d(s_i, a_id)` (the taken
+    /// sub-actions), from the last loss: what the logs call mean Q.
+    pub q_mean: F,
 }
 
 impl<F: Scalar> TdScratch<F> {
@@ -401,6 +404,7 @@ impl<F: Scalar> TdScratch<F> {
         TdScratch {
             next_best: vec![0; batch * branches],
             y: Array2::zeros((batch, branches)),
+            q_mean: F::zero(),
         }
     }
 }
@@ -463,6 +467,7 @@ pub fn td_loss<F: Scalar>(
     }
     let scale = F::one() / F::of((b * n) as f64);
     let mut total = F::zero();
+    let mut q_sum = F::zero();
     online.dq.slice_mut(s![..b, ..]).fill(F::zero());
     for i in 0..b {
         for d in 0..n {
@@ -471,10 +476,12 @@ pub fn td_loss<F: Scalar>(
                 .loss
                 .value_and_grad(online.q[[i, col]] - scratch.y[[i, d]]);
             total = total + l;
+            q_sum = q_sum + online.q[[i, col]];
             // Only the taken sub-action of each branch enters the loss.
             online.dq[[i, col]] = g * scale;
         }
     }
+    scratch.q_mean = q_sum * scale;
     online.backward(b, F::of(p.trunk_scale));
     total * scale
 }

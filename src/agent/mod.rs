@@ -81,6 +81,9 @@ pub trait Agent: Send {
     fn exploration(&self) -> f64;
     /// Training episodes ended so far (the index the next `end_episode` gets).
     fn episodes_trained(&self) -> usize;
+    /// Mean Q of the last update's minibatch (the online critic's value of the stored
+    /// actions; branching agents: over the branches too), None before the first update.
+    fn mean_q(&self) -> Option<f32>;
     /// Writes all networks (online and target) as safetensors.
     fn save(&self, path: &Path) -> Result<(), AgentError>;
     /// Reads networks written by [`Agent::save`] for the same config and env.

@@ -92,6 +92,22 @@ pub enum EnvState {
     Bipedal(Box<bipedal::BipedalScenario>),
 }
 
+/// What a picture of the env's current state needs (for `play`'s renderers), borrowed
+/// from the env: drawing never changes the simulation.
+#[derive(Debug, Clone, Copy)]
+pub enum View<'a> {
+    /// Nothing to draw yet (before the first reset).
+    Empty,
+    /// A MuJoCo env's generalised positions and velocities (a renderer runs its own
+    /// `mj_forward` on its own `mjData`).
+    Mujoco { qpos: &'a [f64], qvel: &'a [f64] },
+    /// Pendulum's angle (0 = upright).
+    Pendulum { theta: f64 },
+    /// BipedalWalker's bodies in world coordinates (metres) and the episode's terrain.
+    #[cfg(feature = "box2d")]
+    Bipedal(bipedal::Picture<'a>),
+}
+
 /// Errors of environment construction and stepping.
 #[derive(Debug, thiserror::Error)]
 pub enum EnvError {
@@ -161,6 +177,8 @@ pub trait Env {
     fn reset_rng(&self) -> &ChaCha8Rng;
     /// Puts the reset-noise RNG back (resume from a checkpoint).
     fn set_reset_rng(&mut self, rng: ChaCha8Rng);
+    /// What a renderer draws of the current state.
+    fn view(&self) -> View<'_>;
 }
 
 /// Checks the length and finiteness of an action.

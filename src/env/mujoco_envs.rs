@@ -9,7 +9,7 @@
 //! `mj_step` leaves them (lagged), never recomputing kinematics.
 
 use super::registry::RegisteredEnv;
-use super::{check_action, EnvError, EnvSpec, EnvState, Unwrapped};
+use super::{check_action, EnvError, EnvSpec, EnvState, Unwrapped, View};
 use crate::mujoco::{Data, Model};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -631,6 +631,16 @@ impl Unwrapped for MujocoEnv {
         EnvState::Mujoco {
             qpos: self.data.qpos().to_vec(),
             qvel: self.data.qvel().to_vec(),
+        }
+    }
+
+    fn view(&self) -> View<'_> {
+        match self.started {
+            true => View::Mujoco {
+                qpos: self.data.qpos(),
+                qvel: self.data.qvel(),
+            },
+            false => View::Empty,
         }
     }
 }

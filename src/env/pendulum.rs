@@ -1,7 +1,7 @@
 //! Pendulum-v1, as `gymnasium/envs/classic_control/pendulum.py` (0.29.1) computes it.
 
 use super::registry::PENDULUM;
-use super::{check_action, EnvError, EnvSpec, EnvState, Unwrapped};
+use super::{check_action, EnvError, EnvSpec, EnvState, Unwrapped, View};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
@@ -129,6 +129,13 @@ impl Unwrapped for Pendulum {
         EnvState::Pendulum {
             theta: self.theta,
             theta_dot: self.theta_dot,
+        }
+    }
+
+    fn view(&self) -> View<'_> {
+        match self.started {
+            true => View::Pendulum { theta: self.theta },
+            false => View::Empty,
         }
     }
 }

@@ -2,7 +2,7 @@
 //! sets `truncated` at the registry's time limit, and holds the env's `np_random` (what
 //! `gym.Env.reset(seed=...)` reseeds), so each env only simulates.
 
-use super::{Env, EnvError, EnvSpec, EnvState, StepOutcome};
+use super::{Env, EnvError, EnvSpec, EnvState, StepOutcome, View};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -24,6 +24,8 @@ pub trait Unwrapped {
     fn reset_to(&mut self, state: &EnvState) -> Result<(), EnvError>;
     /// The current simulator state.
     fn state(&self) -> EnvState;
+    /// What a renderer draws of the current state.
+    fn view(&self) -> View<'_>;
 }
 
 /// `TimeLimit(env, max_episode_steps = spec.time_limit)`, with the env's reset RNG.
@@ -115,6 +117,10 @@ impl<E: Unwrapped> Env for TimeLimit<E> {
 
     fn state(&self) -> EnvState {
         self.env.state()
+    }
+
+    fn view(&self) -> View<'_> {
+        self.env.view()
     }
 
     fn reset_rng(&self) -> &ChaCha8Rng {

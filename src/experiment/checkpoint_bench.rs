@@ -67,6 +67,7 @@ pub fn bench_checkpoint(
             exploration: 0.0,
             loss: Some(0.0),
             wall_seconds: 0.0,
+            mean_q: None,
         })
         .collect();
     let dir = scratch.join(format!("{}-{}", cfg.env, cfg.algo));

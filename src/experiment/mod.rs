@@ -12,3 +12,4 @@ pub mod runner;
 pub mod slurm;
 pub mod status;
 pub mod sweep_bench;
+pub mod tensorboard;

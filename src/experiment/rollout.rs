@@ -16,6 +16,8 @@ pub struct EpisodeStats {
     pub loss: Option<f64>,
     /// Exploration value (epsilon or sigma) in force during the episode.
     pub exploration: f64,
+    /// Mean over the episode's updates of their minibatch's mean Q (None without updates).
+    pub mean_q: Option<f64>,
 }
 
 /// Why an episode could not finish.
@@ -27,6 +29,9 @@ pub enum RolloutError {
     /// The agent diverged.
     #[error("agent: {0}")]
     Agent(#[from] AgentError),
+    /// What watched the episode failed (e.g. writing a video frame).
+    #[error("{0}")]
+    Watcher(String),
 }
 
 /// Runs one episode. `train = true`: explore, store every transition, update after each
@@ -40,16 +45,31 @@ pub fn run_episode(
     seed: Option<u64>,
     rng: &mut ChaCha8Rng,
 ) -> Result<EpisodeStats, RolloutError> {
+    run_episode_watched(env, agent, train, seed, rng, |_| Ok(()))
+}
+
+/// [`run_episode`], with `watch` called on the env after the reset and after every step
+/// (what `play` records a video from); an error from `watch` ends the episode.
+pub fn run_episode_watched(
+    env: &mut dyn Env,
+    agent: &mut dyn Agent,
+    train: bool,
+    seed: Option<u64>,
+    rng: &mut ChaCha8Rng,
+    mut watch: impl FnMut(&dyn Env) -> Result<(), String>,
+) -> Result<EpisodeStats, RolloutError> {
     let action_dim = env.spec().action_dim();
     let mut obs: Vec<f32> = env.reset(seed)?.iter().map(|&x| x as f32).collect();
+    watch(env).map_err(RolloutError::Watcher)?;
     let mut next_obs = vec![0.0f32; obs.len()];
     let mut action = vec![0.0f64; action_dim];
     let exploration = agent.exploration();
     let (mut ret, mut length) = (0.0, 0);
-    let (mut loss_sum, mut updates) = (0.0f64, 0usize);
+    let (mut loss_sum, mut q_sum, mut updates) = (0.0f64, 0.0f64, 0usize);
     loop {
         agent.act(&obs, train, rng, &mut action);
         let out = env.step(&action)?;
+        watch(env).map_err(RolloutError::Watcher)?;
         for (dst, &x) in next_obs.iter_mut().zip(env.obs()) {
             *dst = x as f32;
         }
@@ -60,6 +80,7 @@ pub fn run_episode(
             agent.observe(&obs, &action, out.reward, &next_obs, out.terminated);
             if let Some(l) = agent.update(rng)? {
                 loss_sum += l as f64;
+                q_sum += agent.mean_q().map_or(0.0, f64::from);
                 updates += 1;
             }
         }
@@ -76,6 +97,7 @@ pub fn run_episode(
         length,
         loss: (updates > 0).then(|| loss_sum / updates as f64),
         exploration,
+        mean_q: (updates > 0).then(|| q_sum / updates as f64),
     })
 }
 
@@ -92,5 +114,6 @@ pub fn run_random_episode(
         length,
         loss: None,
         exploration: 0.0,
+        mean_q: None,
     })
 }

@@ -6,6 +6,7 @@ use super::checkpoint;
 use super::config::JobConfig;
 use super::lock::{JobLock, LockError};
 use super::rollout::{run_episode, run_random_episode, RolloutError};
+use super::tensorboard::Board;
 use crate::agent::{make_agent, Agent};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{
@@ -13,7 +14,7 @@ use crate::results::{
 };
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -36,6 +37,8 @@ pub struct RunOptions {
     pub models: ModelSource,
     /// Save the trained agent's weights next to the summary.
     pub save_weights: bool,
+    /// Write each job's TensorBoard event file (`<job>/tb/`), live.
+    pub tensorboard: bool,
     /// Wall time between checkpoints of a training job (None: only when stopping).
     pub checkpoint_every: Option<Duration>,
     /// Root of the checkpoint folders (None: `checkpoint/` inside each job's folder).
@@ -53,6 +56,7 @@ impl RunOptions {
             force: false,
             models,
             save_weights: true,
+            tensorboard: true,
             checkpoint_every: Some(DEFAULT_CHECKPOINT_EVERY),
             checkpoint_dir: None,
             max_episodes: None,
@@ -633,6 +637,7 @@ fn run_job(
         started: Instant::now(),
         episodes_this_run: Cell::new(0),
         saved_at: Cell::new(None),
+        board: RefCell::new(None),
     };
     if let Err(e) = prepare_dir(cfg, dir) {
         return fail_job(cfg, dir, None, e);
@@ -641,6 +646,9 @@ fn run_job(
         Ok(t) => t,
         Err(e) => return fail_job(cfg, dir, None, e),
     };
+    if opts.tensorboard {
+        job.open_board(&t);
+    }
     if t.test.is_none() {
         match job.train(&mut t) {
             Ok(None) => {}
@@ -654,6 +662,7 @@ fn run_job(
         Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
     }
     let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
+    job.log(|b| b.tests_done(job.wall(&t), t.env_steps, tests));
     let outcome = finish_job(
         cfg,
         dir,
@@ -684,9 +693,38 @@ struct JobRun<'a> {
     episodes_this_run: Cell<usize>,
     /// The position (episodes done) of the last checkpoint this run wrote.
     saved_at: Cell<Option<usize>>,
+    /// The job's TensorBoard event file, when it is written.
+    board: RefCell<Option<Board>>,
 }
 
 impl JobRun<'_> {
+    /// (Re)writes the job's event file from the rows it starts from (a checkpoint's, or
+    /// none); a failure is said once and the job goes on without it.
+    fn open_board(&self, t: &Training) {
+        match Board::open(self.dir, self.cfg.agent.kind(), &t.rows, t.wall_before) {
+            Ok(b) => *self.board.borrow_mut() = Some(b),
+            Err(e) => self.progress.note(
+                self.cfg,
+                &format!("TensorBoard file not written ({e}); the job goes on without it"),
+            ),
+        }
+    }
+
+    /// Appends to the event file; on an error says so and stops writing it (results
+    /// never depend on it).
+    fn log(&self, f: impl FnOnce(&mut Board) -> std::io::Result<()>) {
+        let mut slot = self.board.borrow_mut();
+        let Some(b) = slot.as_mut() else { return };
+        if let Err(e) = f(b) {
+            let path = b.path().display().to_string();
+            *slot = None;
+            self.progress.note(
+                self.cfg,
+                &format!("TensorBoard file {path} not written any more ({e}); the job goes on"),
+            );
+        }
+    }
+
     /// Wall seconds of the job so far, earlier runs included.
     fn wall(&self, t: &Training) -> f64 {
         t.wall_before + self.started.elapsed().as_secs_f64()
@@ -790,6 +828,7 @@ impl JobRun<'_> {
         .map_err(|e| match e {
             RolloutError::Env(e) => format!("env error: {e}"),
             RolloutError::Agent(e) => format!("agent error: {e}"),
+            RolloutError::Watcher(e) => e,
         })?;
         t.env_steps += stats.length as u64;
         returns.push(stats.ret);
@@ -802,7 +841,11 @@ impl JobRun<'_> {
             exploration: stats.exploration,
             loss: stats.loss,
             wall_seconds: w,
+            mean_q: stats.mean_q,
         });
+        if let Some(row) = t.rows.last() {
+            self.log(|b| b.train_episode(row));
+        }
         self.progress.episode_done(
             self.slot,
             self.cfg,

@@ -180,6 +180,8 @@ pub struct StatusReport {
     pub core_hours_left: f64,
     /// Jobs whose remaining time could not be projected (no finished episode of their env).
     pub unprojected: usize,
+    /// Jobs with a TensorBoard event file (`<job>/tb/`).
+    pub tensorboard_jobs: usize,
 }
 
 struct Measured {
@@ -323,6 +325,7 @@ fn project(
         env_steps_left: 0,
         core_hours_left: 0.0,
         unprojected: 0,
+        tensorboard_jobs: 0,
     };
     for ((e, state), m) in entries.iter().zip(states).zip(measured) {
         // The checkpoint's own step count: train.csv is flushed only now and then, so
@@ -370,6 +373,10 @@ fn project(
                 report.core_hours_left += t / 3600.0;
             }
             _ => report.unprojected += 1,
+        }
+        let jd = results::job_dir(dir, &e.env, &e.algo, e.seed);
+        if jd.join(super::tensorboard::DIR).join(super::tensorboard::FILE).is_file() {
+            report.tensorboard_jobs += 1;
         }
         report.jobs.push(JobLine {
             key: e.key.clone(),
@@ -479,6 +486,12 @@ impl StatusReport {
                 String::new()
             }
         ));
+        if self.tensorboard_jobs > 0 {
+            out.push_str(&format!(
+                "TensorBoard: {} jobs write <job>/tb/; watch them with `tensorboard --logdir {}`\n",
+                self.tensorboard_jobs, self.dir
+            ));
+        }
         out
     }
 }

@@ -6,6 +6,7 @@
 //! ending the process.
 
 mod ffi;
+pub mod render;
 
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int};
@@ -30,6 +31,9 @@ pub enum MjError {
     /// A simulation became unstable (MuJoCo warning, e.g. bad qacc, or a non-finite state).
     #[error("unstable simulation at t = {time}: {message}")]
     Unstable { time: f64, message: String },
+    /// Offscreen rendering is not available or failed (no EGL, no GL context...).
+    #[error("cannot render: {message}")]
+    Render { message: String },
 }
 
 /// The MuJoCo version number of the headers the bindings were generated from (222 = 2.2.2).

@@ -84,7 +84,75 @@ pub fn comparable(path: &Path) -> Vec<u8> {
         v.as_object_mut().unwrap().remove("wall_seconds");
         return v.to_string().into_bytes();
     }
+    if name.contains("tfevents") {
+        // Events without their wall_time, and without charts/SPS (steps per wall second).
+        return tb_records(&bytes)
+            .into_iter()
+            .filter(|e| !e.windows(10).any(|w| w == b"charts/SPS"))
+            .flat_map(|e| e[9..].to_vec())
+            .collect();
+    }
     bytes
+}
+
+/// The records of a TensorBoard event file, each checked for its framing and masked
+/// CRC-32Cs (TFRecord); panics on a bad or truncated record.
+pub fn tb_records(bytes: &[u8]) -> Vec<Vec<u8>> {
+    let masked = |b: &[u8]| crc32c::crc32c(b).rotate_right(15).wrapping_add(0xa282_ead8);
+    let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().unwrap());
+    let (mut out, mut i) = (Vec::new(), 0);
+    while i < bytes.len() {
+        assert!(i + 12 <= bytes.len(), "truncated record header at byte {i}");
+        let n = u64::from_le_bytes(bytes[i..i + 8].try_into().unwrap()) as usize;
+        assert_eq!(
+            u32_at(i + 8),
+            masked(&bytes[i..i + 8]),
+            "length CRC at byte {i}"
+        );
+        let d = i + 12;
+        assert!(d + n + 4 <= bytes.len(), "truncated record at byte {i}");
+        assert_eq!(
+            u32_at(d + n),
+            masked(&bytes[d..d + n]),
+            "data CRC at byte {i}"
+        );
+        out.push(bytes[d..d + n].to_vec());
+        i = d + n + 4;
+    }
+    out
+}
+
+/// The scalar events of an event file as (tag, step, value), in file order (the hand
+/// encoding of the writer: wall_time, step, summary{value{tag, simple_value}}).
+pub fn tb_scalars(bytes: &[u8]) -> Vec<(String, i64, f32)> {
+    let mut out = Vec::new();
+    for e in tb_records(bytes) {
+        assert_eq!(e[0], 0x09, "an event starts with its wall_time");
+        let mut i = 9;
+        assert_eq!(e[i], 0x10, "then its step");
+        i += 1;
+        let (mut step, mut shift) = (0u64, 0);
+        loop {
+            let b = e[i];
+            i += 1;
+            step |= u64::from(b & 0x7f) << shift;
+            shift += 7;
+            if b < 0x80 {
+                break;
+            }
+        }
+        if e[i] != 0x2a {
+            continue; // the file_version header
+        }
+        // summary (len), value (len), tag (len), bytes, simple_value (4 bytes)
+        let tag_len = e[i + 5] as usize;
+        let tag = String::from_utf8(e[i + 6..i + 6 + tag_len].to_vec()).unwrap();
+        let at = i + 6 + tag_len;
+        assert_eq!(e[at], 0x15, "simple_value");
+        let v = f32::from_le_bytes(e[at + 1..at + 5].try_into().unwrap());
+        out.push((tag, step as i64, v));
+    }
+    out
 }
 
 /// The result files of a finished folder, relative paths, without locks and the sweep

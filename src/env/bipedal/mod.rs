@@ -22,7 +22,7 @@ pub use physics::{BodyState, MassProps};
 pub use replay::replay_trace;
 pub use terrain::{BipedalScenario, TerrainBody};
 #[cfg(feature = "box2d")]
-pub use walker::{BipedalWalker, WalkerState};
+pub use walker::{BipedalWalker, Picture, WalkerState};
 
 /// The Gymnasium id.
 pub const ID: &str = crate::env::registry::BIPEDAL_WALKER.id;

@@ -366,6 +366,32 @@ impl Walker {
         }
     }
 
+    /// The outlines of the hull and of the legs (`env.legs` order) in world coordinates,
+    /// from the bodies' transforms, as Gymnasium's `render` draws the fixtures.
+    pub fn outlines(&self) -> ([[f64; 2]; 5], [[[f64; 2]; 4]; 4]) {
+        let place = |s: &BodyState, local: (f64, f64)| {
+            let (sin, cos) = s.angle.sin_cos();
+            [
+                s.position[0] + cos * local.0 - sin * local.1,
+                s.position[1] + sin * local.0 + cos * local.1,
+            ]
+        };
+        let hull = self.hull();
+        let hull_poly = HULL_POLY.map(|(x, y)| place(&hull, (x / SCALE, y / SCALE)));
+        let legs = self.legs();
+        let leg_poly = std::array::from_fn(|k| {
+            // Upper legs are LEG_W wide, lower legs 0.8 LEG_W (k = 1, 3).
+            let hw = if k % 2 == 0 {
+                LEG_W / 2.0
+            } else {
+                0.8 * LEG_W / 2.0
+            };
+            let hh = LEG_H / 2.0;
+            [(-hw, -hh), (hw, -hh), (hw, hh), (-hw, hh)].map(|v| place(&legs[k], v))
+        });
+        (hull_poly, leg_poly)
+    }
+
     /// The hull's state.
     pub fn hull(&self) -> BodyState {
         self.body_state(self.hull)

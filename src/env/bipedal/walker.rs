@@ -6,7 +6,7 @@ use super::terrain::{
 };
 use super::{BipedalKwargs, ID};
 use crate::env::registry::BIPEDAL_WALKER;
-use crate::env::{check_action, EnvError, EnvSpec, EnvState, Unwrapped};
+use crate::env::{check_action, EnvError, EnvSpec, EnvState, Unwrapped, View};
 use rand_chacha::ChaCha8Rng;
 
 const MOTORS_TORQUE: f64 = 80.0;
@@ -30,6 +30,23 @@ pub struct WalkerState {
     pub joints: [[f64; 2]; 4],
     /// The hull touched the ground.
     pub game_over: bool,
+}
+
+/// A picture of the walker in world coordinates (metres), for a renderer that draws as
+/// Gymnasium's `render` does: pixels are metres times [`SCALE`], y up, and the window
+/// (`viewport` pixels) starts `scroll` metres from the left.
+#[derive(Debug, Clone, Copy)]
+pub struct Picture<'a> {
+    /// The episode's terrain (samples and static bodies).
+    pub scenario: &'a BipedalScenario,
+    /// The hull's outline.
+    pub hull: [[f64; 2]; 5],
+    /// The legs' outlines: upper(-1), lower(-1), upper(+1), lower(+1).
+    pub legs: [[[f64; 2]; 4]; 4],
+    /// `env.scroll`: the hull's x minus a fifth of the window.
+    pub scroll: f64,
+    /// Gymnasium's window size in pixels (600 x 400).
+    pub viewport: [f64; 2],
 }
 
 /// BipedalWalker-v3 (the registry wraps it in its 1600-step TimeLimit).
@@ -77,6 +94,19 @@ impl BipedalWalker {
             legs: w.legs(),
             joints: w.joints(),
             game_over: w.game_over(),
+        })
+    }
+
+    /// What `play` draws of the current state (None before the first reset).
+    pub fn picture(&self) -> Option<Picture<'_>> {
+        let (sim, scenario) = (self.sim.as_ref()?, self.scenario.as_deref()?);
+        let (hull, legs) = sim.outlines();
+        Some(Picture {
+            scenario,
+            hull,
+            legs,
+            scroll: sim.hull().position[0] - VIEWPORT_W / SCALE / 5.0,
+            viewport: [VIEWPORT_W, VIEWPORT_H],
         })
     }
 
@@ -249,6 +279,10 @@ impl Unwrapped for BipedalWalker {
                 message: "expected a BipedalWalker scenario".into(),
             }),
         }
+    }
+
+    fn view(&self) -> View<'_> {
+        self.picture().map_or(View::Empty, View::Bipedal)
     }
 
     fn state(&self) -> EnvState {

@@ -1,0 +1,330 @@
+//! `abq-bench play`: a finished job's trained agent back from its folder (config.yaml and
+//! agent.safetensors), greedy episodes, and optionally a video of them.
+//!
+//! With the job's own test seed, the episodes are the job's test phase again: the same
+//! env seed on the first reset, the same RNG stream, the agent's weights as saved. So
+//! they reproduce test.csv bit for bit on the machine kind that ran the job, which also
+//! proves that the weights were saved and loaded whole.
+
+pub mod draw;
+pub mod video;
+
+use crate::agent::{make_agent, Agent};
+use crate::env::{self, Env, ModelSource, View};
+use crate::experiment::config::JobConfig;
+use crate::experiment::rollout::{run_episode_watched, RolloutError};
+use crate::experiment::runner::TEST_SEED_OFFSET;
+use crate::mujoco::render::{Camera, Renderer};
+use crate::results::{self, TestRow};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use std::path::{Path, PathBuf};
+
+/// Why a job cannot be played.
+#[derive(Debug, thiserror::Error)]
+pub enum PlayError {
+    /// The folder is not a job folder of `abq-bench run`, or its files do not fit.
+    #[error("{path}: {message}")]
+    Job { path: String, message: String },
+    /// The env or the agent failed during an episode.
+    #[error("episode {episode}: {message}")]
+    Episode { episode: usize, message: String },
+    /// Rendering or writing the video failed.
+    #[error("video: {0}")]
+    Video(String),
+}
+
+fn job_err(path: &Path, message: impl Into<String>) -> PlayError {
+    PlayError::Job {
+        path: path.display().to_string(),
+        message: message.into(),
+    }
+}
+
+/// A finished job: its config and its trained agent.
+pub struct Job {
+    /// The job's folder.
+    pub dir: PathBuf,
+    /// Its resolved config (config.yaml).
+    pub cfg: JobConfig,
+    agent: Box<dyn Agent>,
+}
+
+impl Job {
+    /// Reads `dir/config.yaml` and loads `dir/agent.safetensors` into a fresh agent of
+    /// the job's kind and shape.
+    pub fn open(dir: &Path, models: &ModelSource) -> Result<Job, PlayError> {
+        let cfg_path = dir.join("config.yaml");
+        if !dir.is_dir() {
+            return Err(job_err(dir, "no such folder"));
+        }
+        let text = std::fs::read_to_string(&cfg_path).map_err(|e| {
+            job_err(&cfg_path, format!("cannot read it ({e}): is this a job folder (DIR/<env>/<algo>/seed-<k>) of `abq-bench run`?"))
+        })?;
+        let cfg: JobConfig = serde_yaml::from_str(&text)
+            .map_err(|e| job_err(&cfg_path, format!("not a job config: {e}")))?;
+        let weights = dir.join("agent.safetensors");
+        if !weights.is_file() {
+            return Err(job_err(
+                &weights,
+                "not found: the job has not finished, or ran with --no-weights",
+            ));
+        }
+        let env = env::make(&cfg.env, &cfg.env_kwargs, models)
+            .map_err(|e| job_err(&cfg_path, e.to_string()))?;
+        let spec = env.spec();
+        // The initial weights are overwritten by the load; the RNG only shapes them.
+        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let mut agent = make_agent(
+            &cfg.agent,
+            spec.obs_dim,
+            &spec.action_low,
+            &spec.action_high,
+            &mut rng,
+        )
+        .map_err(|e| job_err(&cfg_path, e.to_string()))?;
+        agent
+            .load(&weights)
+            .map_err(|e| job_err(&weights, e.to_string()))?;
+        Ok(Job {
+            dir: dir.to_path_buf(),
+            cfg,
+            agent,
+        })
+    }
+
+    /// The seed of the job's own test phase (its first test reset).
+    pub fn test_seed(&self) -> u64 {
+        self.cfg.seed + TEST_SEED_OFFSET
+    }
+}
+
+/// What to play.
+#[derive(Debug, Clone)]
+pub struct PlayOptions {
+    /// Greedy episodes.
+    pub episodes: usize,
+    /// Seed of the first reset (the job's test seed reproduces test.csv).
+    pub seed: u64,
+}
+
+/// Greedy episodes of `job`'s agent, each reported to `on_episode` as it ends, and every
+/// frame to `recorder` when there is one.
+pub fn play(
+    job: &mut Job,
+    opts: &PlayOptions,
+    models: &ModelSource,
+    mut recorder: Option<&mut Recorder>,
+    mut on_episode: impl FnMut(&TestRow),
+) -> Result<Vec<TestRow>, PlayError> {
+    let mut env = env::make(&job.cfg.env, &job.cfg.env_kwargs, models)
+        .map_err(|e| job_err(&job.dir, e.to_string()))?;
+    // The test phase's RNG (runner::Testing): the job's seed on stream 1; another env
+    // seed gets a stream of its own made the same way.
+    let own = opts.seed == job.test_seed();
+    let mut rng = ChaCha8Rng::seed_from_u64(if own { job.cfg.seed } else { opts.seed });
+    rng.set_stream(1);
+    let mut rows = Vec::with_capacity(opts.episodes);
+    for ep in 0..opts.episodes {
+        let seed = (ep == 0).then_some(opts.seed);
+        let stats = run_episode_watched(
+            env.as_mut(),
+            job.agent.as_mut(),
+            false,
+            seed,
+            &mut rng,
+            |e: &dyn Env| match recorder.as_deref_mut() {
+                Some(r) => r.record(e.view()),
+                None => Ok(()),
+            },
+        )
+        .map_err(|e| match e {
+            RolloutError::Watcher(m) => PlayError::Video(m),
+            e => PlayError::Episode {
+                episode: ep,
+                message: e.to_string(),
+            },
+        })?;
+        let row = TestRow {
+            episode: ep,
+            ret: stats.ret,
+            length: stats.length,
+        };
+        on_episode(&row);
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// How played episodes compare with the job's test.csv.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Reproduction {
+    /// Every episode's return and length equal the file's, bit for bit.
+    Same { episodes: usize },
+    /// The first episode that differs.
+    Differs {
+        episode: usize,
+        played: (f64, usize),
+        recorded: (f64, usize),
+    },
+    /// Nothing to compare with (another seed, or no test.csv), and why.
+    NotCompared(String),
+}
+
+/// Compares `rows` (played from the job's test seed) with `dir/test.csv`.
+pub fn compare(job: &Job, opts: &PlayOptions, rows: &[TestRow]) -> Reproduction {
+    if opts.seed != job.test_seed() {
+        return Reproduction::NotCompared(format!(
+            "seed {} is not the job's test seed {}",
+            opts.seed,
+            job.test_seed()
+        ));
+    }
+    let path = job.dir.join("test.csv");
+    let recorded: Vec<TestRow> = match results::read_csv(&path) {
+        Ok(r) => r,
+        Err(e) => return Reproduction::NotCompared(e.to_string()),
+    };
+    for (p, r) in rows.iter().zip(&recorded) {
+        if p.ret.to_bits() != r.ret.to_bits() || p.length != r.length {
+            return Reproduction::Differs {
+                episode: p.episode,
+                played: (p.ret, p.length),
+                recorded: (r.ret, r.length),
+            };
+        }
+    }
+    Reproduction::Same {
+        episodes: rows.len().min(recorded.len()),
+    }
+}
+
+/// How frames are made: MuJoCo's renderer for MuJoCo envs, a 2D canvas for the others.
+enum Painter {
+    Mujoco(Box<Renderer>),
+    Flat(draw::Canvas),
+}
+
+/// Draws every step of the played episodes into a video.
+pub struct Recorder {
+    painter: Painter,
+    video: Option<video::Video>,
+    /// Record every k-th frame.
+    every: usize,
+    /// Stop recording after this many frames (the episodes go on).
+    max_frames: Option<usize>,
+    seen: usize,
+}
+
+/// Video settings.
+#[derive(Debug, Clone)]
+pub struct VideoOptions {
+    /// The .mp4 or .gif to write.
+    pub path: PathBuf,
+    /// Frame size (default: Gymnasium's render size of the env).
+    pub size: Option<(usize, usize)>,
+    /// Frames per second (default: the env's `render_fps`, over `every`).
+    pub fps: Option<f64>,
+    /// Keep every k-th frame.
+    pub every: usize,
+    /// At most this many frames.
+    pub max_frames: Option<usize>,
+}
+
+/// Gymnasium's default render size and `metadata["render_fps"]` of an env.
+pub fn render_defaults(env_id: &str, dt: f64) -> ((usize, usize), f64) {
+    match env::registry::lookup(env_id)
+        .ok()
+        .and_then(|e| e.model_file())
+    {
+        // MujocoEnv: DEFAULT_SIZE 480 and render_fps = round(1 / dt).
+        Some(_) => ((480, 480), (1.0 / dt).round()),
+        None if env_id.starts_with("Pendulum") => ((500, 500), 30.0),
+        // BipedalWalker: VIEWPORT_W x VIEWPORT_H, FPS.
+        None => ((600, 400), (1.0 / dt).round()),
+    }
+}
+
+impl Recorder {
+    /// A recorder for `job`'s env: MuJoCo's offscreen renderer from the model's `track`
+    /// camera (what Gymnasium's v4 `rgb_array` uses), or the 2D canvas.
+    pub fn new(
+        job: &Job,
+        opts: &VideoOptions,
+        models: &ModelSource,
+    ) -> Result<Recorder, PlayError> {
+        let every = opts.every.max(1);
+        let env = env::make(&job.cfg.env, &job.cfg.env_kwargs, models)
+            .map_err(|e| job_err(&job.dir, e.to_string()))?;
+        let (size, fps) = render_defaults(&job.cfg.env, env.spec().dt);
+        let (w, h) = opts.size.unwrap_or(size);
+        let fps = opts.fps.unwrap_or(fps / every as f64);
+        let model_file = env::registry::lookup(&job.cfg.env)
+            .ok()
+            .and_then(|e| e.model_file());
+        let painter = match model_file {
+            Some(file) => {
+                let model = models
+                    .load(file)
+                    .map_err(|e| PlayError::Video(e.to_string()))?;
+                let r = Renderer::new(model, w, h, &Camera::Named("track".into()))
+                    .map_err(|e| PlayError::Video(e.to_string()))?;
+                Painter::Mujoco(Box::new(r))
+            }
+            None => Painter::Flat(draw::Canvas::new(w, h)),
+        };
+        let video = video::Video::create(&opts.path, w, h, fps).map_err(PlayError::Video)?;
+        Ok(Recorder {
+            painter,
+            video: Some(video),
+            every,
+            max_frames: opts.max_frames,
+            seen: 0,
+        })
+    }
+
+    /// One frame of `view`, if it is one to keep.
+    pub fn record(&mut self, view: View<'_>) -> Result<(), String> {
+        let k = self.seen;
+        self.seen += 1;
+        let Some(video) = self.video.as_mut() else {
+            return Ok(());
+        };
+        if k % self.every != 0 || self.max_frames.is_some_and(|m| video.frames() >= m) {
+            return Ok(());
+        }
+        let rgb = match (&mut self.painter, &view) {
+            (Painter::Mujoco(r), View::Mujoco { qpos, qvel }) => {
+                r.frame(qpos, qvel).map_err(|e| e.to_string())?
+            }
+            (Painter::Flat(c), v) => c.draw(v)?,
+            (Painter::Mujoco(_), _) => {
+                return Err("a MuJoCo renderer got another env's view".into())
+            }
+        };
+        video.push(rgb)
+    }
+
+    /// Closes the video; returns its path and frame count.
+    pub fn finish(&mut self) -> Result<(PathBuf, usize), PlayError> {
+        let video = self
+            .video
+            .take()
+            .ok_or_else(|| PlayError::Video("already finished".into()))?;
+        let n = video.frames();
+        let path = video.finish().map_err(PlayError::Video)?;
+        Ok((path, n))
+    }
+
+    /// What draws the frames, for the record ("MuJoCo 2.2.2 on EGL (Mesa Project)").
+    pub fn renderer_name(&self) -> String {
+        match &self.painter {
+            Painter::Mujoco(r) => format!(
+                "MuJoCo {} offscreen on EGL ({})",
+                crate::mujoco::version_string(),
+                r.vendor()
+            ),
+            Painter::Flat(_) => "2D canvas (Gymnasium's pygame drawing)".into(),
+        }
+    }
+}
