@@ -44,8 +44,13 @@ bin=target/release/abq-bench
 # normalised IQM difference lies below the baseline file's minimum effect.
 "$bin" run experiments/ci.yaml --out target/ci-results --force --quiet
 "$bin" check target/ci-results --baseline results/baseline-ci.yaml
-# Every job's TensorBoard curves, read by TensorBoard itself, equal train.csv/test.csv.
+# Every job's TensorBoard curves, read by TensorBoard itself, equal train.csv/test.csv:
+# as the CI jobs wrote them live, and as `tensorboard` writes them for results/paper.
 "$tb_python" scripts/check_tensorboard.py target/ci-results
+rm -rf target/paper-tb && mkdir -p target/paper-tb
+tar -C results/paper --exclude='*.safetensors' --exclude=plots -cf - . | tar -C target/paper-tb -xf -
+"$bin" tensorboard target/paper-tb
+"$tb_python" scripts/check_tensorboard.py target/paper-tb
 # The published reproduction (results/paper/, finished jobs only) against its baseline:
 # by the same statistical gate, and bit for bit (the baseline is written from these files).
 "$bin" check results/paper --baseline results/baseline-paper.yaml

@@ -76,6 +76,12 @@ enum Command {
     /// Load a finished job's agent and run greedy episodes (by default its own test
     /// episodes, which reproduce test.csv); optionally record a video.
     Play(PlayArgs),
+    /// Write TensorBoard event files (`<job>/tb/`) for the finished jobs of a results
+    /// folder from their train.csv and test.csv (e.g. the committed results/paper).
+    Tensorboard {
+        /// Results folder.
+        dir: PathBuf,
+    },
     /// Write (and with --submit, submit) a Slurm job array running the sweep's jobs not
     /// done yet, one job per task, into the same results folder as `run`.
     Slurm(SlurmArgs),
@@ -1195,6 +1201,19 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Status(a) => status_cmd(&a),
         Command::Slurm(a) => slurm_cmd(&cli.models, &a),
         Command::Play(a) => play_cmd(&models, &a),
+        Command::Tensorboard { dir } => {
+            let files = abq_bench::experiment::tensorboard::write_from_results(&dir)
+                .map_err(anyhow::Error::msg)?;
+            if files.is_empty() {
+                anyhow::bail!("{}: no finished job", dir.display());
+            }
+            outln!(
+                "wrote {} event files; watch them with `tensorboard --logdir {}`",
+                files.len(),
+                dir.display()
+            )?;
+            Ok(ExitCode::SUCCESS)
+        }
     }
 }
 

@@ -400,7 +400,7 @@ mod tests {
                 exploration: 0.9,
                 loss: Some(0.5),
                 wall_seconds: 0.2,
-                mean_q: None,
+                mean_q: Some(-3.75),
             },
         ];
         let p = dir.path().join("a/b/train.csv");
@@ -408,9 +408,18 @@ mod tests {
         assert_eq!(read_csv::<TrainRow>(&p).unwrap(), rows);
         let text = std::fs::read_to_string(&p).unwrap();
         assert!(
-            text.starts_with("episode,env_steps,return,length,exploration,loss,wall_seconds\n"),
+            text.starts_with(
+                "episode,env_steps,return,length,exploration,loss,mean_q,wall_seconds\n"
+            ),
             "{text}"
         );
+        // Files written before the mean_q column read with it empty.
+        let old = dir.path().join("old.csv");
+        std::fs::write(&old, "episode,env_steps,return,length,exploration,loss,wall_seconds\n0,10,-1.5,10,1.0,,0.1\n1,20,2.25,10,0.9,0.5,0.2\n").unwrap();
+        let mut want = rows.clone();
+        want[1].mean_q = None;
+        assert_eq!(read_csv::<TrainRow>(&old).unwrap(), want);
+        std::fs::remove_file(&old).unwrap();
         // No temp files are left behind.
         assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
     }

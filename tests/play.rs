@@ -313,7 +313,8 @@ envs:
                 .collect()
         };
         let num = |r: &serde_json::Map<String, serde_json::Value>, k: &str| -> Option<f64> {
-            r[k].as_f64().or_else(|| r[k].as_str().and_then(|s| s.parse().ok()))
+            r[k].as_f64()
+                .or_else(|| r[k].as_str().and_then(|s| s.parse().ok()))
         };
         let want = |k: &str| -> Vec<(i64, f32)> {
             rows.iter()
@@ -343,4 +344,51 @@ envs:
             "{algo}"
         );
     }
+}
+
+/// `abq-bench tensorboard DIR` writes the event files of finished jobs from their CSVs
+/// (the committed results have none); unfinished jobs are left alone.
+#[test]
+fn tensorboard_command_writes_event_files_from_the_csvs() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = paper_job("Pendulum-v1", "td3");
+    let job = dir.path().join("Pendulum-v1/td3/seed-0");
+    std::fs::create_dir_all(&job).unwrap();
+    for f in ["config.yaml", "train.csv", "test.csv", "summary.json"] {
+        std::fs::copy(src.join(f), job.join(f)).unwrap();
+    }
+    let unfinished = dir.path().join("Pendulum-v1/abq/seed-0");
+    std::fs::create_dir_all(&unfinished).unwrap();
+    std::fs::copy(
+        paper_job("Pendulum-v1", "abq").join("train.csv"),
+        unfinished.join("train.csv"),
+    )
+    .unwrap();
+    let o = run(&["tensorboard", dir.path().to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("wrote 1 event files"), "{}", text(&o));
+    assert!(!unfinished.join("tb").exists());
+    let events =
+        common::tb_scalars(&std::fs::read(job.join("tb/events.out.tfevents.abq-bench")).unwrap());
+    let returns: Vec<&(String, i64, f32)> = events
+        .iter()
+        .filter(|e| e.0 == "charts/episodic_return")
+        .collect();
+    assert_eq!(returns.len(), 2000);
+    assert_eq!(
+        returns[1999].1, 400_000,
+        "the last step is the env step count"
+    );
+    let eval: Vec<_> = events
+        .iter()
+        .filter(|e| e.0 == "eval/mean_reward")
+        .collect();
+    assert_eq!(eval.len(), 1);
+    assert!(
+        (eval[0].2 as f64 - (-138.3)).abs() < 0.1,
+        "TD3's Pendulum test mean: {}",
+        eval[0].2
+    );
+    let o = run(&["tensorboard", dir.path().join("nope").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
 }

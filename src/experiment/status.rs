@@ -375,7 +375,11 @@ fn project(
             _ => report.unprojected += 1,
         }
         let jd = results::job_dir(dir, &e.env, &e.algo, e.seed);
-        if jd.join(super::tensorboard::DIR).join(super::tensorboard::FILE).is_file() {
+        if jd
+            .join(super::tensorboard::DIR)
+            .join(super::tensorboard::FILE)
+            .is_file()
+        {
             report.tensorboard_jobs += 1;
         }
         report.jobs.push(JobLine {

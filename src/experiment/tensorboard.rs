@@ -223,6 +223,38 @@ impl Board {
     }
 }
 
+/// Writes `<job>/tb/` for every finished job under `root` from its train.csv and
+/// test.csv: for results made before the event files existed, or committed without them
+/// (they are not in git). Returns the event files written; a job whose files cannot be
+/// read is an error naming it, and nothing of the other jobs is lost.
+pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, String> {
+    use crate::results::{self, JobStatus};
+    use clap::ValueEnum;
+    let mut written = Vec::new();
+    for job in results::scan(root).map_err(|e| e.to_string())? {
+        let JobStatus::Done(summary) = &job.status else {
+            continue;
+        };
+        let where_ = job.dir.display();
+        let kind = job
+            .kind
+            .as_deref()
+            .and_then(|k| AgentKind::from_str(k, false).ok())
+            .ok_or_else(|| format!("{where_}: unknown algorithm kind {:?}", job.kind))?;
+        let rows = job.train_rows().map_err(|e| e.to_string())?;
+        let tests: Vec<TestRow> =
+            results::read_csv(&job.dir.join("test.csv")).map_err(|e| e.to_string())?;
+        let wall = rows.last().map_or(summary.wall_seconds, |r| r.wall_seconds);
+        let mut board =
+            Board::open(&job.dir, kind, &rows, wall).map_err(|e| format!("{where_}/{DIR}: {e}"))?;
+        board
+            .tests_done(summary.wall_seconds, summary.env_steps, &tests)
+            .map_err(|e| format!("{where_}/{DIR}: {e}"))?;
+        written.push(board.path().to_path_buf());
+    }
+    Ok(written)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
