@@ -13,6 +13,10 @@ jobs:
   seed: 0
   test_mean: 1496.3436159626735
 - env: Ant-v4
+  algo: abq
+  seed: 1
+  test_mean: 349.7061386527831
+- env: Ant-v4
   algo: bdq
   seed: 0
   test_mean: 1116.7316910342126
@@ -37,6 +41,10 @@ jobs:
   seed: 0
   test_mean: -76.36934340591404
 - env: BipedalWalker-v3
+  algo: bdq
+  seed: 1
+  test_mean: -106.38107744473035
+- env: BipedalWalker-v3
   algo: ddpg
   seed: 0
   test_mean: 235.91765871205683
@@ -48,6 +56,10 @@ jobs:
   algo: abq
   seed: 0
   test_mean: 5722.357620269097
+- env: HalfCheetah-v4
+  algo: abq
+  seed: 1
+  test_mean: 3876.0147401748623
 - env: HalfCheetah-v4
   algo: bdq
   seed: 0
