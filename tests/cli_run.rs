@@ -71,7 +71,10 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
         assert_eq!(s["mujoco_version"], "2.2.2");
         let c = curve(&out, algo, 0);
         assert_eq!(c.len(), 4, "header + 3 episodes");
-        assert_eq!(c[0], "episode,env_steps,return,length,exploration,loss,mean_q");
+        assert_eq!(
+            c[0],
+            "episode,env_steps,return,length,exploration,loss,mean_q"
+        );
         let job = out.join("Pendulum-v1").join(algo).join("seed-0");
         assert!(job.join("config.yaml").exists() && job.join("test.csv").exists());
     }
