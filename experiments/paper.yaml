@@ -5,7 +5,7 @@
 #
 # The paper gives only the network sizes, the bins, epsilon-greedy exploration, the hard
 # target copy every T episodes and the episode counts. Every other value below is written
-# out and cites where it comes from (see the project's reference/HYPERPARAMETERS.md):
+# out and cites where it comes from (see docs/reference/HYPERPARAMETERS.md):
 #   [paper]   the ABQ paper, Sec. 3.3 / Algorithm 1 / Sec. 4
 #   [BDQ]     Tavakoli et al.'s code, atavakol/action-branching-agents, agents/bdq
 #   [TD3]     Fujimoto et al.'s code, sfujim/TD3, TD3.py and OurDDPG.py

@@ -3,7 +3,7 @@
 //! One type, [`MujocoEnv`]; what differs between the three tasks is data: a static
 //! [`MujocoTask`] (model shape, observation parts, what moves forward, the healthy rule,
 //! reset noise, info names) and the [`MujocoParams`] their kwargs become. The call sequence
-//! matters for bit-exactness with Gymnasium (see `GYMNASIUM_V4_NOTES.md`): reset does
+//! matters for bit-exactness with Gymnasium (see `docs/reference/GYMNASIUM_V4_NOTES.md`): reset does
 //! `mj_resetData; qpos, qvel = ...; mj_forward` once, and each step only
 //! `ctrl = a; mj_step x5; mj_rnePostConstraint`, reading the derived quantities as
 //! `mj_step` leaves them (lagged), never recomputing kinematics.
