@@ -1,5 +1,6 @@
-//! Adam (Kingma & Ba 2015, PyTorch's formulation) with optional per-parameter gradient
-//! norm clipping (BDQ's reference clips each variable's gradient to norm 10).
+//! Adam (Kingma & Ba 2015, PyTorch's formulation) with optional gradient norm clipping,
+//! per parameter tensor (BDQ's reference clips each variable's gradient to norm 10) or
+//! over all of them at once (TensorFlow's `clip_by_global_norm`, DecQN's 40).
 
 use super::io::{self, Tensor, WeightsError};
 use super::{Network, Scalar};
@@ -20,6 +21,9 @@ pub struct AdamConfig {
     pub eps: f64,
     /// Clip each parameter tensor's gradient to this L2 norm before the step.
     pub clip_norm: Option<f64>,
+    /// Scale all gradients together so that their joint L2 norm is at most this
+    /// (`clip_by_global_norm`; computed on the raw gradients, like the per-tensor norm).
+    pub global_clip_norm: Option<f64>,
 }
 
 impl AdamConfig {
@@ -31,6 +35,7 @@ impl AdamConfig {
             beta2: 0.999,
             eps: 1e-8,
             clip_norm: None,
+            global_clip_norm: None,
         }
     }
 }
@@ -97,11 +102,19 @@ impl<F: Scalar> Adam<F> {
         let step = F::of(lr / bc1);
         let bc2_sqrt = F::of(bc2.sqrt());
         let eps = F::of(c.eps);
+        let global = match c.global_clip_norm {
+            Some(clip) => Some(global_clip_scale(net, clip)?),
+            None => None,
+        };
         for (layer, (lin, m)) in net.linears_mut().zip(self.moments.iter_mut()).enumerate() {
-            let scale_w = clip_scale(lin.gw.as_slice().expect(CONTIGUOUS), c.clip_norm)
+            let mut scale_w = clip_scale(lin.gw.as_slice().expect(CONTIGUOUS), c.clip_norm)
                 .ok_or(NonFiniteGradient { layer })?;
-            let scale_b = clip_scale(lin.gb.as_slice().expect(CONTIGUOUS), c.clip_norm)
+            let mut scale_b = clip_scale(lin.gb.as_slice().expect(CONTIGUOUS), c.clip_norm)
                 .ok_or(NonFiniteGradient { layer })?;
+            if let Some(g) = global {
+                scale_w = scale_w * g;
+                scale_b = scale_b * g;
+            }
             let (w, gw, b, gb) = lin.take_grads();
             adam_slice(
                 as_slices(w, gw, &mut m.mw, &mut m.vw),
@@ -246,6 +259,25 @@ fn clip_scale<F: Scalar>(g: &[F], clip: Option<f64>) -> Option<F> {
     })
 }
 
+/// The factor that brings all of `net`'s gradients together to at most `clip` in L2 norm
+/// (TensorFlow's `clip_norm / max(norm, clip_norm)`); Err names the first non-finite layer.
+fn global_clip_scale<F: Scalar, N: Network<F>>(net: &N, clip: f64) -> Result<F, NonFiniteGradient> {
+    let mut sq = 0.0;
+    for (layer, lin) in net.linears().enumerate() {
+        let s = sum_of_squares(lin.gw.as_slice().expect(CONTIGUOUS))
+            + sum_of_squares(lin.gb.as_slice().expect(CONTIGUOUS));
+        if !s.is_finite() {
+            return Err(NonFiniteGradient { layer });
+        }
+        sq += s;
+    }
+    Ok(if sq.sqrt() > clip {
+        F::of(clip / sq.sqrt())
+    } else {
+        F::one()
+    })
+}
+
 #[multiversion::multiversion(targets = "simd")]
 fn sum_of_squares<F: Scalar>(g: &[F]) -> f64 {
     // 16 independent partial sums: a single running sum is a serial dependency chain
@@ -259,4 +291,86 @@ fn sum_of_squares<F: Scalar>(g: &[F]) -> f64 {
         }
     }
     acc.iter().fold(0.0, |s, a| s + a.f64()) + rest.iter().map(|x| x.f64() * x.f64()).sum::<f64>()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nn::{Activation, Mlp};
+    use ndarray::Array2;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A small MLP with the gradient of a large output gradient stored in its layers.
+    fn with_grads() -> Mlp<f32> {
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let mut net = Mlp::<f32>::new(
+            &[4, 8, 3],
+            Activation::Relu,
+            Activation::Identity,
+            5,
+            &mut rng,
+        );
+        let x = Array2::from_shape_simple_fn((5, 4), || rng.gen_range(-1.0f32..1.0));
+        net.forward_from(&x.view());
+        net.output_grad_mut(5)
+            .iter_mut()
+            .for_each(|g| *g = rng.gen_range(-50.0f32..50.0));
+        net.backward(5, true, false);
+        net
+    }
+
+    #[test]
+    fn global_clipping_scales_every_gradient_by_one_factor() {
+        let norm = |n: &Mlp<f32>| {
+            n.linears()
+                .flat_map(|l| l.gw.iter().chain(l.gb.iter()))
+                .map(|&g| g as f64 * g as f64)
+                .sum::<f64>()
+                .sqrt()
+        };
+        let mut clipped = with_grads();
+        let raw = norm(&clipped);
+        let clip = raw / 7.0;
+        assert!(raw > 1.0, "{raw}");
+        // The same step by hand: every gradient times clip / norm, then an unclipped step.
+        let mut by_hand = clipped.clone();
+        let s: f32 = global_clip_scale(&clipped, clip).unwrap();
+        assert!((s as f64 - 1.0 / 7.0).abs() < 1e-5, "{s}");
+        for l in by_hand.linears_mut() {
+            l.gw.iter_mut().for_each(|g| *g *= s);
+            l.gb.iter_mut().for_each(|g| *g *= s);
+        }
+        let cfg = AdamConfig::with_lr(0.01);
+        let mut a = Adam::new(
+            AdamConfig {
+                global_clip_norm: Some(clip),
+                ..cfg
+            },
+            &clipped,
+        );
+        let mut b = Adam::new(cfg, &by_hand);
+        a.step(&mut clipped).unwrap();
+        b.step(&mut by_hand).unwrap();
+        for (x, y) in clipped.linears().zip(by_hand.linears()) {
+            assert_eq!(x.w, y.w);
+            assert_eq!(x.b, y.b);
+        }
+        // Below the threshold nothing is scaled.
+        let mut free = with_grads();
+        let mut loose = free.clone();
+        let mut a = Adam::new(cfg, &free);
+        let mut b = Adam::new(
+            AdamConfig {
+                global_clip_norm: Some(raw * 2.0),
+                ..cfg
+            },
+            &loose,
+        );
+        a.step(&mut free).unwrap();
+        b.step(&mut loose).unwrap();
+        for (x, y) in free.linears().zip(loose.linears()) {
+            assert_eq!(x.w, y.w);
+        }
+    }
 }
