@@ -20,6 +20,10 @@
 #   ddpg 1286.4 (margin 1528, 228 s), td3 3532.3 (margin 3774, 275 s).
 # Earlier ABQ variants (before the final agent code): epsilon decay over 10 episodes
 # 287.8, lr 1e-3 54.0 (fails), BDQ-style Gaussian exploration sigma 0.2 72.0 (fails).
+# DecQN has no HalfCheetah check (its issue asks for Pendulum): after these 50 episodes, seed
+# 0 at its authors' values gave -541.1 with 2 bins (bang-bang pays HalfCheetah-v4's control
+# cost, 0.1 sum a^2 = 0.6 a step, at every step), 176.1 with 3 bins and 224.1 with 25 bins
+# (margins 456 and 504 over random): too close to the bar to be a check that cannot flake.
 name: learning-halfcheetah
 seeds: [0]
 train_episodes: 50

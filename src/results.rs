@@ -259,10 +259,6 @@ fn config_meta(dir: &Path) -> (Option<String>, serde_json::Value) {
     (kind, kwargs)
 }
 
-/// The algorithm names that are also kinds: a job named like this with no recorded kind
-/// (a hand-made or very old folder) is taken to be of that kind.
-const KIND_NAMES: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
-
 /// Reads the state of one job folder.
 pub fn job_status(dir: &Path) -> Result<JobStatus, ResultsError> {
     let summary = dir.join("summary.json");
@@ -348,10 +344,10 @@ pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
                     JobStatus::Done(s) => s.kind.clone(),
                     _ => None,
                 };
+                // A job named like a kind with no recorded kind (a hand-made or very old
+                // folder) is taken to be of that kind.
                 let kind = summary_kind.or(config_kind).or_else(|| {
-                    KIND_NAMES
-                        .contains(&algo.to_ascii_lowercase().as_str())
-                        .then(|| algo.to_ascii_lowercase())
+                    crate::agent::AgentKind::parse(&algo).map(|k| k.name().to_string())
                 });
                 jobs.push(JobEntry {
                     env: name_of(&env_dir),

@@ -156,8 +156,9 @@ fn no_allocation_per_step_after_warm_up() {
             let (_, warm_updates) =
                 run_steps(env.as_mut(), agent.as_mut(), &mut rng, start + 50, &mut b);
             let (allocs, updates) = run_steps(env.as_mut(), agent.as_mut(), &mut rng, 300, &mut b);
+            // One update per step (DecQN's default: one per 8 steps).
             assert!(
-                warm_updates > 0 && updates == 300,
+                warm_updates > 0 && updates >= 300 / 8,
                 "{id} {kind}: {updates} updates"
             );
             if allocs > 0 {

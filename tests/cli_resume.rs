@@ -755,3 +755,46 @@ fn checkpoint_dir_keeps_checkpoints_outside_the_results_and_cleans_up() {
         walk(&ck)
     );
 }
+
+/// DecQN keeps state per replay slot (priorities, n-step discounts) and stores an
+/// episode's last steps at its end: stopped every 2 episodes on each env family (Pendulum
+/// truncates only, BipedalWalker terminates too), it must still end in the uninterrupted
+/// run's files.
+#[test]
+fn decqn_stopped_every_two_episodes_resumes_to_identical_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(
+        dir.path(),
+        "decqn.yaml",
+        "name: decqn-resume
+seeds: [0]
+train_episodes: 5
+test_episodes: 2
+algorithms:
+  decqn: {kind: decqn, bins: 3, hidden: [16], learning_starts: 300, batch_size: 8, buffer_size: 2500, train_every: 2, target_update_every: 7}
+envs:
+  - id: Pendulum-v1
+  - id: HalfCheetah-v4
+  - id: BipedalWalker-v3
+",
+    );
+    let reference = dir.path().join("reference");
+    let o = run_into(&file, &reference, &["--quiet", "--jobs", "2"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let out = dir.path().join("out");
+    let mut runs = Vec::new();
+    for _ in 0..5 {
+        let o = run_into(
+            &file,
+            &out,
+            &["--quiet", "--jobs", "2", "--max-episodes", "2"],
+        );
+        runs.push(o.status.code());
+        if o.status.code() == Some(0) {
+            break;
+        }
+        assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    }
+    assert_eq!(runs, [Some(3), Some(3), Some(3), Some(0)]);
+    assert_same_results(&reference, &out);
+}

@@ -12,6 +12,7 @@ use abq_bench::agent::branching_net::{
     td_loss, Aggregation, BranchBatch, BranchingNet, BranchingShape, TargetMode, TdLossParams,
     TdScratch,
 };
+use abq_bench::agent::decqn::{decqn_loss, decqn_net, DecqnBatch, DecqnScratch};
 use abq_bench::nn::loss::LossKind;
 use abq_bench::nn::{Activation, Mlp, Network};
 use ndarray::{Array2, Zip};
@@ -508,4 +509,118 @@ fn td3_target_is_the_clipped_double_q_with_clipped_smoothing_noise() {
         (got - expect).abs() < 1e-12 * expect.abs().max(1.0),
         "{got} vs {expect}"
     );
+}
+
+/// A DecQN critic pair and a random minibatch: 3 dimensions of 4 bins, discounts of
+/// 3-step, shorter and terminated transitions, uneven importance weights.
+struct DecqnCase {
+    online: Mlp<f64>,
+    target: Mlp<f64>,
+    batch: DecqnBatch<f64>,
+    scratch: DecqnScratch<f64>,
+    loss: LossKind,
+}
+
+const DECQN_BINS: usize = 4;
+
+impl DecqnCase {
+    fn new(loss: LossKind, seed: u64) -> DecqnCase {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (b, od, dims) = (8, 5, 3);
+        let online = decqn_net::<f64>(od, &[7, 6], dims, DECQN_BINS, 2 * b, &mut rng);
+        let target = decqn_net::<f64>(od, &[7, 6], dims, DECQN_BINS, b, &mut rng);
+        let mut batch = DecqnBatch::zeros(b, od, dims);
+        batch.tr.obs = rand2(&mut rng, b, od) * 2.0;
+        batch.tr.next_obs = rand2(&mut rng, b, od) * 2.0;
+        batch
+            .bins
+            .iter_mut()
+            .for_each(|x| *x = rng.gen_range(0..DECQN_BINS) as u8);
+        batch
+            .tr
+            .reward
+            .iter_mut()
+            .for_each(|r| *r = rng.gen_range(-2.0..2.0));
+        for (i, d) in batch.discount.iter_mut().enumerate() {
+            *d = [0.9f64.powi(3), 0.0, 0.9, 0.81][i % 4];
+        }
+        batch
+            .weight
+            .iter_mut()
+            .for_each(|w| *w = rng.gen_range(0.3..1.0));
+        DecqnCase {
+            online,
+            target,
+            batch,
+            scratch: DecqnScratch::new(b, dims),
+            loss,
+        }
+    }
+    fn loss(&mut self) -> f64 {
+        decqn_loss(
+            &mut self.online,
+            &mut self.target,
+            &self.batch,
+            &mut self.scratch,
+            DECQN_BINS,
+            self.loss,
+        )
+    }
+}
+
+#[test]
+fn decqn_losses_match_finite_differences() {
+    for loss in [LossKind::Huber, LossKind::SquaredError] {
+        let mut c = DecqnCase::new(loss, 11);
+        c.loss();
+        let a = analytic(&c.online);
+        let n = numeric(&mut c, |c| &mut c.online, |c| c.loss());
+        compare(&format!("DecQN {loss:?} loss"), &a, &n).unwrap();
+    }
+}
+
+#[test]
+fn decqn_target_is_the_mean_over_dimensions_of_the_double_q_values() {
+    // Written out from the nets' own forwards: a*_d = argmax_b Q_d(s', b) (online),
+    // y = R + discount mean_d Q-_d(s', a*_d), td = y - mean_d Q_d(s, a_d), and the loss
+    // the weighted mean of huber(td).
+    let mut c = DecqnCase::new(LossKind::Huber, 12);
+    let got = c.loss();
+    let (b, dims) = (c.batch.weight.len(), 3);
+    let q = c.online.forward_from(&c.batch.tr.obs.view()).to_owned();
+    let qn = c
+        .online
+        .forward_from(&c.batch.tr.next_obs.view())
+        .to_owned();
+    let qt = c
+        .target
+        .forward_from(&c.batch.tr.next_obs.view())
+        .to_owned();
+    let mut expect = 0.0;
+    for i in 0..b {
+        let (mut q_sa, mut q_next) = (0.0, 0.0);
+        for d in 0..dims {
+            let cols = d * DECQN_BINS..(d + 1) * DECQN_BINS;
+            let best = cols
+                .clone()
+                .max_by(|&x, &y| qn[[i, x]].partial_cmp(&qn[[i, y]]).unwrap())
+                .unwrap();
+            q_next += qt[[i, best]] / dims as f64;
+            q_sa += q[[i, d * DECQN_BINS + c.batch.bins[i * dims + d] as usize]] / dims as f64;
+        }
+        let td = c.batch.tr.reward[i] + c.batch.discount[i] * q_next - q_sa;
+        assert!((c.scratch.td[i] - td).abs() < 1e-12, "row {i}");
+        let h = if td.abs() <= 1.0 {
+            0.5 * td * td
+        } else {
+            td.abs() - 0.5
+        };
+        expect += c.batch.weight[i] * h / b as f64;
+    }
+    assert!((got - expect).abs() < 1e-12, "{got} vs {expect}");
+    // Terminated rows (discount 0) do not see the target net.
+    c.batch.discount.iter_mut().for_each(|d| *d = 0.0);
+    let l0 = c.loss();
+    c.target.layers[2].b.iter_mut().for_each(|x| *x += 100.0);
+    assert_eq!(c.loss(), l0);
 }

@@ -142,6 +142,12 @@ fn pendulum_td3() {
 
 #[test]
 #[ignore]
+fn pendulum_decqn() {
+    pendulum("decqn");
+}
+
+#[test]
+#[ignore]
 fn halfcheetah_abq() {
     halfcheetah("abq");
 }
@@ -232,11 +238,21 @@ fn quick_sweep_runs_every_agent_on_both_envs_with_seeds_for_intervals() {
 
 #[test]
 fn learning_files_are_valid_sweeps_with_every_agent() {
-    for f in ["learning-pendulum.yaml", "learning-halfcheetah.yaml"] {
+    // DecQN has the Pendulum check only (see learning-halfcheetah.yaml).
+    for (f, want) in [
+        (
+            "learning-pendulum.yaml",
+            &["abq", "bdq", "ddpg", "decqn", "td3"][..],
+        ),
+        (
+            "learning-halfcheetah.yaml",
+            &["abq", "bdq", "ddpg", "td3"][..],
+        ),
+    ] {
         let sweep = load(f);
         let mut algos: Vec<&str> = sweep.jobs.iter().map(|j| j.algo.as_str()).collect();
         algos.dedup();
-        assert_eq!(algos, ["abq", "bdq", "ddpg", "td3"], "{f}");
+        assert_eq!(algos, want, "{f}");
         for j in &sweep.jobs {
             assert_eq!(
                 j.agent.kind().name(),

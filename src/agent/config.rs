@@ -1,4 +1,5 @@
-//! Every agent hyperparameter, deserialised from YAML (`kind: abq|bdq|ddpg|td3`).
+//! Every agent hyperparameter, deserialised from YAML (`kind: abq|bdq|ddpg|td3|decqn`;
+//! DecQN's keys live with the agent, in `decqn.rs`).
 //!
 //! Defaults: network sizes, 25 bins, epsilon-greedy and the episode-wise hard target copy
 //! come from the ABQ paper (Sec. 3.3, Algorithm 1); what the paper leaves open comes from
@@ -8,6 +9,7 @@
 //! ABQ's TD target is the paper's per-branch one (Eq. 7), BDQ's its reference's mean.
 
 use super::branching_net::TargetMode;
+pub use super::decqn::DecqnConfig;
 use super::kind::AgentKind;
 use crate::nn::loss::LossKind;
 use serde::{Deserialize, Serialize};
@@ -25,6 +27,8 @@ pub enum AgentConfig {
     Ddpg(DdpgConfig),
     /// TD3 (Fujimoto et al. 2018).
     Td3(Td3Config),
+    /// DecQN (Seyde et al. 2023): decoupled per-dimension utilities.
+    Decqn(DecqnConfig),
 }
 
 /// Exploration of the branching agents.
@@ -281,7 +285,7 @@ impl ActorCriticKind for Td3Extras {
     }
 }
 
-fn positive(key: &str, v: f64) -> Result<(), String> {
+pub(super) fn positive(key: &str, v: f64) -> Result<(), String> {
     if v > 0.0 && v.is_finite() {
         Ok(())
     } else {
@@ -289,7 +293,7 @@ fn positive(key: &str, v: f64) -> Result<(), String> {
     }
 }
 
-fn at_least(key: &str, v: usize, min: usize) -> Result<(), String> {
+pub(super) fn at_least(key: &str, v: usize, min: usize) -> Result<(), String> {
     if v >= min {
         Ok(())
     } else {
@@ -297,7 +301,7 @@ fn at_least(key: &str, v: usize, min: usize) -> Result<(), String> {
     }
 }
 
-fn unit_interval(key: &str, v: f64) -> Result<(), String> {
+pub(super) fn unit_interval(key: &str, v: f64) -> Result<(), String> {
     if (0.0..=1.0).contains(&v) {
         Ok(())
     } else {
@@ -305,7 +309,7 @@ fn unit_interval(key: &str, v: f64) -> Result<(), String> {
     }
 }
 
-fn non_negative(key: &str, v: f64) -> Result<(), String> {
+pub(super) fn non_negative(key: &str, v: f64) -> Result<(), String> {
     if v >= 0.0 && v.is_finite() {
         Ok(())
     } else {
@@ -313,7 +317,7 @@ fn non_negative(key: &str, v: f64) -> Result<(), String> {
     }
 }
 
-fn widths(key: &str, w: &[usize]) -> Result<(), String> {
+pub(super) fn widths(key: &str, w: &[usize]) -> Result<(), String> {
     if w.is_empty() || w.contains(&0) {
         Err(format!(
             "{key} must be a non-empty list of widths >= 1, found {w:?}"
@@ -402,6 +406,7 @@ impl AgentConfig {
             AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.validate(),
             AgentConfig::Ddpg(c) => c.validate(),
             AgentConfig::Td3(c) => c.validate(),
+            AgentConfig::Decqn(c) => c.validate(),
         }
     }
 
@@ -412,13 +417,15 @@ impl AgentConfig {
             AgentConfig::Bdq(_) => AgentKind::Bdq,
             AgentConfig::Ddpg(_) => AgentKind::Ddpg,
             AgentConfig::Td3(_) => AgentKind::Td3,
+            AgentConfig::Decqn(_) => AgentKind::Decqn,
         }
     }
 
-    /// Bins per action dimension (ABQ and BDQ).
+    /// Bins per action dimension (ABQ, BDQ and DecQN).
     pub fn bins(&self) -> Option<usize> {
         match self {
             AgentConfig::Abq(c) | AgentConfig::Bdq(c) => Some(c.bins),
+            AgentConfig::Decqn(c) => Some(c.bins),
             AgentConfig::Ddpg(_) | AgentConfig::Td3(_) => None,
         }
     }
@@ -433,6 +440,11 @@ impl AgentConfig {
             },
             AgentConfig::Ddpg(c) => c.replay_keys_mut(),
             AgentConfig::Td3(c) => c.replay_keys_mut(),
+            AgentConfig::Decqn(c) => ReplayKeysMut {
+                buffer_size: &mut c.buffer_size,
+                batch_size: &mut c.batch_size,
+                learning_start: &mut c.learning_starts,
+            },
         }
     }
 }

@@ -3,11 +3,26 @@
 //! are tied to it. [`super::make_agent`] builds the agent of each kind.
 
 use super::branching_net::Aggregation;
-use super::config::{AgentConfig, BranchingConfig, DdpgConfig, Td3Config, ABQ_TARGET_MODE};
+use super::config::{
+    AgentConfig, BranchingConfig, DdpgConfig, DecqnConfig, Td3Config, ABQ_TARGET_MODE,
+};
 use std::fmt;
 
 /// Which algorithm an agent runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    PartialOrd,
+    Ord,
+    Hash,
+    clap::ValueEnum,
+    serde::Serialize,
+    serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum AgentKind {
     /// Advantage Branching Dueling Q-network (the paper).
     Abq,
@@ -17,15 +32,19 @@ pub enum AgentKind {
     Ddpg,
     /// TD3 (Fujimoto et al. 2018).
     Td3,
+    /// DecQN (Seyde et al. 2023), decoupled Q-learning.
+    Decqn,
 }
 
 impl AgentKind {
-    /// Every kind, in the order benchmarks and tables list them.
-    pub const ALL: [AgentKind; 4] = [
+    /// Every kind, in the order benchmarks and tables list them (the paper's four first,
+    /// in its column order).
+    pub const ALL: [AgentKind; 5] = [
         AgentKind::Abq,
         AgentKind::Bdq,
         AgentKind::Ddpg,
         AgentKind::Td3,
+        AgentKind::Decqn,
     ];
 
     /// `abq`, `bdq`, `ddpg` or `td3`: the YAML `kind`, the CLI value and the file tag.
@@ -35,7 +54,26 @@ impl AgentKind {
             AgentKind::Bdq => "bdq",
             AgentKind::Ddpg => "ddpg",
             AgentKind::Td3 => "td3",
+            AgentKind::Decqn => "decqn",
         }
+    }
+
+    /// `ABQ`, `BDQ`, `DDPG`, `TD3`, `DecQN`: as papers print it (report columns).
+    pub fn label(self) -> &'static str {
+        match self {
+            AgentKind::Abq => "ABQ",
+            AgentKind::Bdq => "BDQ",
+            AgentKind::Ddpg => "DDPG",
+            AgentKind::Td3 => "TD3",
+            AgentKind::Decqn => "DecQN",
+        }
+    }
+
+    /// The kind named `s` (`abq`, ..., any case).
+    pub fn parse(s: &str) -> Option<AgentKind> {
+        AgentKind::ALL
+            .into_iter()
+            .find(|k| k.name().eq_ignore_ascii_case(s))
     }
 
     /// The documented defaults of this kind (what a YAML entry with only `kind:` gives).
@@ -48,6 +86,7 @@ impl AgentKind {
             AgentKind::Bdq => AgentConfig::Bdq(BranchingConfig::default()),
             AgentKind::Ddpg => AgentConfig::Ddpg(DdpgConfig::default()),
             AgentKind::Td3 => AgentConfig::Td3(Td3Config::default()),
+            AgentKind::Decqn => AgentConfig::Decqn(DecqnConfig::default()),
         }
     }
 }

@@ -20,7 +20,8 @@ const PARAM_COPIES: u64 = 5;
 /// Memory one job needs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct MemoryEstimate {
-    /// The replay buffer at full capacity.
+    /// The replay buffer at full capacity (with what the agent keeps per slot, e.g.
+    /// DecQN's priorities).
     pub buffer_bytes: u64,
     /// Networks with their targets, gradients, Adam moments and batch activations.
     pub nets_bytes: u64,
@@ -43,13 +44,16 @@ fn mlp(inp: usize, hidden: &[usize], out: usize) -> u64 {
     widths.windows(2).map(|w| dense(w[0], w[1])).sum()
 }
 
-/// (capacity, storage, parameters, batch, summed layer widths) of DDPG (one critic) or
-/// TD3 (two).
+/// What sizes a job's memory: replay capacity, action storage, parameters, batch, summed
+/// layer widths, and bytes the agent keeps per replay slot besides the buffer.
+type Sizes = (usize, ActionStorage, u64, usize, usize, u64);
+
+/// [`Sizes`] of DDPG (one critic) or TD3 (two).
 fn actor_critic<X: ActorCriticKind>(
     obs_dim: usize,
     action_dim: usize,
     c: &ActorCriticConfig<X>,
-) -> (usize, ActionStorage, u64, usize, usize) {
+) -> Sizes {
     let critics = if X::TWIN { 2 } else { 1 };
     let (actor, critic) = (&c.actor_hidden, &c.critic_hidden);
     let params = mlp(obs_dim, actor, action_dim) + critics * mlp(obs_dim + action_dim, critic, 1);
@@ -60,13 +64,14 @@ fn actor_critic<X: ActorCriticKind>(
         params,
         c.batch_size,
         widths,
+        0,
     )
 }
 
 /// Memory of one job of `cfg` on an env with `obs_dim` observations and `action_dim`
 /// action dimensions.
 pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> MemoryEstimate {
-    let (capacity, storage, params, batch, widths) = match cfg {
+    let (capacity, storage, params, batch, widths, side): Sizes = match cfg {
         AgentConfig::Abq(c) | AgentConfig::Bdq(c) => {
             let (trunk, features) = match c.trunk.split_last() {
                 Some((&last, hidden)) => (mlp(obs_dim, hidden, last), last),
@@ -84,13 +89,27 @@ pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> Memor
                 params,
                 c.batch_size,
                 widths,
+                0,
             )
         }
         AgentConfig::Ddpg(c) => actor_critic(obs_dim, action_dim, c),
         AgentConfig::Td3(c) => actor_critic(obs_dim, action_dim, c),
+        AgentConfig::Decqn(c) => {
+            let (params, widths) = c.sizes(obs_dim, action_dim);
+            let storage = ActionStorage::Bins;
+            (
+                c.buffer_size,
+                storage,
+                params,
+                c.batch_size,
+                widths,
+                c.side_bytes(),
+            )
+        }
     };
     let buffer_bytes = (capacity as u64)
-        .saturating_mul(ReplayBuffer::bytes_per_transition(obs_dim, action_dim, storage) as u64);
+        .saturating_mul(ReplayBuffer::bytes_per_transition(obs_dim, action_dim, storage) as u64)
+        .saturating_add(side);
     // Activations and their gradients for a minibatch, online and target nets.
     let activations = 16u64
         .saturating_mul(batch as u64)

@@ -1,20 +1,22 @@
 //! The agents the run loop drives: ABQ and BDQ (one branching type), DDPG and TD3 (one
-//! actor-critic type), behind the [`Agent`] trait, plus the replay buffer.
+//! actor-critic type), DecQN, behind the [`Agent`] trait, plus the replay buffer.
 
 pub mod actor_critic;
 pub mod actor_critic_net;
 pub mod branching;
 pub mod branching_net;
 pub mod config;
+pub mod decqn;
 pub mod kind;
 pub mod memory;
+pub mod priority;
 pub mod replay;
 pub mod state;
 
 pub use branching_net::{Aggregation, TargetMode};
 pub use config::{
-    ActorCriticConfig, AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, TargetUnit,
-    TargetUpdate, Td3Config,
+    ActorCriticConfig, AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, DecqnConfig,
+    TargetUnit, TargetUpdate, Td3Config,
 };
 pub use kind::AgentKind;
 
@@ -89,8 +91,10 @@ pub trait Agent: Send {
     /// Reads networks written by [`Agent::save`] for the same config and env.
     fn load(&mut self, path: &Path) -> Result<(), AgentError>;
     /// Everything of the training state but the replay buffer (online and target
-    /// networks, optimiser moments and step counts, counters, schedule positions) as
-    /// safetensors bytes, for checkpoints.
+    /// networks, optimiser moments and step counts, counters, schedule positions, what an
+    /// agent keeps per replay slot) as safetensors bytes, for checkpoints. Called between
+    /// episodes only, after `end_episode` (DecQN refuses otherwise: its last n steps are
+    /// stored at the episode's end).
     fn save_state(&self) -> Result<Vec<u8>, AgentError>;
     /// Puts back a state written by [`Agent::save_state`] of the same kind and config;
     /// `path` names the file in errors.
@@ -140,6 +144,7 @@ pub fn make_agent(
         }
         AgentConfig::Ddpg(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
         AgentConfig::Td3(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
+        AgentConfig::Decqn(c) => Box::new(decqn::DecqnAgent::new(c, obs_dim, low, high, rng)),
     })
 }
 

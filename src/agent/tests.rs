@@ -45,6 +45,14 @@ fn small(kind: AgentKind) -> AgentConfig {
             start_steps: 50,
             ..Td3Config::default()
         }),
+        AgentKind::Decqn => AgentConfig::Decqn(DecqnConfig {
+            bins: 3,
+            hidden: vec![16, 16],
+            batch_size: 16,
+            learning_starts: 50,
+            target_update_every: 10,
+            ..DecqnConfig::default()
+        }),
     }
 }
 
@@ -115,7 +123,12 @@ fn same_seed_same_returns_bit_for_bit_and_another_seed_differs() {
 #[test]
 fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
     let dir = tempfile::tempdir().expect("tempdir");
-    for kind in [AgentKind::Abq, AgentKind::Ddpg, AgentKind::Td3] {
+    for kind in [
+        AgentKind::Abq,
+        AgentKind::Ddpg,
+        AgentKind::Td3,
+        AgentKind::Decqn,
+    ] {
         let cfg = small(kind);
         let (_, trained) = short_run(&cfg, 5);
         let path = dir.path().join(format!("{kind}.safetensors"));
@@ -131,8 +144,9 @@ fn saved_weights_reload_into_a_fresh_agent_with_identical_greedy_actions() {
         fresh.load(&path).expect("load");
         fresh.act(&obs, false, &mut rng, &mut a2);
         assert_eq!(a1, a2, "{kind}: greedy action differs after load");
+        // One action dimension: ABQ's (and DecQN's 3-bin) greedy choice may be unchanged.
         assert!(
-            kind == AgentKind::Abq || before != a2,
+            matches!(kind, AgentKind::Abq | AgentKind::Decqn) || before != a2,
             "{kind}: load changed nothing"
         );
         // A file of another network does not load.

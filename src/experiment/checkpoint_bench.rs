@@ -58,6 +58,8 @@ pub fn bench_checkpoint(
         agent.observe(&obs, &action, rng.gen(), &next, i % 997 == 0);
         std::mem::swap(&mut obs, &mut next);
     }
+    // A checkpoint follows an episode's end (an n-step agent stores its last steps there).
+    agent.end_episode(0);
     let rows: Vec<TrainRow> = (0..cfg.train_episodes / 2)
         .map(|e| TrainRow {
             episode: e,

@@ -316,7 +316,8 @@ fn fits_in_memory(
     } else {
         match agent {
             AgentConfig::Abq(_) | AgentConfig::Bdq(_) => "trunk",
-            _ => "critic_hidden",
+            AgentConfig::Ddpg(_) | AgentConfig::Td3(_) => "critic_hidden",
+            AgentConfig::Decqn(_) => "hidden",
         }
     };
     Err((

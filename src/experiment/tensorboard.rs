@@ -99,7 +99,7 @@ impl Tags {
     /// The tags for an agent kind.
     pub fn of(kind: AgentKind) -> Tags {
         match kind {
-            AgentKind::Abq | AgentKind::Bdq => Tags {
+            AgentKind::Abq | AgentKind::Bdq | AgentKind::Decqn => Tags {
                 exploration: "charts/epsilon",
                 loss: "losses/td_loss",
                 q: "losses/q_values",
@@ -266,7 +266,7 @@ mod tests {
         let c: u32 = 0xe306_9283;
         assert_eq!(
             masked_crc(b"123456789"),
-            ((c >> 15) | (c << 17)).wrapping_add(0xa282_ead8)
+            c.rotate_right(15).wrapping_add(0xa282_ead8)
         );
     }
 

@@ -31,15 +31,16 @@ const GREY: RGBColor = RGBColor(90, 90, 90);
 /// Pixels below a chart's x-axis title for its one-line footnote.
 const FOOTNOTE_SPACE: u32 = 34;
 
-/// Dark colours of the paper's four kinds; other columns take the rest in turn.
-const KNOWN: [(Kind, RGBColor); 4] = [
+/// Dark colours of the kinds; other columns take the rest in turn.
+const KNOWN: [(Kind, RGBColor); 5] = [
     (Kind::Abq, RGBColor(214, 39, 40)),
     (Kind::Bdq, RGBColor(31, 119, 180)),
     (Kind::Ddpg, RGBColor(44, 160, 44)),
     (Kind::Td3, RGBColor(255, 127, 14)),
+    (Kind::Decqn, RGBColor(148, 103, 189)),
 ];
 const OTHERS: [RGBColor; 4] = [
-    RGBColor(148, 103, 189),
+    RGBColor(188, 189, 34),
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(100, 100, 100),
@@ -859,7 +860,7 @@ fn plot_err(path: &Path) -> impl FnOnce(Box<dyn std::error::Error>) -> ReportErr
 /// [`aggregate_plot_names`] (the sample-efficiency curve only where the runs' steps
 /// overlap; the probabilities of improvement whenever there is a pair). Returns the
 /// files written. Reads each finished job's `train.csv`; an unreadable one is an error
-/// naming it.
+/// naming it. `root` names the results folder(s) in errors.
 pub fn write_plots(
     root: &Path,
     jobs: &[JobEntry],

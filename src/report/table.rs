@@ -14,51 +14,9 @@ pub(crate) const ENV_ORDER: [&str; 5] = crate::env::registry::FIGURE_ORDER;
 /// Points of each performance profile.
 pub const PROFILE_POINTS: usize = 101;
 
-/// An algorithm's kind: what the report compares by, whatever the column is named.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Kind {
-    /// Advantage Branching Dueling Q-network.
-    Abq,
-    /// Branching Dueling Q-network.
-    Bdq,
-    /// DDPG.
-    Ddpg,
-    /// TD3.
-    Td3,
-}
-
-impl Kind {
-    /// The paper's four, in its column order.
-    pub const ALL: [Kind; 4] = [Kind::Abq, Kind::Bdq, Kind::Ddpg, Kind::Td3];
-
-    /// The kind named `s` (`abq`, ..., any case).
-    pub fn parse(s: &str) -> Option<Kind> {
-        Kind::ALL
-            .into_iter()
-            .find(|k| k.name().eq_ignore_ascii_case(s))
-    }
-
-    /// `abq`, `bdq`, `ddpg` or `td3`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Kind::Abq => "abq",
-            Kind::Bdq => "bdq",
-            Kind::Ddpg => "ddpg",
-            Kind::Td3 => "td3",
-        }
-    }
-
-    /// `ABQ`, ..., as the paper prints it.
-    pub fn label(self) -> &'static str {
-        match self {
-            Kind::Abq => "ABQ",
-            Kind::Bdq => "BDQ",
-            Kind::Ddpg => "DDPG",
-            Kind::Td3 => "TD3",
-        }
-    }
-}
+/// An algorithm's kind: what the report compares by, whatever the column is named (the
+/// agent's own kind type, so that a new agent is a column with nothing written here).
+pub use crate::agent::AgentKind as Kind;
 
 /// One column: an algorithm as the experiment file names it, and its kind.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
