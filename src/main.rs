@@ -160,8 +160,10 @@ struct SlurmArgs {
 
 #[derive(Args)]
 struct ReportArgs {
-    /// Results folder (as written by `abq-bench run`).
-    dir: PathBuf,
+    /// Results folders (as written by `abq-bench run`); several are reported side by side
+    /// in one table (e.g. `results/paper results/decqn`).
+    #[arg(required = true, value_name = "DIR")]
+    dirs: Vec<PathBuf>,
     /// Table format.
     #[arg(long, value_enum, default_value = "md")]
     format: Format,
@@ -906,7 +908,7 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
         window: a.window,
         normalization: a.normalization.clone(),
     };
-    match report::report(&a.dir, &opts) {
+    match report::report_many(&a.dirs, &opts) {
         Ok(out) => {
             out!("{}", out.text)?;
             for p in &out.plots {

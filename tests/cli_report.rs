@@ -279,3 +279,64 @@ fn corrupt_or_missing_results_exit_2_naming_the_file() {
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("summary.json"), "{}", text(&o));
 }
+
+#[test]
+fn report_puts_two_result_folders_side_by_side_and_refuses_a_job_in_both() {
+    let dir = tempfile::tempdir().unwrap();
+    let paper = tiny_results(dir.path());
+    let file = dir.path().join("dq.yaml");
+    std::fs::write(
+        &file,
+        "name: dq
+seeds: [0, 1]
+train_episodes: 3
+test_episodes: 2
+algorithms:
+  decqn: {kind: decqn, hidden: [32], learning_starts: 100, batch_size: 16}
+envs:
+  - id: Pendulum-v1
+",
+    )
+    .unwrap();
+    let dq = dir.path().join("dq");
+    let o = run(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        dq.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let o = run(&[
+        "report",
+        paper.to_str().unwrap(),
+        dq.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let kinds: Vec<&str> = v["algos"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a["kind"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds, ["abq", "ddpg", "decqn"], "{v}");
+    assert_eq!(
+        v["rows"].as_array().unwrap().len(),
+        1,
+        "one row per env: {v}"
+    );
+    let o = run(&["report", paper.to_str().unwrap(), dq.to_str().unwrap()]);
+    let t = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(t.contains("| Environment | ABQ | DDPG | DecQN"), "{t}");
+    // The same folder twice: every job is in both.
+    let o = run(&["report", paper.to_str().unwrap(), paper.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let t = text(&o);
+    assert!(
+        t.contains("Pendulum-v1/abq/seed-0 is in both") && t.contains("algorithm names differ"),
+        "{t}"
+    );
+}

@@ -68,6 +68,13 @@ pub enum ReportError {
     /// No finished job has a training curve to plot.
     #[error("{path}: no finished jobs to plot")]
     NothingToPlot { path: String },
+    /// Two result folders reported together hold the same job.
+    #[error("{job} is in both {first} and {second}: report them together only when their algorithm names differ (or leave one folder out)")]
+    DuplicateJob {
+        job: String,
+        first: String,
+        second: String,
+    },
 }
 
 /// Output format of the table.
@@ -152,16 +159,45 @@ pub struct ReportOutput {
 /// Scans `root`, builds the table, renders it and writes the plots `opts` asks for
 /// (none when no job finished).
 pub fn report(root: &Path, opts: &ReportOptions) -> Result<ReportOutput, ReportError> {
+    report_many(&[root.to_path_buf()], opts)
+}
+
+/// [`report`] over several results folders side by side (e.g. `results/paper` and
+/// `results/decqn`): their jobs form one table, so the columns of both sit in one row per
+/// env. A job (env, algorithm, seed) found in two of them is refused.
+pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutput, ReportError> {
     let normalization = match &opts.normalization {
         Some(path) => Normalization::load(path)?,
         None => Normalization::embedded()?,
     };
-    let jobs = results::scan(root)?;
+    let mut jobs: Vec<results::JobEntry> = Vec::new();
+    let mut from = std::collections::HashMap::new();
+    for root in roots {
+        for j in results::scan(root)? {
+            let key = format!("{}/{}/seed-{}", j.env, j.algo, j.seed);
+            if let Some(first) = from.insert(key.clone(), root) {
+                return Err(ReportError::DuplicateJob {
+                    job: key,
+                    first: first.display().to_string(),
+                    second: root.display().to_string(),
+                });
+            }
+            jobs.push(j);
+        }
+    }
+    // What errors name: the folder, or the folders joined by " + ".
+    let root = PathBuf::from(
+        roots
+            .iter()
+            .map(|r| r.display().to_string())
+            .collect::<Vec<_>>()
+            .join(" + "),
+    );
     let table = build_table(&jobs, &normalization);
     let text = render(&table, opts);
     let plots = match &opts.plots {
         // A folder where nothing finished still has a table (of "failed" and "—").
-        Some(dir) => match write_plots(root, &jobs, &table, dir, opts.window) {
+        Some(dir) => match write_plots(&root, &jobs, &table, dir, opts.window) {
             Err(ReportError::NothingToPlot { .. }) => Vec::new(),
             other => other?,
         },
