@@ -126,10 +126,14 @@ pub enum JobState {
         /// Why.
         reason: String,
     },
-    /// Started before but without a checkpoint: the next run starts it over.
+    /// Started before but without a checkpoint the next run can use: it starts over.
     Interrupted {
         /// Training episodes that will be redone.
         episode: usize,
+        /// Why a checkpoint that is there cannot be used (unreadable, or written by
+        /// another build), when there is one.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        unusable: Option<String>,
     },
     /// Nothing yet.
     NotStarted,
@@ -252,7 +256,19 @@ pub fn status(
 }
 
 fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::ResultsError> {
-    let manifest = checkpoint::read_manifest(ckpt).ok().flatten();
+    let read = checkpoint::read_manifest(ckpt);
+    // What `run` would refuse, and so start over from (it says why when it does).
+    let unusable = match &read {
+        Err(e) => Some(format!("checkpoint unusable ({e})")),
+        Ok(Some(m)) if m.build_id != checkpoint::build_id() => Some(format!(
+            "checkpoint at episode {} written by another build ({}, this is {})",
+            m.episode,
+            short_id(&m.build_id),
+            short_id(checkpoint::build_id())
+        )),
+        Ok(_) => None,
+    };
+    let manifest = read.ok().flatten();
     if let Some(holder) = JobLock::holder(jd) {
         return Ok(JobState::Running {
             episode: manifest
@@ -273,16 +289,32 @@ fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::R
         },
         JobStatus::Failed(f) => JobState::Failed { reason: f.error },
         JobStatus::Unfinished => match manifest {
+            Some(m) if unusable.is_some() => JobState::Interrupted {
+                episode: rows.max(m.episode),
+                unusable,
+            },
+            _ if unusable.is_some() => JobState::Interrupted {
+                episode: rows,
+                unusable,
+            },
             Some(m) => JobState::Resumable {
                 episode: m.episode,
                 test_episode: m.test.as_ref().map_or(0, |t| t.episode),
                 env_steps: m.env_steps,
                 checkpoint_unix: m.written_unix,
             },
-            _ if rows > 0 => JobState::Interrupted { episode: rows },
+            _ if rows > 0 => JobState::Interrupted {
+                episode: rows,
+                unusable: None,
+            },
             _ => JobState::NotStarted,
         },
     })
+}
+
+/// The first 12 characters of a build id.
+fn short_id(id: &str) -> &str {
+    id.get(..12).unwrap_or(id)
 }
 
 /// Seconds per env step and steps per episode, per (env, algo) and per env.
@@ -445,11 +477,14 @@ impl StatusReport {
                     format!("checkpoint written {}", ago(*checkpoint_unix)),
                 ),
                 JobState::Failed { reason } => ("failed", 0, 0, reason.clone()),
-                JobState::Interrupted { episode } => (
+                JobState::Interrupted { episode, unusable } => (
                     "restart",
                     *episode,
                     0,
-                    "interrupted without a checkpoint: starts over".into(),
+                    match unusable {
+                        Some(why) => format!("{why}: starts over"),
+                        None => "interrupted without a checkpoint: starts over".into(),
+                    },
                 ),
                 JobState::NotStarted => ("not started", 0, 0, String::new()),
             };
