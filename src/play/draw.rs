@@ -142,7 +142,7 @@ fn bipedal(
                 outline(area, pts, RGBColor(153, 153, 153))?;
             }
             TerrainBody::Edge([a, b]) => {
-                let g = if edge % 2 == 0 { 255 } else { 204 };
+                let g = if edge.is_multiple_of(2) { 255 } else { 204 };
                 edge += 1;
                 if visible(a[0], b[0]) {
                     let c = RGBColor(76, g, 76);

@@ -290,7 +290,7 @@ impl Recorder {
         let Some(video) = self.video.as_mut() else {
             return Ok(());
         };
-        if k % self.every != 0 || self.max_frames.is_some_and(|m| video.frames() >= m) {
+        if !k.is_multiple_of(self.every) || self.max_frames.is_some_and(|m| video.frames() >= m) {
             return Ok(());
         }
         let rgb = match (&mut self.painter, &view) {
