@@ -394,3 +394,41 @@ fn options_that_make_no_sense_are_refused_with_exit_2() {
         assert!(!f.out.exists(), "{args:?}: nothing written");
     }
 }
+
+#[test]
+fn status_names_a_checkpoint_that_run_would_refuse() {
+    let f = folder(false);
+    assert_eq!(stop_after(&f, "1", &[]).status.code(), Some(3));
+    let ck = f
+        .out
+        .join("Pendulum-v1/abq/seed-0/checkpoint/checkpoint.json");
+    let ours = std::fs::read_to_string(&ck).unwrap();
+    let line = |f: &Folder| {
+        let o = run(&["status", path(&f.out)]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        text(&o)
+            .lines()
+            .find(|l| l.starts_with("Pendulum-v1/abq/seed-0"))
+            .map(str::to_string)
+            .unwrap()
+    };
+    assert!(line(&f).contains("resumable"), "{}", line(&f));
+    // Another build's checkpoint, sealed as it would seal it.
+    let mut v: serde_json::Value = serde_json::from_str(&ours).unwrap();
+    v["build_id"] = "0123456789abcdef-another-build".into();
+    std::fs::write(&ck, common::sealed(v.clone())).unwrap();
+    let l = line(&f);
+    assert!(
+        l.contains("restart") && l.contains("written by another build (0123456789ab, this is"),
+        "{l}"
+    );
+    // A body that fails its digest.
+    v["build_id"] = serde_json::from_str::<serde_json::Value>(&ours).unwrap()["build_id"].clone();
+    v["episode"] = 7.into();
+    std::fs::write(&ck, serde_json::to_string(&v).unwrap()).unwrap();
+    let l = line(&f);
+    assert!(
+        l.contains("restart") && l.contains("checkpoint unusable ("),
+        "{l}"
+    );
+}

@@ -10,7 +10,7 @@
 
 mod common;
 
-use common::{assert_same_results, bin, run_into, text, walk, write};
+use common::{assert_same_results, bin, run_into, sealed, text, walk, write};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Stdio};
 use std::time::{Duration, Instant};
@@ -582,20 +582,6 @@ fn corrupt_torn_and_foreign_checkpoints_are_refused_by_name() {
     let o = run_into(&c.file, &c.out, &["--quiet", "--jobs", "2"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert_same_results(&c.reference, &c.out);
-}
-
-/// `v` with its `digest` recomputed the way abq-bench seals a manifest: SHA-256 of the
-/// compact JSON (keys sorted) with an empty digest.
-fn sealed(mut v: serde_json::Value) -> String {
-    use sha2::Digest;
-    v["digest"] = "".into();
-    let body = serde_json::to_vec(&v).unwrap();
-    let d: String = sha2::Sha256::digest(&body)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect();
-    v["digest"] = d.into();
-    serde_json::to_string_pretty(&v).unwrap()
 }
 
 /// The "N done" of a run's summary line; 0 when it was refused before running (exit 2).

@@ -190,3 +190,17 @@ pub fn assert_same_results(a: &Path, b: &Path) {
         );
     }
 }
+
+/// `v` with its `digest` recomputed the way abq-bench seals a manifest: SHA-256 of the
+/// compact JSON (keys sorted) with an empty digest.
+pub fn sealed(mut v: serde_json::Value) -> String {
+    use sha2::Digest;
+    v["digest"] = "".into();
+    let body = serde_json::to_vec(&v).unwrap();
+    let d: String = sha2::Sha256::digest(&body)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    v["digest"] = d.into();
+    serde_json::to_string_pretty(&v).unwrap()
+}
