@@ -320,6 +320,9 @@ pub struct DecqnAgent {
     priorities: SumTree,
     /// Bootstrap discount of each replay slot.
     discounts: Vec<f32>,
+    /// Slots whose priority and discount this agent wrote (the buffer's length but after
+    /// `bench sweep` grows it with copies, [`ReplayBuffer::replicate_to`]).
+    known: usize,
     pending: PendingSteps,
     disc: Discretiser,
     obs_dim: usize,
@@ -362,6 +365,7 @@ impl DecqnAgent {
             buffer: ReplayBuffer::new(cfg.buffer_size, obs_dim, dims, ActionStorage::Bins),
             priorities: SumTree::new(cfg.buffer_size),
             discounts: vec![0.0; cfg.buffer_size],
+            known: 0,
             pending: PendingSteps::new(cfg.n_step, obs_dim, dims),
             disc: Discretiser::new(low, high, cfg.bins),
             obs_dim,
@@ -411,6 +415,7 @@ impl DecqnAgent {
         self.discounts[slot] = if terminated { 0.0 } else { g as f32 };
         // New transitions enter at priority 1 (Acme's adder without a priority function).
         self.priorities.set(slot, 1.0);
+        self.known = self.known.max(slot + 1);
         self.pending.head = (h + 1) % n;
         self.pending.len -= 1;
     }
@@ -426,6 +431,15 @@ impl DecqnAgent {
     /// A prioritised minibatch into `batch` (indices into `idx`, importance weights).
     fn sample(&mut self, rng: &mut ChaCha8Rng) {
         let len = self.buffer.len();
+        // Rows copied in by `replicate_to` (slot j repeats slot j mod known) enter as new
+        // transitions do, with their original's discount.
+        if self.known > 0 {
+            for j in self.known..len {
+                self.discounts[j] = self.discounts[j % self.known];
+                self.priorities.set(j, 1.0);
+            }
+            self.known = self.known.max(len);
+        }
         for i in self.idx.iter_mut() {
             *i = self.priorities.sample(rng, len);
         }
@@ -652,6 +666,7 @@ impl Agent for DecqnAgent {
             .restore(prio.as_slice().expect("owned arrays are contiguous"));
         self.discounts[..len].copy_from_slice(disc.as_slice().expect("contiguous"));
         self.discounts[len..].iter_mut().for_each(|d| *d = 0.0);
+        self.known = len;
         self.progress = Progress::read(&meta)?;
         self.pending.len = 0;
         self.pending.head = 0;
@@ -844,5 +859,25 @@ mod tests {
         // one of the two with 2 (1/3)(2/3) = 0.444, both with 1/9 = 0.111.
         assert!((one as f64 / 2000.0 - 0.444).abs() < 0.04, "{one}");
         assert!((both as f64 / 2000.0 - 0.111).abs() < 0.03, "{both}");
+    }
+
+    #[test]
+    fn rows_copied_in_by_replicate_to_are_sampled_like_new_ones() {
+        let c = cfg();
+        let mut a = agent(&c);
+        steps(&mut a, 0, &[1.0, 2.0, 4.0, 8.0], true);
+        a.replay_mut().replicate_to(12);
+        let mut rng = ChaCha8Rng::seed_from_u64(6);
+        let mut seen = [false; 12];
+        for _ in 0..50 {
+            a.sample(&mut rng);
+            a.idx.iter().for_each(|&i| seen[i] = true);
+        }
+        assert!(seen.iter().all(|&s| s), "{seen:?}");
+        assert_eq!(
+            a.discounts[4..12],
+            [0.125, 0.0, 0.0, 0.0, 0.125, 0.0, 0.0, 0.0]
+        );
+        assert!((4..12).all(|i| a.priorities.get(i) == 1.0));
     }
 }
