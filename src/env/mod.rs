@@ -94,6 +94,9 @@ pub enum EnvState {
 
 /// What a picture of the env's current state needs (for `play`'s renderers), borrowed
 /// from the env: drawing never changes the simulation.
+// Made once per drawn frame and passed by value: boxing the large variant would allocate
+// per frame for nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy)]
 pub enum View<'a> {
     /// Nothing to draw yet (before the first reset).
