@@ -320,8 +320,9 @@ pub struct DecqnAgent {
     priorities: SumTree,
     /// Bootstrap discount of each replay slot.
     discounts: Vec<f32>,
-    /// Slots whose priority and discount this agent wrote (the buffer's length but after
-    /// `bench sweep` grows it with copies, [`ReplayBuffer::replicate_to`]).
+    /// Slots whose priority and discount this agent wrote (the buffer's length, but after
+    /// `bench sweep` grows it with copies, [`ReplayBuffer::replicate_to`], or `bench
+    /// agent` fills it through `replay_mut()`).
     known: usize,
     pending: PendingSteps,
     disc: Discretiser,
@@ -431,14 +432,20 @@ impl DecqnAgent {
     /// A prioritised minibatch into `batch` (indices into `idx`, importance weights).
     fn sample(&mut self, rng: &mut ChaCha8Rng) {
         let len = self.buffer.len();
-        // Rows copied in by `replicate_to` (slot j repeats slot j mod known) enter as new
-        // transitions do, with their original's discount.
-        if self.known > 0 {
+        // Rows this agent did not store enter as new transitions do: the copies
+        // `replicate_to` makes (slot j repeats slot j mod known) with their original's
+        // discount, rows pushed into `replay_mut()` directly (`bench agent`) as full
+        // n-step ones.
+        if len > self.known {
+            let full = self.cfg.gamma.powi(self.cfg.n_step as i32) as f32;
             for j in self.known..len {
-                self.discounts[j] = self.discounts[j % self.known];
+                self.discounts[j] = match self.known {
+                    0 => full,
+                    k => self.discounts[j % k],
+                };
                 self.priorities.set(j, 1.0);
             }
-            self.known = self.known.max(len);
+            self.known = len;
         }
         for i in self.idx.iter_mut() {
             *i = self.priorities.sample(rng, len);
@@ -879,5 +886,14 @@ mod tests {
             [0.125, 0.0, 0.0, 0.0, 0.125, 0.0, 0.0, 0.0]
         );
         assert!((4..12).all(|i| a.priorities.get(i) == 1.0));
+        // Rows pushed into the buffer directly (bench agent) count as full 3-step ones.
+        let mut b = agent(&c);
+        for t in 0..5 {
+            b.replay_mut()
+                .push_bins(&[t as f32], &[0, 1], 1.0, &[t as f32 + 1.0], false);
+        }
+        b.sample(&mut rng);
+        assert_eq!(b.discounts[..5], [0.125; 5]);
+        assert!((0..5).all(|i| b.priorities.get(i) == 1.0));
     }
 }
