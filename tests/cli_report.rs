@@ -331,6 +331,16 @@ envs:
     let o = run(&["report", paper.to_str().unwrap(), dq.to_str().unwrap()]);
     let t = String::from_utf8_lossy(&o.stdout).to_string();
     assert!(t.contains("| Environment | ABQ | DDPG | DecQN"), "{t}");
+    // --paper adds the paper's columns of its own four kinds only.
+    let o = run(&[
+        "report",
+        paper.to_str().unwrap(),
+        dq.to_str().unwrap(),
+        "--paper",
+    ]);
+    let t = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(t.contains("| DDPG (paper) | DecQN |"), "{t}");
+    assert!(!t.contains("DecQN (paper)"), "{t}");
     // The same folder twice: every job is in both.
     let o = run(&["report", paper.to_str().unwrap(), paper.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));

@@ -294,6 +294,10 @@ pub(crate) fn fmt_estimate(e: &Estimate, decimals: usize) -> String {
 /// column `i`, after the last of our columns of that kind.
 pub(crate) fn paper_after(table: &Table, i: usize) -> Option<Kind> {
     let kind = table.algos.get(i)?.kind?;
+    // Only the kinds the paper's Table 2 has (DecQN has none).
+    if !paper::PAPER_ALGOS.contains(&kind.name()) {
+        return None;
+    }
     let last = table.algos.iter().rposition(|c| c.kind == Some(kind))?;
     (last == i).then_some(kind)
 }
