@@ -37,6 +37,10 @@ jobs:
   seed: 1
   test_mean: 60.282420335933345
 - env: BipedalWalker-v3
+  algo: abq
+  seed: 2
+  test_mean: -38.048712668757915
+- env: BipedalWalker-v3
   algo: bdq
   seed: 0
   test_mean: -76.36934340591404
@@ -100,6 +104,10 @@ jobs:
   algo: ddpg
   seed: 0
   test_mean: 79.67788414524709
+- env: Humanoid-v4
+  algo: ddpg
+  seed: 1
+  test_mean: 75.93495027698992
 - env: Humanoid-v4
   algo: td3
   seed: 0
