@@ -65,6 +65,10 @@ jobs:
   seed: 1
   test_mean: 3876.0147401748623
 - env: HalfCheetah-v4
+  algo: abq
+  seed: 2
+  test_mean: 5116.657532972666
+- env: HalfCheetah-v4
   algo: bdq
   seed: 0
   test_mean: 6514.51609971871
@@ -109,9 +113,21 @@ jobs:
   seed: 1
   test_mean: 75.93495027698992
 - env: Humanoid-v4
+  algo: ddpg
+  seed: 2
+  test_mean: 81.39982349523271
+- env: Humanoid-v4
   algo: td3
   seed: 0
   test_mean: 160.11368028207144
+- env: Humanoid-v4
+  algo: td3
+  seed: 1
+  test_mean: 347.9828859500472
+- env: Humanoid-v4
+  algo: td3
+  seed: 2
+  test_mean: 234.25077605184808
 - env: Pendulum-v1
   algo: abq
   seed: 0
@@ -141,6 +157,22 @@ jobs:
   seed: 0
   test_mean: -133.7961531263012
 - env: Pendulum-v1
+  algo: ddpg
+  seed: 1
+  test_mean: -150.85998560839116
+- env: Pendulum-v1
+  algo: ddpg
+  seed: 2
+  test_mean: -127.97140868107694
+- env: Pendulum-v1
   algo: td3
   seed: 0
   test_mean: -138.2683474851751
+- env: Pendulum-v1
+  algo: td3
+  seed: 1
+  test_mean: -159.3316612907273
+- env: Pendulum-v1
+  algo: td3
+  seed: 2
+  test_mean: -128.115095139745
