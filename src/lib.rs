@@ -1,13 +1,28 @@
 //! abq-bench: a benchmark harness for reinforcement learning in large action spaces.
 //!
-//! Data flows one way: `experiment` drives `env` and `agent`; `agent` uses `nn`;
-//! `env` uses `mujoco`; `report` reads only the result files; `play` loads a finished
-//! job's agent and drives it like `experiment`'s test phase, drawing with `mujoco`'s
-//! renderer or a 2D canvas.
+//! The modules and the arrows allowed between them; `tests/architecture.rs` reads this
+//! list and fails on any `crate::` path outside tests that runs against it:
+//! - leaves, using nothing of the crate: `rng`, `planted` (bugs planted on purpose to
+//!   measure the regression gate), `space` (observation and action spaces, the
+//!   discretiser), `mujoco` (the physics engine's bindings);
+//! - `nn` (layers, Adam, GEMM) uses `planted`;
+//! - `env` (Gymnasium's environments) uses `mujoco`, `space`;
+//! - `agent` (the agents) uses `nn`, `space`, `planted`;
+//! - `results` (the result files, the interface between commands) uses `agent`;
+//! - `sweep` (experiment files, jobs, selection) uses `agent`, `env`, `results`;
+//! - `run` (running jobs) uses `sweep`, `env`, `agent`, `nn`, `results`, `mujoco`,
+//!   `rng`, `planted`;
+//! - `cluster` (Slurm) uses `sweep`, `run`, `agent`, `env`, `results`;
+//! - `report` (tables, plots, the regression check) uses `results`, `agent`;
+//! - `play` (watching a finished job) uses `run`, `sweep`, `env`, `agent`, `mujoco`,
+//!   `results`;
+//! - `bench` (benchmarks, machine facts) uses `run`, `sweep`, `env`, `agent`, `nn`,
+//!   `results`, `mujoco`, `rng`.
 
 pub mod agent;
+pub mod bench;
+pub mod cluster;
 pub mod env;
-pub mod experiment;
 pub mod mujoco;
 pub mod nn;
 pub mod planted;
@@ -15,3 +30,6 @@ pub mod play;
 pub mod report;
 pub mod results;
 pub mod rng;
+pub mod run;
+pub mod space;
+pub mod sweep;

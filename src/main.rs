@@ -4,14 +4,15 @@
 #[macro_use]
 mod cli;
 
-use abq_bench::env::{self, bench::bench_env, replay, tables, EnvInfo, ModelSource};
-use abq_bench::experiment::config::{parse_duration, Sweep};
-use abq_bench::experiment::machine::MachineInfo;
-use abq_bench::experiment::progress::{CliProgress, Mode};
-use abq_bench::experiment::runner::{self, JobOutcome, RunOptions, StopReason, StopSignal};
-use abq_bench::experiment::slurm::{self, SlurmOptions, SubmitError};
-use abq_bench::experiment::status;
+use abq_bench::bench::env::{bench_env, EnvBenches};
+use abq_bench::bench::machine::MachineInfo;
+use abq_bench::cluster::slurm::{self, SlurmOptions, SubmitError};
+use abq_bench::env::{self, replay, tables, EnvInfo, ModelSource};
 use abq_bench::report::{self, CheckOptions, Format, Normalization, ReportOptions};
+use abq_bench::run::progress::{CliProgress, Mode};
+use abq_bench::run::runner::{self, JobOutcome, RunOptions, StopReason, StopSignal};
+use abq_bench::run::status;
+use abq_bench::sweep::config::{parse_duration, Sweep};
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use std::io::IsTerminal;
@@ -373,7 +374,7 @@ struct BenchCheckpointArgs {
 #[derive(Args)]
 struct BenchAgentArgs {
     #[command(flatten)]
-    opts: abq_bench::experiment::agent_bench::AgentBenchOptions,
+    opts: abq_bench::bench::agent::AgentBenchOptions,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -552,7 +553,7 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
         outln!("{}", serde_json::to_string_pretty(&v)?)?;
     } else {
         outln!("{}", machine.describe())?;
-        out!("{}", tables::EnvBenches(&out))?;
+        out!("{}", EnvBenches(&out))?;
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -644,7 +645,7 @@ fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
         (None, Some(from_file)) => from_file,
         (None, None) => Some(runner::DEFAULT_CHECKPOINT_EVERY),
     };
-    if let Err(e) = abq_bench::experiment::config::check_memory(&jobs, opts.jobs, &opts.models) {
+    if let Err(e) = abq_bench::sweep::config::check_memory(&jobs, opts.jobs, &opts.models) {
         anyhow::bail!("{}: {e}", a.file.display());
     }
     let planned = match runner::plan(&jobs, &opts) {
@@ -924,7 +925,7 @@ fn report_cmd(a: &ReportArgs) -> Result<ExitCode> {
 }
 
 fn check_cmd(a: &CheckArgs) -> Result<ExitCode> {
-    use abq_bench::experiment::config::matches_pattern;
+    use abq_bench::sweep::config::matches_pattern;
     if a.only.as_deref().is_some_and(|p| p.trim().is_empty()) {
         anyhow::bail!("--only '': empty pattern (give a pattern such as 'Pendulum-v1/*', or leave --only out to check every job)");
     }
@@ -1097,7 +1098,7 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
             3.0 * 4.0 * (gemm_size as f64).powi(2) / 1e9
         );
     }
-    let report = abq_bench::experiment::agent_bench::run_agent_bench(&a.opts)?;
+    let report = abq_bench::bench::agent::run_agent_bench(&a.opts)?;
     if a.json {
         outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {
@@ -1116,7 +1117,7 @@ fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<Ex
         .filter(|j| {
             a.only
                 .as_deref()
-                .is_none_or(|p| abq_bench::experiment::config::matches_pattern(&j.key(), p))
+                .is_none_or(|p| abq_bench::sweep::config::matches_pattern(&j.key(), p))
         })
         .collect();
     let every = sweep
@@ -1124,7 +1125,7 @@ fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<Ex
         .unwrap_or(Some(runner::DEFAULT_CHECKPOINT_EVERY));
     let mut out = Vec::new();
     for j in jobs {
-        let b = abq_bench::experiment::checkpoint_bench::bench_checkpoint(j, models, &a.scratch)
+        let b = abq_bench::bench::checkpoint::bench_checkpoint(j, models, &a.scratch)
             .map_err(|e| anyhow::anyhow!("{}: {e}", j.key()))?;
         if !a.json {
             let share = every.map_or("-".into(), |e| {
@@ -1148,7 +1149,7 @@ fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<Ex
 }
 
 fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
-    use abq_bench::experiment::sweep_bench::{self, SweepBenchOptions};
+    use abq_bench::bench::sweep::{self as sweep_bench, SweepBenchOptions};
     let sweep = Sweep::load_with(&a.file, models)?;
     let jobs = match &a.only {
         Some(p) => sweep.filter(p),
@@ -1204,7 +1205,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Slurm(a) => slurm_cmd(&cli.models, &a),
         Command::Play(a) => play_cmd(&models, &a),
         Command::Tensorboard { dir } => {
-            let files = abq_bench::experiment::tensorboard::write_from_results(&dir)
+            let files = abq_bench::run::tensorboard::write_from_results(&dir)
                 .map_err(anyhow::Error::msg)?;
             if files.is_empty() {
                 anyhow::bail!("{}: no finished job", dir.display());

@@ -8,12 +8,10 @@
 //! or a subset by name filter (`pendulum`, `halfcheetah`, `pendulum_abq`, `quick`, ...).
 //! Each test prints the greedy return per seed.
 
+use abq_bench::bench::agent::{run_agent_bench, AgentBenchOptions};
 use abq_bench::env::{self, ModelSource};
-use abq_bench::experiment::agent_bench::{run_agent_bench, AgentBenchOptions};
-use abq_bench::experiment::config::{JobConfig, Sweep};
-use abq_bench::experiment::runner::{
-    self, JobOutcome, RunOptions, Silent, StopSignal, TEST_SEED_OFFSET,
-};
+use abq_bench::run::runner::{self, JobOutcome, RunOptions, Silent, StopSignal, TEST_SEED_OFFSET};
+use abq_bench::sweep::config::{JobConfig, Sweep};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

@@ -1015,3 +1015,10 @@ fn corrupt_result_folders_name_the_file() {
         .to_string();
     assert!(e.contains("failure.json") && e.contains("corrupt"), "{e}");
 }
+
+#[test]
+fn the_figure_order_names_envs_the_registry_makes() {
+    for id in abq_bench::report::FIGURE_ORDER {
+        assert!(abq_bench::env::registry::family_of(id).is_some(), "{id}");
+    }
+}

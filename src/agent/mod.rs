@@ -151,11 +151,14 @@ pub fn make_agent(
 /// [`make_agent`] for the observation and action spaces of an env.
 pub fn make_agent_for(
     cfg: &AgentConfig,
-    spec: &crate::env::EnvSpec,
+    spaces: crate::space::Spaces<'_>,
     rng: &mut ChaCha8Rng,
 ) -> Result<Box<dyn Agent>, AgentError> {
-    make_agent(cfg, spec.obs_dim, &spec.action_low, &spec.action_high, rng)
+    make_agent(
+        cfg,
+        spaces.obs_dim,
+        spaces.action_low,
+        spaces.action_high,
+        rng,
+    )
 }
-
-#[cfg(test)]
-mod tests;

@@ -1,5 +1,5 @@
-//! Gymnasium-shaped environments: the [`Env`] trait, the v4/v1 tasks, BipedalWalker-v3, the action
-//! discretiser and the registry that makes an env from its Gymnasium id and kwargs.
+//! Gymnasium-shaped environments: the [`Env`] trait, the v4/v1 tasks, BipedalWalker-v3 and
+//! the registry that makes an env from its Gymnasium id and kwargs.
 
 /// Declares a Gymnasium constructor-kwargs struct with every field's Gymnasium default
 /// next to it, so names and defaults are written once (serde fills a missing field from
@@ -22,9 +22,7 @@ macro_rules! gym_kwargs {
     )*};
 }
 
-pub mod bench;
 pub mod bipedal;
-pub mod discretise;
 pub mod mujoco_envs;
 pub mod pendulum;
 pub mod random_policy;
@@ -33,7 +31,6 @@ pub mod replay;
 pub mod tables;
 pub mod time_limit;
 
-pub use discretise::Discretiser;
 pub use registry::{make, EnvInfo, Family, ModelSource, RegisteredEnv, ENV_IDS};
 pub use time_limit::{TimeLimit, Unwrapped};
 
@@ -61,6 +58,15 @@ impl EnvSpec {
     /// Number of action dimensions.
     pub fn action_dim(&self) -> usize {
         self.action_low.len()
+    }
+
+    /// The observation length and action box, what an agent is built for.
+    pub fn spaces(&self) -> crate::space::Spaces<'_> {
+        crate::space::Spaces {
+            obs_dim: self.obs_dim,
+            action_low: &self.action_low,
+            action_high: &self.action_high,
+        }
     }
 }
 

@@ -130,15 +130,6 @@ const AVAILABLE_IDS: [&str; AVAILABLE] = ids(&REGISTRY);
 /// Every env id this build can make, in the order of the paper's Table 1.
 pub const ENV_IDS: &[&str] = &AVAILABLE_IDS;
 
-/// Env ids in the order of the paper's Figs. 3-7 (the rows of its tables).
-pub const FIGURE_ORDER: [&str; 5] = [
-    PENDULUM.id,
-    BIPEDAL_WALKER.id,
-    HALF_CHEETAH.id,
-    ANT.id,
-    HUMANOID.id,
-];
-
 /// The envs this build can make.
 pub fn available() -> &'static [&'static RegisteredEnv] {
     &REGISTRY[..AVAILABLE]
@@ -374,7 +365,6 @@ mod tests {
             assert_eq!(entry.time_limit, env.spec().time_limit, "{id}");
         }
         assert_eq!(ENV_IDS.len(), available().len());
-        assert!(FIGURE_ORDER.iter().all(|id| find(id).is_some()));
         assert_eq!(family_of("BipedalWalkerHardcore-v3"), Some(Family::Box2d));
         assert_eq!(family_of("Ant-v4"), ANT.family.into());
         assert_eq!(family_of("Walker-v9"), None);

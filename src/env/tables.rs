@@ -1,7 +1,6 @@
-//! The text tables of the env commands (`env list`, `env replay`, `env random-score`,
-//! `bench env`), as `Display` values: the library renders, the CLI prints.
+//! The text tables of the env commands (`env list`, `env replay`, `env random-score`), as
+//! `Display` values: the library renders, the CLI prints.
 
-use super::bench::EnvBench;
 use super::random_policy::RandomScore;
 use super::replay::{Tolerance, TraceReport};
 use super::EnvInfo;
@@ -111,33 +110,6 @@ impl fmt::Display for RandomScores<'_> {
                 s.mean,
                 s.std,
                 s.returns.len()
-            )?;
-        }
-        Ok(())
-    }
-}
-
-/// `bench env`: env and raw-physics rates and the wrapper's overhead per env.
-pub struct EnvBenches<'a>(pub &'a [EnvBench]);
-
-impl fmt::Display for EnvBenches<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(
-            f,
-            "{:<18} {:>12} {:>14} {:>12} {:>16}",
-            "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)"
-        )?;
-        let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
-        for b in self.0 {
-            writeln!(
-                f,
-                "{:<18} {:>12.0} {:>14} {:>12} {:>16}   raw = {}",
-                b.env,
-                b.env_steps_per_s,
-                b.raw_steps_per_s.map_or("-".into(), |v| format!("{v:.0}")),
-                pct(b.overhead_vs_mj_step),
-                pct(b.overhead_vs_mj_step_rne),
-                b.raw_kind
             )?;
         }
         Ok(())

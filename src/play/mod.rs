@@ -11,11 +11,11 @@ pub mod video;
 
 use crate::agent::{make_agent, Agent};
 use crate::env::{self, Env, ModelSource, View};
-use crate::experiment::config::JobConfig;
-use crate::experiment::rollout::{run_episode_watched, RolloutError};
-use crate::experiment::runner::TEST_SEED_OFFSET;
 use crate::mujoco::render::{Camera, Renderer};
 use crate::results::{self, TestRow};
+use crate::run::rollout::{run_episode_watched, RolloutError};
+use crate::run::runner::TEST_SEED_OFFSET;
+use crate::sweep::config::JobConfig;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::path::{Path, PathBuf};

@@ -22,7 +22,7 @@ pub use check::{
 };
 pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
 pub use normalize::{NormEntry, Normalization};
-pub use paper::{paper_row, PaperRow, PAPER_CITATION};
+pub use paper::{paper_row, PaperRow, FIGURE_ORDER, PAPER_CITATION, PAPER_KINDS};
 pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
@@ -295,7 +295,7 @@ pub(crate) fn fmt_estimate(e: &Estimate, decimals: usize) -> String {
 pub(crate) fn paper_after(table: &Table, i: usize) -> Option<Kind> {
     let kind = table.algos.get(i)?.kind?;
     // Only the kinds the paper's Table 2 has (DecQN has none).
-    if !paper::PAPER_ALGOS.contains(&kind.name()) {
+    if !paper::PAPER_KINDS.contains(&kind) {
         return None;
     }
     let last = table.algos.iter().rposition(|c| c.kind == Some(kind))?;

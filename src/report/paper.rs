@@ -1,6 +1,7 @@
 //! The paper's published Table 2, printed beside ours with `--paper`. These are the
 //! numbers as published (mean return of 100 greedy test episodes), not results of ours.
 
+use crate::agent::AgentKind;
 use serde::{Deserialize, Serialize};
 
 /// Where the numbers come from.
@@ -16,7 +17,22 @@ const TABLE2: [(&str, [f64; 4]); 3] = [
 ];
 
 /// The algorithms of the paper's Table 2, in its column order.
-pub(crate) const PAPER_ALGOS: [&str; 4] = ["abq", "bdq", "ddpg", "td3"];
+pub const PAPER_KINDS: [AgentKind; 4] = [
+    AgentKind::Abq,
+    AgentKind::Bdq,
+    AgentKind::Ddpg,
+    AgentKind::Td3,
+];
+
+/// Env ids in the order of the paper's Figs. 3-7 (the rows of its tables); the env
+/// registry's test checks that each is an env it can make.
+pub const FIGURE_ORDER: [&str; 5] = [
+    "Pendulum-v1",
+    "BipedalWalker-v3",
+    "HalfCheetah-v4",
+    "Ant-v4",
+    "Humanoid-v4",
+];
 
 /// The paper's published test returns for one environment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -45,10 +61,10 @@ pub fn paper_row(env_id: &str) -> Option<PaperRow> {
         .find(|(name, _)| *name == base)
         .map(|(name, v)| PaperRow {
             env: name.to_string(),
-            values: PAPER_ALGOS
+            values: PAPER_KINDS
                 .iter()
                 .zip(v)
-                .map(|(a, x)| (a.to_string(), *x))
+                .map(|(k, x)| (k.name().to_string(), *x))
                 .collect(),
         })
 }

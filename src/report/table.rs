@@ -9,7 +9,7 @@ use crate::results::{Failure, JobEntry, JobStatus};
 use serde::{Deserialize, Serialize};
 
 /// Rows in the paper's order (its Figs. 3-7); other envs follow, sorted.
-pub(crate) const ENV_ORDER: [&str; 5] = crate::env::registry::FIGURE_ORDER;
+pub(crate) const ENV_ORDER: [&str; 5] = super::paper::FIGURE_ORDER;
 
 /// Points of each performance profile.
 pub const PROFILE_POINTS: usize = 101;

@@ -6,16 +6,12 @@
 pub mod terrain;
 
 #[cfg(feature = "box2d")]
-mod bench;
-#[cfg(feature = "box2d")]
-mod physics;
+pub(crate) mod physics;
 #[cfg(feature = "box2d")]
 mod replay;
 #[cfg(feature = "box2d")]
 mod walker;
 
-#[cfg(feature = "box2d")]
-pub use bench::{bench_raw_box2d, raw_step_throughput};
 #[cfg(feature = "box2d")]
 pub use physics::{BodyState, MassProps};
 #[cfg(feature = "box2d")]

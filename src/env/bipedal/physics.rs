@@ -103,7 +103,7 @@ pub struct MassProps {
 }
 
 /// One episode's Box2D world with the walker in it.
-pub(super) struct Walker {
+pub(crate) struct Walker {
     world: b2::World<Tags>,
     terrain: Vec<b2::BodyHandle>,
     hull: b2::BodyHandle,

@@ -433,12 +433,6 @@ mod tests {
     }
 
     #[test]
-    fn raw_box2d_bench_reports_a_rate() {
-        let rate = crate::env::bipedal::bench_raw_box2d(200);
-        assert!(rate.is_finite() && rate > 0.0, "{rate}");
-    }
-
-    #[test]
     fn step_before_reset_and_bad_actions_are_errors() {
         let mut env = walker(BipedalKwargs::default());
         assert!(matches!(

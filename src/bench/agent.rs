@@ -6,15 +6,15 @@
 //! floor). It lives in `experiment` because the TD3 training rate drives an env and an
 //! agent together.
 
-use super::machine::{thread_cpu_ns, MachineInfo};
-use super::rollout::{run_episode, RolloutError};
 use crate::agent::replay::ReplayBuffer;
 use crate::agent::{
     make_agent, make_agent_for, Agent, AgentConfig, AgentError, AgentKind, Td3Config,
 };
+use crate::bench::machine::{thread_cpu_ns, MachineInfo};
 use crate::env::{self, EnvError, ModelSource};
 use crate::nn::gemm;
 use crate::nn::profile::{self, Phase};
+use crate::run::rollout::{run_episode, RolloutError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -446,7 +446,7 @@ fn td3_training(hidden: &[usize], label: &str, steps: usize) -> Result<TrainRate
         ..Td3Config::default()
     });
     let mut rng = ChaCha8Rng::seed_from_u64(3);
-    let mut agent = make_agent_for(&cfg, &spec, &mut rng)?;
+    let mut agent = make_agent_for(&cfg, spec.spaces(), &mut rng)?;
     // Random start steps first (untimed), then whole training episodes timed.
     let mut episode_seed = 0;
     let mut train_for = |steps: usize| -> Result<usize, RolloutError> {

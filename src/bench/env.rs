@@ -5,12 +5,13 @@
 //! Gymnasium's `mj_rnePostConstraint`) over `mj_step` x frame_skip. Repetitions alternate
 //! env and raw runs and keep the fastest of each, which is robust on a noisy machine.
 
-use super::registry::{self, Family};
-use super::{Env, EnvError, EnvSpec, EnvState, ModelSource};
+use crate::env::registry::{self, Family};
+use crate::env::{Env, EnvError, EnvSpec, EnvState, ModelSource};
 use crate::mujoco::Data;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
+use std::fmt;
 use std::time::Instant;
 
 /// Throughput of one env.
@@ -180,7 +181,7 @@ pub fn bench_env(
         #[cfg(feature = "box2d")]
         if entry.family == Family::Box2d {
             // Raw world.Step on random-motor walkers; the timed part excludes world building.
-            let t = super::bipedal::raw_step_throughput(steps, rep as u64);
+            let t = crate::bench::bipedal::raw_step_throughput(steps, rep as u64);
             best.raw = best.raw.min(t.as_secs_f64());
         }
     }
@@ -225,4 +226,31 @@ fn summary(
         out.raw_kind = "Box2D world.Step(0.02, 180, 60)".into();
     }
     out
+}
+
+/// `bench env`: env and raw-physics rates and the wrapper's overhead per env.
+pub struct EnvBenches<'a>(pub &'a [EnvBench]);
+
+impl fmt::Display for EnvBenches<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{:<18} {:>12} {:>14} {:>12} {:>16}",
+            "env", "env steps/s", "raw steps/s", "overhead", "overhead(+rne)"
+        )?;
+        let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:+.1}%", 100.0 * v));
+        for b in self.0 {
+            writeln!(
+                f,
+                "{:<18} {:>12.0} {:>14} {:>12} {:>16}   raw = {}",
+                b.env,
+                b.env_steps_per_s,
+                b.raw_steps_per_s.map_or("-".into(), |v| format!("{v:.0}")),
+                pct(b.overhead_vs_mj_step),
+                pct(b.overhead_vs_mj_step_rne),
+                b.raw_kind
+            )?;
+        }
+        Ok(())
+    }
 }

@@ -1,8 +1,8 @@
 //! Throughput of the bare Box2D step, so `bench env` can show what the env adds on top
 //! (lidar, observation, reward) in the same process.
 
-use super::physics::Walker;
-use super::terrain::{self, RngDraws};
+use crate::env::bipedal::physics::Walker;
+use crate::env::bipedal::terrain::{self, RngDraws};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::time::{Duration, Instant};
@@ -52,5 +52,14 @@ pub fn bench_raw_box2d(steps: usize) -> f64 {
         steps as f64 / t
     } else {
         f64::INFINITY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn raw_box2d_bench_reports_a_rate() {
+        let rate = super::bench_raw_box2d(200);
+        assert!(rate.is_finite() && rate > 0.0, "{rate}");
     }
 }

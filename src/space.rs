@@ -1,4 +1,17 @@
-//! Maps per-dimension bin indices to continuous actions and back.
+//! Action spaces, where environments and agents meet: the observation length and action
+//! box an agent is built for, and the discretiser that maps per-dimension bin indices to
+//! continuous actions and back.
+
+/// What an agent is built for: the observation length and the action box.
+#[derive(Debug, Clone, Copy)]
+pub struct Spaces<'a> {
+    /// Length of the observation vector.
+    pub obs_dim: usize,
+    /// Lower action bounds, one per dimension.
+    pub action_low: &'a [f64],
+    /// Upper action bounds.
+    pub action_high: &'a [f64],
+}
 
 /// Bin `j` of `n` in dimension `d` is `low_d + j (high_d - low_d) / (n - 1)`.
 #[derive(Debug, Clone, PartialEq)]

@@ -23,11 +23,11 @@
 //! too short to load its checkpoint and finish an episode) gets exit 4 from abq-bench,
 //! with the job named, and is not requeued again.
 
-use super::config::{JobConfig, Sweep};
-use super::runner::{self, RunError, RunOptions};
 use crate::agent::memory::{job_memory, MemoryEstimate};
 use crate::env::{self, ModelSource};
 use crate::results::{write_atomic, ResultsError};
+use crate::run::runner::{self, RunError, RunOptions};
+use crate::sweep::config::{JobConfig, Sweep};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -379,7 +379,7 @@ fn select(sweep: &Sweep, opts: &SlurmOptions) -> Result<Vec<bool>, SlurmError> {
         .map(|j| {
             opts.only
                 .as_deref()
-                .is_none_or(|p| super::config::matches_pattern(&j.key(), p))
+                .is_none_or(|p| crate::sweep::config::matches_pattern(&j.key(), p))
         })
         .collect();
     if !selected.iter().any(|&s| s) {

@@ -5,10 +5,10 @@
 //! The sweep's job list comes from `DIR/jobs.json`, which `run` writes (every job of
 //! the experiment file, whatever `--only` selected), so jobs not yet started are listed.
 
-use super::checkpoint;
-use super::config::JobConfig;
-use super::lock::{Holder, JobLock};
 use crate::results::{self, write_atomic, JobStatus, TrainRow};
+use crate::run::checkpoint;
+use crate::run::lock::{Holder, JobLock};
+use crate::sweep::config::JobConfig;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -408,8 +408,8 @@ fn project(
         }
         let jd = results::job_dir(dir, &e.env, &e.algo, e.seed);
         if jd
-            .join(super::tensorboard::DIR)
-            .join(super::tensorboard::FILE)
+            .join(crate::run::tensorboard::DIR)
+            .join(crate::run::tensorboard::FILE)
             .is_file()
         {
             report.tensorboard_jobs += 1;

@@ -3,11 +3,11 @@
 //! it (its capacity, or every step of `train_episodes` at the time limit if fewer), so
 //! the cost of checkpointing every `checkpoint_every` can be read off per env.
 
-use super::checkpoint::{self, JobState};
-use super::config::JobConfig;
 use crate::agent::make_agent_for;
 use crate::env::{self, ModelSource};
 use crate::results::TrainRow;
+use crate::run::checkpoint::{self, JobState};
+use crate::sweep::config::JobConfig;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -38,8 +38,9 @@ pub fn bench_checkpoint(
     let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(|e| e.to_string())?;
     let spec = env.spec().clone();
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    let make =
-        |rng: &mut ChaCha8Rng| make_agent_for(&cfg.agent, &spec, rng).map_err(|e| e.to_string());
+    let make = |rng: &mut ChaCha8Rng| {
+        make_agent_for(&cfg.agent, spec.spaces(), rng).map_err(|e| e.to_string())
+    };
     let mut agent = make(&mut rng)?;
     let reachable = cfg.train_episodes.saturating_mul(spec.time_limit);
     let n = agent.replay().capacity().min(reachable);

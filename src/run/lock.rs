@@ -31,7 +31,7 @@ impl std::fmt::Display for Holder {
             "pid {} on {}, since {}",
             self.pid,
             self.host,
-            crate::experiment::status::ago(self.since_unix)
+            crate::run::status::ago(self.since_unix)
         )
     }
 }

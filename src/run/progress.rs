@@ -1,8 +1,8 @@
 //! Progress reporting for `abq-bench run`: indicatif bars on a terminal (one for the
 //! sweep, one per running job), plain periodic log lines otherwise, or nothing.
 
-use super::config::JobConfig;
-use super::runner::{EpisodeEvent, JobOutcome, Phase, Progress};
+use crate::run::runner::{EpisodeEvent, JobOutcome, Phase, Progress};
+use crate::sweep::config::JobConfig;
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::Write;
 use std::sync::Mutex;

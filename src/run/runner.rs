@@ -2,16 +2,16 @@
 //! every result file written atomically, `summary.json` last; done jobs are skipped,
 //! unfinished and failed ones redone; a folder made by another config is refused.
 
-use super::checkpoint;
-use super::config::JobConfig;
-use super::lock::{JobLock, LockError};
-use super::rollout::{run_episode, run_random_episode, RolloutError};
-use super::tensorboard::Board;
 use crate::agent::{make_agent, Agent};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{
     self, job_dir, mean_std, write_atomic, Failure, JobStatus, Summary, TestRow, TrainRow,
 };
+use crate::run::checkpoint;
+use crate::run::lock::{JobLock, LockError};
+use crate::run::rollout::{run_episode, run_random_episode, RolloutError};
+use crate::run::tensorboard::Board;
+use crate::sweep::config::JobConfig;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::cell::{Cell, RefCell};
@@ -548,7 +548,7 @@ impl Training {
                     cfg,
                     &format!(
                         "resuming at {at} (checkpoint written {})",
-                        super::status::ago(m.written_unix)
+                        crate::run::status::ago(m.written_unix)
                     ),
                 );
                 t.train_env.set_reset_rng(r.env_rng);

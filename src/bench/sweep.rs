@@ -9,12 +9,12 @@
 //! episode early in the window; where one did (Ant, Humanoid, BipedalWalker), the job
 //! projection is an upper bound, marked as such.
 
-use super::agent_bench::write_report_head;
-use super::config::JobConfig;
-use super::machine::{thread_cpu_ns, MachineInfo};
 use crate::agent::{make_agent_for, Agent};
+use crate::bench::agent::write_report_head;
+use crate::bench::machine::{thread_cpu_ns, MachineInfo};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{self, JobStatus};
+use crate::sweep::config::JobConfig;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -147,7 +147,7 @@ pub struct SweepBenchReport {
     pub measured: Vec<MeasuredJob>,
 }
 
-/// The run loop of [`super::rollout::run_episode`] cut into windows of steps.
+/// The run loop of [`crate::run::rollout::run_episode`] cut into windows of steps.
 struct Walker {
     obs: Vec<f32>,
     next: Vec<f32>,
@@ -222,7 +222,7 @@ fn time_pair(
     let pre = opts.pre_steps.min(start).max(1);
     *keys.learning_start = pre;
     let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
-    let mut agent = make_agent_for(&cfg, &spec, &mut rng).map_err(|e| e.to_string())?;
+    let mut agent = make_agent_for(&cfg, spec.spaces(), &mut rng).map_err(|e| e.to_string())?;
     let o = env.reset(Some(job.seed)).map_err(|e| e.to_string())?;
     let mut w = Walker {
         obs: o.iter().map(|&x| x as f32).collect(),

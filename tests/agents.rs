@@ -1,11 +1,13 @@
 //! Behaviour tests of the agents on short Pendulum runs: reproducibility, save/load,
 //! schedules and TD3's delayed actor.
 
-use super::*;
-use crate::env::{self, ModelSource};
-use crate::experiment::rollout::run_episode;
-use crate::nn::Network;
+use abq_bench::agent::*;
+use abq_bench::env::{self, ModelSource};
+use abq_bench::nn::Network;
+use abq_bench::run::rollout::run_episode;
+use ndarray::{Array1, Array2};
 use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 
 /// Small, fast configs of each kind that do update within a few episodes.
 fn small(kind: AgentKind) -> AgentConfig {
@@ -329,7 +331,20 @@ fn gaussian_exploration_stays_in_bounds_and_stores_the_nearest_bin() {
     );
     // Stored bins are the nearest grid points of the continuous actions.
     let idx: Vec<usize> = (0..200).collect();
-    let (_, _, _, _, bins) = a.replay().gather_bins(&idx);
+    let buffer = a.replay();
+    let (od, n) = (obs.len(), idx.len());
+    let (mut o, mut next) = (Array2::zeros((n, od)), Array2::zeros((n, od)));
+    let (mut r, mut d) = (Array1::zeros(n), Array1::zeros(n));
+    let mut bins = vec![0u8; n * 2];
+    buffer.gather(
+        &idx,
+        o.view_mut(),
+        next.view_mut(),
+        r.view_mut(),
+        d.view_mut(),
+        Some(&mut bins),
+        None,
+    );
     assert!(bins.iter().all(|&b| b < 5));
     assert!(
         bins.chunks(2).any(|c| c[0] != bins[0]),

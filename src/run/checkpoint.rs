@@ -24,10 +24,10 @@
 //!
 //! [`ReplayBuffer::write_to`]: crate::agent::replay::ReplayBuffer::write_to
 
-use super::config::JobConfig;
 use crate::agent::Agent;
 use crate::results::{self, TestRow, TrainRow};
 use crate::rng::RngState;
+use crate::sweep::config::JobConfig;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};

@@ -1,0 +1,3 @@
+//! The cluster: a sweep handed to Slurm as one job array.
+
+pub mod slurm;

@@ -1,0 +1,10 @@
+//! Running jobs: the plan, the job state machine (train, test, stop), rollouts,
+//! checkpoints, locks, progress, status and the TensorBoard writer.
+
+pub mod checkpoint;
+pub mod lock;
+pub mod progress;
+pub mod rollout;
+pub mod runner;
+pub mod status;
+pub mod tensorboard;

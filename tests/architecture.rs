@@ -1,0 +1,195 @@
+//! The crate's module map: `src/lib.rs` lists each top-level module with the modules it
+//! may use; every `crate::` path in the library's non-test code must follow it, and each
+//! top-level module says its one job in its first doc line.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+/// Backticked names in `text`.
+fn ticked(text: &str) -> Vec<String> {
+    text.split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect()
+}
+
+/// module -> the modules it may use, from lib.rs's doc list.
+fn allowed_map() -> BTreeMap<String, BTreeSet<String>> {
+    let lib = std::fs::read_to_string("src/lib.rs").unwrap();
+    let doc: Vec<&str> = lib
+        .lines()
+        .filter_map(|l| l.strip_prefix("//!"))
+        .map(str::trim)
+        .collect();
+    // One bullet per "- " line, continuation lines joined.
+    let mut bullets: Vec<String> = Vec::new();
+    for line in doc {
+        if let Some(b) = line.strip_prefix("- ") {
+            bullets.push(b.to_string());
+        } else if let Some(last) = bullets.last_mut() {
+            if line.is_empty() {
+                continue;
+            }
+            last.push(' ');
+            last.push_str(line);
+        }
+    }
+    let mut map = BTreeMap::new();
+    for b in bullets {
+        if b.starts_with("leaves") {
+            for m in ticked(&b) {
+                map.insert(m, BTreeSet::new());
+            }
+        } else {
+            let (head, deps) = b.split_once(" uses ").expect("a bullet names what it uses");
+            let module = ticked(head.split('(').next().unwrap());
+            assert_eq!(module.len(), 1, "one module per bullet: {b}");
+            map.insert(module[0].clone(), ticked(deps).into_iter().collect());
+        }
+    }
+    map
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// The file's code before its `#[cfg(test)] mod tests`, comments removed.
+fn library_code(text: &str) -> String {
+    let mut code = String::new();
+    let mut lines = text.lines().peekable();
+    while let Some(line) = lines.next() {
+        if line.trim_start() == "#[cfg(test)]"
+            && lines
+                .peek()
+                .is_some_and(|n| n.trim_start().starts_with("mod tests"))
+        {
+            break;
+        }
+        code.push_str(line.split("//").next().unwrap_or(""));
+        code.push('\n');
+    }
+    code
+}
+
+/// The module an item of a `use crate::{...}` group starts with.
+fn first_segment(item: &str, out: &mut BTreeSet<String>) {
+    let name = item.trim().split("::").next().unwrap_or("").trim();
+    if !name.is_empty() {
+        out.insert(name.to_string());
+    }
+}
+
+/// The top-level modules a piece of code names through `crate::`.
+fn uses(code: &str) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for (i, _) in code.match_indices("crate::") {
+        let rest = &code[i + "crate::".len()..];
+        if let Some(group) = rest.strip_prefix('{') {
+            // Top-level items of the group: split on commas outside nested braces.
+            let (mut depth, mut start) = (0usize, 0usize);
+            for (j, c) in group.char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' if depth == 0 => {
+                        first_segment(&group[start..j], &mut out);
+                        break;
+                    }
+                    '}' => depth -= 1,
+                    ',' if depth == 0 => {
+                        first_segment(&group[start..j], &mut out);
+                        start = j + 1;
+                    }
+                    _ => {}
+                }
+            }
+        } else {
+            let name: String = rest
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            out.insert(name);
+        }
+    }
+    out
+}
+
+#[test]
+fn no_arrow_runs_against_the_module_map() {
+    let map = allowed_map();
+    let mut files = Vec::new();
+    rust_files(Path::new("src"), &mut files);
+    let mut wrong = Vec::new();
+    let mut seen = BTreeSet::new();
+    for f in files {
+        let rel = f.strip_prefix("src").unwrap();
+        let top = rel
+            .iter()
+            .next()
+            .unwrap()
+            .to_string_lossy()
+            .trim_end_matches(".rs")
+            .to_string();
+        // The binary's own modules may use anything.
+        if top == "main" || top == "cli" || top == "lib" {
+            continue;
+        }
+        seen.insert(top.clone());
+        let Some(allowed) = map.get(&top) else {
+            wrong.push(format!(
+                "{}: module `{top}` is not in lib.rs's map",
+                f.display()
+            ));
+            continue;
+        };
+        let text = std::fs::read_to_string(&f).unwrap();
+        for used in uses(&library_code(&text)) {
+            if used != top && !allowed.contains(&used) {
+                wrong.push(format!("{}: `{top}` uses `{used}`", f.display()));
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "arrows against the map in src/lib.rs:\n{}",
+        wrong.join("\n")
+    );
+    let listed: BTreeSet<String> = map.keys().cloned().collect();
+    assert_eq!(seen, listed, "lib.rs's map and src/ list different modules");
+}
+
+#[test]
+fn the_checker_sees_grouped_and_plain_paths() {
+    let code = library_code(
+        "use crate::{env::Env, agent::{self, Agent}};\nfn f() { crate::nn::x(); }\n// crate::report\n#[cfg(test)]\nmod tests { use crate::play; }\n",
+    );
+    let got: Vec<String> = uses(&code).into_iter().collect();
+    assert_eq!(got, ["agent", "env", "nn"]);
+}
+
+#[test]
+fn every_top_level_module_states_its_job_in_one_line() {
+    for name in allowed_map().keys() {
+        let dir = Path::new("src").join(name);
+        let file = if dir.is_dir() {
+            dir.join("mod.rs")
+        } else {
+            dir.with_extension("rs")
+        };
+        let text = std::fs::read_to_string(&file).unwrap();
+        let first = text.lines().next().unwrap_or("");
+        assert!(
+            first.starts_with("//! ") && first.len() > 10,
+            "{}: the first line should be a //! line saying what the module is for",
+            file.display()
+        );
+    }
+}
