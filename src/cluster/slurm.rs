@@ -27,7 +27,7 @@ use crate::agent::memory::{job_memory, MemoryEstimate};
 use crate::env::{self, ModelSource};
 use crate::results::{write_atomic, ResultsError};
 use crate::run::runner::{self, RunError, RunOptions};
-use crate::sweep::config::{JobConfig, Sweep};
+use crate::sweep::{JobConfig, SelectError, Selection, Sweep};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -92,14 +92,9 @@ pub enum SlurmError {
     /// A value of an option is not usable; the message names the option.
     #[error("{0}")]
     Option(String),
-    /// `--only` selects nothing.
-    #[error("no job of {file} matches --only {pattern:?}")]
-    NoMatch {
-        /// The experiment file.
-        file: String,
-        /// The pattern.
-        pattern: String,
-    },
+    /// `--only` selects nothing, or an empty pattern.
+    #[error(transparent)]
+    Select(#[from] SelectError),
     /// The results folder holds jobs of another config (as `run` refuses them).
     #[error("cannot run into {dir}:\n{source}")]
     Plan {
@@ -373,22 +368,7 @@ fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
 
 /// Which jobs of the file `--only` selects (all without it); none is an error.
 fn select(sweep: &Sweep, opts: &SlurmOptions) -> Result<Vec<bool>, SlurmError> {
-    let selected: Vec<bool> = sweep
-        .jobs
-        .iter()
-        .map(|j| {
-            opts.only
-                .as_deref()
-                .is_none_or(|p| crate::sweep::config::matches_pattern(&j.key(), p))
-        })
-        .collect();
-    if !selected.iter().any(|&s| s) {
-        return Err(SlurmError::NoMatch {
-            file: opts.file.display().to_string(),
-            pattern: opts.only.clone().unwrap_or_default(),
-        });
-    }
-    Ok(selected)
+    Ok(Selection::only(opts.only.as_deref()).mask(sweep, &opts.file)?)
 }
 
 /// Observation and action sizes per (env, kwargs), each env made once.
