@@ -14,6 +14,15 @@ use super::kind::AgentKind;
 use crate::nn::loss::LossKind;
 use serde::{Deserialize, Serialize};
 
+/// Whether `v` is its type's default. A key added to a config after results exist must
+/// reproduce the old behaviour at its default and carry
+/// `#[serde(default, skip_serializing_if = "is_default")]` (or a function naming the old
+/// value), so that it is left out of the job's JSON while unused and no existing config
+/// hash changes (README, "Config identity").
+pub fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
+}
+
 /// One agent's configuration; the variant is the agent's kind ([`AgentConfig::kind`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]

@@ -124,17 +124,27 @@ impl JobConfig {
         format!("{}/{}/seed-{}", self.env, self.algo, self.seed)
     }
 
-    /// sha256 of the canonical JSON of the config (first 16 hex digits).
+    /// sha256 of the canonical JSON of the config (first 16 hex digits): the job's
+    /// identity, which its results folder and checkpoints carry. It survives growth by one
+    /// rule: a key added later reproduces the old behaviour at its default and is left out
+    /// of the JSON while at that default (`agent::config::is_default`), so every hash
+    /// written before stays valid; `tests/data/config-hashes.tsv` holds the hash of every
+    /// job of `experiments/*.yaml` and a test fails when one changes.
     pub fn hash(&self) -> String {
-        // serde_json writes struct fields in declaration order and map keys sorted, so the
-        // text, and the hash, depend only on the values.
-        let json = serde_json::to_string(self).expect("job config serialises");
-        Sha256::digest(json.as_bytes())
-            .iter()
-            .take(8)
-            .map(|b| format!("{b:02x}"))
-            .collect()
+        identity_hash(self)
     }
+}
+
+/// sha256 of `value`'s JSON, first 16 hex digits. serde_json writes struct fields in
+/// declaration order and map keys sorted, so the text, and the hash, depend only on the
+/// values (and on which fields are written: see [`JobConfig::hash`]).
+pub fn identity_hash<T: Serialize>(value: &T) -> String {
+    let json = serde_json::to_string(value).expect("configs serialise");
+    Sha256::digest(json.as_bytes())
+        .iter()
+        .take(8)
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 /// A validated sweep: its jobs in run order.
@@ -758,6 +768,35 @@ pub fn matches_pattern(text: &str, pattern: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_key_added_at_its_old_default_leaves_the_hash_unchanged() {
+        use crate::agent::config::is_default;
+        #[derive(Serialize)]
+        struct Before {
+            lr: f64,
+            bins: usize,
+        }
+        #[derive(Serialize)]
+        struct After {
+            lr: f64,
+            bins: usize,
+            #[serde(skip_serializing_if = "is_default")]
+            n_step_extra: usize,
+        }
+        let before = identity_hash(&Before { lr: 1e-4, bins: 25 });
+        let same = After {
+            lr: 1e-4,
+            bins: 25,
+            n_step_extra: 0,
+        };
+        assert_eq!(identity_hash(&same), before);
+        let used = After {
+            n_step_extra: 2,
+            ..same
+        };
+        assert_ne!(identity_hash(&used), before);
+    }
 
     const GOOD: &str = "name: t
 seeds: [0, 1]
