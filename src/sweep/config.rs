@@ -158,6 +158,8 @@ pub struct Sweep {
     /// turns periodic checkpoints off, `None` leaves the default. Not part of any job's
     /// config (it does not change results).
     pub checkpoint_every: Option<Option<Duration>>,
+    /// The file's name and text, to point [`Sweep::preflight`]'s errors at a line.
+    source: (String, String),
 }
 
 /// Parses `90s`, `45m`, `2h30m`, `1h 5m` (humantime's units); `0` alone means zero.
@@ -303,6 +305,21 @@ fn check_header(exp: &ExperimentFile, text: &str, file: &str) -> Result<(), Conf
         }
     }
     Ok(())
+}
+
+/// An error of env `id`'s kwargs, at the key it names if it names one, else at the
+/// kwargs or the env entry.
+fn kwargs_error(text: &str, file: &str, id: &str, msg: String) -> ConfigError {
+    let env_key = format!("@{id}");
+    let location = field_in(&msg)
+        .and_then(|k| locate(text, &["envs", &env_key, "kwargs", &k]))
+        .or_else(|| locate(text, &["envs", &env_key, "kwargs"]))
+        .or_else(|| locate(text, &["envs", &env_key]));
+    ConfigError {
+        file: file.to_string(),
+        location,
+        message: format!("envs[{id}]: {msg}"),
+    }
 }
 
 /// Whether one job of `agent` fits this machine's memory; else the key that makes it
@@ -477,8 +494,13 @@ impl Parser<'_> {
         self.at(&["envs", &format!("@{}", e.id)])
     }
 
+    /// An error of env entry `e`'s kwargs, at the key it names if it names one.
+    fn kwargs_error(&self, e: &EnvEntry, msg: String) -> ConfigError {
+        kwargs_error(self.text, self.file, &e.id, msg)
+    }
+
     /// The jobs of one env entry: every algorithm it runs, for every seed.
-    fn env_jobs(&self, e: &EnvEntry, models: &ModelSource) -> Result<Vec<JobConfig>, ConfigError> {
+    fn env_jobs(&self, e: &EnvEntry) -> Result<Vec<JobConfig>, ConfigError> {
         let env_at = self.env_at(e);
         if !env::ENV_IDS.contains(&e.id.as_str()) {
             return Err(self.err(
@@ -491,18 +513,13 @@ impl Parser<'_> {
             ));
         }
         let kwargs = self.kwargs(e)?;
-        // Make the env once: unknown or ill-typed kwargs fail here, not hours later.
-        let env_key = format!("@{}", e.id);
-        let made = env::make(&e.id, &kwargs, models).map_err(|x| {
-            let msg = x.to_string();
-            let key_at = field_in(&msg).and_then(|k| self.at(&["envs", &env_key, "kwargs", &k]));
-            self.err(
-                key_at
-                    .or_else(|| self.at(&["envs", &env_key, "kwargs"]))
-                    .or(env_at),
-                format!("envs[{}]: {msg}", e.id),
-            )
-        })?;
+        // Parse the kwargs into the env's typed kwargs (no model is loaded here): unknown
+        // or ill-typed ones fail now, not hours later.
+        let registered =
+            env::registry::lookup(&e.id).map_err(|x| self.err(env_at, x.to_string()))?;
+        registered
+            .parse_kwargs(&kwargs)
+            .map_err(|x| self.kwargs_error(e, x.to_string()))?;
         let exp = self.exp;
         let train_episodes = e.train_episodes.unwrap_or(exp.train_episodes);
         let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
@@ -515,18 +532,9 @@ impl Parser<'_> {
                 ),
             ));
         }
-        let (obs_dim, action_dim) = (made.spec().obs_dim, made.spec().action_dim());
         let mut jobs = Vec::new();
         for algo in &self.algorithms_of(e)? {
             let agent = self.resolve(algo, e.overrides.get(algo), &e.id)?;
-            // Sizes a job cannot allocate fail here, naming the key, not as an abort
-            // that takes every running job down.
-            if let Err((key, m)) = fits_in_memory(&agent, obs_dim, action_dim, &e.id, algo) {
-                let loc = self
-                    .at(&["algorithms", algo, key])
-                    .or_else(|| self.at(&["algorithms", algo]));
-                return Err(self.err(loc, m));
-            }
             for &seed in &exp.seeds {
                 jobs.push(JobConfig {
                     experiment: exp.name.clone(),
@@ -672,32 +680,69 @@ impl Parser<'_> {
 }
 
 impl Sweep {
-    /// Reads, validates and expands the experiment file at `path`.
+    /// Reads, validates and expands the experiment file at `path`. Pure: no model is
+    /// loaded and nothing of this machine is asked ([`Sweep::preflight`] does that).
     pub fn load(path: &Path) -> Result<Sweep, ConfigError> {
-        Sweep::load_with(path, &ModelSource::Embedded)
-    }
-
-    /// [`Sweep::load`] with the envs made from `models` (what `--models DIR` gives), so
-    /// kwargs are checked against the models the run will use.
-    pub fn load_with(path: &Path, models: &ModelSource) -> Result<Sweep, ConfigError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
             file: file.clone(),
             location: None,
             message: format!("cannot read: {e}"),
         })?;
-        Sweep::parse_with(&text, &file, models)
+        Sweep::parse(&text, &file)
     }
 
-    /// Validates and expands experiment text; `file` names it in errors.
-    pub fn parse(text: &str, file: &str) -> Result<Sweep, ConfigError> {
-        Sweep::parse_with(text, file, &ModelSource::Embedded)
+    /// [`Sweep::load`], then [`Sweep::preflight`] with `models` (what `--models DIR`
+    /// gives): what `run`, `validate` and the benchmarks read, on the machine that runs.
+    pub fn load_with(path: &Path, models: &ModelSource) -> Result<Sweep, ConfigError> {
+        let sweep = Sweep::load(path)?;
+        sweep.preflight(models)?;
+        Ok(sweep)
     }
 
-    /// [`Sweep::parse`] with the envs made from `models`: the file's header, then each
-    /// env entry (its kwargs checked by making the env once, its algorithms resolved and
-    /// sized), then the sweep-level options.
+    /// [`Sweep::parse`], then [`Sweep::preflight`] with `models`.
     pub fn parse_with(text: &str, file: &str, models: &ModelSource) -> Result<Sweep, ConfigError> {
+        let sweep = Sweep::parse(text, file)?;
+        sweep.preflight(models)?;
+        Ok(sweep)
+    }
+
+    /// What this machine must offer the sweep, with errors at the file's lines: each env
+    /// made once from `models` (a model that does not load, or kwargs it refuses), and
+    /// each job's replay buffer and networks within this machine's memory (a size no job
+    /// can allocate fails here, naming the key, not as an abort that takes every running
+    /// job down). `slurm` skips it: its tasks run on other machines.
+    pub fn preflight(&self, models: &ModelSource) -> Result<(), ConfigError> {
+        let (file, text) = (&self.source.0, &self.source.1);
+        let mut made: Vec<(&str, usize, usize)> = Vec::new();
+        for j in &self.jobs {
+            let dims = match made.iter().find(|m| m.0 == j.env) {
+                Some(&(_, o, a)) => (o, a),
+                None => {
+                    let e = env::make(&j.env, &j.env_kwargs, models)
+                        .map_err(|x| kwargs_error(text, file, &j.env, x.to_string()))?;
+                    let dims = (e.spec().obs_dim, e.spec().action_dim());
+                    made.push((&j.env, dims.0, dims.1));
+                    dims
+                }
+            };
+            if let Err((key, m)) = fits_in_memory(&j.agent, dims.0, dims.1, &j.env, &j.algo) {
+                let location = locate(text, &["algorithms", &j.algo, key])
+                    .or_else(|| locate(text, &["algorithms", &j.algo]));
+                return Err(ConfigError {
+                    file: file.to_string(),
+                    location,
+                    message: m,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Validates and expands experiment text; `file` names it in errors: the file's
+    /// header, then each env entry (its kwargs parsed, its algorithms resolved), then the
+    /// sweep-level options. Pure, as [`Sweep::load`].
+    pub fn parse(text: &str, file: &str) -> Result<Sweep, ConfigError> {
         refuse_duplicate_keys(text, file)?;
         let exp: ExperimentFile = serde_yaml::from_str(text).map_err(|e| {
             let loc = e.location().map(|l| (l.line(), l.column()));
@@ -720,12 +765,13 @@ impl Sweep {
             if !env_ids.insert(e.id.clone()) {
                 return Err(p.err(p.env_at(e), format!("envs: '{}' is listed twice", e.id)));
             }
-            jobs.extend(p.env_jobs(e, models)?);
+            jobs.extend(p.env_jobs(e)?);
         }
         Ok(Sweep {
             checkpoint_every: p.checkpoint_every()?,
             name: exp.name,
             jobs,
+            source: (file.to_string(), text.to_string()),
         })
     }
 
@@ -768,6 +814,23 @@ pub fn matches_pattern(text: &str, pattern: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn parsing_asks_nothing_of_the_machine_the_preflight_does() {
+        // A buffer no machine has, and models that are not there: both parse (a login
+        // node can hand the sweep to Slurm) and both fail the preflight.
+        let big = GOOD.replace("lr: 1.0e-3}", "lr: 1.0e-3, buffer_size: 900000000000}");
+        let sweep = Sweep::parse(&big, "big.yaml").unwrap();
+        let e = sweep.preflight(&ModelSource::Embedded).unwrap_err();
+        assert_eq!(e.location.map(|l| l.0), Some(6), "{e}");
+        assert!(e.message.contains("algorithms.abq.buffer_size"), "{e}");
+        let sweep = Sweep::parse(GOOD, "m.yaml").unwrap();
+        let nowhere = ModelSource::Dir("/nonexistent/models".into());
+        let e = sweep.preflight(&nowhere).unwrap_err();
+        assert!(e.to_string().contains("HalfCheetah-v4"), "{e}");
+        assert!(e.to_string().contains("/nonexistent/models"), "{e}");
+        assert!(Sweep::parse_with(GOOD, "t.yaml", &ModelSource::Embedded).is_ok());
+    }
 
     #[test]
     fn a_key_added_at_its_old_default_leaves_the_hash_unchanged() {
