@@ -7,8 +7,8 @@
 //! ReLU kinks and ABQ's max over branches are non-differentiable points: with random
 //! inputs the chance that a +-1e-6 perturbation crosses one is negligible.
 
-use abq_bench::agent::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
-use abq_bench::agent::branching_net::{
+use abq_bench::agent::actor_critic::net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
+use abq_bench::agent::branching::net::{
     td_loss, Aggregation, BranchBatch, BranchingNet, BranchingShape, TargetMode, TdLossParams,
     TdScratch,
 };

@@ -8,7 +8,7 @@
 //! config type so that they can only differ where the YAML says so, and in one default:
 //! ABQ's TD target is the paper's per-branch one (Eq. 7), BDQ's its reference's mean.
 
-use super::branching_net::TargetMode;
+use super::branching::net::TargetMode;
 pub use super::decqn::DecqnConfig;
 use super::kind::AgentKind;
 use crate::nn::loss::LossKind;

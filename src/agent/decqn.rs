@@ -15,7 +15,10 @@
 use super::config::{at_least, non_negative, positive, unit_interval, widths};
 use super::priority::SumTree;
 use super::replay::{ActionStorage, ReplayBuffer, Transitions};
-use super::state::{check_kind, Progress, StateMeta, KIND_KEY};
+use super::state::{
+    check_kind, collect_nets, load_nets, load_weights, save_weights, Named, NamedMut, Progress,
+    StateMeta,
+};
 use super::{Agent, AgentError, AgentKind};
 use crate::nn::loss::LossKind;
 use crate::nn::{hard_update, io, Activation, Adam, AdamConfig, Mlp, Network, Scalar};
@@ -24,7 +27,6 @@ use ndarray::{s, Array1};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
 use std::path::Path;
 
 /// DecQN's hyperparameters; the defaults are the authors' (`config_default.py`).
@@ -335,6 +337,21 @@ pub struct DecqnAgent {
 }
 
 impl DecqnAgent {
+    /// The networks by name: the weights file and the checkpoint state hold these.
+    fn nets(&self) -> Named<'_, Mlp<f32>> {
+        vec![
+            ("online".into(), &self.online),
+            ("target".into(), &self.target),
+        ]
+    }
+
+    fn nets_mut(&mut self) -> NamedMut<'_, Mlp<f32>> {
+        vec![
+            ("online".into(), &mut self.online),
+            ("target".into(), &mut self.target),
+        ]
+    }
+
     /// A fresh agent for `obs_dim` observations and the given action bounds.
     pub fn new(
         cfg: &DecqnConfig,
@@ -595,28 +612,20 @@ impl Agent for DecqnAgent {
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
-        let mut t = Vec::new();
-        io::collect("online", &self.online, &mut t);
-        io::collect("target", &self.target, &mut t);
-        let meta = HashMap::from([
-            (KIND_KEY.to_string(), self.kind().name().to_string()),
-            ("bins".to_string(), self.cfg.bins.to_string()),
+        let meta = [
+            ("bins", self.cfg.bins.to_string()),
             (
-                "layout".to_string(),
+                "layout",
                 "w is in x out; MLP whose output is dims x bins utilities, row-major by dimension"
                     .to_string(),
             ),
-        ]);
-        Ok(io::write::<f32>(path, &t, meta)?)
+        ];
+        save_weights(path, self.kind(), &self.nets(), &meta)
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
-        let bytes = io::read(path)?;
-        check_kind(path, &bytes, self.kind())?;
-        let st = io::parse(path, &bytes)?;
-        io::load_into(path, &st, "online", &mut self.online)?;
-        io::load_into(path, &st, "target", &mut self.target)?;
-        self.progress.check_loaded(self.online.all_finite())
+        let (kind, progress) = (self.kind(), self.progress);
+        load_weights(path, kind, self.nets_mut(), &progress)
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
@@ -627,8 +636,7 @@ impl Agent for DecqnAgent {
             )));
         }
         let mut t = Vec::new();
-        io::collect("online", &self.online, &mut t);
-        io::collect("target", &self.target, &mut t);
+        collect_nets(&self.nets(), &mut t);
         self.adam.collect("adam", &mut t);
         let len = self.buffer.len();
         let prio = Array1::from_iter(self.priorities.leaves(len));
@@ -644,8 +652,7 @@ impl Agent for DecqnAgent {
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
         let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
-        io::load_into(path, &st, "online", &mut self.online)?;
-        io::load_into(path, &st, "target", &mut self.target)?;
+        load_nets(path, &st, self.nets_mut())?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
         let len = st

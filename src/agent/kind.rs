@@ -2,7 +2,7 @@
 //! `kind:`, CLI `--agent`, the tag of saved weights and states) and its default config
 //! are tied to it. [`super::make_agent`] builds the agent of each kind.
 
-use super::branching_net::Aggregation;
+use super::branching::net::Aggregation;
 use super::config::{
     AgentConfig, BranchingConfig, DdpgConfig, DecqnConfig, Td3Config, ABQ_TARGET_MODE,
 };
@@ -110,6 +110,13 @@ impl Aggregation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn all_lists_every_kind_in_declaration_order() {
+        // ALL is written by hand: a new variant missing from it fails here.
+        let variants = <AgentKind as clap::ValueEnum>::value_variants();
+        assert_eq!(AgentKind::ALL.as_slice(), variants);
+    }
     use clap::ValueEnum;
 
     #[test]

@@ -2,9 +2,7 @@
 //! actor-critic type), DecQN, behind the [`Agent`] trait, plus the replay buffer.
 
 pub mod actor_critic;
-pub mod actor_critic_net;
 pub mod branching;
-pub mod branching_net;
 pub mod config;
 pub mod decqn;
 pub mod kind;
@@ -13,7 +11,7 @@ pub mod priority;
 pub mod replay;
 pub mod state;
 
-pub use branching_net::{Aggregation, TargetMode};
+pub use branching::net::{Aggregation, TargetMode};
 pub use config::{
     ActorCriticConfig, AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, DecqnConfig,
     TargetUnit, TargetUpdate, Td3Config,
@@ -135,13 +133,22 @@ pub fn make_agent(
     }
     let (low, high) = (action_low, action_high);
     Ok(match cfg {
-        AgentConfig::Abq(c) | AgentConfig::Bdq(c) => {
-            let aggregation = match cfg.kind() {
-                AgentKind::Abq => Aggregation::Abq,
-                _ => Aggregation::Bdq,
-            };
-            Box::new(BranchingAgent::new(c, aggregation, obs_dim, low, high, rng))
-        }
+        AgentConfig::Abq(c) => Box::new(BranchingAgent::new(
+            c,
+            Aggregation::Abq,
+            obs_dim,
+            low,
+            high,
+            rng,
+        )),
+        AgentConfig::Bdq(c) => Box::new(BranchingAgent::new(
+            c,
+            Aggregation::Bdq,
+            obs_dim,
+            low,
+            high,
+            rng,
+        )),
         AgentConfig::Ddpg(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
         AgentConfig::Td3(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
         AgentConfig::Decqn(c) => Box::new(decqn::DecqnAgent::new(c, obs_dim, low, high, rng)),

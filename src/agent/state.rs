@@ -2,8 +2,71 @@
 //! in the safetensors metadata (strings), floats by their bits so they come back exactly.
 
 use super::{AgentError, AgentKind};
+use crate::nn::io::{self, Tensor};
+use crate::nn::Network;
+use safetensors::SafeTensors;
 use std::collections::HashMap;
 use std::path::Path;
+
+/// An agent's networks by name, in one fixed order: what its weights file holds and the
+/// network part of its checkpoint state. Each agent lists its names once.
+pub type Named<'a, N> = Vec<(String, &'a N)>;
+
+/// [`Named`], mutably, to load into.
+pub type NamedMut<'a, N> = Vec<(String, &'a mut N)>;
+
+/// Appends the tensors of `nets` (each under its name) to `out`.
+pub fn collect_nets<N: Network<f32>>(nets: &Named<'_, N>, out: &mut Vec<Tensor>) {
+    for (name, net) in nets {
+        io::collect(name, *net, out);
+    }
+}
+
+/// Loads every net of `nets` from its name's tensors (same shapes, same dtype).
+pub fn load_nets<N: Network<f32>>(
+    path: &Path,
+    st: &SafeTensors,
+    nets: NamedMut<'_, N>,
+) -> Result<(), AgentError> {
+    for (name, net) in nets {
+        io::load_into(path, st, &name, net)?;
+    }
+    Ok(())
+}
+
+/// Writes an agent's weights file: `nets` under their names, tagged with `kind` (so
+/// another kind's file is refused on load) and `meta`.
+pub fn save_weights<N: Network<f32>>(
+    path: &Path,
+    kind: AgentKind,
+    nets: &Named<'_, N>,
+    meta: &[(&str, String)],
+) -> Result<(), AgentError> {
+    let mut t = Vec::new();
+    collect_nets(nets, &mut t);
+    let mut m = HashMap::from([(KIND_KEY.to_string(), kind.name().to_string())]);
+    m.extend(meta.iter().map(|(k, v)| (k.to_string(), v.clone())));
+    Ok(io::write::<f32>(path, &t, m)?)
+}
+
+/// Reads a file of [`save_weights`] of the same kind into `nets`; `Err` when a loaded
+/// weight is not finite (`progress` gives the update count the error names).
+pub fn load_weights<N: Network<f32>>(
+    path: &Path,
+    kind: AgentKind,
+    nets: NamedMut<'_, N>,
+    progress: &Progress,
+) -> Result<(), AgentError> {
+    let bytes = io::read(path)?;
+    check_kind(path, &bytes, kind)?;
+    let st = io::parse(path, &bytes)?;
+    let mut finite = true;
+    for (name, net) in nets {
+        io::load_into(path, &st, &name, &mut *net)?;
+        finite &= net.all_finite();
+    }
+    progress.check_loaded(finite)
+}
 
 /// Metadata key of the agent kind, checked on load.
 pub const KIND_KEY: &str = "agent";

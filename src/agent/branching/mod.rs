@@ -1,19 +1,23 @@
 //! The ABQ and BDQ agents: one type over [`BranchingNet`], differing only in its
 //! [`Aggregation`] (paper Algorithm 1).
 
-use super::branching_net::{
-    td_loss, Aggregation, BranchBatch, BranchingNet, BranchingShape, TdLossParams, TdScratch,
+pub mod net;
+
+use crate::agent::config::{BranchExploration, BranchingConfig, TargetUnit};
+use crate::agent::replay::{ActionStorage, ReplayBuffer};
+use crate::agent::state::{
+    check_kind, collect_nets, load_nets, load_weights, save_weights, Named, NamedMut, Progress,
+    StateMeta,
 };
-use super::config::{BranchExploration, BranchingConfig, TargetUnit};
-use super::replay::{ActionStorage, ReplayBuffer};
-use super::state::{check_kind, Progress, StateMeta, KIND_KEY};
-use super::{Agent, AgentError, AgentKind};
+use crate::agent::{Agent, AgentError, AgentKind};
 use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
 use crate::space::Discretiser;
+use net::{
+    td_loss, Aggregation, BranchBatch, BranchingNet, BranchingShape, TdLossParams, TdScratch,
+};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
-use std::collections::HashMap;
 use std::path::Path;
 
 /// A branching dueling Q agent (ABQ or BDQ).
@@ -39,6 +43,21 @@ pub struct BranchingAgent {
 }
 
 impl BranchingAgent {
+    /// The networks by name: the weights file and the checkpoint state hold these.
+    fn nets(&self) -> Named<'_, BranchingNet<f32>> {
+        vec![
+            ("online".into(), &self.online),
+            ("target".into(), &self.target),
+        ]
+    }
+
+    fn nets_mut(&mut self) -> NamedMut<'_, BranchingNet<f32>> {
+        vec![
+            ("online".into(), &mut self.online),
+            ("target".into(), &mut self.target),
+        ]
+    }
+
     /// A fresh agent; `aggregation` decides ABQ vs BDQ.
     pub fn new(
         cfg: &BranchingConfig,
@@ -261,34 +280,25 @@ impl Agent for BranchingAgent {
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
-        let mut t = Vec::new();
-        io::collect("online", &self.online, &mut t);
-        io::collect("target", &self.target, &mut t);
-        let meta = HashMap::from([
-            (KIND_KEY.to_string(), self.kind().name().to_string()),
-            ("bins".to_string(), self.cfg.bins.to_string()),
+        let meta = [
+            ("bins", self.cfg.bins.to_string()),
             (
-                "layout".to_string(),
+                "layout",
                 "w is in x out; body = trunk + fused [value|branch] hidden; then value, heads"
                     .to_string(),
             ),
-        ]);
-        Ok(io::write::<f32>(path, &t, meta)?)
+        ];
+        save_weights(path, self.kind(), &self.nets(), &meta)
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
-        let bytes = io::read(path)?;
-        check_kind(path, &bytes, self.kind())?;
-        let st = io::parse(path, &bytes)?;
-        io::load_into(path, &st, "online", &mut self.online)?;
-        io::load_into(path, &st, "target", &mut self.target)?;
-        self.progress.check_loaded(self.online.all_finite())
+        let (kind, progress) = (self.kind(), self.progress);
+        load_weights(path, kind, self.nets_mut(), &progress)
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
         let mut t = Vec::new();
-        io::collect("online", &self.online, &mut t);
-        io::collect("target", &self.target, &mut t);
+        collect_nets(&self.nets(), &mut t);
         self.adam.collect("adam", &mut t);
         let mut m = StateMeta::new(self.kind());
         self.progress.put(&mut m);
@@ -300,8 +310,7 @@ impl Agent for BranchingAgent {
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
         let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
-        io::load_into(path, &st, "online", &mut self.online)?;
-        io::load_into(path, &st, "target", &mut self.target)?;
+        load_nets(path, &st, self.nets_mut())?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
         self.progress = Progress::read(&meta)?;

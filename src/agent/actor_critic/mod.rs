@@ -1,19 +1,22 @@
 //! The DDPG and TD3 agents: one type over [`ActorCriticNets`]; DDPG is the case of one
 //! critic, no target smoothing and no actor delay (as "OurDDPG" vs "TD3" of the authors).
 
-use super::actor_critic_net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
-use super::config::{ActorCriticConfig, ActorCriticKind, Td3Extras};
-use super::replay::{ActionStorage, ReplayBuffer};
-use super::state::{check_kind, Progress, StateMeta, KIND_KEY};
-use super::{Agent, AgentError, AgentKind};
-use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Network};
+pub mod net;
+
+use crate::agent::config::{ActorCriticConfig, ActorCriticKind, Td3Extras};
+use crate::agent::replay::{ActionStorage, ReplayBuffer};
+use crate::agent::state::{
+    check_kind, load_weights, save_weights, Named, NamedMut, Progress, StateMeta,
+};
+use crate::agent::{Agent, AgentError, AgentKind};
+use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Mlp, Network};
+use net::{actor_loss, critic_loss, AcBatch, ActorCriticNets};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
-use std::collections::HashMap;
 use std::path::Path;
 
-/// A DDPG (`X` = [`super::config::DdpgExtras`]) or TD3 (`X` = [`Td3Extras`]) agent.
+/// A DDPG (`X` = [`crate::agent::config::DdpgExtras`]) or TD3 (`X` = [`Td3Extras`]) agent.
 pub struct ActorCriticAgent<X> {
     p: ActorCriticConfig<X>,
     /// TD3's smoothing and delay (DDPG: none), from `p.extras`.
@@ -36,6 +39,34 @@ pub struct ActorCriticAgent<X> {
 }
 
 impl<X: ActorCriticKind> ActorCriticAgent<X> {
+    /// The networks by name (`actor`, `actor_target`, `critic1`, `critic1_target`, ...):
+    /// the weights file holds these.
+    fn named(&self) -> Named<'_, Mlp<f32>> {
+        let n = &self.nets;
+        let mut out = vec![
+            ("actor".to_string(), &n.actor),
+            ("actor_target".to_string(), &n.actor_target),
+        ];
+        for (i, (c, t)) in n.critics.iter().zip(&n.critic_targets).enumerate() {
+            out.push((format!("critic{}", i + 1), c));
+            out.push((format!("critic{}_target", i + 1), t));
+        }
+        out
+    }
+
+    fn named_mut(&mut self) -> NamedMut<'_, Mlp<f32>> {
+        let n = &mut self.nets;
+        let mut out = vec![
+            ("actor".to_string(), &mut n.actor),
+            ("actor_target".to_string(), &mut n.actor_target),
+        ];
+        for (i, (c, t)) in n.critics.iter_mut().zip(&mut n.critic_targets).enumerate() {
+            out.push((format!("critic{}", i + 1), c));
+            out.push((format!("critic{}_target", i + 1), t));
+        }
+        out
+    }
+
     /// A fresh agent.
     pub fn new(
         p: &ActorCriticConfig<X>,
@@ -257,50 +288,18 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
-        let mut t = Vec::new();
-        io::collect("actor", &self.nets.actor, &mut t);
-        io::collect("actor_target", &self.nets.actor_target, &mut t);
-        for (i, (c, ct)) in self
-            .nets
-            .critics
-            .iter()
-            .zip(&self.nets.critic_targets)
-            .enumerate()
-        {
-            io::collect(&format!("critic{}", i + 1), c, &mut t);
-            io::collect(&format!("critic{}_target", i + 1), ct, &mut t);
-        }
-        let meta = HashMap::from([
-            (KIND_KEY.to_string(), X::KIND.name().to_string()),
-            (
-                "layout".to_string(),
-                "w is in x out; actions normalised to [-1, 1]; critic input [s, u]".to_string(),
-            ),
-        ]);
-        Ok(io::write::<f32>(path, &t, meta)?)
+        let layout = "w is in x out; actions normalised to [-1, 1]; critic input [s, u]";
+        save_weights(
+            path,
+            X::KIND,
+            &self.named(),
+            &[("layout", layout.to_string())],
+        )
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
-        let bytes = io::read(path)?;
-        check_kind(path, &bytes, X::KIND)?;
-        let st = io::parse(path, &bytes)?;
-        io::load_into(path, &st, "actor", &mut self.nets.actor)?;
-        io::load_into(path, &st, "actor_target", &mut self.nets.actor_target)?;
-        for i in 0..self.nets.critics.len() {
-            io::load_into(
-                path,
-                &st,
-                &format!("critic{}", i + 1),
-                &mut self.nets.critics[i],
-            )?;
-            io::load_into(
-                path,
-                &st,
-                &format!("critic{}_target", i + 1),
-                &mut self.nets.critic_targets[i],
-            )?;
-        }
-        self.progress.check_loaded(self.nets.actor.all_finite())
+        let progress = self.progress;
+        load_weights(path, X::KIND, self.named_mut(), &progress)
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {

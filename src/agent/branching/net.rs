@@ -7,7 +7,7 @@
 //! per branch (64 -> bins), each reading its column block. The two agents differ only in
 //! [`Aggregation`].
 
-use super::replay::Transitions;
+use crate::agent::replay::Transitions;
 use crate::nn::loss::LossKind;
 use crate::nn::{Activation, Linear, Mlp, Network, Scalar};
 use crate::planted::{self, Bug};

@@ -3,7 +3,7 @@
 //! (`u = (a - mid) / half`), so the actor's tanh output is the action without a scale,
 //! and noise fractions of the half range are plain numbers.
 
-use super::replay::Transitions;
+use crate::agent::replay::Transitions;
 use crate::nn::{Activation, Mlp, Network, Scalar};
 use ndarray::{s, Array1, Array2, ArrayView2};
 use rand_chacha::ChaCha8Rng;
