@@ -32,7 +32,7 @@ if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
   # OpenBLAS baseline as distributions (README, "Regression check").
   target-mkl/release/abq-bench run experiments/ci.yaml --out target-mkl/ci-results --force --quiet
   target-mkl/release/abq-bench check target-mkl/ci-results --baseline results/baseline-ci.yaml
-  "$tb_python" scripts/check_tensorboard.py target-mkl/ci-results
+  "$tb_python" tools/check_tensorboard.py target-mkl/ci-results
   target-mkl/release/abq-bench check results/paper --baseline results/baseline-paper.yaml
   exit 0
 fi
@@ -46,11 +46,11 @@ bin=target/release/abq-bench
 "$bin" check target/ci-results --baseline results/baseline-ci.yaml
 # Every job's TensorBoard curves, read by TensorBoard itself, equal train.csv/test.csv:
 # as the CI jobs wrote them live, and as `tensorboard` writes them for results/paper.
-"$tb_python" scripts/check_tensorboard.py target/ci-results
+"$tb_python" tools/check_tensorboard.py target/ci-results
 rm -rf target/paper-tb && mkdir -p target/paper-tb
 tar -C results/paper --exclude='*.safetensors' --exclude=plots -cf - . | tar -C target/paper-tb -xf -
 "$bin" tensorboard target/paper-tb
-"$tb_python" scripts/check_tensorboard.py target/paper-tb
+"$tb_python" tools/check_tensorboard.py target/paper-tb
 # The published reproduction (results/paper/, finished jobs only) against its baseline:
 # by the same statistical gate, and bit for bit (the baseline is written from these files).
 "$bin" check results/paper --baseline results/baseline-paper.yaml

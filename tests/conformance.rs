@@ -57,7 +57,7 @@ fn traces_recorded_with_other_seeds_and_kwargs_replay_exactly() {
 }
 
 /// The 6 traces of ../shared/conformance/box2d, and (in `recorded/`) traces from other
-/// seeds and a walking policy made with scripts/record_bipedal_traces.py, which reach the
+/// seeds and a walking policy made with tools/reference/record_bipedal_traces.py, which reach the
 /// end of the course and, in hardcore mode, touch the obstacles (polygon-polygon contacts).
 #[cfg(feature = "box2d")]
 #[test]

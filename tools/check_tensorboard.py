@@ -2,7 +2,7 @@
 """Reads every job's TensorBoard event file under RESULTS with TensorBoard's own reader
 (EventAccumulator) and checks its curves against the job's train.csv and test.csv.
 
-    python scripts/check_tensorboard.py RESULTS [RESULTS...]
+    python tools/check_tensorboard.py RESULTS [RESULTS...]
 
 For each job folder (one with train.csv and a tb/ folder): every training episode is one
 step (the env step at its end) of charts/episodic_return, charts/episodic_length and

@@ -3,7 +3,7 @@
 # fails the CI sweep (experiments/ci.yaml) when nothing changed, and how often it catches
 # each planted regression (src/planted.rs).
 #
-#   scripts/gate_power.sh [OUT]        (default OUT: target/gate-power)
+#   tools/gate_power.sh [OUT]        (default OUT: target/gate-power)
 #
 # - False alarms: seed sets 5-9, 10-14, ... (FALSE_ALARM_SETS of them, disjoint from the
 #   baseline's seeds 0-4) run by the normal build and checked against

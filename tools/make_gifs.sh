@@ -3,7 +3,7 @@
 # lowest seed with weights) of
 # results/paper (ABQ and TD3; BDQ and DDPG with ALGOS="abq bdq ddpg td3"), drawn by
 # `abq-bench play --video`, small enough for a README (under 1 MB each).
-#   scripts/make_gifs.sh [BIN]      (BIN: default target/release/abq-bench)
+#   tools/make_gifs.sh [BIN]      (BIN: default target/release/abq-bench)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-target/release/abq-bench}

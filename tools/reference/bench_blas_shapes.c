@@ -1,8 +1,8 @@
 /* The GEMM shapes of one update of each agent, timed through cblas_sgemm, to choose a BLAS
  * by measurement (issue 10). Reference tooling, not part of abq-bench.
  *
- *   gcc -O2 scripts/bench_blas_shapes.c -o /tmp/g_openblas -lopenblas        # libopenblas-dev
- *   gcc -O2 scripts/bench_blas_shapes.c -o /tmp/g_blis \
+ *   gcc -O2 tools/reference/bench_blas_shapes.c -o /tmp/g_openblas -lopenblas        # libopenblas-dev
+ *   gcc -O2 tools/reference/bench_blas_shapes.c -o /tmp/g_blis \
  *       /usr/lib/x86_64-linux-gnu/blis-serial/libblis.so.4                  # libblis4-serial
  *   OPENBLAS_NUM_THREADS=1 /tmp/g_openblas; /tmp/g_blis
  *

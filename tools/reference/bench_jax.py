@@ -2,7 +2,7 @@
 """The updates `abq-bench bench agent` times, written in JAX, for a same-sitting comparison.
 
 Not a dependency of abq-bench: a reference to run beside `bench agent` and
-`scripts/bench_torch.py` (issue 19), in the style of CleanRL's `*_jax.py` scripts: pure
+`tools/reference/bench_torch.py` (issue 19), in the style of CleanRL's `*_jax.py` scripts: pure
 functions over pytrees of parameters and optimiser state, and the whole update (sampling
 the minibatch, forward, loss, gradient, clipping, Adam, target updates) one function under
 `jax.jit`. Adam is written out below (PyTorch's algebra), so no optax. Tested with
@@ -40,7 +40,7 @@ batch 256 drawn in proportion to stored priorities with importance weights
 (p_min / p_i)^0.2, |td|^0.6 as the new priorities, global-norm clip 40, Adam 1e-4 and a
 hard target copy after every 100th update (`jax.lax.cond`), from the first.
 
-    target/jax-venv/bin/python scripts/bench_jax.py [--updates 300] [--reps 3] [--json]
+    target/jax-venv/bin/python tools/reference/bench_jax.py [--updates 300] [--reps 3] [--json]
 """
 
 import os

@@ -7,7 +7,7 @@ training on HalfCheetah-v4 (env + act + store + update per step)"), run in the s
 "imageio>=2.14.1" torch==2.15.0`. One thread; the same schedule as abq-bench's measurement: 1000 random start
 steps untimed, then --steps training steps (one update of batch 256 per env step) timed.
 
-    python3 scripts/bench_sb3.py [--steps 2000] [--json]
+    python3 tools/reference/bench_sb3.py [--steps 2000] [--json]
 """
 import argparse
 import json

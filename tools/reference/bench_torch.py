@@ -14,7 +14,7 @@ branches and batch, the trunk's gradient scaled by 1/(n+1), each variable's grad
 clipped to norm 10, Adam (fused). DDPG/TD3 are Fujimoto's: 256-256 nets, batch 256, Polyak
 0.005; TD3 with twin critics, target smoothing (0.2, clip 0.5) and an actor every 2 updates.
 
-    python3 scripts/bench_torch.py [--updates 300] [--reps 3] [--json]
+    python3 tools/reference/bench_torch.py [--updates 300] [--reps 3] [--json]
 """
 import argparse
 import json

@@ -7,8 +7,8 @@ tests/data/conformance/box2d/README.md, plus a manifest.json with sha256 sums.
 Needs: pip install gymnasium==0.29.1 "numpy<2" pygame; pip install --no-deps box2d==2.3.10
 (pybox2d 2.3.10 bundles Box2D C++ 2.3.0; see docs/reference/BIPEDAL_NOTES.md).
 
-    python scripts/record_bipedal_traces.py --out DIR --seeds 3 4 --policies uniform grid25
-    python scripts/record_bipedal_traces.py --out DIR --seeds 5 --policies heuristic --hardcore
+    python tools/reference/record_bipedal_traces.py --out DIR --seeds 3 4 --policies uniform grid25
+    python tools/reference/record_bipedal_traces.py --out DIR --seeds 5 --policies heuristic --hardcore
 
 Policies (their actions are what the trace holds; replay does not re-run them):
   grid25    per dimension j ~ U{0..24} from numpy.random.default_rng(seed),

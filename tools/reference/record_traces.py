@@ -6,8 +6,8 @@ Developer tooling only (never used by the Rust binary). Set up with:
 (for HalfCheetah, Ant and Humanoid MuJoCo 2.3.3 steps bit-identically to Debian's 2.2.2.)
 
 Examples:
-    scripts/record_traces.py --env Ant-v4 --seed 7 --policy uniform --out /tmp/traces
-    scripts/record_traces.py --env Humanoid-v4 --seed 3 --policy grid25 \
+    tools/reference/record_traces.py --env Ant-v4 --seed 7 --policy uniform --out /tmp/traces
+    tools/reference/record_traces.py --env Humanoid-v4 --seed 3 --policy grid25 \
         --kwargs '{"terminate_when_unhealthy": false}' --max-steps 300 --tag alive
 
 Schema: tests/data/conformance/README.md. The random policy uses
