@@ -4,8 +4,11 @@
 # Prints "identical" and exits 0, or the differences and exits 1. Run from the repo root;
 # the tiny sweep takes a few core-minutes per binary.
 set -u
-old=$(realpath "$1"); new=$(realpath "$2")
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+# Both under the same file name, so that --help texts (which name the binary) compare.
+mkdir -p "$work/bin-old" "$work/bin-new"
+cp "$1" "$work/bin-old/abq-bench"; cp "$2" "$work/bin-new/abq-bench"
+old=$work/bin-old/abq-bench; new=$work/bin-new/abq-bench
 cd "$(dirname "$0")/.."
 capture() { # BIN OUT
   local bin=$1 out=$2; mkdir -p "$out"
@@ -19,7 +22,7 @@ capture() { # BIN OUT
   done
   "$bin" check results/paper --baseline results/baseline-paper.yaml > "$out/check.txt" 2>&1; echo "rc=$?" >> "$out/check.txt"
   "$bin" slurm experiments/paper.yaml --out "$work/slurm" > /dev/null 2>&1
-  sed "s|$bin|BIN|g" "$work/slurm/slurm/sweep.sbatch" > "$out/sweep.sbatch" 2>/dev/null
+  sed "s|$(dirname "$bin")|BINDIR|g" "$work/slurm/slurm/sweep.sbatch" > "$out/sweep.sbatch" 2>/dev/null
   cp "$work/slurm/slurm/jobs.tsv" "$out/jobs.tsv" 2>/dev/null; rm -rf "$work/slurm"
   "$bin" --help > "$out/help.txt" 2>&1
   for c in run report check status slurm validate play tensorboard bench env "bench agent" "bench env" "bench sweep" "bench checkpoint" "env list" "env replay" "env random-score"; do
@@ -59,6 +62,7 @@ def norm(path):
         return "\n".join(",".join(r[i] for i in keep if i < len(r)) for r in rows)
     return open(path, "rb").read()
 diffs = []
+compared = 0
 for side in ("old",):
     for root, _, files in os.walk(os.path.join(work, side)):
         for f in files:
@@ -71,6 +75,7 @@ for side in ("old",):
                 diffs.append(f"only in the old build's output: {rel}")
             elif norm(a) != norm(b):
                 diffs.append(f"differs: {rel}")
+            compared += 1
 for root, _, files in os.walk(os.path.join(work, "new")):
     for f in files:
         rel = os.path.relpath(os.path.join(root, f), os.path.join(work, "new"))
@@ -90,5 +95,9 @@ for side in ("old", "new"):
 if diffs:
     print("\n".join(sorted(diffs)))
     sys.exit(1)
-print("identical")
+jobs = sum(f == "summary.json" for _, _, fs in os.walk(os.path.join(work, "new", "tiny")) for f in fs)
+if jobs == 0:
+    print("the tiny sweep wrote no finished job: nothing was compared")
+    sys.exit(1)
+print(f"identical ({compared} files, {jobs} finished tiny jobs, each also stopped and resumed)")
 PY
