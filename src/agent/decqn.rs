@@ -16,8 +16,8 @@ use super::config::{at_least, non_negative, positive, unit_interval, widths};
 use super::priority::SumTree;
 use super::replay::{ActionStorage, ReplayBuffer, Transitions};
 use super::state::{
-    check_kind, collect_nets, load_nets, load_weights, save_weights, Named, NamedMut, Progress,
-    StateMeta,
+    check_kind, collect_nets, load_nets, load_weights, online_target, online_target_mut,
+    save_weights, Counters, StateMeta,
 };
 use super::{Agent, AgentError, AgentKind};
 use crate::nn::loss::LossKind;
@@ -333,25 +333,10 @@ pub struct DecqnAgent {
     last_bins: Vec<u8>,
     /// Mean Q of the last update (not checkpointed: the logs read it right after one).
     last_q: Option<f32>,
-    progress: Progress,
+    progress: Counters,
 }
 
 impl DecqnAgent {
-    /// The networks by name: the weights file and the checkpoint state hold these.
-    fn nets(&self) -> Named<'_, Mlp<f32>> {
-        vec![
-            ("online".into(), &self.online),
-            ("target".into(), &self.target),
-        ]
-    }
-
-    fn nets_mut(&mut self) -> NamedMut<'_, Mlp<f32>> {
-        vec![
-            ("online".into(), &mut self.online),
-            ("target".into(), &mut self.target),
-        ]
-    }
-
     /// A fresh agent for `obs_dim` observations and the given action bounds.
     pub fn new(
         cfg: &DecqnConfig,
@@ -390,7 +375,7 @@ impl DecqnAgent {
             dims,
             last_bins: vec![0; dims],
             last_q: None,
-            progress: Progress::default(),
+            progress: Counters::default(),
         }
     }
 
@@ -558,7 +543,7 @@ impl Agent for DecqnAgent {
 
     fn train_step(&mut self, rng: &mut ChaCha8Rng) -> Result<f32, AgentError> {
         let _ftz = crate::nn::denormal::FlushDenormals::new();
-        crate::nn::profile::timed(crate::nn::profile::Phase::Gather, || self.sample(rng));
+        crate::nn::profile::timed(crate::nn::profile::Section::Gather, || self.sample(rng));
         let loss = decqn_loss(
             &mut self.online,
             &mut self.target,
@@ -620,12 +605,22 @@ impl Agent for DecqnAgent {
                     .to_string(),
             ),
         ];
-        save_weights(path, self.kind(), &self.nets(), &meta)
+        save_weights(
+            path,
+            self.kind(),
+            &online_target(&self.online, &self.target),
+            &meta,
+        )
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
         let (kind, progress) = (self.kind(), self.progress);
-        load_weights(path, kind, self.nets_mut(), &progress)
+        load_weights(
+            path,
+            kind,
+            online_target_mut(&mut self.online, &mut self.target),
+            &progress,
+        )
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
@@ -636,7 +631,7 @@ impl Agent for DecqnAgent {
             )));
         }
         let mut t = Vec::new();
-        collect_nets(&self.nets(), &mut t);
+        collect_nets(&online_target(&self.online, &self.target), &mut t);
         self.adam.collect("adam", &mut t);
         let len = self.buffer.len();
         let prio = Array1::from_iter(self.priorities.leaves(len));
@@ -652,7 +647,11 @@ impl Agent for DecqnAgent {
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
         let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
-        load_nets(path, &st, self.nets_mut())?;
+        load_nets(
+            path,
+            &st,
+            online_target_mut(&mut self.online, &mut self.target),
+        )?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
         let len = st
@@ -681,7 +680,7 @@ impl Agent for DecqnAgent {
         self.discounts[..len].copy_from_slice(disc.as_slice().expect("contiguous"));
         self.discounts[len..].iter_mut().for_each(|d| *d = 0.0);
         self.known = len;
-        self.progress = Progress::read(&meta)?;
+        self.progress = Counters::read(&meta)?;
         self.pending.len = 0;
         self.pending.head = 0;
         Ok(())

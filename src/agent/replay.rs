@@ -195,7 +195,7 @@ impl ReplayBuffer {
         bins: Option<&mut [u8]>,
         actions: Option<ArrayViewMut2<f32>>,
     ) {
-        crate::nn::profile::timed(crate::nn::profile::Phase::Gather, || {
+        crate::nn::profile::timed(crate::nn::profile::Section::Gather, || {
             self.sample_indices(rng, idx);
             self.gather(
                 idx,

@@ -15,6 +15,16 @@ pub type Named<'a, N> = Vec<(String, &'a N)>;
 /// [`Named`], mutably, to load into.
 pub type NamedMut<'a, N> = Vec<(String, &'a mut N)>;
 
+/// The `online` and `target` networks of a critic-only agent (ABQ, BDQ, DecQN).
+pub fn online_target<'a, N>(online: &'a N, target: &'a N) -> Named<'a, N> {
+    vec![("online".into(), online), ("target".into(), target)]
+}
+
+/// [`online_target`], mutably.
+pub fn online_target_mut<'a, N>(online: &'a mut N, target: &'a mut N) -> NamedMut<'a, N> {
+    vec![("online".into(), online), ("target".into(), target)]
+}
+
 /// Appends the tensors of `nets` (each under its name) to `out`.
 pub fn collect_nets<N: Network<f32>>(nets: &Named<'_, N>, out: &mut Vec<Tensor>) {
     for (name, net) in nets {
@@ -55,7 +65,7 @@ pub fn load_weights<N: Network<f32>>(
     path: &Path,
     kind: AgentKind,
     nets: NamedMut<'_, N>,
-    progress: &Progress,
+    progress: &Counters,
 ) -> Result<(), AgentError> {
     let bytes = io::read(path)?;
     check_kind(path, &bytes, kind)?;
@@ -171,7 +181,7 @@ impl ReadMeta<'_> {
 
 /// The counters both agent types keep, saved and restored together.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Progress {
+pub struct Counters {
     /// Env steps observed (training).
     pub env_steps: usize,
     /// Learning updates done.
@@ -180,7 +190,7 @@ pub struct Progress {
     pub episodes: usize,
 }
 
-impl Progress {
+impl Counters {
     /// Writes the counters into `m`.
     pub fn put(&self, m: &mut StateMeta) {
         m.put_u64("env_steps", self.env_steps as u64);
@@ -188,9 +198,9 @@ impl Progress {
         m.put_u64("episodes", self.episodes as u64);
     }
 
-    /// Reads counters written by [`Progress::put`].
-    pub fn read(meta: &ReadMeta<'_>) -> Result<Progress, AgentError> {
-        Ok(Progress {
+    /// Reads counters written by [`Counters::put`].
+    pub fn read(meta: &ReadMeta<'_>) -> Result<Counters, AgentError> {
+        Ok(Counters {
             env_steps: meta.usize("env_steps")?,
             updates: meta.usize("updates")?,
             episodes: meta.usize("episodes")?,

@@ -13,7 +13,7 @@ use crate::agent::{
 use crate::bench::machine::{thread_cpu_ns, MachineInfo};
 use crate::env::{self, EnvError, ModelSource};
 use crate::nn::gemm;
-use crate::nn::profile::{self, Phase};
+use crate::nn::profile::{self, Section};
 use crate::run::rollout::{run_episode, RolloutError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -213,18 +213,18 @@ fn profile_updates(
         .sum::<f64>()
         / CYCLE as f64;
     let adam_floor = crate::nn::adam::memory_floor_seconds(stepped.round() as usize, 20);
-    let share = |p: Phase| ns[p as usize] as f64 / total;
-    let gemm_gflops = flops / ns[Phase::Gemm as usize] as f64 * opts.updates as f64;
+    let share = |p: Section| ns[p as usize] as f64 / total;
+    let gemm_gflops = flops / ns[Section::Gemm as usize] as f64 * opts.updates as f64;
     let products_alone_gflops = alone_flops / alone / 1e9;
     Ok(UpdateProfile {
-        gemm: share(Phase::Gemm),
-        adam: share(Phase::Adam),
-        gather: share(Phase::Gather),
-        target: share(Phase::Target),
+        gemm: share(Section::Gemm),
+        adam: share(Section::Adam),
+        gather: share(Section::Gather),
+        target: share(Section::Target),
         other: 1.0 - ns.iter().sum::<u64>() as f64 / total,
         gemm_gflops,
         products_alone_gflops,
-        adam_ms: ns[Phase::Adam as usize] as f64 / opts.updates as f64 / 1e6,
+        adam_ms: ns[Section::Adam as usize] as f64 / opts.updates as f64 / 1e6,
         adam_floor_ms: adam_floor * 1e3,
         ceiling_gflops: alone_flops / (alone + adam_floor) / 1e9,
         // Read against the entry's reference by `against`.

@@ -83,7 +83,7 @@ impl<F: Scalar> Adam<F> {
     /// One step on the gradients stored in `net`'s layers.
     pub fn step<N: Network<F>>(&mut self, net: &mut N) -> Result<(), NonFiniteGradient> {
         super::profile::count_params_stepped(|| net.num_params());
-        super::profile::timed(super::profile::Phase::Adam, || self.step_untimed(net))
+        super::profile::timed(super::profile::Section::Adam, || self.step_untimed(net))
     }
 
     fn step_untimed<N: Network<F>>(&mut self, net: &mut N) -> Result<(), NonFiniteGradient> {

@@ -250,7 +250,7 @@ pub fn gemm<F: Scalar>(
         ],
         beta_zero: beta == F::zero(),
     });
-    super::profile::timed(super::profile::Phase::Gemm, || {
+    super::profile::timed(super::profile::Section::Gemm, || {
         product(alpha, a, b, beta, c)
     });
 }

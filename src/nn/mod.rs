@@ -43,7 +43,7 @@ pub trait Network<F: Scalar> {
 
 /// Hard target update: `target <- online`.
 pub fn hard_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N) {
-    profile::timed(profile::Phase::Target, || {
+    profile::timed(profile::Section::Target, || {
         for (t, o) in target.linears_mut().zip(online.linears()) {
             t.w.assign(&o.w);
             t.b.assign(&o.b);
@@ -55,7 +55,7 @@ pub fn hard_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N) {
 pub fn soft_update<F: Scalar, N: Network<F>>(target: &mut N, online: &N, tau: F) {
     let keep = F::one() - tau;
     const C: &str = "owned arrays are contiguous";
-    profile::timed(profile::Phase::Target, || {
+    profile::timed(profile::Section::Target, || {
         for (t, o) in target.linears_mut().zip(online.linears()) {
             polyak(
                 t.w.as_slice_mut().expect(C),

@@ -12,7 +12,7 @@ use std::time::Instant;
 
 /// A timed part of an update.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Phase {
+pub enum Section {
     /// Matrix products (every call of [`super::gemm::gemm`], the backend's packing and
     /// C scaling included).
     Gemm = 0,
@@ -24,7 +24,7 @@ pub enum Phase {
     Target = 3,
 }
 
-/// Number of [`Phase`]s.
+/// Number of [`Section`]s.
 pub const PHASES: usize = 4;
 
 /// One matrix product as the update issued it: `c (m x n) <- a (m x k) b (k x n)`, with
@@ -104,14 +104,14 @@ pub fn params_stepped() -> u64 {
     PARAMS_STEPPED.with(Cell::get)
 }
 
-/// Nanoseconds charged to each phase (in [`Phase`] order) since [`set_enabled`].
+/// Nanoseconds charged to each phase (in [`Section`] order) since [`set_enabled`].
 pub fn totals() -> [u64; PHASES] {
     NANOS.with(|n| std::array::from_fn(|i| n[i].get()))
 }
 
 /// Runs `f`, charging its wall time to `phase` when the clock is on.
 #[inline]
-pub fn timed<R>(phase: Phase, f: impl FnOnce() -> R) -> R {
+pub fn timed<R>(phase: Section, f: impl FnOnce() -> R) -> R {
     if !ON.with(Cell::get) {
         return f();
     }
@@ -136,13 +136,13 @@ mod tests {
             while t.elapsed().as_micros() < 200 {}
         };
         set_enabled(false);
-        timed(Phase::Adam, spin);
+        timed(Section::Adam, spin);
         assert_eq!(totals(), [0; PHASES]);
         set_enabled(true);
-        timed(Phase::Adam, spin);
+        timed(Section::Adam, spin);
         let t = totals();
-        assert!(t[Phase::Adam as usize] >= 200_000, "{t:?}");
-        assert_eq!(t[Phase::Gemm as usize] + t[Phase::Gather as usize], 0);
+        assert!(t[Section::Adam as usize] >= 200_000, "{t:?}");
+        assert_eq!(t[Section::Gemm as usize] + t[Section::Gather as usize], 0);
         set_enabled(false);
         assert_eq!(totals(), [0; PHASES]);
     }

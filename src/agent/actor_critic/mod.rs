@@ -6,7 +6,7 @@ pub mod net;
 use crate::agent::config::{ActorCriticConfig, ActorCriticKind, Td3Extras};
 use crate::agent::replay::{ActionStorage, ReplayBuffer};
 use crate::agent::state::{
-    check_kind, load_weights, save_weights, Named, NamedMut, Progress, StateMeta,
+    check_kind, load_weights, save_weights, Counters, Named, NamedMut, StateMeta,
 };
 use crate::agent::{Agent, AgentError, AgentKind};
 use crate::nn::{hard_update, io, soft_update, Adam, AdamConfig, Mlp, Network};
@@ -31,7 +31,7 @@ pub struct ActorCriticAgent<X> {
     half: Vec<f64>,
     u: Vec<f32>,
     u_store: Vec<f32>,
-    progress: Progress,
+    progress: Counters,
     last_actor_loss: f32,
     /// Mean Q_1(s, a) of the last critic minibatch (not checkpointed: the logs read it
     /// only right after an update).
@@ -110,7 +110,7 @@ impl<X: ActorCriticKind> ActorCriticAgent<X> {
             half: low.iter().zip(high).map(|(l, h)| 0.5 * (h - l)).collect(),
             u: vec![0.0; m],
             u_store: vec![0.0; m],
-            progress: Progress::default(),
+            progress: Counters::default(),
             last_actor_loss: 0.0,
             last_q: None,
         }
@@ -344,7 +344,7 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
             let t = meta.steps(&format!("{c}_adam_t"))?;
             self.critic_adams[i].load(path, &st, &format!("{c}_adam"), t)?;
         }
-        self.progress = Progress::read(&meta)?;
+        self.progress = Counters::read(&meta)?;
         self.last_actor_loss = meta.f64("last_actor_loss")? as f32;
         Ok(())
     }

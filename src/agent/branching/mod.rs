@@ -6,8 +6,8 @@ pub mod net;
 use crate::agent::config::{BranchExploration, BranchingConfig, TargetUnit};
 use crate::agent::replay::{ActionStorage, ReplayBuffer};
 use crate::agent::state::{
-    check_kind, collect_nets, load_nets, load_weights, save_weights, Named, NamedMut, Progress,
-    StateMeta,
+    check_kind, collect_nets, load_nets, load_weights, online_target, online_target_mut,
+    save_weights, Counters, StateMeta,
 };
 use crate::agent::{Agent, AgentError, AgentKind};
 use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
@@ -38,26 +38,11 @@ pub struct BranchingAgent {
     high: Vec<f64>,
     last_bins: Vec<u8>,
     epsilon: f64,
-    progress: Progress,
+    progress: Counters,
     params: TdLossParams,
 }
 
 impl BranchingAgent {
-    /// The networks by name: the weights file and the checkpoint state hold these.
-    fn nets(&self) -> Named<'_, BranchingNet<f32>> {
-        vec![
-            ("online".into(), &self.online),
-            ("target".into(), &self.target),
-        ]
-    }
-
-    fn nets_mut(&mut self) -> NamedMut<'_, BranchingNet<f32>> {
-        vec![
-            ("online".into(), &mut self.online),
-            ("target".into(), &mut self.target),
-        ]
-    }
-
     /// A fresh agent; `aggregation` decides ABQ vs BDQ.
     pub fn new(
         cfg: &BranchingConfig,
@@ -118,7 +103,7 @@ impl BranchingAgent {
             high: high.to_vec(),
             last_bins: vec![0; n],
             epsilon,
-            progress: Progress::default(),
+            progress: Counters::default(),
         }
     }
 
@@ -288,17 +273,27 @@ impl Agent for BranchingAgent {
                     .to_string(),
             ),
         ];
-        save_weights(path, self.kind(), &self.nets(), &meta)
+        save_weights(
+            path,
+            self.kind(),
+            &online_target(&self.online, &self.target),
+            &meta,
+        )
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
         let (kind, progress) = (self.kind(), self.progress);
-        load_weights(path, kind, self.nets_mut(), &progress)
+        load_weights(
+            path,
+            kind,
+            online_target_mut(&mut self.online, &mut self.target),
+            &progress,
+        )
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
         let mut t = Vec::new();
-        collect_nets(&self.nets(), &mut t);
+        collect_nets(&online_target(&self.online, &self.target), &mut t);
         self.adam.collect("adam", &mut t);
         let mut m = StateMeta::new(self.kind());
         self.progress.put(&mut m);
@@ -310,10 +305,14 @@ impl Agent for BranchingAgent {
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
         let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
-        load_nets(path, &st, self.nets_mut())?;
+        load_nets(
+            path,
+            &st,
+            online_target_mut(&mut self.online, &mut self.target),
+        )?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
-        self.progress = Progress::read(&meta)?;
+        self.progress = Counters::read(&meta)?;
         self.epsilon = meta.f64("epsilon")?;
         Ok(())
     }
