@@ -377,7 +377,7 @@ fn run_locked(
         Err(LockError::Busy(h)) => {
             return JobOutcome::Busy(h.map_or("another process".into(), |h| h.to_string()))
         }
-        Err(e) => return fail_job(&job.config, &job.dir, None, e.to_string()),
+        Err(e) => return fail_job(&job.config, &job.dir, None, JobError::Lock(e)),
     };
     if let Some(h) = &lock.stale {
         progress.note(
@@ -402,23 +402,71 @@ fn run_locked(
             .cloned()
             .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
             .unwrap_or_default();
-        fail_job(
-            &job.config,
-            &job.dir,
-            None,
-            format!("internal error (panic): {what}"),
-        )
+        fail_job(&job.config, &job.dir, None, JobError::Panic(what))
     });
     drop(lock);
     outcome
 }
 
-fn fail_job(cfg: &JobConfig, dir: &Path, episode: Option<usize>, error: String) -> JobOutcome {
+/// Why a job failed: the one error of the run path; its message is the `error` of the
+/// job's failure.json.
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    /// The env could not be made.
+    #[error(transparent)]
+    Env(#[from] env::EnvError),
+    /// The agent could not be built.
+    #[error(transparent)]
+    Agent(#[from] crate::agent::AgentError),
+    /// A training episode failed.
+    #[error("{}", train_failure(.0))]
+    TrainEpisode(RolloutError),
+    /// A test episode failed.
+    #[error("test episode {episode}: {source}")]
+    TestEpisode {
+        /// Test episode index.
+        episode: usize,
+        /// What failed.
+        source: RolloutError,
+    },
+    /// A result file could not be written.
+    #[error(transparent)]
+    Results(#[from] results::ResultsError),
+    /// The config could not be written as YAML.
+    #[error("cannot serialise the config: {0}")]
+    Config(serde_yaml::Error),
+    /// The checkpoint exists but cannot be read (permission, I/O): it is kept.
+    #[error("cannot read the checkpoint (kept as it is; fix the error and run again): {0}")]
+    CheckpointUnreadable(checkpoint::CheckpointError),
+    /// The trained agent's weights could not be saved.
+    #[error("saving weights: {0}")]
+    SaveWeights(crate::agent::AgentError),
+    /// The job's lock could not be taken (other than by a live run).
+    #[error(transparent)]
+    Lock(LockError),
+    /// A state the job's code cannot reach.
+    #[error("internal error: {0}")]
+    Internal(&'static str),
+    /// The job's code panicked (the panic's message).
+    #[error("internal error (panic): {0}")]
+    Panic(String),
+}
+
+/// A training episode's failure as failure.json words it.
+fn train_failure(e: &RolloutError) -> String {
+    match e {
+        RolloutError::Env(e) => format!("env error: {e}"),
+        RolloutError::Agent(e) => format!("agent error: {e}"),
+        RolloutError::Watcher(e) => e.clone(),
+    }
+}
+
+fn fail_job(cfg: &JobConfig, dir: &Path, episode: Option<usize>, error: JobError) -> JobOutcome {
     let f = Failure {
         env: cfg.env.clone(),
         algo: cfg.algo.clone(),
         seed: cfg.seed,
-        error,
+        error: error.to_string(),
         episode,
         config_hash: cfg.hash(),
     };
@@ -436,7 +484,7 @@ fn moving_avg(rows: &[f64], w: usize) -> f64 {
 
 /// Clears what a previous attempt left that must not outlive this one, and writes
 /// `config.yaml`.
-fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), String> {
+fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), JobError> {
     for stale in ["summary.json", "failure.json", "test.csv"] {
         let _ = std::fs::remove_file(dir.join(stale));
     }
@@ -449,9 +497,8 @@ fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), String> {
             }
         }
     }
-    let yaml =
-        serde_yaml::to_string(cfg).map_err(|e| format!("cannot serialise the config: {e}"))?;
-    write_atomic(&dir.join("config.yaml"), yaml.as_bytes()).map_err(|e| e.to_string())
+    let yaml = serde_yaml::to_string(cfg).map_err(JobError::Config)?;
+    Ok(write_atomic(&dir.join("config.yaml"), yaml.as_bytes())?)
 }
 
 /// Runs in a row that may stop a job without it finishing an episode before a run says
@@ -486,8 +533,8 @@ struct Testing {
 
 impl Testing {
     /// The test env and stream of a job that has just finished training.
-    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Testing, String> {
-        let env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models).map_err(|e| e.to_string())?;
+    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Testing, JobError> {
+        let env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         rng.set_stream(1);
         Ok(Testing {
@@ -500,9 +547,8 @@ impl Testing {
 
 impl Training {
     /// Fresh envs, RNG and agent from the job's seed.
-    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Training, String> {
-        let train_env =
-            env::make(&cfg.env, &cfg.env_kwargs, &opts.models).map_err(|e| e.to_string())?;
+    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Training, JobError> {
+        let train_env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let spec = train_env.spec().clone();
         let agent = make_agent(
@@ -511,8 +557,7 @@ impl Training {
             &spec.action_low,
             &spec.action_high,
             &mut rng,
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
         Ok(Training {
             train_env,
             agent,
@@ -534,7 +579,7 @@ impl Training {
         opts: &RunOptions,
         ckpt_dir: &Path,
         progress: &dyn Progress,
-    ) -> Result<Training, String> {
+    ) -> Result<Training, JobError> {
         let mut t = Training::fresh(cfg, opts)?;
         match checkpoint::read(ckpt_dir, cfg, t.agent.as_mut()) {
             Ok(None) => Ok(t),
@@ -567,9 +612,7 @@ impl Training {
                 }
                 Ok(t)
             }
-            Err(e) if e.io => Err(format!(
-                "cannot read the checkpoint (kept as it is; fix the error and run again): {e}"
-            )),
+            Err(e) if e.io => Err(JobError::CheckpointUnreadable(e)),
             Err(e) => {
                 progress.note(cfg, &format!("checkpoint refused, starting over: {e}"));
                 Training::fresh(cfg, opts)
@@ -780,11 +823,11 @@ impl JobRun<'_> {
     /// The training episodes left: `Ok(None)` when all are done (the test phase is then
     /// set up), `Ok(Some(reason))` when a stop came first (the caller checkpoints),
     /// `Err((episode, message))` on failure. Flushes train.csv every 20 s.
-    fn train(&self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, String)> {
+    fn train(&self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, JobError)> {
         let cfg = self.cfg;
         // A resumed curve replaces whatever a killed run flushed after its checkpoint.
         self.write_train(&t.rows)
-            .map_err(|e| (Some(t.episode()), e.to_string()))?;
+            .map_err(|e| (Some(t.episode()), e.into()))?;
         let mut returns: Vec<f64> = t.rows.iter().map(|r| r.ret).collect();
         let (mut last_flush, mut last_ckpt) = (Instant::now(), Instant::now());
         while t.episode() < cfg.train_episodes {
@@ -799,7 +842,7 @@ impl JobRun<'_> {
             // Flush the curve now and then, so an interrupted job still shows how far it got.
             if last_flush.elapsed() > Duration::from_secs(20) {
                 self.write_train(&t.rows)
-                    .map_err(|e| (Some(ep), e.to_string()))?;
+                    .map_err(|e| (Some(ep), e.into()))?;
                 last_flush = Instant::now();
             }
             if t.episode() < cfg.train_episodes {
@@ -808,14 +851,13 @@ impl JobRun<'_> {
                 self.episodes_this_run.set(self.episodes_this_run.get() + 1);
             }
         }
-        self.write_train(&t.rows)
-            .map_err(|e| (None, e.to_string()))?;
+        self.write_train(&t.rows).map_err(|e| (None, e.into()))?;
         t.test = Some(Testing::fresh(cfg, self.opts).map_err(|e| (None, e))?);
         Ok(None)
     }
 
     /// One training episode (the job's seed on the first), its row and its progress line.
-    fn train_episode(&self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), String> {
+    fn train_episode(&self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), JobError> {
         let ep = t.episode();
         let seed = (ep == 0).then_some(self.cfg.seed);
         let stats = run_episode(
@@ -825,11 +867,7 @@ impl JobRun<'_> {
             seed,
             &mut t.rng,
         )
-        .map_err(|e| match e {
-            RolloutError::Env(e) => format!("env error: {e}"),
-            RolloutError::Agent(e) => format!("agent error: {e}"),
-            RolloutError::Watcher(e) => e,
-        })?;
+        .map_err(JobError::TrainEpisode)?;
         t.env_steps += stats.length as u64;
         returns.push(stats.ret);
         let w = self.wall(t);
@@ -862,7 +900,7 @@ impl JobRun<'_> {
 
     /// The greedy test episodes left (the test env's own seed on the first): `Ok(None)`
     /// when all are done, `Ok(Some(reason))` when a stop came first.
-    fn test(&self, t: &mut Training) -> Result<Option<StopReason>, String> {
+    fn test(&self, t: &mut Training) -> Result<Option<StopReason>, JobError> {
         let cfg = self.cfg;
         if t.test.is_none() {
             t.test = Some(Testing::fresh(cfg, self.opts)?);
@@ -872,7 +910,7 @@ impl JobRun<'_> {
         let mut last_ckpt = Instant::now();
         loop {
             let Some(x) = t.test.as_mut() else {
-                return Err("internal error: no test phase".into());
+                return Err(JobError::Internal("no test phase"));
             };
             let ep = x.rows.len();
             if ep >= cfg.test_episodes {
@@ -886,7 +924,10 @@ impl JobRun<'_> {
                 Some(mut r) => run_random_episode(x.env.as_mut(), seed, &mut r),
                 None => run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng),
             }
-            .map_err(|e| format!("test episode {ep}: {e}"))?;
+            .map_err(|source| JobError::TestEpisode {
+                episode: ep,
+                source,
+            })?;
             test_steps += s.length as u64;
             x.rows.push(TestRow {
                 episode: ep,
@@ -955,11 +996,11 @@ fn finish_job(
     wall_seconds: f64,
 ) -> JobOutcome {
     if let Err(e) = write_atomic(&dir.join("test.csv"), &results::to_csv(tests)) {
-        return fail_job(cfg, dir, None, e.to_string());
+        return fail_job(cfg, dir, None, e.into());
     }
     if opts.save_weights {
         if let Err(e) = agent.save(&dir.join("agent.safetensors")) {
-            return fail_job(cfg, dir, None, format!("saving weights: {e}"));
+            return fail_job(cfg, dir, None, JobError::SaveWeights(e));
         }
     }
     let test_returns: Vec<f64> = tests.iter().map(|t| t.ret).collect();
@@ -982,7 +1023,7 @@ fn finish_job(
     };
     let json = serde_json::to_vec_pretty(&summary).unwrap_or_default();
     if let Err(e) = write_atomic(&dir.join("summary.json"), &json) {
-        return fail_job(cfg, dir, None, e.to_string());
+        return fail_job(cfg, dir, None, e.into());
     }
     JobOutcome::Done(summary)
 }
