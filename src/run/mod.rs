@@ -3,8 +3,10 @@
 
 pub mod checkpoint;
 pub mod lock;
+pub mod options;
 pub mod progress;
 pub mod rollout;
 pub mod runner;
 pub mod status;
+pub mod summary;
 pub mod tensorboard;
