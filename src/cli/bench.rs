@@ -1,0 +1,198 @@
+//! `bench env`, `bench agent`, `bench checkpoint` and `bench sweep`: throughput,
+//! checkpoint cost and the projected cost of a sweep.
+
+use abq_bench::bench::env::{bench_env, EnvBenches};
+use abq_bench::bench::machine::MachineInfo;
+use abq_bench::env::{self, ModelSource};
+use abq_bench::run::options;
+use abq_bench::sweep::config::Sweep;
+use abq_bench::sweep::Selection;
+use anyhow::Result;
+use clap::{Args, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Subcommand)]
+pub enum BenchCommand {
+    /// Env steps per second with random actions, next to raw physics in the same process.
+    Env(BenchEnvArgs),
+    /// Agent updates per second, greedy-action latency, FLOPs and GFLOP/s, next to a large
+    /// GEMM measured in the same process.
+    Agent(BenchAgentArgs),
+    /// Checkpoint size, write and read time per job of an experiment file (seed 0),
+    /// with the replay buffer as full as the job can make it.
+    Checkpoint(BenchCheckpointArgs),
+    /// Projected core-hours and wall time of an experiment file, from short timed windows
+    /// of each (env, algo) at the file's settings; with --results, checked against the
+    /// measured time of finished and running jobs.
+    Sweep(BenchSweepArgs),
+}
+
+#[derive(Args)]
+pub struct BenchSweepArgs {
+    /// The experiment file.
+    file: PathBuf,
+    /// Only jobs whose `env/algo/seed-k` matches.
+    #[arg(long)]
+    only: Option<String>,
+    /// Jobs at a time for the wall-time projection (default: the number of cores).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Results folder of this sweep: its jobs' measured times are set beside the projection.
+    #[arg(long)]
+    results: Option<PathBuf>,
+    /// Timed training steps with updates per (env, algo).
+    #[arg(long, default_value_t = 500)]
+    steps: usize,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+pub struct BenchCheckpointArgs {
+    /// The experiment file (its seed-0 jobs are measured).
+    #[arg(default_value = "experiments/paper.yaml")]
+    file: PathBuf,
+    /// Only jobs whose `env/algo/seed-k` matches.
+    #[arg(long)]
+    only: Option<String>,
+    /// Scratch folder for the checkpoints (on the disk the results go to).
+    #[arg(long, default_value = "target/bench-checkpoint")]
+    scratch: PathBuf,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+pub struct BenchAgentArgs {
+    #[command(flatten)]
+    opts: abq_bench::bench::agent::AgentBenchOptions,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+pub struct BenchEnvArgs {
+    /// Env steps per repetition.
+    #[arg(long, default_value_t = 20_000)]
+    steps: usize,
+    /// Alternating env/raw repetitions (the best of each is kept).
+    #[arg(long, default_value_t = 3)]
+    reps: usize,
+    /// Only these envs (default: all).
+    #[arg(long = "env")]
+    envs: Vec<String>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs one `bench` subcommand.
+pub fn run(models: &ModelSource, command: BenchCommand) -> Result<ExitCode> {
+    match command {
+        BenchCommand::Env(a) => bench_envs(models, &a),
+        BenchCommand::Agent(a) => bench_agents(&a),
+        BenchCommand::Checkpoint(a) => bench_checkpoints(models, &a),
+        BenchCommand::Sweep(a) => bench_sweep(models, &a),
+    }
+}
+
+fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
+    let ids: Vec<String> = if a.envs.is_empty() {
+        env::ENV_IDS.iter().map(|s| s.to_string()).collect()
+    } else {
+        a.envs.clone()
+    };
+    let machine = MachineInfo::measure(1024, 3);
+    let mut out = Vec::new();
+    for id in &ids {
+        out.push(bench_env(id, models, a.steps.max(1), a.reps)?);
+    }
+    if a.json {
+        let v = serde_json::json!({ "machine": machine, "envs": out });
+        outln!("{}", serde_json::to_string_pretty(&v)?)?;
+    } else {
+        outln!("{}", machine.describe())?;
+        out!("{}", EnvBenches(&out))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
+    let gemm_size = a.opts.gemm_size;
+    // Three n x n f32 matrices; past 16384 (3 GB) the reference GEMM is the benchmark.
+    if gemm_size > 16384 {
+        anyhow::bail!(
+            "--gemm-size {gemm_size}: at most 16384 (three {gemm_size}x{gemm_size} f32 matrices would need {:.1} GB)",
+            3.0 * 4.0 * (gemm_size as f64).powi(2) / 1e9
+        );
+    }
+    let report = abq_bench::bench::agent::run_agent_bench(&a.opts)?;
+    if a.json {
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
+    } else {
+        out!("{report}")?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn bench_checkpoints(models: &ModelSource, a: &BenchCheckpointArgs) -> Result<ExitCode> {
+    let sweep = Sweep::load_with(&a.file, models)?;
+    let selection = Selection {
+        lowest_seed: true,
+        ..Selection::only(a.only.as_deref())
+    };
+    let jobs = selection.jobs(&sweep, &a.file)?;
+    let every = options::checkpoint_every(None, sweep.checkpoint_every);
+    let mut out = Vec::new();
+    for j in &jobs {
+        let b = abq_bench::bench::checkpoint::bench_checkpoint(j, models, &a.scratch)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", j.key()))?;
+        if !a.json {
+            let share = every.map_or("-".into(), |e| {
+                format!("{:.2}%", 100.0 * b.write_seconds / e.as_secs_f64())
+            });
+            outln!(
+                "{:<28} {:>9} transitions {:>9.1} MB  write {:>6.2} s  read {:>6.2} s  {share} of the checkpoint interval",
+                b.job,
+                b.transitions,
+                b.bytes as f64 / 1e6,
+                b.write_seconds,
+                b.read_seconds
+            )?;
+        }
+        out.push(b);
+    }
+    if a.json {
+        outln!("{}", serde_json::to_string_pretty(&out)?)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
+    use abq_bench::bench::sweep::{self as sweep_bench, SweepBenchOptions};
+    let sweep = Sweep::load_with(&a.file, models)?;
+    let jobs = Selection::only(a.only.as_deref()).jobs(&sweep, &a.file)?;
+    let mut opts = SweepBenchOptions {
+        steps: a.steps.max(1),
+        results: a.results.clone(),
+        ..SweepBenchOptions::default()
+    };
+    if let Some(n) = a.jobs {
+        if n == 0 {
+            anyhow::bail!("--jobs must be at least 1");
+        }
+        opts.jobs = n;
+    }
+    let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)
+        .map_err(|e| anyhow::anyhow!(e))?;
+    if a.json {
+        outln!("{}", serde_json::to_string_pretty(&report)?)?;
+    } else {
+        out!("{report}")?;
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,203 @@
+//! `report`, `check` and `tensorboard`: what a results folder's finished jobs say, as
+//! Table 2 and plots, as a regression verdict against a baseline, as TensorBoard files.
+
+use crate::exit;
+use abq_bench::report::{self, CheckOptions, Format, Normalization, ReportOptions};
+use anyhow::Result;
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args)]
+pub struct ReportArgs {
+    /// Results folders (as written by `abq-bench run`); several are reported side by side
+    /// in one table (e.g. `results/paper results/decqn`).
+    #[arg(required = true, value_name = "DIR")]
+    dirs: Vec<PathBuf>,
+    /// Table format.
+    #[arg(long, value_enum, default_value = "md")]
+    format: Format,
+    /// Also write one PNG per env (against episodes and against env steps) into DIR.
+    #[arg(long, value_name = "DIR")]
+    plots: Option<PathBuf>,
+    /// Print the paper's published Table 2 numbers beside ours.
+    #[arg(long)]
+    paper: bool,
+    /// Moving-average window of the plots, in episodes.
+    #[arg(long, default_value_t = 100)]
+    window: usize,
+    /// Random-policy and reference scores for the normalised aggregates (default: the
+    /// embedded results/normalization.yaml).
+    #[arg(long, value_name = "FILE")]
+    normalization: Option<PathBuf>,
+}
+
+#[derive(Args)]
+pub struct CheckArgs {
+    /// Results folder.
+    dir: PathBuf,
+    /// Baseline file (YAML list of {env, algo, seed, test_mean}, one per seed).
+    #[arg(long, required_unless_present = "write_baseline")]
+    baseline: Option<PathBuf>,
+    /// The statistical gate's minimum effect δ: a cell regresses when the 95% interval of
+    /// its normalised IQM difference lies below −δ (0: random policy, 1: the baseline's
+    /// mean). Default: the baseline file's `min_effect`, else 0.1.
+    #[arg(long, value_name = "DELTA", conflicts_with_all = ["exact", "rel_tol", "abs_tol"])]
+    min_effect: Option<f64>,
+    /// Random-policy scores for the normalisation (default: the embedded
+    /// results/normalization.yaml).
+    #[arg(long, value_name = "FILE")]
+    normalization: Option<PathBuf>,
+    /// Bit-for-bit equality of every baseline job's test mean (same binary, same machine
+    /// kind) instead of the statistical gate.
+    #[arg(long, conflicts_with_all = ["rel_tol", "abs_tol"])]
+    exact: bool,
+    /// Per-job tolerance mode: allowed drop relative to |baseline| (default 0 when only
+    /// --abs-tol is given).
+    #[arg(long)]
+    rel_tol: Option<f64>,
+    /// Per-job tolerance mode: allowed absolute drop (the larger of the two applies;
+    /// default 0 when only --rel-tol is given).
+    #[arg(long)]
+    abs_tol: Option<f64>,
+    /// Write a baseline from DIR's finished jobs to FILE instead of checking (with the
+    /// random policy's return per env from the normalisation, and --min-effect if given).
+    #[arg(long, value_name = "FILE")]
+    write_baseline: Option<PathBuf>,
+    /// Only jobs whose `env/algo/seed-k` matches, in the results and in the baseline
+    /// (`*` wildcards, else substring; as `run --only`).
+    #[arg(long, value_name = "PATTERN")]
+    only: Option<String>,
+    /// Print the verdicts as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+pub struct TensorboardArgs {
+    /// Results folder.
+    dir: PathBuf,
+}
+
+pub fn report(a: &ReportArgs) -> Result<ExitCode> {
+    if a.window == 0 {
+        anyhow::bail!("--window must be at least 1");
+    }
+    let opts = ReportOptions {
+        format: a.format,
+        paper: a.paper,
+        plots: a.plots.clone(),
+        window: a.window,
+        normalization: a.normalization.clone(),
+    };
+    match report::report_many(&a.dirs, &opts) {
+        Ok(out) => {
+            out!("{}", out.text)?;
+            for p in &out.plots {
+                errln!("plot: {}", p.display());
+            }
+            for n in &out.notes {
+                errln!("note: {n}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
+pub fn check(a: &CheckArgs) -> Result<ExitCode> {
+    use abq_bench::sweep::config::matches_pattern;
+    if a.only.as_deref().is_some_and(|p| p.trim().is_empty()) {
+        anyhow::bail!("--only '': empty pattern (give a pattern such as 'Pendulum-v1/*', or leave --only out to check every job)");
+    }
+    let selected = |env: &str, algo: &str, seed: u64| {
+        a.only
+            .as_deref()
+            .is_none_or(|p| matches_pattern(&format!("{env}/{algo}/seed-{seed}"), p))
+    };
+    let norm = match &a.normalization {
+        Some(p) => Normalization::load(p)?,
+        None => Normalization::embedded()?,
+    };
+    let mut jobs = abq_bench::results::scan(&a.dir)?;
+    jobs.retain(|j| selected(&j.env, &j.algo, j.seed));
+    if let Some(out) = &a.write_baseline {
+        let mut baseline = report::baseline_from(&jobs);
+        baseline.min_effect = a.min_effect;
+        for e in &baseline.entries {
+            if let Some(n) = norm.envs.iter().find(|n| n.env == e.env) {
+                baseline.random.insert(e.env.clone(), n.random);
+            }
+        }
+        return match baseline.save(out) {
+            Ok(()) => {
+                outln!("wrote baseline {} from {}", out.display(), a.dir.display())?;
+                Ok(ExitCode::SUCCESS)
+            }
+            Err(e) => Err(e.into()),
+        };
+    }
+    let Some(baseline_path) = &a.baseline else {
+        anyhow::bail!("--baseline FILE is required");
+    };
+    let mut baseline = report::Baseline::load(baseline_path)?;
+    baseline
+        .entries
+        .retain(|e| selected(&e.env, &e.algo, e.seed));
+    if baseline.entries.is_empty() {
+        anyhow::bail!(
+            "--only {:?}: no job of the baseline {} matches",
+            a.only.as_deref().unwrap_or(""),
+            baseline_path.display()
+        );
+    }
+    let (regressed, table, json) = if a.exact {
+        let r = report::check_exact(&jobs, &baseline);
+        (r.regressed(), r.render_table(), r.to_json())
+    } else if a.rel_tol.is_some() || a.abs_tol.is_some() {
+        let opts = CheckOptions::new(a.rel_tol.unwrap_or(0.0), a.abs_tol.unwrap_or(0.0))
+            .map_err(anyhow::Error::msg)?;
+        let r = report::check(&jobs, &baseline, &opts);
+        (r.regressed(), r.render_table(), r.to_json())
+    } else {
+        let delta = a
+            .min_effect
+            .or(baseline.min_effect)
+            .unwrap_or(report::DEFAULT_MIN_EFFECT);
+        if !(delta.is_finite() && delta >= 0.0) {
+            anyhow::bail!("--min-effect: expected a finite number >= 0, found {delta}");
+        }
+        let r = report::gate(
+            &jobs,
+            &baseline,
+            &norm,
+            delta,
+            &report::Bootstrap::default(),
+        );
+        (r.regressed(), r.render_table(), r.to_json())
+    };
+    if a.json {
+        out!("{json}")?;
+    } else {
+        out!("{table}")?;
+    }
+    Ok(if regressed {
+        ExitCode::from(exit::FAILED)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+pub fn tensorboard(a: &TensorboardArgs) -> Result<ExitCode> {
+    let dir = &a.dir;
+    let files = abq_bench::run::tensorboard::write_from_results(dir).map_err(anyhow::Error::msg)?;
+    if files.is_empty() {
+        anyhow::bail!("{}: no finished job", dir.display());
+    }
+    outln!(
+        "wrote {} event files; watch them with `tensorboard --logdir {}`",
+        files.len(),
+        dir.display()
+    )?;
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,110 @@
+//! `slurm`: write (and with --submit, submit) a Slurm job array running a sweep's jobs
+//! not done yet.
+
+use crate::exit;
+use abq_bench::cluster::slurm::{self, SlurmOptions, SubmitError};
+use abq_bench::sweep::config::Sweep;
+use anyhow::{Context, Result};
+use clap::Args;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Args)]
+pub struct SlurmArgs {
+    /// The experiment file.
+    file: PathBuf,
+    /// Results folder (default: results/<name of the sweep>); the array is written to
+    /// DIR/slurm/.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Only jobs whose `env/algo/seed-k` matches (as `run --only`).
+    #[arg(long, value_name = "PATTERN")]
+    only: Option<String>,
+    #[command(flatten)]
+    resources: slurm::Resources,
+    /// Submit the array with sbatch and print its job id.
+    #[arg(long)]
+    submit: bool,
+}
+
+/// An absolute form of `p` (made absolute against the working directory; not resolved).
+fn absolute(p: &std::path::Path) -> Result<PathBuf> {
+    std::path::absolute(p).with_context(|| format!("making {} absolute", p.display()))
+}
+
+pub fn slurm(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
+    let bytes = match std::fs::read(&a.file) {
+        Ok(b) => b,
+        Err(e) => {
+            anyhow::bail!("{}: cannot read: {e}", a.file.display());
+        }
+    };
+    let sweep = Sweep::load_with(&a.file, &super::models(cli_models))?;
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("results").join(&sweep.name));
+    let opts = SlurmOptions {
+        file: std::fs::canonicalize(&a.file)
+            .with_context(|| format!("resolving {}", a.file.display()))?,
+        out: absolute(&out)?,
+        binary: std::env::current_exe().context("finding the abq-bench binary")?,
+        models_dir: cli_models.as_deref().map(absolute).transpose()?,
+        only: a.only.clone(),
+        resources: a.resources.clone(),
+    };
+    let plan = slurm::plan(&sweep, &bytes, &opts)?;
+    let written = slurm::write(&plan, &opts)?;
+    let queued = plan.queued().count();
+    let done = plan
+        .rows
+        .iter()
+        .filter(|r| r.state == slurm::TaskState::Done)
+        .count();
+    outln!(
+        "{}: {} jobs in the file, {done} done, {queued} to run; task index -> job in {}",
+        sweep.name,
+        plan.rows.len(),
+        written.jobs_tsv.display()
+    )?;
+    let Some(script) = written.script else {
+        outln!("nothing to submit: every selected job is done")?;
+        return Ok(ExitCode::SUCCESS);
+    };
+    if let Some(big) = plan.largest() {
+        let explained = if a.resources.mem_mib.is_some() {
+            "as given".to_string()
+        } else {
+            format!(
+                "the largest job, {}: {} replay buffer + {} networks + base and margin",
+                big.config.key(),
+                abq_bench::agent::memory::human_bytes(big.memory.buffer_bytes),
+                abq_bench::agent::memory::human_bytes(big.memory.nets_bytes)
+            )
+        };
+        outln!("memory per task: {}M ({explained})", plan.mem_mib)?;
+    }
+    outln!("wrote {}", script.display())?;
+    if !a.submit {
+        outln!("submit with: sbatch {}", script.display())?;
+        return Ok(ExitCode::SUCCESS);
+    }
+    match slurm::submit(&script) {
+        Ok(id) => {
+            outln!(
+                "submitted array {id} ({queued} tasks); logs in {}",
+                written.logs.display()
+            )?;
+            outln!(
+                "watch with: squeue -j {id}   or   abq-bench status {}",
+                opts.out.display()
+            )?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e @ SubmitError::Missing) => Err(e.into()),
+        Err(e) => {
+            errln!("error: {e}");
+            Ok(ExitCode::from(exit::FAILED))
+        }
+    }
+}
