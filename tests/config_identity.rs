@@ -1,6 +1,6 @@
 //! A job's identity is the hash of its config: results folders and checkpoints carry it,
 //! and `run` refuses a folder whose hash differs. These tests fail when a change to the
-//! code moves any existing hash (README, "Config identity").
+//! code moves any existing hash (CONTRIBUTING.md, "Config identity").
 
 use abq_bench::sweep::Sweep;
 use std::collections::BTreeMap;

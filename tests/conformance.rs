@@ -1,7 +1,7 @@
 //! Replays every Gymnasium trace shipped in tests/data/conformance with the default
 //! (exact) tolerance.
 
-use abq_bench::env::replay::{replay_file, Tolerance};
+use abq_bench::env::conformance::{replay_file, Tolerance};
 use abq_bench::env::ModelSource;
 use std::path::PathBuf;
 

@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 /// reproduce the old behaviour at its default and carry
 /// `#[serde(default, skip_serializing_if = "is_default")]` (or a function naming the old
 /// value), so that it is left out of the job's JSON while unused and no existing config
-/// hash changes (README, "Config identity").
+/// hash changes (CONTRIBUTING.md, "Config identity").
 pub fn is_default<T: Default + PartialEq>(v: &T) -> bool {
     *v == T::default()
 }

@@ -2,7 +2,7 @@
 //! conformance with Gymnasium's traces, the random policy's scores.
 
 use crate::exit;
-use abq_bench::env::{self, replay, tables, EnvInfo, ModelSource};
+use abq_bench::env::{self, conformance, tables, EnvInfo, ModelSource};
 use abq_bench::report::Normalization;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
@@ -22,7 +22,7 @@ pub enum EnvCommand {
     },
     /// Replay Gymnasium traces as episodes and compare every field step by step.
     Replay {
-        /// Trace files (JSON, as recorded by scripts/record_traces.py).
+        /// Trace files (JSON, as recorded by tools/reference/record_traces.py).
         #[arg(required = true)]
         traces: Vec<PathBuf>,
         /// Loosen every tolerance to at least this (relative to max(1, |expected|)).
@@ -97,14 +97,14 @@ fn env_replay(
         Some(t) if !(t >= 0.0 && t.is_finite()) => {
             anyhow::bail!("--tolerance must be a finite number >= 0, got {t}")
         }
-        Some(t) => replay::Tolerance::loosened(t),
-        None => replay::Tolerance::default(),
+        Some(t) => conformance::Tolerance::loosened(t),
+        None => conformance::Tolerance::default(),
     };
     // A trace that cannot be replayed is reported, and the others still are.
     let mut reports = Vec::new();
     let mut unusable = 0;
     for path in traces {
-        match replay::replay_file(path, models, tol) {
+        match conformance::replay_file(path, models, tol) {
             Ok(r) => reports.push(r),
             Err(e) => {
                 errln!("error: {e}");

@@ -39,7 +39,9 @@ pub fn slurm(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
             anyhow::bail!("{}: cannot read: {e}", a.file.display());
         }
     };
-    let sweep = Sweep::load_with(&a.file, &super::models(cli_models))?;
+    // Parsed only: the memory of this machine (a login node, perhaps) does not decide
+    // what the compute nodes can run; --mem sizes the tasks.
+    let sweep = Sweep::load(&a.file)?;
     let out = a
         .out
         .clone()

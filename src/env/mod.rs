@@ -23,11 +23,11 @@ macro_rules! gym_kwargs {
 }
 
 pub mod bipedal;
+pub mod conformance;
 pub mod mujoco_envs;
 pub mod pendulum;
 pub mod random_policy;
 pub mod registry;
-pub mod replay;
 pub mod tables;
 pub mod time_limit;
 

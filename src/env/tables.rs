@@ -1,8 +1,8 @@
 //! The text tables of the env commands (`env list`, `env replay`, `env random-score`), as
 //! `Display` values: the library renders, the CLI prints.
 
+use super::conformance::{Tolerance, TraceReport};
 use super::random_policy::RandomScore;
-use super::replay::{Tolerance, TraceReport};
 use super::EnvInfo;
 use std::fmt;
 

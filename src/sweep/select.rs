@@ -98,7 +98,8 @@ impl Selection {
             .jobs
             .iter()
             .zip(mask)
-            .filter_map(|(j, keep)| keep.then(|| j.clone()))
+            .filter(|(_, keep)| *keep)
+            .map(|(j, _)| j.clone())
             .collect())
     }
 

@@ -1,5 +1,5 @@
 # Every env x every algorithm, a few short episodes each with learning updates in them:
-# the sweep a refactor must leave byte-identical (README, "Refactoring safely"). Not a
+# the sweep a refactor must leave byte-identical (CONTRIBUTING.md, "Refactoring safely"). Not a
 # learning run: networks are tiny and the episodes cut short.
 name: every-kind
 seeds: [0]

@@ -6,16 +6,16 @@
 pub mod terrain;
 
 #[cfg(feature = "box2d")]
-pub(crate) mod physics;
+mod conformance;
 #[cfg(feature = "box2d")]
-mod replay;
+pub(crate) mod physics;
 #[cfg(feature = "box2d")]
 mod walker;
 
 #[cfg(feature = "box2d")]
-pub use physics::{BodyState, MassProps};
+pub use conformance::replay_trace;
 #[cfg(feature = "box2d")]
-pub use replay::replay_trace;
+pub use physics::{BodyState, MassProps};
 pub use terrain::{BipedalScenario, TerrainBody};
 #[cfg(feature = "box2d")]
 pub use walker::{BipedalWalker, Picture, WalkerState};

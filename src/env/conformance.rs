@@ -169,7 +169,7 @@ pub(crate) trait RecordedStep {
 /// (`action`, `obs`, `reward`, `terminated`, `truncated`).
 macro_rules! recorded_step {
     ($step:ty) => {
-        impl $crate::env::replay::RecordedStep for $step {
+        impl $crate::env::conformance::RecordedStep for $step {
             fn action(&self) -> &[f64] {
                 &self.action
             }
@@ -421,7 +421,7 @@ fn compare_state_and_info(
                 tol.state,
             );
         }
-        // BipedalWalker traces have their own schema and replay (bipedal::replay).
+        // BipedalWalker traces have their own schema and replay (bipedal::conformance).
         EnvState::Bipedal(_) => {}
     }
     let info = env.info();

@@ -9,7 +9,7 @@
 use super::physics::BodyState;
 use super::terrain::{self, BipedalScenario, Draws, TerrainBody, FRICTION};
 use super::{BipedalKwargs, BipedalWalker, WalkerState, ID};
-use crate::env::replay::{
+use crate::env::conformance::{
     recorded_step, replay_steps, Comparator, Tolerance, TraceError, TraceReport,
 };
 use crate::env::{Env, EnvState, TimeLimit};
