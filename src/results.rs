@@ -107,6 +107,10 @@ pub struct Summary {
     pub blas: Option<String>,
     /// Hash of the resolved job config (hex); a re-run with another config is refused.
     pub config_hash: String,
+    /// Other builds that ran earlier parts of this job (`run --resume-any-build`); empty,
+    /// and not written, when one build ran it all.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub other_builds: Vec<String>,
 }
 
 /// A failed job (`failure.json`).

@@ -784,3 +784,61 @@ envs:
     assert_eq!(runs, [Some(3), Some(3), Some(3), Some(0)]);
     assert_same_results(&reference, &out);
 }
+
+#[test]
+fn a_checkpoint_of_another_build_resumes_only_when_asked_and_says_so() {
+    let c = case(3);
+    let o = run_into(
+        &c.file,
+        &c.out,
+        &["--quiet", "--jobs", "2", "--max-episodes", "2"],
+    );
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    // Make every checkpoint look written by another build (its manifest resealed).
+    let other = "f".repeat(64);
+    let manifests: Vec<PathBuf> = walk(&c.out)
+        .into_iter()
+        .filter(|p| p.file_name().is_some_and(|n| n == "checkpoint.json"))
+        .collect();
+    assert_eq!(manifests.len(), 8);
+    for m in &manifests {
+        let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(m).unwrap()).unwrap();
+        v["build_id"] = other.clone().into();
+        std::fs::write(m, sealed(v)).unwrap();
+    }
+    let s = common::run(&["status", c.out.to_str().unwrap()]);
+    assert!(text(&s).contains("another build"), "{}", text(&s));
+    // Asked to, the run resumes them (same code here, so the files equal the
+    // uninterrupted run's) and each summary names the other build.
+    let o = run_into(&c.file, &c.out, &["--jobs", "2", "--resume-any-build"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        text(&o).contains("written by another build"),
+        "{}",
+        text(&o)
+    );
+    for f in common::result_files(&c.reference) {
+        let name = f.file_name().unwrap().to_string_lossy().to_string();
+        let (a, b) = (c.reference.join(&f), c.out.join(&f));
+        if name == "summary.json" {
+            let va: serde_json::Value =
+                serde_json::from_slice(&std::fs::read(&a).unwrap()).unwrap();
+            let vb: serde_json::Value =
+                serde_json::from_slice(&std::fs::read(&b).unwrap()).unwrap();
+            assert_eq!(va["test_returns"], vb["test_returns"], "{}", f.display());
+            assert!(va.get("other_builds").is_none(), "{va}");
+            assert_eq!(
+                vb["other_builds"],
+                serde_json::json!([other]),
+                "{}",
+                f.display()
+            );
+        } else if name.ends_with(".csv") || name.ends_with(".safetensors") {
+            assert!(
+                common::comparable(&a) == common::comparable(&b),
+                "{} differs",
+                f.display()
+            );
+        }
+    }
+}

@@ -39,6 +39,7 @@ fn done(root: &Path, env: &str, algo: &str, seed: u64, test_mean: f64) {
         mujoco_version: "2.2.2".into(),
         blas: None,
         config_hash: "abc".into(),
+        other_builds: vec![],
     };
     write_atomic(
         &dir.join("summary.json"),

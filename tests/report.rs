@@ -26,6 +26,7 @@ fn summary(env: &str, algo: &str, seed: u64, test_mean: f64) -> Summary {
         mujoco_version: "2.2.2".into(),
         blas: None,
         config_hash: "abc".into(),
+        other_builds: vec![],
     }
 }
 

@@ -86,6 +86,7 @@ pub fn bench_checkpoint(
             env_rng: env.reset_rng(),
             test: None,
             stalled_runs: 0,
+            other_builds: &[],
         },
         agent.as_ref(),
     )
@@ -95,7 +96,7 @@ pub fn bench_checkpoint(
     let t = Instant::now();
     // The rows do not match the episode counter on purpose (no training happened): the
     // read is complete, checksums included, before that last check refuses it.
-    let _ = checkpoint::read(&dir, cfg, fresh.as_mut());
+    let _ = checkpoint::read(&dir, cfg, fresh.as_mut(), false);
     let read_seconds = t.elapsed().as_secs_f64();
     checkpoint::remove(&dir);
     Ok(CheckpointBench {

@@ -72,6 +72,11 @@ pub struct RunArgs {
     /// algorithm, then seed; --only does not renumber); a done job exits 0 at once.
     #[arg(long, value_name = "K", conflicts_with = "only")]
     job_index: Option<usize>,
+    /// Also resume checkpoints written by another build of this version (refused by
+    /// default: another build may round differently); the job's summary.json then lists
+    /// the other builds under `other_builds`.
+    #[arg(long)]
+    resume_any_build: bool,
 }
 
 pub fn validate(models: &ModelSource, a: &ValidateArgs) -> Result<ExitCode> {
@@ -139,6 +144,7 @@ pub fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     opts.tensorboard = !a.no_tensorboard;
     opts.checkpoint_dir = a.checkpoint_dir.clone();
     opts.max_episodes = a.max_episodes.map(|n| n as usize);
+    opts.resume_any_build = a.resume_any_build;
     opts.checkpoint_every = options::checkpoint_every(a.checkpoint_every, sweep.checkpoint_every);
     if let Err(e) = abq_bench::sweep::config::check_memory(&jobs, opts.jobs, &opts.models) {
         anyhow::bail!("{}: {e}", a.file.display());

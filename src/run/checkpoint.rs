@@ -113,6 +113,10 @@ pub struct Manifest {
     pub test: Option<TestProgress>,
     /// Runs in a row that stopped this job without finishing an episode.
     pub stalled_runs: u32,
+    /// Other builds that ran earlier parts of this job (`run --resume-any-build`), oldest
+    /// first; empty (and not written) when one build ran it all.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub other_builds: Vec<String>,
     /// The data files.
     pub files: Vec<FileEntry>,
     /// SHA-256 of this manifest's body (see `body_digest`): a changed digit of a counter
@@ -204,6 +208,8 @@ pub struct JobState<'a> {
     pub test: Option<TestState<'a>>,
     /// Runs in a row that stopped this job without finishing an episode.
     pub stalled_runs: u32,
+    /// Other builds that ran earlier parts of the job.
+    pub other_builds: &'a [String],
 }
 
 /// Size and time of one checkpoint write.
@@ -359,6 +365,7 @@ pub fn write(
                 env_rng: RngState::of(t.env_rng),
             }),
             stalled_runs: job.stalled_runs,
+            other_builds: job.other_builds.to_vec(),
             files: files.clone(),
             digest: String::new(),
         };
@@ -558,12 +565,14 @@ fn read_verified<T>(
 }
 
 /// Restores the checkpoint in `dir` into `agent`, after checking that it belongs to this
-/// job, config and binary. `Ok(None)`: no checkpoint. On `Err` the agent may be partly
+/// job, config and binary (with `any_build`, any build of this version: the job then
+/// mixes two builds' rounding, which its manifest and summary record). `Ok(None)`: no checkpoint. On `Err` the agent may be partly
 /// overwritten: build a fresh one.
 pub fn read(
     dir: &Path,
     cfg: &JobConfig,
     agent: &mut dyn Agent,
+    any_build: bool,
 ) -> Result<Option<Resumed>, CheckpointError> {
     let Some(m) = read_manifest(dir)? else {
         return Ok(None);
@@ -580,7 +589,7 @@ pub fn read(
         ));
     }
     let version = env!("CARGO_PKG_VERSION");
-    if m.abq_bench_version != version || m.build_id != build_id() {
+    if m.abq_bench_version != version || (m.build_id != build_id() && !any_build) {
         return refuse(format!(
             "written by abq-bench {} (build {}), this is {version} (build {}); another build may round differently",
             m.abq_bench_version,

@@ -45,6 +45,9 @@ pub struct RunOptions {
     pub checkpoint_dir: Option<PathBuf>,
     /// Train at most this many episodes per job in this run, then checkpoint and stop.
     pub max_episodes: Option<usize>,
+    /// Resume checkpoints written by another build of this version too (their rounding
+    /// may differ; the job's summary then lists the other builds).
+    pub resume_any_build: bool,
 }
 
 impl RunOptions {
@@ -60,6 +63,7 @@ impl RunOptions {
             checkpoint_every: Some(DEFAULT_CHECKPOINT_EVERY),
             checkpoint_dir: None,
             max_episodes: None,
+            resume_any_build: false,
         }
     }
 }
@@ -522,6 +526,8 @@ struct Training {
     resumed: bool,
     /// Runs in a row before this one that stopped the job without finishing an episode.
     stalled_runs: u32,
+    /// Other builds that ran earlier parts of the job, oldest first.
+    other_builds: Vec<String>,
 }
 
 /// The greedy test phase's own env, RNG stream and rows.
@@ -568,6 +574,7 @@ impl Training {
             test: None,
             resumed: false,
             stalled_runs: 0,
+            other_builds: Vec::new(),
         })
     }
 
@@ -581,7 +588,7 @@ impl Training {
         progress: &dyn Progress,
     ) -> Result<Training, JobError> {
         let mut t = Training::fresh(cfg, opts)?;
-        match checkpoint::read(ckpt_dir, cfg, t.agent.as_mut()) {
+        match checkpoint::read(ckpt_dir, cfg, t.agent.as_mut(), opts.resume_any_build) {
             Ok(None) => Ok(t),
             Ok(Some(r)) => {
                 let m = &r.manifest;
@@ -601,6 +608,17 @@ impl Training {
                 t.env_steps = m.env_steps;
                 t.wall_before = m.wall_seconds;
                 t.stalled_runs = m.stalled_runs;
+                t.other_builds = m.other_builds.clone();
+                if m.build_id != checkpoint::build_id() {
+                    progress.note(
+                        cfg,
+                        &format!(
+                            "the checkpoint was written by another build ({}); from here on the job runs on this one's rounding",
+                            &m.build_id[..m.build_id.len().min(12)]
+                        ),
+                    );
+                    t.other_builds.push(m.build_id.clone());
+                }
                 t.resumed = true;
                 t.rows = r.rows;
                 if let Some(rt) = r.test {
@@ -652,6 +670,7 @@ impl Training {
                     env_rng: t.env.reset_rng(),
                 }),
                 stalled_runs,
+                other_builds: &self.other_builds,
             },
             self.agent.as_ref(),
         )
@@ -706,15 +725,7 @@ fn run_job(
     }
     let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
     job.log(|b| b.tests_done(job.wall(&t), t.env_steps, tests));
-    let outcome = finish_job(
-        cfg,
-        dir,
-        opts,
-        t.agent.as_ref(),
-        t.env_steps,
-        tests,
-        job.wall(&t),
-    );
+    let outcome = finish_job(cfg, dir, opts, &t, job.wall(&t));
     if matches!(outcome, JobOutcome::Done(_)) {
         checkpoint::remove(&job.ckpt_dir);
     }
@@ -990,11 +1001,11 @@ fn finish_job(
     cfg: &JobConfig,
     dir: &Path,
     opts: &RunOptions,
-    agent: &dyn Agent,
-    env_steps: u64,
-    tests: &[TestRow],
+    t: &Training,
     wall_seconds: f64,
 ) -> JobOutcome {
+    let (agent, env_steps) = (t.agent.as_ref(), t.env_steps);
+    let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
     if let Err(e) = write_atomic(&dir.join("test.csv"), &results::to_csv(tests)) {
         return fail_job(cfg, dir, None, e.into());
     }
@@ -1020,6 +1031,7 @@ fn finish_job(
         mujoco_version: crate::mujoco::version_string(),
         blas: Some(crate::nn::gemm::provenance()),
         config_hash: cfg.hash(),
+        other_builds: t.other_builds.clone(),
     };
     let json = serde_json::to_vec_pretty(&summary).unwrap_or_default();
     if let Err(e) = write_atomic(&dir.join("summary.json"), &json) {
