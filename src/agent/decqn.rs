@@ -553,18 +553,9 @@ impl Agent for DecqnAgent {
             self.cfg.loss,
         );
         let update = self.progress.updates;
-        if !loss.is_finite() {
-            return Err(AgentError::NonFinite {
-                what: "TD loss",
-                update,
-            });
-        }
-        self.adam
-            .step(&mut self.online)
-            .map_err(|_| AgentError::NonFinite {
-                what: "gradient",
-                update,
-            })?;
+        self.progress.check_finite("TD loss", loss)?;
+        self.progress
+            .adam_step(&mut self.adam, &mut self.online, "gradient")?;
         let alpha = self.cfg.priority_exponent;
         for (&i, &td) in self.idx.iter().zip(&self.scratch.td) {
             self.priorities.set(i, (td.abs() as f64).powf(alpha) as f32);

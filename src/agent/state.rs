@@ -3,7 +3,7 @@
 
 use super::{AgentError, AgentKind};
 use crate::nn::io::{self, Tensor};
-use crate::nn::Network;
+use crate::nn::{Adam, Network};
 use safetensors::SafeTensors;
 use std::collections::HashMap;
 use std::path::Path;
@@ -208,6 +208,37 @@ impl Counters {
     }
 
     /// Refuses loaded weights with a NaN or inf (`finite` says whether they are all finite).
+    /// The guard every update goes through: `Err(NonFinite)` naming `what` at this
+    /// update when `value` is NaN or infinite (the job fails alone, the sweep goes on).
+    pub fn check_finite(
+        &self,
+        what: &'static str,
+        value: impl Into<f64>,
+    ) -> Result<(), AgentError> {
+        if value.into().is_finite() {
+            Ok(())
+        } else {
+            Err(self.non_finite(what))
+        }
+    }
+
+    /// One Adam step of `net`; a non-finite gradient is the error `what` at this update.
+    pub fn adam_step<N: Network<f32>>(
+        &self,
+        adam: &mut Adam<f32>,
+        net: &mut N,
+        what: &'static str,
+    ) -> Result<(), AgentError> {
+        adam.step(net).map_err(|_| self.non_finite(what))
+    }
+
+    fn non_finite(&self, what: &'static str) -> AgentError {
+        AgentError::NonFinite {
+            what,
+            update: self.updates,
+        }
+    }
+
     pub fn check_loaded(&self, finite: bool) -> Result<(), AgentError> {
         if finite {
             Ok(())

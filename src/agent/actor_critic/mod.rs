@@ -206,7 +206,6 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
                 *e = (sigma * z) as f32;
             }
         }
-        let nonfinite = |what, update| AgentError::NonFinite { what, update };
         // Critic step: y = r + gamma (1 - d) min_i Q-_i(s', u'); minimise sum_i MSE(Q_i, y).
         let loss = critic_loss(
             &mut self.nets,
@@ -214,10 +213,7 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
             self.p.gamma,
             self.td3.noise_clip,
         );
-        let updates = self.progress.updates;
-        if !loss.is_finite() {
-            return Err(nonfinite("critic loss", updates));
-        }
+        self.progress.check_finite("critic loss", loss)?;
         let q1 = self.nets.critics[0].output();
         self.last_q = Some(q1.sum() / q1.len().max(1) as f32);
         for (c, adam) in self
@@ -226,8 +222,7 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
             .iter_mut()
             .zip(self.critic_adams.iter_mut())
         {
-            adam.step(c)
-                .map_err(|_| nonfinite("critic gradient", updates))?;
+            self.progress.adam_step(adam, c, "critic gradient")?;
         }
         self.progress.updates += 1;
         let updates = self.progress.updates;
@@ -235,9 +230,7 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
         // and all targets move by Polyak averaging.
         if updates.is_multiple_of(self.td3.policy_delay) {
             let a = actor_loss(&mut self.nets, &self.batch);
-            if !a.is_finite() {
-                return Err(nonfinite("actor loss", updates));
-            }
+            self.progress.check_finite("actor loss", a)?;
             self.last_actor_loss = a;
             if X::KIND == AgentKind::Ddpg
                 && crate::planted::active(crate::planted::Bug::DdpgActorSignFlipped)
@@ -247,9 +240,11 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
                     l.gb.mapv_inplace(|g| -g);
                 }
             }
-            self.actor_adam
-                .step(&mut self.nets.actor)
-                .map_err(|_| nonfinite("actor gradient", updates))?;
+            self.progress.adam_step(
+                &mut self.actor_adam,
+                &mut self.nets.actor,
+                "actor gradient",
+            )?;
             let frozen = X::KIND == AgentKind::Td3
                 && crate::planted::active(crate::planted::Bug::Td3NoTargetUpdate);
             let tau = if frozen { 0.0 } else { self.p.tau as f32 };

@@ -208,19 +208,10 @@ impl Agent for BranchingAgent {
             &mut self.scratch,
             &self.params,
         );
-        if !loss.is_finite() {
-            return Err(AgentError::NonFinite {
-                what: "TD loss",
-                update: self.progress.updates,
-            });
-        }
+        self.progress.check_finite("TD loss", loss)?;
         // Line 24: Adam step (per-parameter clipping inside).
-        self.adam
-            .step(&mut self.online)
-            .map_err(|_| AgentError::NonFinite {
-                what: "gradient",
-                update: self.progress.updates,
-            })?;
+        self.progress
+            .adam_step(&mut self.adam, &mut self.online, "gradient")?;
         self.progress.updates += 1;
         self.last_q = Some(self.scratch.q_mean);
         Ok(loss)
