@@ -5,7 +5,6 @@ use abq_bench::agent::*;
 use abq_bench::env::{self, ModelSource};
 use abq_bench::nn::Network;
 use abq_bench::run::rollout::run_episode;
-use ndarray::{Array1, Array2};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -331,20 +330,7 @@ fn gaussian_exploration_stays_in_bounds_and_stores_the_nearest_bin() {
     );
     // Stored bins are the nearest grid points of the continuous actions.
     let idx: Vec<usize> = (0..200).collect();
-    let buffer = a.replay();
-    let (od, n) = (obs.len(), idx.len());
-    let (mut o, mut next) = (Array2::zeros((n, od)), Array2::zeros((n, od)));
-    let (mut r, mut d) = (Array1::zeros(n), Array1::zeros(n));
-    let mut bins = vec![0u8; n * 2];
-    buffer.gather(
-        &idx,
-        o.view_mut(),
-        next.view_mut(),
-        r.view_mut(),
-        d.view_mut(),
-        Some(&mut bins),
-        None,
-    );
+    let (.., bins) = a.replay().gather_bins(&idx);
     assert!(bins.iter().all(|&b| b < 5));
     assert!(
         bins.chunks(2).any(|c| c[0] != bins[0]),

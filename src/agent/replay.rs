@@ -440,8 +440,7 @@ impl<F: Scalar> Transitions<F> {
 }
 
 /// A gathered minibatch of a bins buffer: obs, next obs, rewards, terminated flags, bins.
-#[cfg(test)]
-pub(crate) type GatheredBins = (
+pub type GatheredBins = (
     ndarray::Array2<f32>,
     ndarray::Array2<f32>,
     ndarray::Array1<f32>,
@@ -449,10 +448,10 @@ pub(crate) type GatheredBins = (
     Vec<u8>,
 );
 
-#[cfg(test)]
 impl ReplayBuffer {
-    /// The transitions at `idx` of a bins buffer, in fresh arrays (tests).
-    pub(crate) fn gather_bins(&self, idx: &[usize]) -> GatheredBins {
+    /// The transitions at `idx` of a bins buffer, in fresh arrays (tests, inspection; the
+    /// agents gather into their own batches with [`ReplayBuffer::gather`]).
+    pub fn gather_bins(&self, idx: &[usize]) -> GatheredBins {
         let n = idx.len();
         let (mut o, mut next) = (
             ndarray::Array2::zeros((n, self.obs_dim)),
