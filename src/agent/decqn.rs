@@ -15,10 +15,7 @@
 use super::config::{at_least, non_negative, positive, unit_interval, widths};
 use super::priority::SumTree;
 use super::replay::{ActionStorage, ReplayBuffer, Transitions};
-use super::state::{
-    check_kind, collect_nets, load_nets, load_weights, online_target, online_target_mut,
-    save_weights, Counters, StateMeta,
-};
+use super::state::{check_kind, collect_nets, load_nets, Counters, OnlineTarget, StateMeta};
 use super::{Agent, AgentError, AgentKind};
 use crate::nn::loss::LossKind;
 use crate::nn::{hard_update, io, Activation, Adam, AdamConfig, Mlp, Network, Scalar};
@@ -28,6 +25,10 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+
+/// How the weights file lays out the tensors.
+const LAYOUT: &str =
+    "w is in x out; MLP whose output is dims x bins utilities, row-major by dimension";
 
 /// DecQN's hyperparameters; the defaults are the authors' (`config_default.py`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -312,8 +313,8 @@ impl PendingSteps {
 /// A DecQN agent.
 pub struct DecqnAgent {
     cfg: DecqnConfig,
-    online: Mlp<f32>,
-    target: Mlp<f32>,
+    /// The online network and its target copy.
+    q: OnlineTarget<Mlp<f32>>,
     adam: Adam<f32>,
     scratch: DecqnScratch<f32>,
     batch: DecqnBatch<f32>,
@@ -359,8 +360,7 @@ impl DecqnAgent {
         );
         DecqnAgent {
             cfg: cfg.clone(),
-            online,
-            target,
+            q: OnlineTarget { online, target },
             adam,
             scratch: DecqnScratch::new(b, dims),
             batch: DecqnBatch::zeros(b, obs_dim, dims),
@@ -381,15 +381,15 @@ impl DecqnAgent {
 
     /// The online critic.
     pub fn online(&self) -> &Mlp<f32> {
-        &self.online
+        &self.q.online
     }
 
     /// Each dimension's best bin at `obs` into `last_bins`.
     fn greedy(&mut self, obs: &[f32]) {
-        for (dst, &x) in self.online.input_mut(1).iter_mut().zip(obs) {
+        for (dst, &x) in self.q.online.input_mut(1).iter_mut().zip(obs) {
             *dst = x;
         }
-        let q = self.online.forward(1);
+        let q = self.q.online.forward(1);
         let bins = self.cfg.bins;
         for (d, b) in self.last_bins.iter_mut().enumerate() {
             *b = argmax(q.row(0).slice(s![d * bins..(d + 1) * bins]).iter().copied()) as u8;
@@ -487,7 +487,7 @@ impl Agent for DecqnAgent {
     }
 
     fn num_params(&self) -> usize {
-        self.online.num_params()
+        self.q.online.num_params()
     }
 
     fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]) {
@@ -545,8 +545,8 @@ impl Agent for DecqnAgent {
         let _ftz = crate::nn::denormal::FlushDenormals::new();
         crate::nn::profile::timed(crate::nn::profile::Section::Gather, || self.sample(rng));
         let loss = decqn_loss(
-            &mut self.online,
-            &mut self.target,
+            &mut self.q.online,
+            &mut self.q.target,
             &self.batch,
             &mut self.scratch,
             self.cfg.bins,
@@ -555,14 +555,14 @@ impl Agent for DecqnAgent {
         let update = self.progress.updates;
         self.progress.check_finite("TD loss", loss)?;
         self.progress
-            .adam_step(&mut self.adam, &mut self.online, "gradient")?;
+            .adam_step(&mut self.adam, &mut self.q.online, "gradient")?;
         let alpha = self.cfg.priority_exponent;
         for (&i, &td) in self.idx.iter().zip(&self.scratch.td) {
             self.priorities.set(i, (td.abs() as f64).powf(alpha) as f32);
         }
         // learning.py: the copy follows the update whose count (from 0) is a multiple.
         if update.is_multiple_of(self.cfg.target_update_every) {
-            hard_update(&mut self.target, &self.online);
+            hard_update(&mut self.q.target, &self.q.online);
         }
         self.progress.updates += 1;
         self.last_q = Some(self.scratch.q_mean);
@@ -588,30 +588,12 @@ impl Agent for DecqnAgent {
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
-        let meta = [
-            ("bins", self.cfg.bins.to_string()),
-            (
-                "layout",
-                "w is in x out; MLP whose output is dims x bins utilities, row-major by dimension"
-                    .to_string(),
-            ),
-        ];
-        save_weights(
-            path,
-            self.kind(),
-            &online_target(&self.online, &self.target),
-            &meta,
-        )
+        self.q.save(path, self.kind(), self.cfg.bins, LAYOUT)
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
-        let (kind, progress) = (self.kind(), self.progress);
-        load_weights(
-            path,
-            kind,
-            online_target_mut(&mut self.online, &mut self.target),
-            &progress,
-        )
+        let (kind, counters) = (self.kind(), self.progress);
+        self.q.load(path, kind, &counters)
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
@@ -622,7 +604,7 @@ impl Agent for DecqnAgent {
             )));
         }
         let mut t = Vec::new();
-        collect_nets(&online_target(&self.online, &self.target), &mut t);
+        collect_nets(&self.q.named(), &mut t);
         self.adam.collect("adam", &mut t);
         let len = self.buffer.len();
         let prio = Array1::from_iter(self.priorities.leaves(len));
@@ -638,11 +620,7 @@ impl Agent for DecqnAgent {
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
         let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
-        load_nets(
-            path,
-            &st,
-            online_target_mut(&mut self.online, &mut self.target),
-        )?;
+        load_nets(path, &st, self.q.named_mut())?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
         let len = st
@@ -777,12 +755,12 @@ mod tests {
                 &[t as f32 * 0.1 + 0.1],
                 false,
             );
-            let before = a.target.layers[0].w.clone();
+            let before = a.q.target.layers[0].w.clone();
             if a.update(&mut rng).unwrap().is_some() {
                 updated.push(a.progress.env_steps);
-                copies.push(before != a.target.layers[0].w);
+                copies.push(before != a.q.target.layers[0].w);
                 assert_eq!(
-                    a.target.layers[0].w == a.online.layers[0].w,
+                    a.q.target.layers[0].w == a.q.online.layers[0].w,
                     *copies.last().unwrap()
                 );
             }

@@ -15,14 +15,55 @@ pub type Named<'a, N> = Vec<(String, &'a N)>;
 /// [`Named`], mutably, to load into.
 pub type NamedMut<'a, N> = Vec<(String, &'a mut N)>;
 
-/// The `online` and `target` networks of a critic-only agent (ABQ, BDQ, DecQN).
-pub fn online_target<'a, N>(online: &'a N, target: &'a N) -> Named<'a, N> {
-    vec![("online".into(), online), ("target".into(), target)]
+/// A critic-only agent's networks (ABQ, BDQ, DecQN): the online network and its target
+/// copy, under the names `online` and `target` in weights files and states.
+#[derive(Debug, Clone)]
+pub struct OnlineTarget<N> {
+    /// The network trained.
+    pub online: N,
+    /// Its target copy.
+    pub target: N,
 }
 
-/// [`online_target`], mutably.
-pub fn online_target_mut<'a, N>(online: &'a mut N, target: &'a mut N) -> NamedMut<'a, N> {
-    vec![("online".into(), online), ("target".into(), target)]
+impl<N: Network<f32>> OnlineTarget<N> {
+    /// Both networks by name.
+    pub fn named(&self) -> Named<'_, N> {
+        vec![
+            ("online".into(), &self.online),
+            ("target".into(), &self.target),
+        ]
+    }
+
+    /// Both networks by name, to load into.
+    pub fn named_mut(&mut self) -> NamedMut<'_, N> {
+        vec![
+            ("online".into(), &mut self.online),
+            ("target".into(), &mut self.target),
+        ]
+    }
+
+    /// Writes the weights file of an agent of `kind` with `bins` bins per dimension;
+    /// `layout` says how the tensors are laid out.
+    pub fn save(
+        &self,
+        path: &Path,
+        kind: AgentKind,
+        bins: usize,
+        layout: &str,
+    ) -> Result<(), AgentError> {
+        let meta = [("bins", bins.to_string()), ("layout", layout.to_string())];
+        save_weights(path, kind, &self.named(), &meta)
+    }
+
+    /// Reads a weights file of [`OnlineTarget::save`] for the same kind and shapes.
+    pub fn load(
+        &mut self,
+        path: &Path,
+        kind: AgentKind,
+        counters: &Counters,
+    ) -> Result<(), AgentError> {
+        load_weights(path, kind, self.named_mut(), counters)
+    }
 }
 
 /// Appends the tensors of `nets` (each under its name) to `out`.

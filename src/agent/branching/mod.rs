@@ -5,10 +5,7 @@ pub mod net;
 
 use crate::agent::config::{BranchExploration, BranchingConfig, TargetUnit};
 use crate::agent::replay::{ActionStorage, ReplayBuffer};
-use crate::agent::state::{
-    check_kind, collect_nets, load_nets, load_weights, online_target, online_target_mut,
-    save_weights, Counters, StateMeta,
-};
+use crate::agent::state::{check_kind, collect_nets, load_nets, Counters, OnlineTarget, StateMeta};
 use crate::agent::{Agent, AgentError, AgentKind};
 use crate::nn::{hard_update, io, Adam, AdamConfig, Network};
 use crate::space::Discretiser;
@@ -20,11 +17,14 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use std::path::Path;
 
+/// How the weights file lays out the tensors.
+const LAYOUT: &str = "w is in x out; body = trunk + fused [value|branch] hidden; then value, heads";
+
 /// A branching dueling Q agent (ABQ or BDQ).
 pub struct BranchingAgent {
     cfg: BranchingConfig,
-    online: BranchingNet<f32>,
-    target: BranchingNet<f32>,
+    /// The online network and its target copy.
+    q: OnlineTarget<BranchingNet<f32>>,
     adam: Adam<f32>,
     scratch: TdScratch<f32>,
     /// Mean Q of the last update (not checkpointed: the logs read it only right after an
@@ -90,8 +90,7 @@ impl BranchingAgent {
                 },
             },
             cfg: cfg.clone(),
-            online,
-            target,
+            q: OnlineTarget { online, target },
             adam,
             scratch: TdScratch::new(b, n),
             last_q: None,
@@ -109,27 +108,27 @@ impl BranchingAgent {
 
     /// The online network.
     pub fn online(&self) -> &BranchingNet<f32> {
-        &self.online
+        &self.q.online
     }
 
     /// Lines 13-16 of Algorithm 1: V, A <- Q(s); B <- baseline(A); Q <- tune(A, B, V);
     /// a <- argmax Q per branch (into `last_bins`).
     fn greedy(&mut self, obs: &[f32]) {
-        for (dst, &x) in self.online.input_mut(1).iter_mut().zip(obs) {
+        for (dst, &x) in self.q.online.input_mut(1).iter_mut().zip(obs) {
             *dst = x;
         }
-        self.online.forward(1);
-        self.online.greedy_row(0, &mut self.last_bins);
+        self.q.online.forward(1);
+        self.q.online.greedy_row(0, &mut self.last_bins);
     }
 }
 
 impl Agent for BranchingAgent {
     fn kind(&self) -> AgentKind {
-        self.online.aggregation.kind()
+        self.q.online.aggregation.kind()
     }
 
     fn num_params(&self) -> usize {
-        self.online.num_params()
+        self.q.online.num_params()
     }
 
     fn act(&mut self, obs: &[f32], explore: bool, rng: &mut ChaCha8Rng, action: &mut [f64]) {
@@ -188,7 +187,7 @@ impl Agent for BranchingAgent {
         if self.cfg.target_update.unit == TargetUnit::Steps
             && steps.is_multiple_of(self.cfg.target_update.every)
         {
-            hard_update(&mut self.target, &self.online);
+            hard_update(&mut self.q.target, &self.q.online);
         }
         Ok(loss)
     }
@@ -202,8 +201,8 @@ impl Agent for BranchingAgent {
             .sample(rng, &mut self.idx, &mut bb.tr, Some(&mut bb.bins), None);
         // Line 23: loss of Eq. 7 (Double Q) and its gradient.
         let loss = td_loss(
-            &mut self.online,
-            &mut self.target,
+            &mut self.q.online,
+            &mut self.q.target,
             &self.batch,
             &mut self.scratch,
             &self.params,
@@ -211,7 +210,7 @@ impl Agent for BranchingAgent {
         self.progress.check_finite("TD loss", loss)?;
         // Line 24: Adam step (per-parameter clipping inside).
         self.progress
-            .adam_step(&mut self.adam, &mut self.online, "gradient")?;
+            .adam_step(&mut self.adam, &mut self.q.online, "gradient")?;
         self.progress.updates += 1;
         self.last_q = Some(self.scratch.q_mean);
         Ok(loss)
@@ -223,7 +222,7 @@ impl Agent for BranchingAgent {
         // Line 28: every T episodes Q- <- Q.
         let tu = self.cfg.target_update;
         if tu.unit == TargetUnit::Episodes && episodes.is_multiple_of(tu.every) {
-            hard_update(&mut self.target, &self.online);
+            hard_update(&mut self.q.target, &self.q.online);
         }
         if let BranchExploration::EpsilonGreedy {
             start,
@@ -256,35 +255,17 @@ impl Agent for BranchingAgent {
     }
 
     fn save(&self, path: &Path) -> Result<(), AgentError> {
-        let meta = [
-            ("bins", self.cfg.bins.to_string()),
-            (
-                "layout",
-                "w is in x out; body = trunk + fused [value|branch] hidden; then value, heads"
-                    .to_string(),
-            ),
-        ];
-        save_weights(
-            path,
-            self.kind(),
-            &online_target(&self.online, &self.target),
-            &meta,
-        )
+        self.q.save(path, self.kind(), self.cfg.bins, LAYOUT)
     }
 
     fn load(&mut self, path: &Path) -> Result<(), AgentError> {
-        let (kind, progress) = (self.kind(), self.progress);
-        load_weights(
-            path,
-            kind,
-            online_target_mut(&mut self.online, &mut self.target),
-            &progress,
-        )
+        let (kind, counters) = (self.kind(), self.progress);
+        self.q.load(path, kind, &counters)
     }
 
     fn save_state(&self) -> Result<Vec<u8>, AgentError> {
         let mut t = Vec::new();
-        collect_nets(&online_target(&self.online, &self.target), &mut t);
+        collect_nets(&self.q.named(), &mut t);
         self.adam.collect("adam", &mut t);
         let mut m = StateMeta::new(self.kind());
         self.progress.put(&mut m);
@@ -296,11 +277,7 @@ impl Agent for BranchingAgent {
     fn load_state(&mut self, path: &Path, bytes: &[u8]) -> Result<(), AgentError> {
         let meta = check_kind(path, bytes, self.kind())?;
         let st = io::parse(path, bytes)?;
-        load_nets(
-            path,
-            &st,
-            online_target_mut(&mut self.online, &mut self.target),
-        )?;
+        load_nets(path, &st, self.q.named_mut())?;
         let t = meta.steps("adam_t")?;
         self.adam.load(path, &st, "adam", t)?;
         self.progress = Counters::read(&meta)?;
