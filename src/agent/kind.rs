@@ -89,6 +89,45 @@ impl AgentKind {
             AgentKind::Decqn => AgentConfig::Decqn(DecqnConfig::default()),
         }
     }
+
+    /// Critic-only (one Q-network and its target) or actor-critic: what TensorBoard's tag
+    /// names follow.
+    pub fn family(self) -> Family {
+        match self {
+            AgentKind::Abq | AgentKind::Bdq | AgentKind::Decqn => Family::CriticOnly,
+            AgentKind::Ddpg | AgentKind::Td3 => Family::ActorCritic,
+        }
+    }
+
+    /// The config key of the largest network's widths: what a job too big for the
+    /// machine's memory is told to shrink when the networks, not the buffer, dominate.
+    pub fn width_key(self) -> &'static str {
+        match self {
+            AgentKind::Abq | AgentKind::Bdq => "trunk",
+            AgentKind::Ddpg | AgentKind::Td3 => "critic_hidden",
+            AgentKind::Decqn => "hidden",
+        }
+    }
+
+    /// The kind's colour in plots (RGB; matplotlib's tab10, in the paper's column order).
+    pub fn colour(self) -> [u8; 3] {
+        match self {
+            AgentKind::Abq => [214, 39, 40],
+            AgentKind::Bdq => [31, 119, 180],
+            AgentKind::Ddpg => [44, 160, 44],
+            AgentKind::Td3 => [255, 127, 14],
+            AgentKind::Decqn => [148, 103, 189],
+        }
+    }
+}
+
+/// The two families of agents.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// ABQ, BDQ, DecQN: one Q-network and its target.
+    CriticOnly,
+    /// DDPG, TD3: an actor and its critics.
+    ActorCritic,
 }
 
 impl fmt::Display for AgentKind {

@@ -10,7 +10,7 @@
 //! `assets/DejaVuSans-LICENSE.txt`), so no system font or fontconfig is needed.
 
 use super::stats::{self, Bootstrap, Estimate, Interval};
-use super::table::{linspace, Column, Kind, Table};
+use super::table::{linspace, Column, Table};
 use super::{algo_label, ReportError};
 use crate::results::{JobEntry, JobStatus, TrainRow};
 use plotters::coord::Shift;
@@ -31,14 +31,8 @@ const GREY: RGBColor = RGBColor(90, 90, 90);
 /// Pixels below a chart's x-axis title for its one-line footnote.
 const FOOTNOTE_SPACE: u32 = 34;
 
-/// Dark colours of the kinds; other columns take the rest in turn.
-const KNOWN: [(Kind, RGBColor); 5] = [
-    (Kind::Abq, RGBColor(214, 39, 40)),
-    (Kind::Bdq, RGBColor(31, 119, 180)),
-    (Kind::Ddpg, RGBColor(44, 160, 44)),
-    (Kind::Td3, RGBColor(255, 127, 14)),
-    (Kind::Decqn, RGBColor(148, 103, 189)),
-];
+/// Colours of columns that are not the first of their kind (each kind's own is
+/// `AgentKind::colour`), in turn.
 const OTHERS: [RGBColor; 4] = [
     RGBColor(188, 189, 34),
     RGBColor(140, 86, 75),
@@ -142,10 +136,8 @@ fn colours(cols: &[Column]) -> Vec<RGBColor> {
         .map(|c| match c.kind {
             Some(k) if !used.contains(&k) => {
                 used.push(k);
-                KNOWN
-                    .iter()
-                    .find(|(kk, _)| *kk == k)
-                    .map_or(OTHERS[0], |(_, col)| *col)
+                let [r, g, b] = k.colour();
+                RGBColor(r, g, b)
             }
             _ => {
                 let col = OTHERS[others % OTHERS.len()];
@@ -1070,6 +1062,7 @@ fn draw_profile(path: &Path, table: &Table, colours: &[RGBColor]) -> DrawResult 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::report::table::Kind;
 
     #[test]
     fn moving_average_is_trailing() {
@@ -1123,6 +1116,10 @@ mod tests {
             col("b", Some(Kind::Bdq)),
             col("sac", None),
         ]);
-        assert_eq!(c, [KNOWN[0].1, OTHERS[0], KNOWN[1].1, OTHERS[1]]);
+        let own = |k: Kind| {
+            let [r, g, b] = k.colour();
+            RGBColor(r, g, b)
+        };
+        assert_eq!(c, [own(Kind::Abq), OTHERS[0], own(Kind::Bdq), OTHERS[1]]);
     }
 }

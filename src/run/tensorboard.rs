@@ -13,6 +13,7 @@
 //! checkpoint disappear, as they do from train.csv), then appended to and flushed after
 //! every episode.
 
+use crate::agent::kind::Family;
 use crate::agent::AgentKind;
 use crate::results::{TestRow, TrainRow};
 use std::fs::File;
@@ -98,13 +99,13 @@ pub struct Tags {
 impl Tags {
     /// The tags for an agent kind.
     pub fn of(kind: AgentKind) -> Tags {
-        match kind {
-            AgentKind::Abq | AgentKind::Bdq | AgentKind::Decqn => Tags {
+        match kind.family() {
+            Family::CriticOnly => Tags {
                 exploration: "charts/epsilon",
                 loss: "losses/td_loss",
                 q: "losses/q_values",
             },
-            AgentKind::Ddpg | AgentKind::Td3 => Tags {
+            Family::ActorCritic => Tags {
                 exploration: "charts/exploration_noise",
                 loss: "losses/qf_loss",
                 q: "losses/qf1_values",

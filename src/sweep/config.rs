@@ -341,11 +341,7 @@ fn fits_in_memory(
     let key = if m.buffer_bytes >= m.nets_bytes {
         "buffer_size"
     } else {
-        match agent {
-            AgentConfig::Abq(_) | AgentConfig::Bdq(_) => "trunk",
-            AgentConfig::Ddpg(_) | AgentConfig::Td3(_) => "critic_hidden",
-            AgentConfig::Decqn(_) => "hidden",
-        }
+        agent.kind().width_key()
     };
     Err((
         key,
