@@ -217,6 +217,35 @@ fn memory_comes_from_the_buffer_unless_given() {
 }
 
 #[test]
+fn a_sweep_too_big_for_this_machine_still_goes_to_the_cluster() {
+    // 5e10 transitions (about 1.5 TB) fit no machine here: `validate` and `run` refuse
+    // the file naming the key, but `slurm` sizes tasks for the compute nodes, not for the
+    // machine it runs on (a login node, typically).
+    let dir = tempfile::tempdir().unwrap();
+    let huge = TINY.replace("buffer_size: 5000}", "buffer_size: 50000000000}");
+    let file = write(dir.path(), "huge.yaml", &huge);
+    let v = bin()
+        .args(["validate", file.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(v.status.code(), Some(2), "{}", text(&v));
+    assert!(
+        text(&v).contains("buffer_size") && text(&v).contains("this machine has"),
+        "{}",
+        text(&v)
+    );
+    let out = dir.path().join("out");
+    let o = slurm(&file, &out, &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let mem: u64 = sbatch_line(&script(&out), "mem")
+        .and_then(|m| m.strip_suffix('M'))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(mem > 1_000_000, "{mem}M for 5e10 transitions");
+}
+
+#[test]
 fn a_resubmit_runs_only_what_is_not_done() {
     let dir = tempfile::tempdir().unwrap();
     let file = write(dir.path(), "tiny.yaml", TINY);
