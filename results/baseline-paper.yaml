@@ -49,6 +49,10 @@ jobs:
   seed: 1
   test_mean: -106.38107744473035
 - env: BipedalWalker-v3
+  algo: bdq
+  seed: 2
+  test_mean: 163.24318217423013
+- env: BipedalWalker-v3
   algo: ddpg
   seed: 0
   test_mean: 235.91765871205683
