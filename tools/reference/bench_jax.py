@@ -16,7 +16,8 @@ JAX_PLATFORMS=cpu and XLA_FLAGS="--xla_cpu_multi_thread_eigen=false
 intra_op_parallelism_threads=1" (Eigen's matmuls and convolutions on the calling thread;
 the second token is TensorFlow's spelling, which this XLA ignores, kept so that the usual
 recipe is visibly applied), any XLA_FLAGS already set appended after them (so they win),
-and OMP/OpenBLAS/MKL to 1 thread for numpy; after the import it turns off
+and OMP/OpenBLAS/MKL to 1 thread for numpy, and pins the process to one CPU (the flags
+alone left jaxlib 0.10.2 on two cores); after the import it turns off
 `jax_cpu_enable_async_dispatch`, so that each update runs inline in the Python thread
 instead of overlapping the next one's dispatch on a second core. Per (agent, shape):
 updates/s (best of --reps, the first 20 updates, compilation included, not timed) next to
@@ -51,6 +52,11 @@ os.environ["JAX_PLATFORMS"] = "cpu"
 os.environ["XLA_FLAGS"] = f"{ONE_THREAD_XLA} {os.environ.get('XLA_FLAGS', '')}".strip()
 for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[var] = "1"
+# The flags above are not enough on jaxlib 0.10.2: measured on a 2-core AMD EPYC (Zen 3,
+# 2026-12-18) its 1024^3 dot reached 173 GFLOP/s (two cores' worth; user time 1.6x wall
+# time) with them, and 78-88 GFLOP/s, the same as OpenBLAS on one core, once pinned.
+# So the process pins itself to one CPU, which binds every thread XLA starts.
+os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
 
 import argparse  # noqa: E402
 import json  # noqa: E402
@@ -458,6 +464,7 @@ def main():
         "jax": jax.__version__,
         "jaxlib": jaxlib.__version__,
         "threads": 1,
+        "cpus": sorted(os.sched_getaffinity(0)),
         "devices": [str(d) for d in jax.devices()],
         "xla_flags": os.environ["XLA_FLAGS"],
         "async_dispatch": jax.config.read("jax_cpu_enable_async_dispatch"),
