@@ -21,6 +21,10 @@ jobs:
   seed: 0
   test_mean: 1116.7316910342126
 - env: Ant-v4
+  algo: bdq
+  seed: 1
+  test_mean: 1946.203889212919
+- env: Ant-v4
   algo: ddpg
   seed: 0
   test_mean: 614.0341839885268
