@@ -53,6 +53,46 @@ fn bench_agent_json_says_where_an_update_goes_and_its_ceiling() {
         assert!(f("ceiling_gflops") < f("products_alone_gflops"), "{p}");
         let large = e["large_gemm_gflops_here"].as_f64().unwrap();
         assert!((f("ceiling_fraction_of_large_gemm") - f("ceiling_gflops") / large).abs() < 1e-9);
+        // The entry's rate against its ceiling, and both against the CPU's own peak.
+        let gflops = e["gflops"].as_f64().unwrap();
+        let of_ceiling = e["fraction_of_ceiling"].as_f64().unwrap();
+        assert!(
+            (of_ceiling - gflops / f("ceiling_gflops")).abs() < 1e-9,
+            "{e}"
+        );
+        if cfg!(target_arch = "x86_64") {
+            let peak = r["machine"]["fma_peak"]["gflops"].as_f64().unwrap();
+            let of_peak = e["fraction_of_cpu_peak"].as_f64().unwrap();
+            assert!((of_peak - gflops / peak).abs() < 1e-9, "{e}");
+            let c = f("ceiling_fraction_of_cpu_peak");
+            assert!((c - f("ceiling_gflops") / peak).abs() < 1e-9, "{p}");
+        }
+    }
+    let text = common::run(&[
+        "bench",
+        "agent",
+        "--agent",
+        "ddpg",
+        "--shape",
+        "halfcheetah",
+        "--updates",
+        "3",
+        "--reps",
+        "1",
+        "--warmup",
+        "1",
+        "--acts",
+        "2",
+        "--gemm-size",
+        "64",
+        "--td3-train-steps",
+        "0",
+    ]);
+    assert_eq!(text.status.code(), Some(0), "{}", common::text(&text));
+    let out = String::from_utf8_lossy(&text.stdout);
+    assert!(out.contains("| of CPU peak | of ceiling |"), "{out}");
+    if cfg!(target_arch = "x86_64") {
+        assert!(out.contains("CPU f32 multiply-add peak: "), "{out}");
     }
     // TD3 steps its target nets by Polyak every other update: that time is charged too.
     assert!(entries[1]["phases"]["target"].as_f64().unwrap() > 0.0);

@@ -10,7 +10,7 @@ use crate::agent::replay::ReplayBuffer;
 use crate::agent::{
     make_agent, make_agent_for, Agent, AgentConfig, AgentError, AgentKind, Td3Config,
 };
-use crate::bench::machine::{thread_cpu_ns, MachineInfo};
+use crate::bench::machine::{self, thread_cpu_ns, MachineInfo};
 use crate::env::{self, EnvError, ModelSource};
 use crate::nn::gemm;
 use crate::nn::profile::{self, Section};
@@ -141,6 +141,13 @@ pub struct AgentBenchEntry {
     /// `gflops` over the large-GEMM rate measured around this entry: the figure to
     /// compare across machines and loads.
     pub fraction_of_large_gemm: f64,
+    /// `gflops` over the CPU's multiply-add peak (`machine.fma_peak`): a fraction of the
+    /// arithmetic limit, not of a library.
+    pub fraction_of_cpu_peak: Option<f64>,
+    /// `gflops` over the update's ceiling (`phases.ceiling_gflops`): how close the update is
+    /// to doing nothing but its products (at their rate alone, on this backend) and Adam's
+    /// memory traffic.
+    pub fraction_of_ceiling: f64,
     /// Slowest over fastest repetition, minus 1 (the noise of this entry).
     pub spread: f64,
     /// Where the time of an update goes, from one more repetition with the phase clock on.
@@ -182,6 +189,8 @@ pub struct UpdateProfile {
     pub ceiling_gflops: f64,
     /// `ceiling_gflops` over the large-GEMM rate.
     pub ceiling_fraction_of_large_gemm: f64,
+    /// `ceiling_gflops` over the CPU's multiply-add peak.
+    pub ceiling_fraction_of_cpu_peak: Option<f64>,
 }
 
 /// One repetition of `step` with the phase clock on, then one update's products replayed
@@ -231,12 +240,15 @@ fn profile_updates(
         gemm_fraction_of_large_gemm: f64::NAN,
         products_alone_fraction_of_large_gemm: f64::NAN,
         ceiling_fraction_of_large_gemm: f64::NAN,
+        ceiling_fraction_of_cpu_peak: None,
     })
 }
 
-/// `profile` read against `large` GFLOP/s, once the entry's reference is known.
-fn against(profile: UpdateProfile, large: f64) -> UpdateProfile {
+/// `profile` read against `large` GFLOP/s, once the entry's reference is known, and against
+/// the CPU's `peak`.
+fn against(profile: UpdateProfile, large: f64, peak: Option<f64>) -> UpdateProfile {
     UpdateProfile {
+        ceiling_fraction_of_cpu_peak: peak.map(|p| profile.ceiling_gflops / p),
         gemm_fraction_of_large_gemm: profile.gemm_gflops / large,
         products_alone_fraction_of_large_gemm: profile.products_alone_gflops / large,
         ceiling_fraction_of_large_gemm: profile.ceiling_gflops / large,
@@ -381,9 +393,10 @@ fn bench_one(
     shape: &str,
     obs_dim: usize,
     action_dim: usize,
+    peak: Option<f64>,
 ) -> Result<AgentBenchEntry, AgentError> {
     // The reference right before the entry: load on the other core changes both alike.
-    let large = MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops;
+    let large = machine::large_sgemm_gflops(opts.gemm_size, 5);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     // Enough random transitions to sample from; the capacity does not change update cost.
     let fill = 5000;
@@ -405,8 +418,8 @@ fn bench_one(
     let act_us = time_acts(opts, a.as_mut(), obs_dim, action_dim);
     // And right after: a burst of other load during one reference would otherwise pass
     // for a slow machine and flatter the ratio (seen here: 67 against 135 GFLOP/s).
-    let after = MachineInfo::measure(opts.gemm_size, 5).large_sgemm_gflops;
-    let phases = against(phases, large.max(after));
+    let after = machine::large_sgemm_gflops(opts.gemm_size, 5);
+    let phases = against(phases, large.max(after), peak);
     let large = large.max(after);
     let (secs, flops) = (timing.best(), timing.flops);
     let slowest = timing.reps.iter().cloned().fold(0.0, f64::max);
@@ -428,6 +441,8 @@ fn bench_one(
         gflops,
         large_gemm_gflops_here: large,
         fraction_of_large_gemm: gflops / large,
+        fraction_of_cpu_peak: peak.map(|p| gflops / p),
+        fraction_of_ceiling: gflops / phases.ceiling_gflops,
         spread: slowest / secs - 1.0,
         phases,
     })
@@ -486,7 +501,8 @@ pub fn run_agent_bench(opts: &AgentBenchOptions) -> Result<AgentBenchReport, Ben
         let (shape, obs_dim, action_dim) = shape.dims();
         for kind in AgentKind::ALL {
             if opts.agents.is_empty() || opts.agents.contains(&kind) {
-                entries.push(bench_one(opts, kind, shape, obs_dim, action_dim)?);
+                let peak = machine.fma_peak.map(|p| p.gflops);
+                entries.push(bench_one(opts, kind, shape, obs_dim, action_dim, peak)?);
             }
         }
     }
@@ -523,10 +539,10 @@ pub(super) fn write_report_head(
 }
 
 /// The columns of the `bench agent` table.
-const AGENT_COLUMNS: &str = "agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | spread";
+const AGENT_COLUMNS: &str = "agent | shape | batch | params | updates/s | ms/update | CPU ms/update | act latency (us) | MFLOP/update | GFLOP/s | of large GEMM | of CPU peak | of ceiling | spread";
 
 /// The columns of the phase table.
-const PHASE_COLUMNS: &str = "agent | shape | products | Adam | gather | target update | other | products' rate in the update | products alone | Adam ms (floor) | ceiling";
+const PHASE_COLUMNS: &str = "agent | shape | products | Adam | gather | target update | other | products' rate in the update | products alone | Adam ms (floor) | ceiling | ceiling, of CPU peak";
 
 impl fmt::Display for AgentBenchReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -534,7 +550,7 @@ impl fmt::Display for AgentBenchReport {
         for e in &self.entries {
             writeln!(
                 f,
-                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {} | {:.1} | {:.1} | {:.1} | {:.0}% of {:.0} | {:.0}% |",
+                "| {} | {} ({} -> {}{}) | {} | {} | {:.0} | {:.3} | {} | {:.1} | {:.1} | {:.1} | {:.0}% of {:.0} | {} | {:.0}% | {:.0}% |",
                 e.agent,
                 e.shape,
                 e.obs_dim,
@@ -550,13 +566,15 @@ impl fmt::Display for AgentBenchReport {
                 e.gflops,
                 100.0 * e.fraction_of_large_gemm,
                 e.large_gemm_gflops_here,
+                e.fraction_of_cpu_peak.map(|x| format!("{:.0}%", 100.0 * x)).unwrap_or_else(|| "-".into()),
+                100.0 * e.fraction_of_ceiling,
                 100.0 * e.spread
             )?;
         }
         writeln!(
             f,
             "\nWhere an update's time goes (one more repetition with the phase clock on), and its ceiling \
-             (the products replayed alone plus Adam's memory floor), as shares of the large GEMM:"
+             (the products replayed alone plus Adam's memory floor), as shares of the large GEMM and of the CPU's peak:"
         )?;
         writeln!(f, "| {PHASE_COLUMNS} |")?;
         writeln!(f, "|{}", "---|".repeat(PHASE_COLUMNS.split(" | ").count()))?;
@@ -565,7 +583,7 @@ impl fmt::Display for AgentBenchReport {
             let pc = |x: f64| format!("{:.0}%", 100.0 * x);
             writeln!(
                 f,
-                "| {} | {} | {} | {} | {} | {} | {} | {:.0} GFLOP/s, {} | {:.0} GFLOP/s, {} | {:.3} ({:.3}) | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {:.0} GFLOP/s, {} | {:.0} GFLOP/s, {} | {:.3} ({:.3}) | {:.0} GFLOP/s, {} | {} |",
                 e.agent,
                 e.shape,
                 pc(p.gemm),
@@ -579,7 +597,9 @@ impl fmt::Display for AgentBenchReport {
                 pc(p.products_alone_fraction_of_large_gemm),
                 p.adam_ms,
                 p.adam_floor_ms,
-                pc(p.ceiling_fraction_of_large_gemm)
+                p.ceiling_gflops,
+                pc(p.ceiling_fraction_of_large_gemm),
+                p.ceiling_fraction_of_cpu_peak.map(pc).unwrap_or_else(|| "-".into())
             )?;
         }
         if !self.td3_training.is_empty() {

@@ -2,7 +2,8 @@
 //! and the large-SGEMM rate measured in the same process, so that figures from different
 //! machines (or from one machine under different load) are never compared by accident.
 //! Every bench report carries one [`MachineInfo`]; speeds are reported as ratios to its
-//! SGEMM rate.
+//! SGEMM rate, and to the CPU's own f32 multiply-add peak ([`fma_peak`]), which no BLAS
+//! library sets: a figure is then never only a fraction of a slow library.
 
 use crate::nn::gemm;
 use ndarray::Array2;
@@ -36,12 +37,25 @@ pub struct MachineInfo {
     pub large_sgemm_gflops: f64,
     /// Every repetition's rate, in order (the spread shows how busy the machine was).
     pub large_sgemm_reps_gflops: Vec<f64>,
+    /// The core's f32 multiply-add peak, measured (None off x86-64).
+    pub fma_peak: Option<FmaPeak>,
+}
+
+/// One core's f32 fused multiply-add rate with every operand in registers: the arithmetic
+/// limit of any matrix product on this CPU, whatever the library.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FmaPeak {
+    /// The widest vector unit used: `avx512f`, `avx2+fma` or `sse2` (no FMA: mul + add).
+    pub isa: &'static str,
+    /// Best of the repetitions, GFLOP/s (a multiply-add counts 2).
+    pub gflops: f64,
 }
 
 impl MachineInfo {
     /// Reads the machine facts and times an `n`^3 SGEMM `reps` times (at least once).
     pub fn measure(n: usize, reps: usize) -> MachineInfo {
         let reps_gflops = large_sgemm_reps(n, reps.max(1));
+        let fma_peak = fma_peak(reps.max(1));
         let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
         MachineInfo {
             cpu_model: cpu_field(&cpuinfo, "model name"),
@@ -56,6 +70,7 @@ impl MachineInfo {
             large_sgemm_size: n,
             large_sgemm_gflops: reps_gflops.iter().cloned().fold(0.0, f64::max),
             large_sgemm_reps_gflops: reps_gflops,
+            fma_peak,
         }
     }
 
@@ -89,7 +104,130 @@ impl MachineInfo {
             reps.join(", "),
             n = self.large_sgemm_size
         ));
+        if let Some(p) = self.fma_peak {
+            s.push_str(&format!(
+                "CPU f32 multiply-add peak: {:.1} GFLOP/s ({}, operands in registers, one thread); \
+                 the large SGEMM reaches {:.0}% of it\n",
+                p.gflops,
+                p.isa,
+                100.0 * self.large_sgemm_gflops / p.gflops
+            ));
+        }
         s
+    }
+}
+
+/// The best large-SGEMM rate of `reps` `n`^3 products, GFLOP/s: the reference a bench entry
+/// is read against, measured next to it.
+pub fn large_sgemm_gflops(n: usize, reps: usize) -> f64 {
+    large_sgemm_reps(n, reps.max(1))
+        .into_iter()
+        .fold(0.0, f64::max)
+}
+
+/// Times the widest multiply-add loop this CPU runs (AVX-512F, else AVX2 with FMA, else
+/// SSE2 multiply then add) over about 50 ms, `reps` times, after one untimed pass that
+/// brings the core to its clock. None off x86-64.
+pub fn fma_peak(reps: usize) -> Option<FmaPeak> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let (isa, lanes, run): (&'static str, usize, fn(u64) -> f32) =
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY (of the call through `run`): AVX-512F was detected at run time.
+                ("avx512f", 16, |n| unsafe { peak::avx512(n) })
+            } else if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: AVX2 and FMA were detected at run time.
+                ("avx2+fma", 8, |n| unsafe { peak::avx2(n) })
+            } else {
+                ("sse2", 4, peak::sse2)
+            };
+        let flops = |iters: u64| (iters * peak::CHAINS as u64 * lanes as u64 * 2) as f64;
+        // Calibrate to ~50 ms a repetition (a 3 GHz AVX2 core: ~5 GFLOP).
+        let probe = 1u64 << 16;
+        let t = Instant::now();
+        std::hint::black_box(run(std::hint::black_box(probe)));
+        let rate = flops(probe) / t.elapsed().as_secs_f64().max(1e-9);
+        let iters = ((0.05 * rate / flops(1)) as u64).max(probe);
+        std::hint::black_box(run(std::hint::black_box(iters)));
+        let best = (0..reps.max(1))
+            .map(|_| {
+                let t = Instant::now();
+                std::hint::black_box(run(std::hint::black_box(iters)));
+                flops(iters) / t.elapsed().as_secs_f64() / 1e9
+            })
+            .fold(0.0, f64::max);
+        Some(FmaPeak { isa, gflops: best })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = reps;
+        None
+    }
+}
+
+/// The multiply-add loops of [`fma_peak`]: `CHAINS` independent accumulators (more than
+/// latency x ports on current cores: 4-5 cycles x 2 FMA units), each `a <- a m + c`, which
+/// converges to `c / (1 - m)` = 0.1 (no subnormals, no overflow).
+#[cfg(target_arch = "x86_64")]
+mod peak {
+    use std::arch::x86_64::*;
+
+    pub const CHAINS: usize = 12;
+    const M: f32 = 0.999;
+    const C: f32 = 1e-4;
+
+    /// # Safety
+    /// The CPU supports AVX-512F.
+    #[target_feature(enable = "avx512f")]
+    pub unsafe fn avx512(iters: u64) -> f32 {
+        let (m, c) = (_mm512_set1_ps(M), _mm512_set1_ps(C));
+        let mut acc = [_mm512_set1_ps(1.0); CHAINS];
+        for _ in 0..iters {
+            for a in acc.iter_mut() {
+                *a = _mm512_fmadd_ps(*a, m, c);
+            }
+        }
+        acc.iter().map(|&a| _mm512_reduce_add_ps(a)).sum()
+    }
+
+    /// # Safety
+    /// The CPU supports AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn avx2(iters: u64) -> f32 {
+        let (m, c) = (_mm256_set1_ps(M), _mm256_set1_ps(C));
+        let mut acc = [_mm256_set1_ps(1.0); CHAINS];
+        for _ in 0..iters {
+            for a in acc.iter_mut() {
+                *a = _mm256_fmadd_ps(*a, m, c);
+            }
+        }
+        let mut out = [0.0f32; 8];
+        let sum = acc
+            .iter()
+            .fold(_mm256_setzero_ps(), |s, &a| _mm256_add_ps(s, a));
+        // SAFETY: `out` holds the 8 lanes an unaligned store writes.
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), sum) };
+        out.iter().sum()
+    }
+
+    /// SSE2 (every x86-64 CPU): a multiply and an add per lane, counted as 2 FLOPs.
+    pub fn sse2(iters: u64) -> f32 {
+        // SAFETY: SSE2 is part of the x86-64 baseline.
+        unsafe {
+            let (m, c) = (_mm_set1_ps(M), _mm_set1_ps(C));
+            let mut acc = [_mm_set1_ps(1.0); CHAINS];
+            for _ in 0..iters {
+                for a in acc.iter_mut() {
+                    *a = _mm_add_ps(_mm_mul_ps(*a, m), c);
+                }
+            }
+            let mut out = [0.0f32; 4];
+            let sum = acc.iter().fold(_mm_setzero_ps(), |s, &a| _mm_add_ps(s, a));
+            _mm_storeu_ps(out.as_mut_ptr(), sum);
+            out.iter().sum()
+        }
     }
 }
 
@@ -154,6 +292,12 @@ mod tests {
             );
         }
         assert!(m.describe().contains("large SGEMM 64x64x64"));
+        if cfg!(target_arch = "x86_64") {
+            let p = m.fma_peak.expect("measured on x86-64");
+            // Any x86-64 core does several GFLOP/s; the loop's result is not folded away.
+            assert!(p.gflops > 1.0 && p.gflops.is_finite(), "{p:?}");
+            assert!(m.describe().contains("multiply-add peak"));
+        }
         assert_eq!(
             cpu_field("model name\t: Xeon X\nflags\t: fpu avx512f\n", "model name").as_deref(),
             Some("Xeon X")
