@@ -1,4 +1,4 @@
-//! Adam (Kingma & Ba 2015, PyTorch's formulation) with optional gradient norm clipping,
+//! Adam (Kingma & Ba 2015, PyTorch's formulation, bias corrections folded into one factor) with optional gradient norm clipping,
 //! per parameter tensor (BDQ's reference clips each variable's gradient to norm 10) or
 //! over all of them at once (TensorFlow's `clip_by_global_norm`, DecQN's 40).
 
@@ -91,7 +91,11 @@ impl<F: Scalar> Adam<F> {
         let c = self.cfg;
         let (b1, b2) = (F::of(c.beta1), F::of(c.beta2));
         let (one_b1, one_b2) = (F::one() - b1, F::one() - b2);
-        // Bias corrections folded into the step size and epsilon (PyTorch's algebra).
+        // PyTorch's step, p - lr/bc1 m / (sqrt(v)/sqrt(bc2) + eps), with numerator and
+        // denominator multiplied by sqrt(bc2) (Kingma & Ba's "more efficient" order, Sec. 2,
+        // keeping PyTorch's eps): p - (lr sqrt(bc2)/bc1) m / (sqrt(v) + eps sqrt(bc2)). The
+        // same function of m and v, one division per element instead of two; it rounds
+        // differently (the regression gate judged the change: README, "Performance").
         let bc1 = 1.0 - c.beta1.powi(self.t);
         let bc2 = 1.0 - c.beta2.powi(self.t);
         let lr = if crate::planted::active(crate::planted::Bug::LrTenth) {
@@ -99,9 +103,8 @@ impl<F: Scalar> Adam<F> {
         } else {
             c.lr
         };
-        let step = F::of(lr / bc1);
-        let bc2_sqrt = F::of(bc2.sqrt());
-        let eps = F::of(c.eps);
+        let step = F::of(lr * bc2.sqrt() / bc1);
+        let eps = F::of(c.eps * bc2.sqrt());
         let global = match c.global_clip_norm {
             Some(clip) => Some(global_clip_scale(net, clip)?),
             None => None,
@@ -119,12 +122,12 @@ impl<F: Scalar> Adam<F> {
             adam_slice(
                 as_slices(w, gw, &mut m.mw, &mut m.vw),
                 scale_w,
-                (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
+                (b1, b2, one_b1, one_b2, step, eps),
             );
             adam_slice(
                 as_slices(b, gb, &mut m.mb, &mut m.vb),
                 scale_b,
-                (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps),
+                (b1, b2, one_b1, one_b2, step, eps),
             );
         }
         Ok(())
@@ -185,15 +188,17 @@ fn as_slices<'a, F: Scalar, D: ndarray::Dimension>(
     )
 }
 
-/// `m <- b1 m + (1-b1) g; v <- b2 v + (1-b2) g^2; p <- p - step m / (sqrt(v)/sqrt(bc2) + eps)`
-/// with `g` scaled by the clip factor `s`, leaving `g` zero. Compiled for AVX-512 and AVX2 as well and
-/// picked at run time (the crate's baseline is SSE2 for portability): the same IEEE
-/// operations in the same order, so every lane gives the bits the scalar loop gives.
+/// `m <- b1 m + (1-b1) g; v <- b2 v + (1-b2) g^2; p <- p - step m / (sqrt(v) + eps)` with
+/// `g` scaled by the clip factor `s`, leaving `g` zero; `step` and `eps` carry both bias
+/// corrections (see `step_untimed`), so there is one division per element. Compiled for
+/// AVX-512 and AVX2 as well and picked at run time (the crate's baseline is SSE2 for
+/// portability): the same IEEE operations in the same order, so every lane gives the bits
+/// the scalar loop gives.
 #[multiversion::multiversion(targets = "simd")]
 fn adam_slice<F: Scalar>(
     (p, g, m, v): Slices<'_, F>,
     s: F,
-    (b1, b2, one_b1, one_b2, step, bc2_sqrt, eps): (F, F, F, F, F, F, F),
+    (b1, b2, one_b1, one_b2, step, eps): (F, F, F, F, F, F),
 ) {
     let n = p.len();
     let (g, m, v) = (&mut g[..n], &mut m[..n], &mut v[..n]);
@@ -203,7 +208,7 @@ fn adam_slice<F: Scalar>(
         let g = std::mem::replace(&mut g[i], F::zero()) * s;
         m[i] = b1 * m[i] + one_b1 * g;
         v[i] = b2 * v[i] + one_b2 * g * g;
-        p[i] = p[i] - step * m[i] / (v[i].sqrt() / bc2_sqrt + eps);
+        p[i] = p[i] - step * m[i] / (v[i].sqrt() + eps);
     }
 }
 
@@ -371,6 +376,46 @@ mod tests {
         b.step(&mut loose).unwrap();
         for (x, y) in free.linears().zip(loose.linears()) {
             assert_eq!(x.w, y.w);
+        }
+    }
+
+    #[test]
+    fn steps_follow_pytorchs_adam_written_out_in_f64() {
+        // PyTorch's torch.optim.Adam, in f64 by hand: m, v, then
+        // p - lr/bc1 m / (sqrt(v)/sqrt(bc2) + eps). The folded f32 loop must stay within
+        // rounding of it over many steps, including the first (bias corrections largest)
+        // and gradients whose v is near eps^2 (where eps's correction matters).
+        let mut net = with_grads();
+        let cfg = AdamConfig {
+            eps: 1e-3,
+            ..AdamConfig::with_lr(0.01)
+        };
+        let mut adam = Adam::new(cfg, &net);
+        let mut p: Vec<f64> = net.linears().flat_map(|l| l.w.iter()).map(|&x| x as f64).collect();
+        let (mut m, mut v) = (vec![0.0f64; p.len()], vec![0.0f64; p.len()]);
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for t in 1..=30 {
+            let scale = if t % 2 == 0 { 1e-4 } else { 3.0 };
+            let grads: Vec<Vec<f32>> = net
+                .linears()
+                .map(|l| (0..l.gw.len()).map(|_| rng.gen_range(-1.0f32..1.0) * scale).collect())
+                .collect();
+            for (l, g) in net.linears_mut().zip(&grads) {
+                l.gw.iter_mut().zip(g).for_each(|(x, &y)| *x = y);
+                l.gb.fill(0.0);
+            }
+            adam.step(&mut net).unwrap();
+            let (bc1, bc2) = (1.0 - 0.9f64.powi(t), 1.0 - 0.999f64.powi(t));
+            for (i, &g) in grads.iter().flatten().enumerate() {
+                let g = g as f64;
+                m[i] = 0.9 * m[i] + 0.1 * g;
+                v[i] = 0.999 * v[i] + 0.001 * g * g;
+                p[i] -= 0.01 / bc1 * m[i] / (v[i].sqrt() / bc2.sqrt() + 1e-3);
+            }
+            let ours = net.linears().flat_map(|l| l.w.iter());
+            for (i, (&x, &y)) in ours.zip(&p).enumerate() {
+                assert!((x as f64 - y).abs() < 1e-5 * (1.0 + y.abs()), "step {t}, {i}: {x} vs {y}");
+            }
         }
     }
 }

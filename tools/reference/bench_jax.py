@@ -34,7 +34,7 @@ update (bench_torch's and abq-bench's branching updates leave it to the episode 
 DDPG/TD3: Fujimoto's 256-256 nets, batch 256, Adam 3e-4, Polyak 0.005, TD3 with twin
 critics, target smoothing (0.2, clip 0.5) and the actor and target updates every 2nd
 update, chosen inside the jitted step by `jax.lax.cond` on an update counter. DecQN
-(src/agent/decqn.rs; no bench_torch counterpart): obs -> 512 -> 512 -> dims x 2 (ReLU),
+(src/agent/decqn.rs; bench_torch.py has the same): obs -> 512 -> 512 -> dims x 2 (ReLU),
 Q = mean over dimensions of the taken bins' utilities, Double-Q 3-step target
 (R + gamma^3 mean_d Q-_d(s', argmax_b Q_d(s', b)), no bootstrap after termination), Huber,
 batch 256 drawn in proportion to stored priorities with importance weights

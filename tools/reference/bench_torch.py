@@ -13,6 +13,10 @@ target (per branch for ABQ, the mean over branches for BDQ), squared error avera
 branches and batch, the trunk's gradient scaled by 1/(n+1), each variable's gradient
 clipped to norm 10, Adam (fused). DDPG/TD3 are Fujimoto's: 256-256 nets, batch 256, Polyak
 0.005; TD3 with twin critics, target smoothing (0.2, clip 0.5) and an actor every 2 updates.
+DecQN (src/agent/decqn.rs, as bench_jax.py): obs -> 512 -> 512 -> dims x 2 (ReLU), Q = the
+mean over dimensions of the taken bins' utilities, Double-Q 3-step target, Huber, batch 256
+drawn in proportion to stored priorities (exponent 0.6) with importance weights (0.2),
+gradient clipped to global norm 40, Adam 1e-4, a hard target copy every 100 updates.
 
     python3 tools/reference/bench_torch.py [--updates 300] [--reps 3] [--json]
 """
@@ -146,6 +150,49 @@ def actor_critic_update(kind, obs, act, batch=256, size=5000):
     return step
 
 
+def decqn_update(obs, dims, bins=2, batch=256, size=5000, n_step=3):
+    online = mlp(obs, dims * bins, hidden=(512, 512))
+    target = mlp(obs, dims * bins, hidden=(512, 512))
+    target.load_state_dict(online.state_dict())
+    opt = torch.optim.Adam(online.parameters(), lr=1e-4, fused=True)
+    s, s2 = torch.randn(size, obs), torch.randn(size, obs)
+    a = torch.randint(0, bins, (size, dims))
+    r = torch.rand(size) * 2 - 1
+    # gamma^k, 0 after termination.
+    disc = torch.where(torch.arange(size) % 100 == 99, 0.0, 0.99**n_step)
+    # New transitions enter at priority 1.
+    prio = torch.ones(size)
+    count = [0]
+
+    def q(net, x):
+        return net(x).view(x.shape[0], dims, bins)
+
+    def step():
+        # Proportional sampling (abq-bench's sum tree) as an inverse CDF.
+        cdf = torch.cumsum(prio, 0)
+        u = torch.rand(batch) * cdf[-1]
+        i = torch.searchsorted(cdf, u, right=True).clamp_(max=size - 1)
+        p_i = prio[i]
+        w = (p_i.min() / p_i) ** 0.2
+        with torch.no_grad():
+            best = q(online, s2[i]).argmax(2, keepdim=True)
+            y = r[i] + disc[i] * q(target, s2[i]).gather(2, best).squeeze(2).mean(1)
+        qa = q(online, s[i]).gather(2, a[i, :, None]).squeeze(2).mean(1)
+        td = y - qa
+        loss = (w * F.huber_loss(qa, y, reduction="none", delta=1.0)).mean()
+        opt.zero_grad(set_to_none=False)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(online.parameters(), 40.0)
+        opt.step()
+        prio[i] = td.detach().abs() ** 0.6
+        # Hard copy after the updates whose count (from 0) is a multiple of 100.
+        if count[0] % 100 == 0:
+            target.load_state_dict(online.state_dict())
+        count[0] += 1
+
+    return step
+
+
 def time_updates(step, updates, reps, warmup=20):
     for _ in range(warmup):
         step()
@@ -168,10 +215,12 @@ def main():
     torch.manual_seed(1)
     rows = []
     for shape, (obs, act) in SHAPES.items():
-        for kind in ("abq", "bdq", "ddpg", "td3"):
+        for kind in ("abq", "bdq", "ddpg", "td3", "decqn"):
             gemm = sgemm_gflops()
             if kind in ("abq", "bdq"):
                 step = branching_update(kind, obs, act)
+            elif kind == "decqn":
+                step = decqn_update(obs, act)
             else:
                 step = actor_critic_update(kind, obs, act)
             times = time_updates(step, args.updates, args.reps)
