@@ -126,8 +126,8 @@ pub fn large_sgemm_gflops(n: usize, reps: usize) -> f64 {
 }
 
 /// Times the widest multiply-add loop this CPU runs (AVX-512F, else AVX2 with FMA, else
-/// SSE2 multiply then add) over about 50 ms, `reps` times, after one untimed pass that
-/// brings the core to its clock. None off x86-64.
+/// SSE2 multiply then add) over about 50 ms of this thread's CPU time, `reps` times, after
+/// one untimed pass that brings the core to its clock. None off x86-64.
 pub fn fma_peak(reps: usize) -> Option<FmaPeak> {
     #[cfg(target_arch = "x86_64")]
     {
@@ -144,19 +144,24 @@ pub fn fma_peak(reps: usize) -> Option<FmaPeak> {
                 ("sse2", 4, peak::sse2)
             };
         let flops = |iters: u64| (iters * peak::CHAINS as u64 * lanes as u64 * 2) as f64;
+        // Timed in this thread's CPU time where the kernel gives it: a register-bound loop
+        // runs at the core's rate whenever it is scheduled, so other processes waiting for
+        // the same core do not lower the figure (the wall clock otherwise).
+        let seconds = |iters: u64| {
+            let (c0, t) = (thread_cpu_ns(), Instant::now());
+            std::hint::black_box(run(std::hint::black_box(iters)));
+            match (c0, thread_cpu_ns()) {
+                (Some(a), Some(b)) if b > a => (b - a) as f64 * 1e-9,
+                _ => t.elapsed().as_secs_f64(),
+            }
+        };
         // Calibrate to ~50 ms a repetition (a 3 GHz AVX2 core: ~5 GFLOP).
         let probe = 1u64 << 16;
-        let t = Instant::now();
-        std::hint::black_box(run(std::hint::black_box(probe)));
-        let rate = flops(probe) / t.elapsed().as_secs_f64().max(1e-9);
+        let rate = flops(probe) / seconds(probe).max(1e-9);
         let iters = ((0.05 * rate / flops(1)) as u64).max(probe);
-        std::hint::black_box(run(std::hint::black_box(iters)));
+        seconds(iters);
         let best = (0..reps.max(1))
-            .map(|_| {
-                let t = Instant::now();
-                std::hint::black_box(run(std::hint::black_box(iters)));
-                flops(iters) / t.elapsed().as_secs_f64() / 1e9
-            })
+            .map(|_| flops(iters) / seconds(iters) / 1e9)
             .fold(0.0, f64::max);
         Some(FmaPeak { isa, gflops: best })
     }

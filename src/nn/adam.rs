@@ -391,14 +391,22 @@ mod tests {
             ..AdamConfig::with_lr(0.01)
         };
         let mut adam = Adam::new(cfg, &net);
-        let mut p: Vec<f64> = net.linears().flat_map(|l| l.w.iter()).map(|&x| x as f64).collect();
+        let mut p: Vec<f64> = net
+            .linears()
+            .flat_map(|l| l.w.iter())
+            .map(|&x| x as f64)
+            .collect();
         let (mut m, mut v) = (vec![0.0f64; p.len()], vec![0.0f64; p.len()]);
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         for t in 1..=30 {
             let scale = if t % 2 == 0 { 1e-4 } else { 3.0 };
             let grads: Vec<Vec<f32>> = net
                 .linears()
-                .map(|l| (0..l.gw.len()).map(|_| rng.gen_range(-1.0f32..1.0) * scale).collect())
+                .map(|l| {
+                    (0..l.gw.len())
+                        .map(|_| rng.gen_range(-1.0f32..1.0) * scale)
+                        .collect()
+                })
                 .collect();
             for (l, g) in net.linears_mut().zip(&grads) {
                 l.gw.iter_mut().zip(g).for_each(|(x, &y)| *x = y);
@@ -414,7 +422,10 @@ mod tests {
             }
             let ours = net.linears().flat_map(|l| l.w.iter());
             for (i, (&x, &y)) in ours.zip(&p).enumerate() {
-                assert!((x as f64 - y).abs() < 1e-5 * (1.0 + y.abs()), "step {t}, {i}: {x} vs {y}");
+                assert!(
+                    (x as f64 - y).abs() < 1e-5 * (1.0 + y.abs()),
+                    "step {t}, {i}: {x} vs {y}"
+                );
             }
         }
     }
