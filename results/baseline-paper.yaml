@@ -81,6 +81,10 @@ jobs:
   seed: 0
   test_mean: 6514.51609971871
 - env: HalfCheetah-v4
+  algo: bdq
+  seed: 1
+  test_mean: 6197.076085502647
+- env: HalfCheetah-v4
   algo: ddpg
   seed: 0
   test_mean: 12541.115209135432
