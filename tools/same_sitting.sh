@@ -5,6 +5,7 @@
 #   (alternating, so drifting load hits every build alike), then once each the references
 #   that are installed: tools/reference/bench_jax.py (the venv target/jax-venv), and
 #   bench_torch.py and bench_sb3.py (target/torch-venv; tools/reference/requirements-bench.txt).
+# REFERENCES=0 leaves the references out (our builds only).
 # Writes OUT/<round>-<bin name>.json, OUT/jax.json, OUT/torch.json, OUT/sb3.json and
 # OUT/table.md (updates/s per update and source, the best of each source's runs), and
 # prints the table. Pause other work on the machine first (`kill -STOP`), or say so beside
@@ -28,12 +29,13 @@ for r in $(seq 1 "$rounds"); do
       --td3-train-steps "$td3_steps" >"$out/$r-$name.json"
   done
 done
-if [ -x target/jax-venv/bin/python ]; then
+refs=${REFERENCES:-1}
+if [ "$refs" = 1 ] && [ -x target/jax-venv/bin/python ]; then
   echo "JAX" >&2
   "${pin[@]}" target/jax-venv/bin/python tools/reference/bench_jax.py --json \
     --updates "$updates" --reps "$reps" >"$out/jax.json"
 fi
-if [ -x target/torch-venv/bin/python ]; then
+if [ "$refs" = 1 ] && [ -x target/torch-venv/bin/python ]; then
   echo "PyTorch" >&2
   "${pin[@]}" target/torch-venv/bin/python tools/reference/bench_torch.py --json \
     --updates "$updates" --reps "$reps" >"$out/torch.json"

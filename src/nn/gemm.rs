@@ -36,7 +36,7 @@ thread_local! {
 /// The GEMM backend compiled in.
 pub fn backend_name() -> &'static str {
     if cfg!(feature = "xsmm") {
-        "libxsmm (JIT kernels per f32 shape where libxsmm makes one, OpenBLAS for the rest and f64, 1 thread)"
+        "libxsmm (JIT kernels for f32 products up to m n k = 64^3, OpenBLAS for larger ones and f64, 1 thread)"
     } else if cfg!(feature = "openblas") {
         "openblas (ndarray blas feature, cblas_sgemm, 1 thread)"
     } else if cfg!(feature = "mkl") {
@@ -350,7 +350,8 @@ mod xsmm {
     /// `c <- alpha a b + beta c` for f32 through a libxsmm JIT kernel (generated once per
     /// shape and layout, cached per thread); false (nothing done) for f64, for alpha != 1 or
     /// beta not 0 or 1, for empty products, for operands without a unit-stride axis, and
-    /// where libxsmm generates no kernel: the caller's OpenBLAS path does those.
+    /// for products above [`MAX_MNK`], and where libxsmm generates no kernel: the caller's
+    /// OpenBLAS path does those.
     pub fn product<F: Scalar>(
         alpha: F,
         a: &ArrayView2<F>,
@@ -362,7 +363,7 @@ mod xsmm {
             return false;
         }
         let ((m, k), n) = (a.dim(), b.ncols());
-        if m == 0 || n == 0 || k == 0 || m > i32::MAX as usize || n > i32::MAX as usize {
+        if m == 0 || n == 0 || k == 0 || m.saturating_mul(n).saturating_mul(k) > MAX_MNK {
             return false;
         }
         let (Some(sa), Some(sb), Some(sc)) = (
@@ -386,25 +387,52 @@ mod xsmm {
         if alpha != one || !(beta == F::zero() || beta == one) {
             return false;
         }
-        let flags = if tb { 0 } else { FLAG_TRANS_A }
-            | if ta { 0 } else { FLAG_TRANS_B }
-            | if beta == F::zero() { FLAG_BETA_0 } else { 0 };
-        let key = [n, m, k, ldb, lda, ldc, flags as usize].map(|x| x as c_int);
+        // Always a beta = 0 kernel. For beta = 1 the product goes to a scratch buffer and is
+        // then added to C, as OpenBLAS does (C + (A B)): libxsmm's own beta = 1 kernels add
+        // the terms onto C one by one, which rounds `b + x W` differently from `x W + b`,
+        // and `Linear::forward_act` relies on the two being the same bits.
+        let accumulate = beta == one;
+        let flags =
+            if tb { 0 } else { FLAG_TRANS_A } | if ta { 0 } else { FLAG_TRANS_B } | FLAG_BETA_0;
+        let ldk = if accumulate { n } else { ldc };
+        let key = [n, m, k, ldb, lda, ldk, flags as usize].map(|x| x as c_int);
         let Some(kernel) = kernel(key) else {
             return false;
         };
-        // SAFETY: F is f32 (checked above), so the pointers are f32 buffers; every operand
-        // spans its extent with the strides and leading dimensions the kernel was generated
-        // for; the kernel reads a and b and writes only c's m x n elements.
-        unsafe {
-            kernel(
-                b.as_ptr() as *const f32,
-                a.as_ptr() as *const f32,
-                c.as_mut_ptr() as *mut f32,
-            );
+        let (pa, pb) = (a.as_ptr() as *const f32, b.as_ptr() as *const f32);
+        let pc = c.as_mut_ptr() as *mut f32;
+        if !accumulate {
+            // SAFETY: F is f32 (checked above), so the pointers are f32 buffers; every
+            // operand spans its extent with the strides and leading dimensions the kernel
+            // was generated for; the kernel reads a and b and writes only c's m x n elements.
+            unsafe { kernel(pb, pa, pc) };
+            return true;
         }
+        SCRATCH.with(|scratch| {
+            let mut t = scratch.borrow_mut();
+            if t.len() < m * n {
+                t.resize(m * n, 0.0);
+            }
+            // SAFETY: as above, with the output a row-major m x n block of `t` (ld n),
+            // which holds at least m n elements.
+            unsafe { kernel(pb, pa, t.as_mut_ptr()) };
+            for (i, row) in t[..m * n].chunks_exact(n).enumerate() {
+                // SAFETY: row i of C starts at i ldc (C is row-major with row stride ldc,
+                // checked by `layout`) and holds n elements.
+                let ci = unsafe { std::slice::from_raw_parts_mut(pc.add(i * ldc), n) };
+                for (c, &p) in ci.iter_mut().zip(row) {
+                    *c += p;
+                }
+            }
+        });
         true
     }
+
+    /// The largest m n k given to libxsmm: its own bound for a "small" product
+    /// (`LIBXSMM_MAX_MNK`, 64^3). Without it every f32 shape got a JIT kernel, and at
+    /// 1024^3 those ran at a third of OpenBLAS's rate on Zen 3 (28-29 against 88-94
+    /// GFLOP/s): larger products go to OpenBLAS, whose kernels are built for them.
+    pub const MAX_MNK: usize = 64 * 64 * 64;
 
     type Kernel = unsafe extern "C" fn(*const f32, *const f32, *mut f32, ...);
 
@@ -413,6 +441,8 @@ mod xsmm {
     const FLAG_BETA_0: c_int = 16;
 
     thread_local! {
+        /// The beta = 1 products' A B before it is added to C (grown once, kept).
+        static SCRATCH: std::cell::RefCell<Vec<f32>> = const { std::cell::RefCell::new(Vec::new()) };
         /// JIT kernels by (m, n, k, lda, ldb, ldc, flags), None where libxsmm has none
         /// (those products go to OpenBLAS).
         static KERNELS: std::cell::RefCell<std::collections::HashMap<[c_int; 7], Option<Kernel>>> =
@@ -433,7 +463,7 @@ mod xsmm {
                 );
                 // SAFETY: plain values and pointers to locals; libxsmm returns a kernel that
                 // lives as long as the process, or null.
-                let f = unsafe {
+                unsafe {
                     libxsmm_smmdispatch(
                         m,
                         n,
@@ -446,8 +476,7 @@ mod xsmm {
                         &flags,
                         std::ptr::null(),
                     )
-                };
-                f
+                }
             })
         })
     }
