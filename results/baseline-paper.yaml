@@ -85,6 +85,10 @@ jobs:
   seed: 1
   test_mean: 6197.076085502647
 - env: HalfCheetah-v4
+  algo: bdq
+  seed: 2
+  test_mean: 4590.454730777513
+- env: HalfCheetah-v4
   algo: ddpg
   seed: 0
   test_mean: 12541.115209135432
