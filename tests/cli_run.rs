@@ -60,7 +60,9 @@ fn run_writes_results_skips_done_jobs_and_refuses_other_configs() {
         assert_eq!(s["train_episodes"], 3);
         // Which matrix-product backend made it (the default build: OpenBLAS).
         let blas = s["blas"].as_str().unwrap_or_default();
-        let expect = if cfg!(feature = "mkl") {
+        let expect = if cfg!(feature = "xsmm") {
+            "libxsmm"
+        } else if cfg!(feature = "mkl") {
             "mkl"
         } else {
             "openblas"
