@@ -17,6 +17,10 @@ jobs:
   seed: 1
   test_mean: 349.7061386527831
 - env: Ant-v4
+  algo: abq
+  seed: 2
+  test_mean: 1169.9118280444313
+- env: Ant-v4
   algo: bdq
   seed: 0
   test_mean: 1116.7316910342126
