@@ -29,6 +29,10 @@ jobs:
   seed: 1
   test_mean: 1946.203889212919
 - env: Ant-v4
+  algo: bdq
+  seed: 2
+  test_mean: 933.7341109852149
+- env: Ant-v4
   algo: ddpg
   seed: 0
   test_mean: 614.0341839885268
