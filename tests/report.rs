@@ -266,6 +266,52 @@ fn table_layout_statistics_and_ranks() {
 }
 
 #[test]
+fn abq_vs_bdq_per_env_difference_and_probability_with_intervals() {
+    let (_dir, _jobs, t) = sample_table();
+    let hc = t.row("HalfCheetah-v4").unwrap().abq_vs_bdq_estimates[0]
+        .clone()
+        .unwrap();
+    // ABQ 110 over seeds 100/110/120, BDQ 95 over 90/100 (episodes at ±1 each).
+    assert!((hc.difference.value - 15.0).abs() < 1e-12);
+    let [lo, hi] = hc.difference.ci95.unwrap();
+    // Resampled ABQ means lie in [99, 121], BDQ's in [89, 101]; a 95% interval is inside
+    // and, with ABQ ahead on most draws, not centred on 0.
+    assert!(
+        (-2.0..15.0).contains(&lo) && (15.0..=32.0).contains(&hi) && hi > 15.0,
+        "{lo} {hi}"
+    );
+    // 100 > 90, 100 = 100 (1/2), 110 and 120 above both: 5.5 of 6 seed pairs.
+    assert!((hc.probability.value - 5.5 / 6.0).abs() < 1e-12);
+    let [plo, phi] = hc.probability.ci95.unwrap();
+    assert!(
+        (0.0..=1.0).contains(&plo) && plo <= 5.5 / 6.0 && phi == 1.0,
+        "{plo} {phi}"
+    );
+    // One seed a side: a point, no interval.
+    let pen = t.row("Pendulum-v1").unwrap().abq_vs_bdq_estimates[0]
+        .clone()
+        .unwrap();
+    assert_eq!((pen.difference.value, pen.difference.ci95), (10.0, None));
+    assert_eq!((pen.probability.value, pen.probability.ci95), (1.0, None));
+    // BDQ unfinished on Ant: nothing to compare.
+    assert_eq!(t.row("Ant-v4").unwrap().abq_vs_bdq_estimates, [None]);
+
+    let md = render(&t, &opts(Format::Md, false));
+    assert!(
+        md.contains("| ABQ vs BDQ | ABQ − BDQ | Relative | P(ABQ > BDQ) |\n"),
+        "{md}"
+    );
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| HalfCheetah-v4 | 15.0 ["))
+        .unwrap_or_else(|| panic!("{md}"));
+    assert!(row.contains("| +15.8% | 0.92 ["), "{row}");
+    assert!(md.contains("| Pendulum-v1 | 10.0 | +6.2% | 1.00 |"), "{md}");
+    assert!(!md.contains("| Ant-v4 | -"), "{md}");
+    assert!(md.contains("| over 2 envs | — | — | 0.96 ["), "{md}");
+}
+
+#[test]
 fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
     let (_dir, _jobs, t) = sample_table();
     let md = render(&t, &opts(Format::Md, false));

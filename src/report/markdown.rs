@@ -119,6 +119,57 @@ fn iqm_table(table: &Table, out: &mut String) {
     );
 }
 
+/// Per pair of ABQ- and BDQ-kind columns: on each env the difference of their means and
+/// P(ABQ > BDQ), each with its interval, then P over all the envs both ran.
+fn pair_tables(table: &Table, out: &mut String) {
+    for (k, pair) in table.abq_vs_bdq.iter().enumerate() {
+        let (a, b) = (algo_label(&pair[0]), algo_label(&pair[1]));
+        let header = vec![
+            pair_label(pair),
+            format!("{a} − {b}"),
+            "Relative".to_string(),
+            format!("P({a} > {b})"),
+        ];
+        let mut rows: Vec<Vec<String>> = table
+            .rows
+            .iter()
+            .filter_map(|row| {
+                let e = row.abq_vs_bdq_estimates.get(k)?.as_ref()?;
+                let relative = row.abq_vs_bdq_percent.get(k).copied().flatten();
+                Some(vec![
+                    row.env.clone(),
+                    fmt_estimate(&e.difference, 1),
+                    relative.map_or("—".into(), fmt_percent),
+                    fmt_estimate(&e.probability, 2),
+                ])
+            })
+            .collect();
+        if rows.is_empty() {
+            continue;
+        }
+        if let Some(i) = table
+            .improvement
+            .iter()
+            .find(|i| i.x == pair[0] && i.y == pair[1])
+        {
+            rows.push(vec![
+                format!("over {} envs", i.envs.len()),
+                "—".into(),
+                "—".into(),
+                fmt_estimate(&i.probability, 2),
+            ]);
+        }
+        out.push('\n');
+        table_rows(out, &header, &rows);
+        out.push_str(&format!(
+            "\n{a} − {b}: the difference of the mean test returns over seeds [95% interval: each \
+             side's seeds and their test episodes resampled independently; with two or more \
+             seeds a side]. P({a} > {b}): that a seed of {a} scores above a seed of {b} on \
+             that env, ties 1/2 [95% interval: each side's seeds resampled].\n"
+        ));
+    }
+}
+
 /// The normalised aggregates, the probabilities of improvement and how the intervals
 /// were made.
 fn aggregate_tables(table: &Table, out: &mut String) {
@@ -230,6 +281,7 @@ impl Exporter for MarkdownExporter {
             .any(|r| r.cells.iter().any(|c| c.iqm.is_some()))
         {
             iqm_table(table, &mut out);
+            pair_tables(table, &mut out);
             aggregate_tables(table, &mut out);
         }
         if !table.failed.is_empty() {

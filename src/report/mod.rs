@@ -27,7 +27,7 @@ pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
     abq_vs_bdq_percent, build_table, Aggregate, AlgoAggregate, Cell, CellState, Column, EnvRow,
-    Excluded, Improvement, JobRef, Kind, Table,
+    Excluded, Improvement, JobRef, Kind, PairOnEnv, Table,
 };
 
 use crate::results::{self, ResultsError};

@@ -293,10 +293,7 @@ impl Bootstrap {
             pool.clear();
             let mut sum_of_means = 0.0;
             for _ in 0..n {
-                let s = seeds[rng.gen_range(0..n)];
-                let start = pool.len();
-                pool.extend((0..s.len()).map(|_| s[rng.gen_range(0..s.len())]));
-                sum_of_means += mean(&pool[start..]);
+                sum_of_means += draw_seed(&mut rng, seeds, &mut pool);
             }
             means.push(sum_of_means / n as f64);
             iqms.push(trim_mean_in_place(&mut pool, 0.25));
@@ -306,6 +303,49 @@ impl Bootstrap {
             percentile_interval(&mut iqms),
         ))
     }
+    /// The difference of two cells' means over seeds, X − Y (each seed: the mean of its
+    /// test episodes), with its interval: each resample draws X's seeds and their episodes
+    /// and, independently, Y's, as [`Bootstrap::seeds_and_episodes`] does for one cell.
+    /// `None` without a seed on either side; the interval only when both have two or
+    /// more seeds (the spread across seeds is what it is about).
+    pub fn difference_of_means(&self, x: &[&[f64]], y: &[&[f64]]) -> Option<Estimate> {
+        if x.is_empty() || y.is_empty() || x.iter().chain(y).any(|s| s.is_empty()) {
+            return None;
+        }
+        let mean_of_means =
+            |seeds: &[&[f64]]| mean(&seeds.iter().map(|s| mean(s)).collect::<Vec<_>>());
+        let value = mean_of_means(x) - mean_of_means(y);
+        if x.len() < 2 || y.len() < 2 {
+            return Some(Estimate { value, ci95: None });
+        }
+        let mut rng = self.rng();
+        let mut pool = Vec::new();
+        let mut side = |rng: &mut ChaCha8Rng, seeds: &[&[f64]]| {
+            pool.clear();
+            (0..seeds.len())
+                .map(|_| draw_seed(rng, seeds, &mut pool))
+                .sum::<f64>()
+                / seeds.len() as f64
+        };
+        let mut stats = Vec::with_capacity(self.resamples);
+        for _ in 0..self.resamples {
+            let mx = side(&mut rng, x);
+            stats.push(mx - side(&mut rng, y));
+        }
+        Some(Estimate {
+            value,
+            ci95: Some(percentile_interval(&mut stats)),
+        })
+    }
+}
+
+/// Draws one of `seeds` with replacement, then as many of its episodes as it has, with
+/// replacement, onto the end of `pool`; returns their mean.
+fn draw_seed(rng: &mut ChaCha8Rng, seeds: &[&[f64]], pool: &mut Vec<f64>) -> f64 {
+    let s = seeds[rng.gen_range(0..seeds.len())];
+    let start = pool.len();
+    pool.extend((0..s.len()).map(|_| s[rng.gen_range(0..s.len())]));
+    mean(&pool[start..])
 }
 
 /// Per-cell statistics over seeds (each seed: its greedy test-episode returns).

@@ -68,12 +68,27 @@ pub struct EnvRow {
     pub cells: Vec<Cell>,
     /// (ABQ − BDQ) / |BDQ| · 100 of the cell means, one per pair of `Table::abq_vs_bdq`.
     pub abq_vs_bdq_percent: Vec<Option<f64>>,
+    /// ABQ − BDQ and P(ABQ > BDQ) on this env with their intervals, one per pair of
+    /// `Table::abq_vs_bdq` (`None` where either has no finished seed).
+    #[serde(default)]
+    pub abq_vs_bdq_estimates: Vec<Option<PairOnEnv>>,
     /// Random-policy and reference scores of this env, if the normalisation has them.
     pub normalization: Option<NormEntry>,
     /// The paper's published numbers for this env, if it has any.
     pub paper: Option<PaperRow>,
     /// The paper's (ABQ − BDQ) / |BDQ| · 100.
     pub paper_abq_vs_bdq_percent: Option<f64>,
+}
+
+/// An ABQ-kind column against a BDQ-kind one on one env.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PairOnEnv {
+    /// Difference of the cell means (ABQ − BDQ) with its 95% interval (seeds × test
+    /// episodes of each side resampled independently; with two or more seeds a side).
+    pub difference: Estimate,
+    /// P(ABQ > BDQ) on this env: that a seed of ABQ scores above a seed of BDQ, with its
+    /// interval (each side's seeds resampled independently).
+    pub probability: Estimate,
 }
 
 /// One (env, algorithm) cell: statistics over the seeds that finished.
@@ -353,6 +368,29 @@ fn cell(jobs: &[JobEntry], env: &str, algo: &str, bootstrap: &Bootstrap) -> Cell
     }
 }
 
+/// [`PairOnEnv`] of columns `a` and `b` on `env`, from their finished seeds.
+fn pair_on_env(
+    jobs: &[JobEntry],
+    env: &str,
+    a: &str,
+    b: &str,
+    bootstrap: &Bootstrap,
+) -> Option<PairOnEnv> {
+    let returns = |algo| -> Vec<&[f64]> {
+        finished(jobs, env, algo)
+            .into_iter()
+            .map(|(_, r)| r)
+            .collect()
+    };
+    let (x, y) = (returns(a), returns(b));
+    let difference = bootstrap.difference_of_means(&x, &y)?;
+    let seed_means = |r: &[&[f64]]| vec![r.iter().map(|s| stats::mean(s)).collect::<Vec<f64>>()];
+    Some(PairOnEnv {
+        difference,
+        probability: bootstrap.improvement(&seed_means(&x), &seed_means(&y)),
+    })
+}
+
 fn percent_of(abq: Option<f64>, bdq: Option<f64>) -> Option<f64> {
     abq_vs_bdq_percent(abq?, bdq?)
 }
@@ -559,6 +597,10 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
                 .iter()
                 .map(|[a, b]| percent_of(mean_of(a), mean_of(b)))
                 .collect();
+            let abq_vs_bdq_estimates = abq_vs_bdq
+                .iter()
+                .map(|[a, b]| pair_on_env(jobs, env, a, b, &bootstrap))
+                .collect();
             let paper = paper_row(env);
             let paper_abq_vs_bdq_percent = paper
                 .as_ref()
@@ -567,6 +609,7 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
                 env: env.clone(),
                 cells,
                 abq_vs_bdq_percent,
+                abq_vs_bdq_estimates,
                 normalization: normalization.get(env).cloned(),
                 paper,
                 paper_abq_vs_bdq_percent,
