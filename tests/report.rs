@@ -1069,3 +1069,102 @@ fn the_figure_order_names_envs_the_registry_makes() {
         assert!(abq_bench::env::registry::family_of(id).is_some(), "{id}");
     }
 }
+
+/// Training rows with the given returns, one per episode.
+fn rows_of(returns: &[f64]) -> Vec<TrainRow> {
+    let mut c = curve(returns.len(), 0.0, 0.0, 0);
+    for (r, v) in c.iter_mut().zip(returns) {
+        r.ret = *v;
+    }
+    c
+}
+
+#[test]
+fn learning_speed_is_the_area_under_each_seeds_training_curve() {
+    let dir = tempfile::tempdir().unwrap();
+    // Eight episodes: the first quarter is episodes 1-2. ABQ's seeds rise early (10 then
+    // flat), BDQ's late; on the whole run they are level.
+    let abq = [10.0, 10.0, 4.0, 4.0, 4.0, 4.0, 4.0, 4.0];
+    let bdq = [0.0, 0.0, 6.0, 6.0, 6.0, 6.0, 6.0, 6.0];
+    for seed in 0..3u64 {
+        let up = seed as f64;
+        let shift = |c: &[f64]| c.iter().map(|v| v + up).collect::<Vec<f64>>();
+        write_done(
+            dir.path(),
+            "Ant-v4",
+            "abq",
+            seed,
+            1.0,
+            &rows_of(&shift(&abq)),
+        );
+        write_done(
+            dir.path(),
+            "Ant-v4",
+            "bdq",
+            seed,
+            1.0,
+            &rows_of(&shift(&bdq)),
+        );
+    }
+    // A run with no rows is left out; a longer run counts only its first episodes.
+    write_done(dir.path(), "Ant-v4", "td3", 0, 1.0, &[]);
+    write_done(dir.path(), "Ant-v4", "td3", 1, 1.0, &rows_of(&[2.0; 12]));
+    let out = report::report(dir.path(), &ReportOptions::default()).unwrap();
+    let l = &out.table.learning;
+    assert_eq!(l.rows.len(), 1);
+    let [early, whole] = &l.rows[0].windows[..] else {
+        panic!("{l:?}")
+    };
+    assert_eq!((early.episodes, whole.episodes), (2, 8));
+    // Seeds 0, 1, 2 add 0, 1, 2: ABQ 10, 11, 12 early (mean 11), 5.5, 6.5, 7.5 overall.
+    assert_eq!(early.seed_values[0], [10.0, 11.0, 12.0]);
+    assert_eq!(early.seed_values[1], [0.0, 1.0, 2.0]);
+    assert_eq!(early.seed_values[2], [2.0]);
+    assert_eq!(whole.seed_values[0], [5.5, 6.5, 7.5]);
+    assert_eq!(whole.seed_values[1], [4.5, 5.5, 6.5]);
+    let abq_early = early.cells[0].unwrap();
+    assert_eq!(abq_early.value, 11.0);
+    let [lo, hi] = abq_early.ci95.unwrap();
+    assert!(
+        (10.0..11.0).contains(&lo) && hi > 11.0 && hi <= 12.0,
+        "{lo} {hi}"
+    );
+    // One seed: a point.
+    assert_eq!(early.cells[2].unwrap().ci95, None);
+    // Early, every ABQ seed is above every BDQ seed: P = 1 in every resample.
+    let p = early.abq_vs_bdq[0].as_ref().unwrap();
+    assert_eq!(p.difference.value, 10.0);
+    assert_eq!(p.probability.value, 1.0);
+    assert_eq!(p.probability.ci95, Some([1.0, 1.0]));
+    let [dlo, dhi] = p.difference.ci95.unwrap();
+    assert!(
+        dlo > 0.0 && dlo <= 10.0 && (10.0..=12.0).contains(&dhi),
+        "{dlo} {dhi}"
+    );
+    // Over the whole run ABQ is 1 ahead; of the 9 seed pairs 6 favour ABQ, 2 tie (1/2
+    // each), 1 favours BDQ: P = 7/9.
+    let q = whole.abq_vs_bdq[0].as_ref().unwrap();
+    assert!((q.difference.value - 1.0).abs() < 1e-12);
+    assert!((q.probability.value - 7.0 / 9.0).abs() < 1e-12, "{q:?}");
+    let over = l.over_envs[0][0].as_ref().unwrap();
+    assert_eq!((over.envs.len(), over.probability.value), (1, 1.0));
+
+    let md = &out.text;
+    assert!(
+        md.contains(
+            "| Training return, first 25% | Episodes | ABQ | BDQ | TD3 | ABQ − BDQ | P(ABQ > BDQ) |\n"
+        ),
+        "{md}"
+    );
+    assert!(md.contains("| Ant-v4 | 1-2 | 11.0 ["), "{md}");
+    assert!(md.contains("| 2.0 | 10.0 ["), "{md}");
+    assert!(md.contains("| Ant-v4 | 1-8 | 6.5 ["), "{md}");
+    assert!(
+        md.contains("| over 1 envs | — | — | — | — | — | 1.00 [1.00, 1.00] |"),
+        "{md}"
+    );
+    // The JSON carries it; a table built from test returns alone has none.
+    assert!(render(&out.table, &opts(Format::Json, false)).contains("\"seed_values\""));
+    let jobs = scan(dir.path()).unwrap();
+    assert!(build_table(&jobs, &test_norm()).learning.rows.is_empty());
+}

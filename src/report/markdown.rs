@@ -3,7 +3,8 @@
 
 use super::{
     algo_label, fmt_estimate, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label,
-    paper_after, reading, Cell, CellState, Exporter, Table, PAPER_CITATION,
+    paper_after, reading, Cell, CellState, Exporter, Improvement, Table, LEARNING_WINDOWS,
+    PAPER_CITATION,
 };
 
 /// Markdown tables with legends, the failed/unfinished jobs, and the reading last.
@@ -170,6 +171,73 @@ fn pair_tables(table: &Table, out: &mut String) {
     }
 }
 
+/// Per window of the learning speed: each cell's mean training return over the window's
+/// first episodes, then per ABQ/BDQ pair the difference and P(ABQ > BDQ), with "over N
+/// envs" last.
+fn learning_tables(table: &Table, out: &mut String) {
+    let learning = &table.learning;
+    for (w, fraction) in LEARNING_WINDOWS.iter().enumerate() {
+        let title = if *fraction >= 1.0 {
+            "Training return, whole run".to_string()
+        } else {
+            format!("Training return, first {:.0}%", fraction * 100.0)
+        };
+        let mut header = vec![title, "Episodes".to_string()];
+        header.extend(table.algos.iter().map(|a| algo_label(&a.name)));
+        for pair in &table.abq_vs_bdq {
+            let (a, b) = (algo_label(&pair[0]), algo_label(&pair[1]));
+            header.push(format!("{a} − {b}"));
+            header.push(format!("P({a} > {b})"));
+        }
+        let mut rows: Vec<Vec<String>> = learning
+            .rows
+            .iter()
+            .map(|row| {
+                let win = &row.windows[w];
+                let mut cols = vec![row.env.clone(), format!("1-{}", win.episodes)];
+                cols.extend(
+                    win.cells
+                        .iter()
+                        .map(|c| c.as_ref().map_or("—".into(), |e| fmt_estimate(e, 1))),
+                );
+                for p in &win.abq_vs_bdq {
+                    match p {
+                        Some(p) => {
+                            cols.push(fmt_estimate(&p.difference, 1));
+                            cols.push(fmt_estimate(&p.probability, 2));
+                        }
+                        None => cols.extend(["—".to_string(), "—".to_string()]),
+                    }
+                }
+                cols
+            })
+            .collect();
+        let over: Vec<Option<&Improvement>> = learning
+            .over_envs
+            .iter()
+            .map(|per_window| per_window.get(w).and_then(Option::as_ref))
+            .collect();
+        if let Some(n) = over.iter().flatten().map(|i| i.envs.len()).max() {
+            let mut cols = vec![format!("over {n} envs"), "—".to_string()];
+            cols.extend(table.algos.iter().map(|_| "—".to_string()));
+            for i in &over {
+                cols.push("—".into());
+                cols.push(i.map_or("—".into(), |i| fmt_estimate(&i.probability, 2)));
+            }
+            rows.push(cols);
+        }
+        out.push('\n');
+        table_rows(out, &header, &rows);
+    }
+    out.push_str(
+        "\nLearning speed: each seed's mean training return over the episodes named (the area \
+         under its training curve, exploration on, as the paper's figures plot it), then the \
+         mean over seeds [95% interval: seeds resampled, not episodes, which follow one \
+         another; with two or more seeds]. The differences and P(ABQ > BDQ) are taken on \
+         these per-seed values as above; over envs, P is averaged over the envs both ran.\n",
+    );
+}
+
 /// The normalised aggregates, the probabilities of improvement and how the intervals
 /// were made.
 fn aggregate_tables(table: &Table, out: &mut String) {
@@ -282,6 +350,9 @@ impl Exporter for MarkdownExporter {
         {
             iqm_table(table, &mut out);
             pair_tables(table, &mut out);
+            if !table.learning.rows.is_empty() {
+                learning_tables(table, &mut out);
+            }
             aggregate_tables(table, &mut out);
         }
         if !table.failed.is_empty() {

@@ -9,6 +9,7 @@ mod csv;
 mod gate;
 mod json;
 mod latex;
+mod learning;
 mod markdown;
 pub mod normalize;
 mod paper;
@@ -21,6 +22,7 @@ pub use check::{
     CheckReport, CheckRow, Verdict,
 };
 pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
+pub use learning::{Learning, LearningRow, LearningWindow, WINDOWS as LEARNING_WINDOWS};
 pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, PaperRow, FIGURE_ORDER, PAPER_CITATION, PAPER_KINDS};
 pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
@@ -193,7 +195,8 @@ pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutp
             .collect::<Vec<_>>()
             .join(" + "),
     );
-    let table = build_table(&jobs, &normalization);
+    let mut table = build_table(&jobs, &normalization);
+    table.learning = learning_of(&jobs, &table)?;
     let text = render(&table, opts);
     let plots = match &opts.plots {
         // A folder where nothing finished still has a table (of "failed" and "—").
@@ -213,6 +216,27 @@ pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutp
         plots,
         notes,
     })
+}
+
+/// [`Learning`] of `table` from the finished jobs' `train.csv` (an unreadable one is an
+/// error naming it).
+fn learning_of(jobs: &[results::JobEntry], table: &Table) -> Result<Learning, ReportError> {
+    let mut curves: std::collections::HashMap<(&str, &str), Vec<Vec<f64>>> = Default::default();
+    for j in jobs
+        .iter()
+        .filter(|j| matches!(j.status, results::JobStatus::Done(_)))
+    {
+        let returns = j.train_rows()?.iter().map(|r| r.ret).collect();
+        curves
+            .entry((j.env.as_str(), j.algo.as_str()))
+            .or_default()
+            .push(returns);
+    }
+    Ok(learning::learning(
+        table,
+        |env, algo| curves.get(&(env, algo)).cloned().unwrap_or_default(),
+        &table.bootstrap,
+    ))
 }
 
 /// Says which plots were not drawn and why, so `--plots` never stays silent.

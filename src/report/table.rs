@@ -2,6 +2,7 @@
 //! rows, algorithms as columns) with per-cell statistics over seeds and test episodes,
 //! the cross-env aggregates of normalised scores and the probabilities of improvement.
 
+use super::learning::Learning;
 use super::normalize::{NormEntry, Normalization};
 use super::paper::{paper_row, PaperRow};
 use super::stats::{self, Bootstrap, Estimate, Interval};
@@ -46,6 +47,10 @@ pub struct Table {
     pub failed: Vec<Failure>,
     /// Every job folder with neither summary nor failure.
     pub unfinished: Vec<JobRef>,
+    /// How early each cell's training return rises (filled by `report` from the
+    /// training curves; empty from [`build_table`], which reads test returns only).
+    #[serde(default)]
+    pub learning: Learning,
 }
 
 /// One job, by name.
@@ -382,12 +387,21 @@ fn pair_on_env(
             .map(|(_, r)| r)
             .collect()
     };
-    let (x, y) = (returns(a), returns(b));
-    let difference = bootstrap.difference_of_means(&x, &y)?;
+    pair_of_seeds(&returns(a), &returns(b), bootstrap)
+}
+
+/// [`PairOnEnv`] of two sides' seeds (each seed: its values, e.g. test-episode returns);
+/// `None` without a seed on either side.
+pub(crate) fn pair_of_seeds(
+    x: &[&[f64]],
+    y: &[&[f64]],
+    bootstrap: &Bootstrap,
+) -> Option<PairOnEnv> {
+    let difference = bootstrap.difference_of_means(x, y)?;
     let seed_means = |r: &[&[f64]]| vec![r.iter().map(|s| stats::mean(s)).collect::<Vec<f64>>()];
     Some(PairOnEnv {
         difference,
-        probability: bootstrap.improvement(&seed_means(&x), &seed_means(&y)),
+        probability: bootstrap.improvement(&seed_means(x), &seed_means(y)),
     })
 }
 
@@ -643,6 +657,7 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
         bootstrap,
         failed,
         unfinished,
+        learning: Learning::default(),
     }
 }
 
