@@ -2,8 +2,8 @@
 
 use abq_bench::report::{
     self, aggregate_plot_names, baseline_from, build_table, check, render, write_plots, Baseline,
-    BaselineEntry, CellState, CheckOptions, Format, Kind, NormEntry, Normalization, ReportError,
-    ReportOptions, Table, Verdict,
+    BaselineEntry, CellState, CheckOptions, Format, Kind, NormEntry, Normalization, OrderVerdict,
+    PaperOrder, ReportError, ReportOptions, Table, Verdict,
 };
 use abq_bench::results::{
     job_dir, scan, to_csv, write_atomic, Failure, JobEntry, JobStatus, Summary, TestRow, TrainRow,
@@ -1167,4 +1167,89 @@ fn learning_speed_is_the_area_under_each_seeds_training_curve() {
     assert!(render(&out.table, &opts(Format::Json, false)).contains("\"seed_values\""));
     let jobs = scan(dir.path()).unwrap();
     assert!(build_table(&jobs, &test_norm()).learning.rows.is_empty());
+}
+
+#[test]
+fn the_papers_ordering_pair_by_pair() {
+    let (_dir, _jobs, t) = sample_table();
+    let hc = &t.row("HalfCheetah-v4").unwrap().paper_order;
+    // The paper's HalfCheetah row: ABQ > BDQ > DDPG > TD3; sac has no kind, so no pair.
+    let pairs: Vec<(&str, &str)> = hc
+        .iter()
+        .map(|o| (o.ahead.as_str(), o.behind.as_str()))
+        .collect();
+    assert_eq!(
+        pairs,
+        [
+            ("abq", "bdq"),
+            ("abq", "ddpg"),
+            ("abq", "td3"),
+            ("bdq", "ddpg"),
+            ("bdq", "td3"),
+            ("ddpg", "td3")
+        ]
+    );
+    assert!((hc[0].paper_difference - (7476.495 - 7225.685)).abs() < 1e-9);
+    // ABQ 110 over three seeds, BDQ 95 over two: an interval, and the verdict follows it.
+    let ours = hc[0].ours.unwrap();
+    assert!((ours.value - 15.0).abs() < 1e-12);
+    let [lo, _] = ours.ci95.unwrap();
+    let expected = if lo > 0.0 {
+        OrderVerdict::Supported
+    } else {
+        OrderVerdict::CannotTell
+    };
+    assert_eq!(hc[0].verdict(), Some(expected));
+    // The paper's gap (250.8) is far outside an interval around 15.
+    assert_eq!(hc[0].paper_gap_inside(), Some(false));
+    // DDPG has one seed (50): a point, in the paper's order; TD3 failed: nothing.
+    assert_eq!(hc[1].ours.unwrap().value, 60.0);
+    assert_eq!(hc[1].verdict(), Some(OrderVerdict::OneSeedSameOrder));
+    assert_eq!(hc[1].paper_gap_inside(), None);
+    assert_eq!((hc[2].ours, hc[2].verdict()), (None, None));
+    // Ant: the paper has TD3 ahead of ABQ; ours (200 against 10) agrees.
+    let ant = &t.row("Ant-v4").unwrap().paper_order;
+    let td3_abq = ant.iter().find(|o| o.ahead == "td3" && o.behind == "abq");
+    assert_eq!(
+        td3_abq.unwrap().verdict(),
+        Some(OrderVerdict::OneSeedSameOrder)
+    );
+    // Not in the paper's Table 2: no pairs.
+    assert!(t.row("Pendulum-v1").unwrap().paper_order.is_empty());
+    // Verdicts from the interval alone.
+    let order = |value: f64, ci95: Option<[f64; 2]>| PaperOrder {
+        ahead: "abq".into(),
+        behind: "bdq".into(),
+        paper_difference: 3.0,
+        ours: Some(report::Estimate { value, ci95 }),
+    };
+    assert_eq!(
+        order(-5.0, Some([-8.0, -2.0])).verdict(),
+        Some(OrderVerdict::Reversed)
+    );
+    assert_eq!(
+        order(5.0, Some([2.0, 8.0])).verdict(),
+        Some(OrderVerdict::Supported)
+    );
+    assert_eq!(order(5.0, Some([2.0, 8.0])).paper_gap_inside(), Some(true));
+    assert_eq!(
+        order(-1.0, None).verdict(),
+        Some(OrderVerdict::OneSeedReversed)
+    );
+
+    let md = render(&t, &opts(Format::Md, true));
+    assert!(
+        md.contains("| HalfCheetah-v4 | ABQ > DDPG | +1997.0 | 60.0 | one seed: same order | — |"),
+        "{md}"
+    );
+    assert!(
+        md.contains("| HalfCheetah-v4 | ABQ > TD3 | +5148.8 | — | — | — |"),
+        "{md}"
+    );
+    assert!(!render(&t, &opts(Format::Md, false)).contains("The paper's order"));
+    assert!(t
+        .without_paper()
+        .rows
+        .iter()
+        .all(|r| r.paper_order.is_empty()));
 }

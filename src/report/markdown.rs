@@ -171,6 +171,53 @@ fn pair_tables(table: &Table, out: &mut String) {
     }
 }
 
+/// With `--paper`: every pair of the paper's Table 2 ordering per env, the paper's gap, ours
+/// with its interval, and what ours says about the paper's order.
+fn paper_order_table(table: &Table, out: &mut String) {
+    let rows: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .flat_map(|row| {
+            row.paper_order.iter().map(|o| {
+                vec![
+                    row.env.clone(),
+                    format!("{} > {}", algo_label(&o.ahead), algo_label(&o.behind)),
+                    format!("{:+.1}", o.paper_difference),
+                    o.ours.map_or("—".into(), |e| fmt_estimate(&e, 1)),
+                    o.verdict().map_or("—", |v| v.label()).to_string(),
+                    match o.paper_gap_inside() {
+                        Some(true) => "inside".to_string(),
+                        Some(false) => "outside".to_string(),
+                        None => "—".to_string(),
+                    },
+                ]
+            })
+        })
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    let header: Vec<String> = [
+        "The paper's order",
+        "Pair (paper)",
+        "Paper's gap",
+        "Ours [95%]",
+        "Ours says",
+        "Paper's gap vs our interval",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    out.push('\n');
+    table_rows(out, &header, &rows);
+    out.push_str(
+        "\nEach pair of the paper's Table 2 row, ahead first; ours: the difference of our mean \
+         test returns in the same order [95% interval as for ABQ − BDQ]. Supported: our \
+         interval lies above 0; reversed: below 0; cannot tell: it contains 0; with one seed \
+         on a side only the order of our means is given.\n",
+    );
+}
+
 /// Per window of the learning speed: each cell's mean training return over the window's
 /// first episodes, then per ABQ/BDQ pair the difference and P(ABQ > BDQ), with "over N
 /// envs" last.
@@ -350,6 +397,9 @@ impl Exporter for MarkdownExporter {
         {
             iqm_table(table, &mut out);
             pair_tables(table, &mut out);
+            if paper {
+                paper_order_table(table, &mut out);
+            }
             if !table.learning.rows.is_empty() {
                 learning_tables(table, &mut out);
             }

@@ -29,7 +29,7 @@ pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
     abq_vs_bdq_percent, build_table, Aggregate, AlgoAggregate, Cell, CellState, Column, EnvRow,
-    Excluded, Improvement, JobRef, Kind, PairOnEnv, Table,
+    Excluded, Improvement, JobRef, Kind, OrderVerdict, PairOnEnv, PaperOrder, Table,
 };
 
 use crate::results::{self, ResultsError};

@@ -83,6 +83,74 @@ pub struct EnvRow {
     pub paper: Option<PaperRow>,
     /// The paper's (ABQ − BDQ) / |BDQ| · 100.
     pub paper_abq_vs_bdq_percent: Option<f64>,
+    /// Every pair of our columns whose kinds the paper's row has, ordered as the paper's
+    /// values order them, with our difference (empty without the paper's row).
+    #[serde(default)]
+    pub paper_order: Vec<PaperOrder>,
+}
+
+/// Two of our columns in the order the paper's Table 2 puts their kinds on one env, and
+/// the difference of our cells in that order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperOrder {
+    /// The column whose kind the paper has ahead (the larger published return).
+    pub ahead: String,
+    /// The column whose kind the paper has behind.
+    pub behind: String,
+    /// The paper's published difference, ahead − behind (0 or more).
+    pub paper_difference: f64,
+    /// Ours, ahead − behind, with its interval ([`Bootstrap::difference_of_means`] of the
+    /// test returns); `None` without a finished seed on a side.
+    pub ours: Option<Estimate>,
+}
+
+/// What our cells say about one pair of the paper's ordering.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OrderVerdict {
+    /// Our interval of ahead − behind lies above 0.
+    Supported,
+    /// Our interval lies below 0: the order is the other way round.
+    Reversed,
+    /// Our interval contains 0.
+    CannotTell,
+    /// A side has one seed (no interval); our means are in the paper's order.
+    OneSeedSameOrder,
+    /// A side has one seed; our means are in the other order.
+    OneSeedReversed,
+}
+
+impl PaperOrder {
+    /// The verdict, when both sides have a finished seed.
+    pub fn verdict(&self) -> Option<OrderVerdict> {
+        let ours = self.ours?;
+        Some(match ours.ci95 {
+            Some([lo, _]) if lo > 0.0 => OrderVerdict::Supported,
+            Some([_, hi]) if hi < 0.0 => OrderVerdict::Reversed,
+            Some(_) => OrderVerdict::CannotTell,
+            None if ours.value > 0.0 => OrderVerdict::OneSeedSameOrder,
+            None => OrderVerdict::OneSeedReversed,
+        })
+    }
+
+    /// Whether the paper's difference lies inside our interval (`None` without one).
+    pub fn paper_gap_inside(&self) -> Option<bool> {
+        let [lo, hi] = self.ours?.ci95?;
+        Some((lo..=hi).contains(&self.paper_difference))
+    }
+}
+
+impl OrderVerdict {
+    /// As the report prints it.
+    pub fn label(self) -> &'static str {
+        match self {
+            OrderVerdict::Supported => "supported",
+            OrderVerdict::Reversed => "reversed",
+            OrderVerdict::CannotTell => "cannot tell",
+            OrderVerdict::OneSeedSameOrder => "one seed: same order",
+            OrderVerdict::OneSeedReversed => "one seed: reversed",
+        }
+    }
 }
 
 /// An ABQ-kind column against a BDQ-kind one on one env.
@@ -231,6 +299,7 @@ impl Table {
         for row in &mut self.rows {
             row.paper = None;
             row.paper_abq_vs_bdq_percent = None;
+            row.paper_order.clear();
         }
         self
     }
@@ -403,6 +472,47 @@ pub(crate) fn pair_of_seeds(
         difference,
         probability: bootstrap.improvement(&seed_means(x), &seed_means(y)),
     })
+}
+
+/// [`PaperOrder`] of every pair of `algos` whose kinds (two different ones) have values
+/// in the paper's row `paper`, in column order.
+fn paper_order(
+    jobs: &[JobEntry],
+    env: &str,
+    algos: &[Column],
+    paper: &PaperRow,
+    bootstrap: &Bootstrap,
+) -> Vec<PaperOrder> {
+    let published = |c: &Column| paper.value(c.kind?.name());
+    let returns = |algo: &str| -> Vec<&[f64]> {
+        finished(jobs, env, algo)
+            .into_iter()
+            .map(|(_, r)| r)
+            .collect()
+    };
+    let mut out = Vec::new();
+    for (i, a) in algos.iter().enumerate() {
+        for b in &algos[i + 1..] {
+            let (Some(pa), Some(pb)) = (published(a), published(b)) else {
+                continue;
+            };
+            if a.kind == b.kind {
+                continue;
+            }
+            let (ahead, behind, gap) = if pa >= pb {
+                (a, b, pa - pb)
+            } else {
+                (b, a, pb - pa)
+            };
+            out.push(PaperOrder {
+                ahead: ahead.name.clone(),
+                behind: behind.name.clone(),
+                paper_difference: gap,
+                ours: bootstrap.difference_of_means(&returns(&ahead.name), &returns(&behind.name)),
+            });
+        }
+    }
+    out
 }
 
 fn percent_of(abq: Option<f64>, bdq: Option<f64>) -> Option<f64> {
@@ -619,6 +729,10 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
             let paper_abq_vs_bdq_percent = paper
                 .as_ref()
                 .and_then(|p| percent_of(p.value("abq"), p.value("bdq")));
+            let paper_order = paper
+                .as_ref()
+                .map(|p| paper_order(jobs, env, &algos, p, &bootstrap))
+                .unwrap_or_default();
             EnvRow {
                 env: env.clone(),
                 cells,
@@ -627,6 +741,7 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
                 normalization: normalization.get(env).cloned(),
                 paper,
                 paper_abq_vs_bdq_percent,
+                paper_order,
             }
         })
         .collect();
