@@ -414,6 +414,14 @@ fn finished<'a>(jobs: &'a [JobEntry], env: &str, algo: &str) -> Vec<(u64, &'a [f
         .collect()
 }
 
+/// The test returns of each finished seed of one (env, algo).
+fn finished_returns<'a>(jobs: &'a [JobEntry], env: &str, algo: &str) -> Vec<&'a [f64]> {
+    finished(jobs, env, algo)
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect()
+}
+
 fn cell(jobs: &[JobEntry], env: &str, algo: &str, bootstrap: &Bootstrap) -> Cell {
     let done = finished(jobs, env, algo);
     let (mut failed, mut unfinished) = (0, 0);
@@ -450,12 +458,7 @@ fn pair_on_env(
     b: &str,
     bootstrap: &Bootstrap,
 ) -> Option<PairOnEnv> {
-    let returns = |algo| -> Vec<&[f64]> {
-        finished(jobs, env, algo)
-            .into_iter()
-            .map(|(_, r)| r)
-            .collect()
-    };
+    let returns = |algo| finished_returns(jobs, env, algo);
     pair_of_seeds(&returns(a), &returns(b), bootstrap)
 }
 
@@ -484,12 +487,7 @@ fn paper_order(
     bootstrap: &Bootstrap,
 ) -> Vec<PaperOrder> {
     let published = |c: &Column| paper.value(c.kind?.name());
-    let returns = |algo: &str| -> Vec<&[f64]> {
-        finished(jobs, env, algo)
-            .into_iter()
-            .map(|(_, r)| r)
-            .collect()
-    };
+    let returns = |algo: &str| finished_returns(jobs, env, algo);
     let mut out = Vec::new();
     for (i, a) in algos.iter().enumerate() {
         for b in &algos[i + 1..] {
