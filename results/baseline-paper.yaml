@@ -40,6 +40,10 @@ jobs:
   algo: td3
   seed: 0
   test_mean: 5997.937778205521
+- env: Ant-v4
+  algo: td3
+  seed: 1
+  test_mean: 5447.027632586203
 - env: BipedalWalker-v3
   algo: abq
   seed: 0
@@ -100,6 +104,10 @@ jobs:
   algo: ddpg
   seed: 0
   test_mean: 12541.115209135432
+- env: HalfCheetah-v4
+  algo: ddpg
+  seed: 1
+  test_mean: 12539.68050783943
 - env: HalfCheetah-v4
   algo: td3
   seed: 0
