@@ -1083,7 +1083,7 @@ fn rows_of(returns: &[f64]) -> Vec<TrainRow> {
 fn learning_speed_is_the_area_under_each_seeds_training_curve() {
     let dir = tempfile::tempdir().unwrap();
     // Eight episodes: the first quarter is episodes 1-2. ABQ's seeds rise early (10 then
-    // flat), BDQ's late; on the whole run they are level.
+    // flat), BDQ's late (0 then 6); over the whole run ABQ is 1 ahead.
     let abq = [10.0, 10.0, 4.0, 4.0, 4.0, 4.0, 4.0, 4.0];
     let bdq = [0.0, 0.0, 6.0, 6.0, 6.0, 6.0, 6.0, 6.0];
     for seed in 0..3u64 {
