@@ -73,6 +73,10 @@ jobs:
   seed: 0
   test_mean: 235.91765871205683
 - env: BipedalWalker-v3
+  algo: ddpg
+  seed: 1
+  test_mean: 167.9663560667615
+- env: BipedalWalker-v3
   algo: td3
   seed: 0
   test_mean: 310.7020141297463
