@@ -77,6 +77,10 @@ jobs:
   seed: 1
   test_mean: 167.9663560667615
 - env: BipedalWalker-v3
+  algo: ddpg
+  seed: 2
+  test_mean: 153.87496555214074
+- env: BipedalWalker-v3
   algo: td3
   seed: 0
   test_mean: 310.7020141297463
