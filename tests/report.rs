@@ -1170,6 +1170,61 @@ fn learning_speed_is_the_area_under_each_seeds_training_curve() {
 }
 
 #[test]
+fn the_order_the_papers_text_states_where_table_2_has_no_row() {
+    // BipedalWalker is not in Table 2; its text says "DDPG performs the worst, but TD3
+    // performs the best": five pairs, TD3 first, DDPG last, no ABQ-BDQ pair.
+    let dir = tempfile::tempdir().unwrap();
+    let c = curve(5, 0.0, 1.0, 0);
+    let env = "BipedalWalker-v3";
+    for (algo, means) in [
+        ("abq", [100.0, 120.0]),
+        ("bdq", [90.0, 110.0]),
+        ("ddpg", [200.0, 220.0]),
+        ("td3", [300.0, 320.0]),
+    ] {
+        for (seed, m) in means.into_iter().enumerate() {
+            write_done(dir.path(), env, algo, seed as u64, m, &c);
+        }
+    }
+    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let bw = &t.row(env).unwrap().paper_order;
+    let pairs: Vec<(&str, &str, Option<f64>)> = bw
+        .iter()
+        .map(|o| (o.ahead.as_str(), o.behind.as_str(), o.paper_difference))
+        .collect();
+    assert_eq!(
+        pairs,
+        [
+            ("abq", "ddpg", None),
+            ("td3", "abq", None),
+            ("bdq", "ddpg", None),
+            ("td3", "bdq", None),
+            ("td3", "ddpg", None)
+        ]
+    );
+    // TD3 ahead of all: supported; the branching agents ahead of DDPG: reversed (DDPG
+    // leads them by about 100 on both seeds).
+    let verdicts: Vec<_> = bw.iter().map(|o| o.verdict().unwrap()).collect();
+    use OrderVerdict::*;
+    assert_eq!(
+        verdicts,
+        [Reversed, Supported, Reversed, Supported, Supported]
+    );
+    assert!(bw.iter().all(|o| o.paper_gap_inside().is_none()));
+    let md = render(&t, &opts(Format::Md, true));
+    assert!(
+        md.contains("| BipedalWalker-v3 | ABQ > DDPG | in words | -100.0 ["),
+        "{md}"
+    );
+    assert!(md.contains("BipedalWalker-v3: not in Table 2;"), "{md}");
+    assert!(
+        md.contains("\"DDPG performs the worst, but TD3 performs the best\""),
+        "{md}"
+    );
+    assert!(t.without_paper().rows[0].paper_order.is_empty());
+}
+
+#[test]
 fn the_papers_ordering_pair_by_pair() {
     let (_dir, _jobs, t) = sample_table();
     let hc = &t.row("HalfCheetah-v4").unwrap().paper_order;
@@ -1189,7 +1244,7 @@ fn the_papers_ordering_pair_by_pair() {
             ("ddpg", "td3")
         ]
     );
-    assert!((hc[0].paper_difference - (7476.495 - 7225.685)).abs() < 1e-9);
+    assert!((hc[0].paper_difference.unwrap() - (7476.495 - 7225.685)).abs() < 1e-9);
     // ABQ 110 over three seeds, BDQ 95 over two: an interval, and the verdict follows it.
     let ours = hc[0].ours.unwrap();
     assert!((ours.value - 15.0).abs() < 1e-12);
@@ -1220,7 +1275,7 @@ fn the_papers_ordering_pair_by_pair() {
     let order = |value: f64, ci95: Option<[f64; 2]>| PaperOrder {
         ahead: "abq".into(),
         behind: "bdq".into(),
-        paper_difference: 3.0,
+        paper_difference: Some(3.0),
         ours: Some(report::Estimate { value, ci95 }),
     };
     assert_eq!(
@@ -1247,6 +1302,13 @@ fn the_papers_ordering_pair_by_pair() {
         "{md}"
     );
     assert!(!render(&t, &opts(Format::Md, false)).contains("The paper's order"));
+    // A gap stated in words: the order's verdict, but nothing to hold against our interval.
+    let words = PaperOrder {
+        paper_difference: None,
+        ..order(5.0, Some([2.0, 8.0]))
+    };
+    assert_eq!(words.verdict(), Some(OrderVerdict::Supported));
+    assert_eq!(words.paper_gap_inside(), None);
     assert!(t
         .without_paper()
         .rows

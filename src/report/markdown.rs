@@ -3,8 +3,8 @@
 
 use super::{
     algo_label, fmt_estimate, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label,
-    paper_after, reading, Cell, CellState, Exporter, Improvement, Table, LEARNING_WINDOWS,
-    PAPER_CITATION,
+    paper_after, reading, stated_order, Cell, CellState, Exporter, Improvement, Table,
+    LEARNING_WINDOWS, PAPER_CITATION,
 };
 
 /// Markdown tables with legends, the failed/unfinished jobs, and the reading last.
@@ -171,8 +171,9 @@ fn pair_tables(table: &Table, out: &mut String) {
     }
 }
 
-/// With `--paper`: every pair of the paper's Table 2 ordering per env, the paper's gap, ours
-/// with its interval, and what ours says about the paper's order.
+/// With `--paper`: every pair of the paper's Table 2 ordering per env (or of the order its
+/// text states, where Table 2 has no row), the paper's gap, ours with its interval, and what
+/// ours says about the paper's order.
 fn paper_order_table(table: &Table, out: &mut String) {
     let rows: Vec<Vec<String>> = table
         .rows
@@ -182,7 +183,8 @@ fn paper_order_table(table: &Table, out: &mut String) {
                 vec![
                     row.env.clone(),
                     format!("{} > {}", algo_label(&o.ahead), algo_label(&o.behind)),
-                    format!("{:+.1}", o.paper_difference),
+                    o.paper_difference
+                        .map_or("in words".into(), |d| format!("{d:+.1}")),
                     o.ours.map_or("—".into(), |e| fmt_estimate(&e, 1)),
                     o.verdict().map_or("—", |v| v.label()).to_string(),
                     match o.paper_gap_inside() {
@@ -216,6 +218,19 @@ fn paper_order_table(table: &Table, out: &mut String) {
          interval lies above 0; reversed: below 0; cannot tell: it contains 0; with one seed \
          on a side only the order of our means is given.\n",
     );
+    for row in table
+        .rows
+        .iter()
+        .filter(|r| r.paper.is_none() && !r.paper_order.is_empty())
+    {
+        if let Some((words, _)) = stated_order(&row.env) {
+            out.push_str(&format!(
+                "{}: not in Table 2; the pairs (gap \"in words\") are the order the paper's \
+                 text states, {words}.\n",
+                row.env
+            ));
+        }
+    }
 }
 
 /// Per window of the learning speed: each cell's mean training return over the window's

@@ -24,7 +24,7 @@ pub use check::{
 pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
 pub use learning::{Learning, LearningRow, LearningWindow, WINDOWS as LEARNING_WINDOWS};
 pub use normalize::{NormEntry, Normalization};
-pub use paper::{paper_row, PaperRow, FIGURE_ORDER, PAPER_CITATION, PAPER_KINDS};
+pub use paper::{paper_row, stated_order, PaperRow, FIGURE_ORDER, PAPER_CITATION, PAPER_KINDS};
 pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{

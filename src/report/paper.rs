@@ -16,6 +16,32 @@ const TABLE2: [(&str, [f64; 4]); 3] = [
     ("Humanoid", [415.080, 225.523, 66.003, 61.178]),
 ];
 
+/// Orders the paper states in words, on envs its Table 2 leaves out: (env base name, the
+/// words, pairs (ahead, behind)). Its Sec. 4 on Fig. 4: "DDPG performs the worst, but TD3
+/// performs the best" on BipedalWalker (its ABQ-over-BDQ words there are about speed:
+/// the learning-speed tables read them).
+const STATED_ORDERS: [(&str, &str, &[(AgentKind, AgentKind)]); 1] = [(
+    "BipedalWalker",
+    "Sec. 4 on Fig. 4: \"DDPG performs the worst, but TD3 performs the best\"",
+    &[
+        (AgentKind::Td3, AgentKind::Abq),
+        (AgentKind::Td3, AgentKind::Bdq),
+        (AgentKind::Td3, AgentKind::Ddpg),
+        (AgentKind::Abq, AgentKind::Ddpg),
+        (AgentKind::Bdq, AgentKind::Ddpg),
+    ],
+)];
+
+/// The order the paper states in words for a Gymnasium env id (matched as
+/// [`paper_row`]), with the words: pairs (ahead, behind).
+pub fn stated_order(env_id: &str) -> Option<(&'static str, &'static [(AgentKind, AgentKind)])> {
+    let base = env_id.split("-v").next().unwrap_or(env_id);
+    STATED_ORDERS
+        .iter()
+        .find(|(name, _, _)| *name == base)
+        .map(|(_, words, pairs)| (*words, *pairs))
+}
+
 /// The algorithms of the paper's Table 2, in its column order.
 pub const PAPER_KINDS: [AgentKind; 4] = [
     AgentKind::Abq,

@@ -4,7 +4,7 @@
 
 use super::learning::Learning;
 use super::normalize::{NormEntry, Normalization};
-use super::paper::{paper_row, PaperRow};
+use super::paper::{paper_row, stated_order, PaperRow};
 use super::stats::{self, Bootstrap, Estimate, Interval};
 use crate::results::{Failure, JobEntry, JobStatus};
 use serde::{Deserialize, Serialize};
@@ -84,21 +84,23 @@ pub struct EnvRow {
     /// The paper's (ABQ − BDQ) / |BDQ| · 100.
     pub paper_abq_vs_bdq_percent: Option<f64>,
     /// Every pair of our columns whose kinds the paper's row has, ordered as the paper's
-    /// values order them, with our difference (empty without the paper's row).
+    /// values order them, with our difference; on an env without a Table 2 row, the pairs
+    /// of the order the paper states in words ([`super::paper::stated_order`]); else empty.
     #[serde(default)]
     pub paper_order: Vec<PaperOrder>,
 }
 
-/// Two of our columns in the order the paper's Table 2 puts their kinds on one env, and
-/// the difference of our cells in that order.
+/// Two of our columns in the order the paper's Table 2 (or its text) puts their kinds on
+/// one env, and the difference of our cells in that order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PaperOrder {
     /// The column whose kind the paper has ahead (the larger published return).
     pub ahead: String,
     /// The column whose kind the paper has behind.
     pub behind: String,
-    /// The paper's published difference, ahead − behind (0 or more).
-    pub paper_difference: f64,
+    /// The paper's published difference, ahead − behind (0 or more); `None` where the
+    /// paper states the order in words only.
+    pub paper_difference: Option<f64>,
     /// Ours, ahead − behind, with its interval ([`Bootstrap::difference_of_means`] of the
     /// test returns); `None` without a finished seed on a side.
     pub ours: Option<Estimate>,
@@ -133,10 +135,10 @@ impl PaperOrder {
         })
     }
 
-    /// Whether the paper's difference lies inside our interval (`None` without one).
+    /// Whether the paper's difference lies inside our interval (`None` without either).
     pub fn paper_gap_inside(&self) -> Option<bool> {
         let [lo, hi] = self.ours?.ci95?;
-        Some((lo..=hi).contains(&self.paper_difference))
+        Some((lo..=hi).contains(&self.paper_difference?))
     }
 }
 
@@ -477,31 +479,41 @@ pub(crate) fn pair_of_seeds(
     })
 }
 
-/// [`PaperOrder`] of every pair of `algos` whose kinds (two different ones) have values
-/// in the paper's row `paper`, in column order.
+/// [`PaperOrder`] of every pair of `algos` (two different kinds) that the paper orders on
+/// `env`, in column order: by the values of its Table 2 row `paper`, or else by the order
+/// its text states ([`stated_order`]).
 fn paper_order(
     jobs: &[JobEntry],
     env: &str,
     algos: &[Column],
-    paper: &PaperRow,
+    paper: Option<&PaperRow>,
     bootstrap: &Bootstrap,
 ) -> Vec<PaperOrder> {
-    let published = |c: &Column| paper.value(c.kind?.name());
+    let stated = stated_order(env).map_or(&[][..], |(_, pairs)| pairs);
+    // Whether `a` is ahead of `b`, and the published gap, if the paper orders their kinds.
+    let ordered = |a: &Column, b: &Column| -> Option<(bool, Option<f64>)> {
+        let (ka, kb) = (a.kind?, b.kind?);
+        if ka == kb {
+            return None;
+        }
+        match paper {
+            Some(p) => {
+                let (pa, pb) = (p.value(ka.name())?, p.value(kb.name())?);
+                Some((pa >= pb, Some((pa - pb).abs())))
+            }
+            None if stated.contains(&(ka, kb)) => Some((true, None)),
+            None if stated.contains(&(kb, ka)) => Some((false, None)),
+            None => None,
+        }
+    };
     let returns = |algo: &str| finished_returns(jobs, env, algo);
     let mut out = Vec::new();
     for (i, a) in algos.iter().enumerate() {
         for b in &algos[i + 1..] {
-            let (Some(pa), Some(pb)) = (published(a), published(b)) else {
+            let Some((a_ahead, gap)) = ordered(a, b) else {
                 continue;
             };
-            if a.kind == b.kind {
-                continue;
-            }
-            let (ahead, behind, gap) = if pa >= pb {
-                (a, b, pa - pb)
-            } else {
-                (b, a, pb - pa)
-            };
+            let (ahead, behind) = if a_ahead { (a, b) } else { (b, a) };
             out.push(PaperOrder {
                 ahead: ahead.name.clone(),
                 behind: behind.name.clone(),
@@ -727,10 +739,7 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
             let paper_abq_vs_bdq_percent = paper
                 .as_ref()
                 .and_then(|p| percent_of(p.value("abq"), p.value("bdq")));
-            let paper_order = paper
-                .as_ref()
-                .map(|p| paper_order(jobs, env, &algos, p, &bootstrap))
-                .unwrap_or_default();
+            let paper_order = paper_order(jobs, env, &algos, paper.as_ref(), &bootstrap);
             EnvRow {
                 env: env.clone(),
                 cells,
