@@ -16,11 +16,14 @@ const TABLE2: [(&str, [f64; 4]); 3] = [
     ("Humanoid", [415.080, 225.523, 66.003, 61.178]),
 ];
 
+/// One pair of an order: (ahead, behind).
+pub type Ordered = (AgentKind, AgentKind);
+
 /// Orders the paper states in words, on envs its Table 2 leaves out: (env base name, the
 /// words, pairs (ahead, behind)). Its Sec. 4 on Fig. 4: "DDPG performs the worst, but TD3
 /// performs the best" on BipedalWalker (its ABQ-over-BDQ words there are about speed:
 /// the learning-speed tables read them).
-const STATED_ORDERS: [(&str, &str, &[(AgentKind, AgentKind)]); 1] = [(
+const STATED_ORDERS: [(&str, &str, &[Ordered]); 1] = [(
     "BipedalWalker",
     "Sec. 4 on Fig. 4: \"DDPG performs the worst, but TD3 performs the best\"",
     &[
@@ -34,7 +37,7 @@ const STATED_ORDERS: [(&str, &str, &[(AgentKind, AgentKind)]); 1] = [(
 
 /// The order the paper states in words for a Gymnasium env id (matched as
 /// [`paper_row`]), with the words: pairs (ahead, behind).
-pub fn stated_order(env_id: &str) -> Option<(&'static str, &'static [(AgentKind, AgentKind)])> {
+pub fn stated_order(env_id: &str) -> Option<(&'static str, &'static [Ordered])> {
     let base = env_id.split("-v").next().unwrap_or(env_id);
     STATED_ORDERS
         .iter()
