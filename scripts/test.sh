@@ -47,8 +47,11 @@ bin=target/release/abq-bench
 # Every job's TensorBoard curves, read by TensorBoard itself, equal train.csv/test.csv:
 # as the CI jobs wrote them live, and as `tensorboard` writes them for results/paper.
 "$tb_python" tools/check_tensorboard.py target/ci-results
+# Finished jobs only (those with a summary.json): a job running in results/paper meanwhile
+# writes its train.csv and event file at different instants.
 rm -rf target/paper-tb && mkdir -p target/paper-tb
-tar -C results/paper --exclude='*.safetensors' --exclude=plots -cf - . | tar -C target/paper-tb -xf -
+mapfile -t finished < <(cd results/paper && find . -name summary.json -printf '%h\n' | sort)
+tar -C results/paper --exclude='*.safetensors' -cf - "${finished[@]}" | tar -C target/paper-tb -xf -
 "$bin" tensorboard target/paper-tb
 "$tb_python" tools/check_tensorboard.py target/paper-tb
 # The published reproduction (results/paper/, finished jobs only) against its baseline:
