@@ -37,6 +37,10 @@ jobs:
   seed: 0
   test_mean: 614.0341839885268
 - env: Ant-v4
+  algo: ddpg
+  seed: 1
+  test_mean: 559.8178272506052
+- env: Ant-v4
   algo: td3
   seed: 0
   test_mean: 5997.937778205521
