@@ -88,6 +88,10 @@ jobs:
   algo: td3
   seed: 0
   test_mean: 310.7020141297463
+- env: BipedalWalker-v3
+  algo: td3
+  seed: 1
+  test_mean: 310.3992104021799
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
