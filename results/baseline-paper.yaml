@@ -41,6 +41,10 @@ jobs:
   seed: 1
   test_mean: 559.8178272506052
 - env: Ant-v4
+  algo: ddpg
+  seed: 2
+  test_mean: 2001.8428551887398
+- env: Ant-v4
   algo: td3
   seed: 0
   test_mean: 5997.937778205521
