@@ -38,7 +38,7 @@ const STATED_ORDERS: [(&str, &str, &[Ordered]); 1] = [(
 /// The order the paper states in words for a Gymnasium env id (matched as
 /// [`paper_row`]), with the words: pairs (ahead, behind).
 pub fn stated_order(env_id: &str) -> Option<(&'static str, &'static [Ordered])> {
-    let base = env_id.split("-v").next().unwrap_or(env_id);
+    let base = paper_name(env_id);
     STATED_ORDERS
         .iter()
         .find(|(name, _, _)| *name == base)
@@ -82,9 +82,14 @@ impl PaperRow {
     }
 }
 
+/// The paper's name of a Gymnasium env id: the name before `-v<version>`.
+fn paper_name(env_id: &str) -> &str {
+    env_id.split("-v").next().unwrap_or(env_id)
+}
+
 /// The paper's row for a Gymnasium env id, matched on the name before `-v<version>`.
 pub fn paper_row(env_id: &str) -> Option<PaperRow> {
-    let base = env_id.split("-v").next().unwrap_or(env_id);
+    let base = paper_name(env_id);
     TABLE2
         .iter()
         .find(|(name, _)| *name == base)
