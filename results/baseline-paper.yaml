@@ -132,6 +132,14 @@ jobs:
   algo: td3
   seed: 0
   test_mean: 11075.283040119079
+- env: HalfCheetah-v4
+  algo: td3
+  seed: 1
+  test_mean: 12198.90321680038
+- env: HalfCheetah-v4
+  algo: td3
+  seed: 2
+  test_mean: 11750.468991247879
 - env: Humanoid-v4
   algo: abq
   seed: 0
