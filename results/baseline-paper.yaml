@@ -96,6 +96,10 @@ jobs:
   algo: td3
   seed: 1
   test_mean: 310.3992104021799
+- env: BipedalWalker-v3
+  algo: td3
+  seed: 2
+  test_mean: 315.9245440582615
 - env: HalfCheetah-v4
   algo: abq
   seed: 0
