@@ -133,6 +133,10 @@ jobs:
   seed: 1
   test_mean: 12539.68050783943
 - env: HalfCheetah-v4
+  algo: ddpg
+  seed: 2
+  test_mean: 12232.39092482049
+- env: HalfCheetah-v4
   algo: td3
   seed: 0
   test_mean: 11075.283040119079
