@@ -52,6 +52,10 @@ jobs:
   algo: td3
   seed: 1
   test_mean: 5447.027632586203
+- env: Ant-v4
+  algo: td3
+  seed: 2
+  test_mean: 5625.222694090705
 - env: BipedalWalker-v3
   algo: abq
   seed: 0
