@@ -97,15 +97,28 @@ pub fn validate(models: &ModelSource, a: &ValidateArgs) -> Result<ExitCode> {
                 .iter()
                 .map(|j| j.train_episodes + j.test_episodes)
                 .sum();
-            let seeds: std::collections::BTreeSet<u64> = s.jobs.iter().map(|j| j.seed).collect();
+            // Seeds per (env, algorithm) cell: an env entry can run more for some.
+            let mut per_cell: std::collections::BTreeMap<(&str, &str), usize> =
+                std::collections::BTreeMap::new();
+            for j in &s.jobs {
+                *per_cell.entry((j.env.as_str(), j.algo.as_str())).or_default() += 1;
+            }
+            let (lo, hi) = per_cell
+                .values()
+                .fold((usize::MAX, 0), |(lo, hi), &n| (lo.min(n), hi.max(n)));
+            let seeds = if lo == hi {
+                format!("{lo} seeds")
+            } else {
+                format!("{lo}-{hi} seeds a cell")
+            };
             outln!(
-                "{}: valid; sweep '{}' has {} jobs ({} envs, {} algorithms, {} seeds), {} episodes in all",
+                "{}: valid; sweep '{}' has {} jobs ({} envs, {} algorithms, {}), {} episodes in all",
                 file.display(),
                 s.name,
                 s.jobs.len(),
                 envs.len(),
                 algos.len(),
-                seeds.len(),
+                seeds,
                 episodes
             )?;
             Ok(ExitCode::SUCCESS)

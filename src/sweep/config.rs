@@ -16,6 +16,7 @@
 //!     algorithms: [abq, td3]            # subset (default: all)
 //!     overrides:                        # per-env hyperparameter overrides
 //!       abq: {lr: 5.0e-5}
+//!     seeds: {abq: [0, 1, 2, 3]}        # more seeds for some (or `[..]`: all) algorithms
 //! ```
 //! Algorithm mappings may use YAML anchors and merge keys (`<<: *name`), with the shared
 //! blocks kept under the top-level `shared:` key.
@@ -65,6 +66,21 @@ pub struct EnvEntry {
     /// Per-algorithm hyperparameter overrides for this env (merged over the shared config).
     #[serde(default)]
     pub overrides: BTreeMap<String, serde_yaml::Value>,
+    /// Overrides the file's `seeds` for this env: one list for all its algorithms, or a
+    /// list per algorithm name (algorithms not named keep the file's seeds). More seeds
+    /// where a comparison needs them (`abq-bench plan`) without rerunning the rest.
+    #[serde(default)]
+    pub seeds: Option<EnvSeeds>,
+}
+
+/// An env entry's `seeds`: `[0, 1, 2]`, or `{abq: [0, ..., 9], bdq: [0, ..., 9]}`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum EnvSeeds {
+    /// The same seeds for every algorithm of the env.
+    All(Vec<u64>),
+    /// Seeds per algorithm name; the others keep the file's.
+    PerAlgorithm(BTreeMap<String, Vec<u64>>),
 }
 
 /// The top level of an experiment file.
@@ -528,10 +544,11 @@ impl Parser<'_> {
                 ),
             ));
         }
+        let algorithms = self.algorithms_of(e)?;
         let mut jobs = Vec::new();
-        for algo in &self.algorithms_of(e)? {
+        for algo in &algorithms {
             let agent = self.resolve(algo, e.overrides.get(algo), &e.id)?;
-            for &seed in &exp.seeds {
+            for &seed in self.seeds_of(e, algo, &algorithms)? {
                 jobs.push(JobConfig {
                     experiment: exp.name.clone(),
                     env: e.id.clone(),
@@ -545,6 +562,52 @@ impl Parser<'_> {
             }
         }
         Ok(jobs)
+    }
+
+    /// The seeds env entry `e` runs `algo` with: its own `seeds` (for all its algorithms
+    /// or for this one), else the file's; each list non-empty and without repeats, and a
+    /// per-algorithm map naming only algorithms the entry runs.
+    fn seeds_of<'e>(
+        &'e self,
+        e: &'e EnvEntry,
+        algo: &str,
+        algorithms: &[String],
+    ) -> Result<&'e [u64], ConfigError> {
+        let at = || {
+            self.at(&["envs", &format!("@{}", e.id), "seeds"])
+                .or(self.env_at(e))
+        };
+        let seeds: &[u64] = match &e.seeds {
+            None => &self.exp.seeds,
+            Some(EnvSeeds::All(list)) => list,
+            Some(EnvSeeds::PerAlgorithm(map)) => {
+                if let Some(unknown) = map.keys().find(|a| !algorithms.contains(a)) {
+                    return Err(self.err(
+                        at(),
+                        format!(
+                            "envs[{}].seeds: '{unknown}' is not an algorithm this env runs ({})",
+                            e.id,
+                            algorithms.join(", ")
+                        ),
+                    ));
+                }
+                map.get(algo).map(Vec::as_slice).unwrap_or(&self.exp.seeds)
+            }
+        };
+        if seeds.is_empty() {
+            return Err(self.err(
+                at(),
+                format!("envs[{}].seeds: at least one seed is needed for {algo}", e.id),
+            ));
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        if let Some(s) = seeds.iter().find(|s| !seen.insert(**s)) {
+            return Err(self.err(
+                at(),
+                format!("envs[{}].seeds: seed {s} is listed twice for {algo}", e.id),
+            ));
+        }
+        Ok(seeds)
     }
 
     /// The env's kwargs as JSON (`Null` when none or empty), refusing non-mappings and
@@ -810,6 +873,53 @@ pub fn matches_pattern(text: &str, pattern: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_env_can_run_more_seeds_for_some_algorithms() {
+        let keys = |text: &str| -> Vec<String> {
+            Sweep::parse(text, "s.yaml")
+                .unwrap()
+                .jobs
+                .iter()
+                .map(JobConfig::key)
+                .collect()
+        };
+        let per_algo = GOOD.replace(
+            "    train_episodes: 1\n",
+            "    train_episodes: 1\n  - id: Ant-v4\n    seeds: {abq: [0, 1, 2, 3]}\n",
+        );
+        let ant: Vec<String> = keys(&per_algo)
+            .into_iter()
+            .filter(|k| k.starts_with("Ant"))
+            .collect();
+        assert_eq!(
+            ant,
+            [
+                "Ant-v4/abq/seed-0",
+                "Ant-v4/abq/seed-1",
+                "Ant-v4/abq/seed-2",
+                "Ant-v4/abq/seed-3",
+                "Ant-v4/td3/seed-0",
+                "Ant-v4/td3/seed-1"
+            ]
+        );
+        // The extra seeds leave every other job, and its hash, as it was.
+        let before = Sweep::parse(GOOD, "s.yaml").unwrap();
+        let after = Sweep::parse(&per_algo, "s.yaml").unwrap();
+        assert_eq!(before.jobs[..], after.jobs[..before.jobs.len()]);
+        let all = per_algo.replace("{abq: [0, 1, 2, 3]}", "[5]");
+        assert_eq!(keys(&all)[keys(&all).len() - 2..], ["Ant-v4/abq/seed-5", "Ant-v4/td3/seed-5"]);
+        for (bad, says, line) in [
+            ("{dqn: [3]}", "'dqn' is not an algorithm this env runs", 18),
+            ("{abq: [3, 3]}", "seed 3 is listed twice for abq", 18),
+            ("[]", "at least one seed is needed", 18),
+        ] {
+            let e = Sweep::parse(&per_algo.replace("{abq: [0, 1, 2, 3]}", bad), "s.yaml")
+                .unwrap_err();
+            assert!(e.message.contains(says), "{bad}: {e}");
+            assert_eq!(e.location.map(|l| l.0), Some(line), "{bad}: {e}");
+        }
+    }
 
     #[test]
     fn parsing_asks_nothing_of_the_machine_the_preflight_does() {
