@@ -19,10 +19,17 @@
 //! - `bench` (benchmarks, machine facts) uses `run`, `sweep`, `env`, `agent`, `nn`,
 //!   `results`, `mujoco`, `rng`.
 
+// `unsafe` lives only where the crate meets C or the CPU: MuJoCo's bindings, the GEMM
+// and denormal kernels, the benchmark's peak-FLOP kernels and clock, and the replay
+// buffer's prefetch hint; each of those says `allow` and comments every block with
+// `SAFETY:` (tests/architecture.rs checks both).
+#![deny(unsafe_code)]
+
 pub mod agent;
 pub mod bench;
 pub mod cluster;
 pub mod env;
+#[allow(unsafe_code)]
 pub mod mujoco;
 pub mod nn;
 pub mod planted;

@@ -2,6 +2,8 @@
 //! under `cli/`, which calls the library and maps outcomes to the exit codes of [`exit`];
 //! every unusable input becomes exit 2 once, in `main`.
 
+#![deny(unsafe_code)]
+
 #[macro_use]
 mod cli;
 

@@ -193,3 +193,70 @@ fn every_top_level_module_states_its_job_in_one_line() {
         );
     }
 }
+
+/// Lines of `text` that open unsafe code (`unsafe {`, `unsafe fn`, `unsafe impl`, an
+/// `unsafe extern` block; not an `unsafe extern fn` pointer type), outside comments, with
+/// their 1-based numbers.
+fn unsafe_lines(text: &str) -> Vec<(usize, &str)> {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| {
+            let code = l.split("//").next().unwrap_or("");
+            ["unsafe {", "unsafe fn", "unsafe impl"]
+                .iter()
+                .any(|k| code.contains(k))
+                || (code.contains("unsafe extern") && code.trim_end().ends_with('{'))
+        })
+        .map(|(i, l)| (i + 1, l))
+        .collect()
+}
+
+#[test]
+fn unsafe_code_is_fenced_and_every_block_says_why_it_is_sound() {
+    // The crate root denies it; only these modules (the FFI and the kernels) allow it.
+    let lib = std::fs::read_to_string("src/lib.rs").unwrap();
+    assert!(
+        lib.contains("#![deny(unsafe_code)]"),
+        "src/lib.rs must deny unsafe_code"
+    );
+    let main = std::fs::read_to_string("src/main.rs").unwrap();
+    assert!(
+        main.contains("#![deny(unsafe_code)]"),
+        "src/main.rs must deny unsafe_code"
+    );
+    let fenced = [
+        "src/mujoco/",
+        "src/nn/gemm.rs",
+        "src/nn/denormal.rs",
+        "src/bench/machine.rs",
+        "src/agent/replay.rs",
+    ];
+    let mut files = Vec::new();
+    rust_files(Path::new("src"), &mut files);
+    let mut wrong = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let name = f.display().to_string();
+        let lines: Vec<&str> = text.lines().collect();
+        for (n, _) in unsafe_lines(&text) {
+            if !fenced.iter().any(|p| name.starts_with(p)) {
+                wrong.push(format!("{name}:{n}: unsafe outside the fenced modules"));
+            }
+            // A `SAFETY:` comment (blocks) or a `# Safety` doc section (unsafe fns) on the
+            // line or in the few lines above it: the reason the block is sound.
+            let from = n.saturating_sub(6);
+            let said = lines[from..n]
+                .iter()
+                .any(|l| l.contains("SAFETY") || l.contains("# Safety"));
+            if !said {
+                wrong.push(format!(
+                    "{name}:{n}: unsafe without a SAFETY comment above it"
+                ));
+            }
+        }
+    }
+    // The checker itself sees a bare block.
+    let probe = "let x = unsafe { f() };\n// unsafe {\ntype K = unsafe extern \"C\" fn();\n";
+    assert_eq!(unsafe_lines(probe).len(), 1);
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}

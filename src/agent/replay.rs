@@ -273,6 +273,7 @@ const PREFETCH_ROWS: usize = 4;
 
 /// Asks the CPU to bring `xs` into cache (a hint: no effect on results).
 #[inline]
+#[allow(unsafe_code)]
 fn prefetch(xs: &[f32]) {
     #[cfg(target_arch = "x86_64")]
     for line in xs.chunks(16) {

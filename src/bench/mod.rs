@@ -5,5 +5,6 @@ pub mod agent;
 pub mod bipedal;
 pub mod checkpoint;
 pub mod env;
+#[allow(unsafe_code)]
 pub mod machine;
 pub mod sweep;

@@ -7,7 +7,9 @@
 //! sized for a maximum batch at construction and sliced to the batch in use.
 
 pub mod adam;
+#[allow(unsafe_code)]
 pub mod denormal;
+#[allow(unsafe_code)]
 pub mod gemm;
 pub mod io;
 pub mod linear;
