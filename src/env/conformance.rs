@@ -7,6 +7,7 @@
 
 use super::registry::{self, Family};
 use super::{make, Env, EnvSpec, EnvState, ModelSource, StepOutcome};
+use crate::input;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -273,12 +274,21 @@ pub fn replay_file(
         file: file.clone(),
         message,
     };
-    let mut bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    let max = input::TRACE_MAX_BYTES;
+    let mut bytes =
+        input::read_bounded(path, max, "a trace").map_err(|e| err(format!("cannot read: {e}")))?;
     // Long traces are stored gzipped (`*.json.gz`); the gzip magic decides, not the name.
+    // The gunzipped size is bounded too: a small file can inflate to any size.
     if bytes.starts_with(&[0x1f, 0x8b]) {
         let mut out = Vec::new();
-        std::io::Read::read_to_end(&mut flate2::read::GzDecoder::new(&bytes[..]), &mut out)
+        let gz = flate2::read::GzDecoder::new(&bytes[..]);
+        std::io::Read::read_to_end(&mut std::io::Read::take(gz, max + 1), &mut out)
             .map_err(|e| err(format!("cannot gunzip: {e}")))?;
+        if out.len() as u64 > max {
+            return Err(err(format!(
+                "gunzips to more than the {max} bytes a trace may have"
+            )));
+        }
         bytes = out;
     }
     let value: serde_json::Value =
@@ -293,6 +303,12 @@ pub fn replay_file(
         (None, _) => {
             return Err(err(
                 "missing integer field 'n_steps' (the recorded step count)".into(),
+            ))
+        }
+        // Zero steps compare nothing: "conforming" would be vacuous.
+        (_, Some(0)) => {
+            return Err(err(
+                "'steps' is empty: a trace with no steps checks nothing".into(),
             ))
         }
         (Some(n), Some(k)) if n as usize != k => {

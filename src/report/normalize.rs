@@ -7,6 +7,7 @@
 //! in the file), and per env a reference (1.0) with its source, written by hand.
 
 use super::ReportError;
+use crate::input;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -64,7 +65,8 @@ impl Normalization {
 
     /// Reads a normalisation file.
     pub fn load(path: &Path) -> Result<Normalization, ReportError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ReportError::Io {
+        let text = input::read_text_bounded(path, input::TABLE_MAX_BYTES, "a normalisation file")
+            .map_err(|source| ReportError::Io {
             path: path.display().to_string(),
             source,
         })?;
@@ -98,6 +100,13 @@ impl Normalization {
             }
             if !e.random.is_finite() || e.reference.is_some_and(|r| !r.is_finite()) {
                 return Err(invalid(format!("{}: scores must be finite numbers", e.env)));
+            }
+            // A spread is never negative; one that is cannot have been measured.
+            if !(e.random_std.is_finite() && e.random_std >= 0.0) {
+                return Err(invalid(format!(
+                    "{}: random_std must be a finite number >= 0, found {}",
+                    e.env, e.random_std
+                )));
             }
             if e.reference.is_some_and(|r| r <= e.random) {
                 return Err(invalid(format!(
