@@ -33,7 +33,11 @@ fn absolute(p: &std::path::Path) -> Result<PathBuf> {
 }
 
 pub fn slurm(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
-    let bytes = match std::fs::read(&a.file) {
+    let bytes = match abq_bench::input::read_bounded(
+        &a.file,
+        abq_bench::input::SWEEP_MAX_BYTES,
+        "an experiment file",
+    ) {
         Ok(b) => b,
         Err(e) => {
             anyhow::bail!("{}: cannot read: {e}", a.file.display());
@@ -88,7 +92,11 @@ pub fn slurm(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
     }
     outln!("wrote {}", script.display())?;
     if !a.submit {
-        outln!("submit with: sbatch {}", script.display())?;
+        // Quoted, so that copying the line runs sbatch and nothing else.
+        outln!(
+            "submit with: sbatch {}",
+            slurm::sh_quote(&script.display().to_string())
+        )?;
         return Ok(ExitCode::SUCCESS);
     }
     match slurm::submit(&script) {
@@ -99,7 +107,7 @@ pub fn slurm(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
             )?;
             outln!(
                 "watch with: squeue -j {id}   or   abq-bench status {}",
-                opts.out.display()
+                slurm::sh_quote(&opts.out.display().to_string())
             )?;
             Ok(ExitCode::SUCCESS)
         }

@@ -224,12 +224,23 @@ pub fn slurm_dir(out: &Path) -> PathBuf {
     out.join("slurm")
 }
 
+/// The smallest `--mem`: abq-bench with MuJoCo and OpenBLAS loaded needs more than this
+/// before any job allocates its buffer, so a smaller request is a typo (`1K` for `1G`).
+pub const MIN_MEM_MIB: u64 = 64;
+/// The largest `--mem` (64 TiB): past any node's memory, so a larger request is a typo.
+pub const MAX_MEM_MIB: u64 = 64 << 20;
+/// The largest `--time` (365 days): beyond it a typo, not a limit.
+pub const MAX_TIME_SECONDS: u64 = 365 * 86_400;
+/// The largest `--grace`: Slurm's `--signal=...@sig_time` takes at most 65535 seconds.
+pub const MAX_GRACE_SECONDS: u64 = 65_535;
+
 /// `--mem SIZE` in MiB: a number with an optional unit K, M, G or T (Slurm's: powers of
-/// 1024; no unit is M).
+/// 1024; no unit is M), from [`MIN_MEM_MIB`] to [`MAX_MEM_MIB`].
 pub fn parse_mem(s: &str) -> Result<u64, SlurmError> {
     let bad = || {
         SlurmError::Option(format!(
-            "--mem {s:?}: expected a size such as 4G, 3500M or 3500 (MiB), at least 1M"
+            "--mem {s:?}: expected a size such as 4G, 3500M or 3500 (MiB), from {MIN_MEM_MIB}M to {}T",
+            MAX_MEM_MIB >> 20
         ))
     };
     let t = s.trim();
@@ -245,21 +256,24 @@ pub fn parse_mem(s: &str) -> Result<u64, SlurmError> {
         "T" => n.checked_mul(1 << 20).ok_or_else(bad)?,
         _ => return Err(bad()),
     };
-    if mib == 0 {
+    if !(MIN_MEM_MIB..=MAX_MEM_MIB).contains(&mib) {
         return Err(bad());
     }
     Ok(mib)
 }
 
-/// `--time [D-]HH:MM:SS` in seconds.
+/// `--time [D-]HH:MM:SS` in seconds, at most [`MAX_TIME_SECONDS`].
 pub fn parse_time(s: &str) -> Result<u64, SlurmError> {
     let bad = || {
         SlurmError::Option(format!(
-            "--time {s:?}: expected HH:MM:SS or D-HH:MM:SS (e.g. 12:00:00 or 1-00:00:00)"
+            "--time {s:?}: expected HH:MM:SS or D-HH:MM:SS (e.g. 12:00:00 or 1-00:00:00), at most 365-00:00:00"
         ))
     };
     let (days, hms) = match s.split_once('-') {
-        Some((d, rest)) => (d.parse::<u64>().map_err(|_| bad())?, rest),
+        Some((d, rest)) if !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit()) => {
+            (d.parse::<u64>().map_err(|_| bad())?, rest)
+        }
+        Some(_) => return Err(bad()),
         None => (0, s),
     };
     let parts: Vec<&str> = hms.split(':').collect();
@@ -277,7 +291,16 @@ pub fn parse_time(s: &str) -> Result<u64, SlurmError> {
     if v[1] >= 60 || v[2] >= 60 || (days > 0 && v[0] >= 24) {
         return Err(bad());
     }
-    Ok(days * 86_400 + v[0] * 3600 + v[1] * 60 + v[2])
+    // Checked: `213503982334602-00:00:00` must not wrap around to a few hours.
+    let secs = days
+        .checked_mul(86_400)
+        .and_then(|d| v[0].checked_mul(3600).and_then(|h| d.checked_add(h)))
+        .and_then(|t| t.checked_add(v[1] * 60 + v[2]))
+        .ok_or_else(bad)?;
+    if secs > MAX_TIME_SECONDS {
+        return Err(bad());
+    }
+    Ok(secs)
 }
 
 /// Slurm's `--array` list for sorted task ids: runs of consecutive ids as ranges
@@ -304,34 +327,84 @@ pub fn array_spec(indices: &[usize], max_parallel: Option<usize>) -> String {
     s
 }
 
-/// A word for a POSIX shell, single-quoted when it needs quoting.
-fn sh_quote(s: &str) -> String {
-    if !s.is_empty()
-        && s.bytes()
-            .all(|b| b.is_ascii_alphanumeric() || b"/._-+=:,@%".contains(&b))
-    {
-        return s.to_string();
+/// `s` as one word of a POSIX shell (quoted by `shlex` when it needs quoting). Every
+/// value pasted into shell code goes through this; values that hold a control character
+/// were refused before (see [`check_text`]), so a quoted word is also one line.
+pub fn sh_quote(s: &str) -> String {
+    // try_quote fails only on a NUL byte, which no path or option can hold.
+    match shlex::try_quote(s) {
+        Ok(q) => q.into_owned(),
+        Err(_) => sh_quote(&s.replace('\0', "")),
     }
-    format!("'{}'", s.replace('\'', r"'\''"))
 }
 
-fn no_space(what: &str, v: &str) -> Result<(), SlurmError> {
-    if v.is_empty() || v.chars().any(char::is_whitespace) {
+/// Refuses a value that cannot be written into the script or jobs.tsv as it is: not
+/// UTF-8 (the script would name another path), or holding a control character (a
+/// newline ends a comment or an `#SBATCH` line and starts a shell line; a tab splits a
+/// TSV row). Quoting cannot repair either.
+fn check_text<'a>(what: &str, v: &'a std::ffi::OsStr) -> Result<&'a str, SlurmError> {
+    let s = v.to_str().ok_or_else(|| {
+        SlurmError::Option(format!(
+            "{what} {v:?}: not UTF-8; the Slurm script could not name it faithfully"
+        ))
+    })?;
+    if let Some(c) = s.chars().find(|c| c.is_control()) {
         return Err(SlurmError::Option(format!(
-            "{what} {v:?}: must be non-empty and without whitespace (#SBATCH lines split on it)"
+            "{what} {s:?}: holds the control character {c:?}; a generated script cannot hold it safely (a newline would start a shell line), so rename it"
+        )));
+    }
+    Ok(s)
+}
+
+/// A value of an `#SBATCH` line (partition, account): sbatch splits its lines on
+/// whitespace and reads quotes and `#` itself, so only a plain set of characters passes.
+fn check_sbatch_word(what: &str, v: &str) -> Result<(), SlurmError> {
+    let ok = !v.is_empty()
+        && v.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"-_.,:+@=/".contains(&b));
+    if !ok {
+        return Err(SlurmError::Option(format!(
+            "{what} {v:?}: expected letters, digits and '-_.,:+@=/' only (it is written into an #SBATCH line)"
         )));
     }
     Ok(())
 }
 
+/// The results folder is named in `#SBATCH --output=`, where sbatch splits on
+/// whitespace, reads quotes, and turns off every `%` pattern when the path holds a
+/// backslash; `%` itself is escaped (`%%`, see [`sbatch_path`]).
+fn check_out(out: &Path) -> Result<(), SlurmError> {
+    let s = check_text("--out", out.as_os_str())?;
+    if let Some(c) = s
+        .chars()
+        .find(|c| c.is_whitespace() || matches!(c, '\'' | '"' | '\\'))
+    {
+        return Err(SlurmError::Option(format!(
+            "--out {s:?}: holds {c:?}, which an #SBATCH --output line cannot hold (sbatch splits on whitespace and reads quotes and backslashes); choose a folder without it"
+        )));
+    }
+    Ok(())
+}
+
+/// `path` for an `#SBATCH` filename: Slurm expands `%A`, `%a`, `%j`, ... there, so a
+/// literal `%` is written `%%`.
+fn sbatch_path(path: &Path) -> String {
+    path.display().to_string().replace('%', "%%")
+}
+
 fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
     if let Some(p) = &opts.resources.partition {
-        no_space("--partition", p)?;
+        check_sbatch_word("--partition", p)?;
     }
     if let Some(a) = &opts.resources.account {
-        no_space("--account", a)?;
+        check_sbatch_word("--account", a)?;
     }
-    no_space("--out", &opts.out.display().to_string())?;
+    check_out(&opts.out)?;
+    check_text("the experiment file", opts.file.as_os_str())?;
+    check_text("the abq-bench binary", opts.binary.as_os_str())?;
+    if let Some(m) = &opts.models_dir {
+        check_text("--models", m.as_os_str())?;
+    }
     if opts.resources.cpus_per_task == 0 {
         return Err(SlurmError::Option(
             "--cpus-per-task must be at least 1".into(),
@@ -342,10 +415,11 @@ fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
             "--max-parallel must be at least 1".into(),
         ));
     }
-    if opts.resources.grace_seconds == 0 {
-        return Err(SlurmError::Option(
-            "--grace must be at least 1 second (time to write a checkpoint)".into(),
-        ));
+    if !(1..=MAX_GRACE_SECONDS).contains(&opts.resources.grace_seconds) {
+        return Err(SlurmError::Option(format!(
+            "--grace {}: expected 1 to {MAX_GRACE_SECONDS} seconds (time to write a checkpoint; Slurm's --signal takes at most {MAX_GRACE_SECONDS})",
+            opts.resources.grace_seconds
+        )));
     }
     if let Some(t) = &opts.resources.time {
         let secs = parse_time(t)?;
@@ -356,10 +430,12 @@ fn check_options(opts: &SlurmOptions) -> Result<(), SlurmError> {
             )));
         }
     }
+    // Each becomes one `#SBATCH` line: one option, so no whitespace (sbatch would split
+    // it) and no control character (a newline would start a shell line).
     for a in &opts.resources.sbatch_args {
-        if a.contains(['\n', '\r']) || !a.starts_with('-') {
+        if a.chars().any(|c| c.is_whitespace() || c.is_control()) || !a.starts_with('-') {
             return Err(SlurmError::Option(format!(
-                "--sbatch-arg {a:?}: expected one sbatch option on one line, e.g. --sbatch-arg=--qos=long"
+                "--sbatch-arg {a:?}: expected one sbatch option on one line, without spaces, e.g. --sbatch-arg=--qos=long"
             )));
         }
     }
@@ -494,10 +570,12 @@ fn script_header(plan: &SlurmPlan, opts: &SlurmOptions, ids: &[usize]) -> String
         s.push('\n');
     };
     line("#!/bin/bash");
+    // The file's path is quoted here too: a comment ends at a newline, which
+    // check_options refused, and a quoted path reads the same when copied.
     line(&format!(
         "# abq-bench sweep '{}' ({}) as a Slurm job array, written by `abq-bench slurm` {}.",
         plan.sweep_name,
-        opts.file.display(),
+        sh_quote(&opts.file.display().to_string()),
         env!("CARGO_PKG_VERSION")
     ));
     line("# Task i runs job i of the sweep file (jobs.tsv beside this script lists them);");
@@ -532,7 +610,10 @@ fn script_header(plan: &SlurmPlan, opts: &SlurmOptions, ids: &[usize]) -> String
     if let Some(a) = &opts.resources.account {
         line(&format!("#SBATCH --account={a}"));
     }
-    line(&format!("#SBATCH --output={}/%A_%a.out", logs.display()));
+    line(&format!(
+        "#SBATCH --output={}/%A_%a.out",
+        sbatch_path(&logs)
+    ));
     line("#SBATCH --open-mode=append");
     line("#SBATCH --requeue");
     line(&format!(
@@ -700,15 +781,36 @@ mod tests {
         assert_eq!(parse_mem("4G").unwrap(), 4096);
         assert_eq!(parse_mem("3500").unwrap(), 3500);
         assert_eq!(parse_mem("3500M").unwrap(), 3500);
-        assert_eq!(parse_mem("2048k").unwrap(), 2);
+        assert_eq!(parse_mem("65536k").unwrap(), 64);
         assert_eq!(parse_mem("1T").unwrap(), 1 << 20);
-        for bad in ["", "G", "4X", "-1G", "0", "1.5G"] {
+        assert_eq!(parse_mem("64T").unwrap(), MAX_MEM_MIB);
+        for bad in [
+            "", "G", "4X", "-1G", "0", "1.5G", "1K", "2048k", "63M", "65T",
+        ] {
             assert!(parse_mem(bad).is_err(), "{bad}");
         }
+        assert!(parse_mem("99999999999T").is_err());
         assert_eq!(parse_time("12:00:00").unwrap(), 43_200);
         assert_eq!(parse_time("1-02:03:04").unwrap(), 93_784);
         assert_eq!(parse_time("100:00:00").unwrap(), 360_000);
-        for bad in ["12:00", "60", "1:60:00", "1-24:00:00", "a:b:c", "1::00"] {
+        assert_eq!(parse_time("365-00:00:00").unwrap(), MAX_TIME_SECONDS);
+        for bad in [
+            "12:00",
+            "60",
+            "1:60:00",
+            "1-24:00:00",
+            "a:b:c",
+            "1::00",
+            "-1:00:00",
+        ] {
+            assert!(parse_time(bad).is_err(), "{bad}");
+        }
+        // Past the bound, and past u64 (it wrapped around to 61184 s before).
+        for bad in [
+            "366-00:00:00",
+            "213503982334602-00:00:00",
+            "99999999999999999999-00:00:00",
+        ] {
             assert!(parse_time(bad).is_err(), "{bad}");
         }
     }
@@ -716,6 +818,31 @@ mod tests {
     #[test]
     fn quoting() {
         assert_eq!(sh_quote("/a/b-c_d.yaml"), "/a/b-c_d.yaml");
-        assert_eq!(sh_quote("/a b/it's"), r"'/a b/it'\''s'");
+        // Each is one word again when a shell splits it, whatever it holds.
+        for s in [
+            "/a b/it's",
+            "$(touch x)",
+            "`id`",
+            "a\"b\\c",
+            "%a;rm",
+            "",
+            "-x",
+        ] {
+            assert_eq!(shlex::split(&sh_quote(s)), Some(vec![s.to_string()]), "{s}");
+        }
+    }
+
+    #[test]
+    fn values_a_script_cannot_hold_are_refused() {
+        use std::ffi::OsStr;
+        assert!(check_text("--out", OsStr::new("/a/b\nc")).is_err());
+        assert!(check_text("--out", OsStr::new("/a/b\rc")).is_err());
+        assert!(check_text("--out", OsStr::new("/a/b$(x)c")).is_ok());
+        assert!(check_out(Path::new("/a/b c")).is_err());
+        assert!(check_out(Path::new("/a/b'c")).is_err());
+        assert!(check_out(Path::new("/a/b\\c")).is_err());
+        assert_eq!(sbatch_path(Path::new("/r/%a")), "/r/%%a");
+        assert!(check_sbatch_word("--partition", "gpu,long").is_ok());
+        assert!(check_sbatch_word("--partition", "$(id)").is_err());
     }
 }
