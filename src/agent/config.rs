@@ -416,7 +416,18 @@ impl AgentConfig {
             AgentConfig::Ddpg(c) => c.validate(),
             AgentConfig::Td3(c) => c.validate(),
             AgentConfig::Decqn(c) => c.validate(),
+        }?;
+        // Every kind samples its batches from its buffer: a batch larger than the buffer
+        // would draw the same transitions over and over, never what was asked for.
+        let mut c = self.clone();
+        let keys = c.replay_keys_mut();
+        if *keys.batch_size > *keys.buffer_size {
+            return Err(format!(
+                "batch_size {} is larger than buffer_size {}: a batch is drawn from the buffer",
+                keys.batch_size, keys.buffer_size
+            ));
         }
+        Ok(())
     }
 
     /// Which agent this configures.

@@ -141,9 +141,8 @@ fn env_replay(
 }
 
 fn random_score(models: &ModelSource, a: &RandomScoreArgs) -> Result<ExitCode> {
-    if a.episodes == 0 {
-        anyhow::bail!("--episodes must be at least 1");
-    }
+    abq_bench::sweep::config::check_episodes("--episodes", a.episodes)
+        .map_err(anyhow::Error::msg)?;
     let ids: Vec<String> = if a.envs.is_empty() {
         env::ENV_IDS.iter().map(|s| s.to_string()).collect()
     } else {

@@ -32,7 +32,8 @@ pub fn random_score(
 ) -> Result<RandomScore, EnvError> {
     let mut env = make(env_id, kwargs, models)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut returns = Vec::with_capacity(episodes);
+    // Grown as episodes end: never an allocation sized by a count from the command line.
+    let mut returns = Vec::new();
     for i in 0..episodes {
         let (ret, _) = random_episode(env.as_mut(), (i == 0).then_some(seed), &mut rng)?;
         returns.push(ret);

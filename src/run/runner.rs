@@ -546,7 +546,9 @@ impl Testing {
         Ok(Testing {
             env,
             rng,
-            rows: Vec::with_capacity(cfg.test_episodes),
+            // Grown as episodes end: a capacity from the count is an allocation that a
+            // large count turns into an abort (the sweep checks the count, not this).
+            rows: Vec::new(),
         })
     }
 }
@@ -568,7 +570,8 @@ impl Training {
             train_env,
             agent,
             rng,
-            rows: Vec::with_capacity(cfg.train_episodes),
+            rows: Vec::new(), // grown as episodes end, as Testing's
+
             env_steps: 0,
             wall_before: 0.0,
             test: None,

@@ -23,6 +23,7 @@
 
 use crate::agent::{memory, AgentConfig};
 use crate::env::{self, ModelSource};
+use crate::input;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
@@ -43,6 +44,24 @@ pub struct ConfigError {
 
 fn default_test_episodes() -> usize {
     100
+}
+
+/// The most training or test episodes a job may have (and `play` or `env random-score`
+/// may run): 500 times the paper's 2000. A job keeps a row per episode in memory, so a
+/// count far past this is a typo that would end in an aborted allocation, not a run.
+pub const MAX_EPISODES: usize = 1_000_000;
+
+/// Refuses 0 and more than [`MAX_EPISODES`] for the count `key`.
+pub fn check_episodes(key: &str, n: usize) -> Result<(), String> {
+    if n == 0 {
+        return Err(format!("{key} must be at least 1, found 0"));
+    }
+    if n > MAX_EPISODES {
+        return Err(format!(
+            "{key}: {n} is more than the {MAX_EPISODES} episodes a job may have"
+        ));
+    }
+    Ok(())
 }
 
 /// One environment of a sweep.
@@ -258,13 +277,7 @@ fn check_header(exp: &ExperimentFile, text: &str, file: &str) -> Result<(), Conf
     let at = |path: &[&str]| locate(text, path);
     // The name is the default results folder `results/<name>`: a path would write
     // outside it.
-    let name_ok = !exp.name.is_empty()
-        && !exp.name.starts_with('.')
-        && exp
-            .name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
-    if !name_ok {
+    if !is_plain_name(&exp.name) {
         return Err(err(
             at(&["name"]),
             format!(
@@ -288,17 +301,11 @@ fn check_header(exp: &ExperimentFile, text: &str, file: &str) -> Result<(), Conf
             ));
         }
     }
-    if exp.train_episodes == 0 {
-        return Err(err(
-            at(&["train_episodes"]),
-            "train_episodes must be at least 1, found 0".into(),
-        ));
-    }
-    if exp.test_episodes == 0 {
-        return Err(err(
-            at(&["test_episodes"]),
-            "test_episodes must be at least 1, found 0".into(),
-        ));
+    for (key, n) in [
+        ("train_episodes", exp.train_episodes),
+        ("test_episodes", exp.test_episodes),
+    ] {
+        check_episodes(key, n).map_err(|m| err(at(&[key]), m))?;
     }
     if exp.algorithms.is_empty() {
         return Err(err(
@@ -312,15 +319,30 @@ fn check_header(exp: &ExperimentFile, text: &str, file: &str) -> Result<(), Conf
             "envs: at least one environment is needed".into(),
         ));
     }
+    // An algorithm's name is a folder of every job's key and a field of jobs.tsv, the
+    // markdown tables and the Slurm script: a newline, a tab or `$(...)` in it would split
+    // rows or reach a shell, so it is held to the name's plain set.
     for name in exp.algorithms.keys() {
-        if name.is_empty() || name.contains(['/', '\\', '*', '?']) || name.starts_with('.') {
+        if !is_plain_name(name) {
             return Err(err(
-                at(&["algorithms", name]),
-                format!("algorithm name '{name}' cannot be used as a folder name"),
+                at(&["algorithms", name]).or_else(|| at(&["algorithms"])),
+                format!(
+                    "algorithm name {name:?} must be a plain folder name (letters, digits, '-', '_', '.'; not starting with '.'), since it names every job's folder"
+                ),
             ));
         }
     }
     Ok(())
+}
+
+/// A name that is safe as a folder, a TSV field and a word of a shell script: ASCII
+/// letters, digits, `-`, `_` and `.`, not empty and not starting with `.`.
+pub fn is_plain_name(name: &str) -> bool {
+    !name.is_empty()
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
 }
 
 /// An error of env `id`'s kwargs, at the key it names if it names one, else at the
@@ -382,9 +404,20 @@ pub fn check_memory(
         return Ok(());
     };
     let mut need: Vec<(u64, String)> = Vec::new();
+    // Each env made once (a list may hold one job many times: `bench sweep`'s copies).
+    let mut dims: Vec<(&JobConfig, (usize, usize))> = Vec::new();
     for j in jobs {
-        let e = env::make(&j.env, &j.env_kwargs, models).map_err(|e| e.to_string())?;
-        let m = memory::job_memory(&j.agent, e.spec().obs_dim, e.spec().action_dim());
+        let same = |(d, _): &&(&JobConfig, _)| d.env == j.env && d.env_kwargs == j.env_kwargs;
+        let (obs, act) = match dims.iter().find(same) {
+            Some(&(_, d)) => d,
+            None => {
+                let e = env::make(&j.env, &j.env_kwargs, models).map_err(|e| e.to_string())?;
+                let d = (e.spec().obs_dim, e.spec().action_dim());
+                dims.push((j, d));
+                d
+            }
+        };
+        let m = memory::job_memory(&j.agent, obs, act);
         need.push((m.bytes(), j.key()));
     }
     need.sort_by_key(|n| std::cmp::Reverse(n.0));
@@ -535,14 +568,14 @@ impl Parser<'_> {
         let exp = self.exp;
         let train_episodes = e.train_episodes.unwrap_or(exp.train_episodes);
         let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
-        if train_episodes == 0 || test_episodes == 0 {
-            return Err(self.err(
-                env_at,
-                format!(
-                    "envs[{}]: train_episodes and test_episodes must be at least 1",
-                    e.id
-                ),
-            ));
+        for (key, n) in [
+            ("train_episodes", train_episodes),
+            ("test_episodes", test_episodes),
+        ] {
+            check_episodes(key, n).map_err(|m| {
+                let at = self.at(&["envs", &format!("@{}", e.id), key]).or(env_at);
+                self.err(at, format!("envs[{}].{m}", e.id))
+            })?;
         }
         let algorithms = self.algorithms_of(e)?;
         let mut jobs = Vec::new();
@@ -597,7 +630,10 @@ impl Parser<'_> {
         if seeds.is_empty() {
             return Err(self.err(
                 at(),
-                format!("envs[{}].seeds: at least one seed is needed for {algo}", e.id),
+                format!(
+                    "envs[{}].seeds: at least one seed is needed for {algo}",
+                    e.id
+                ),
             ));
         }
         let mut seen = std::collections::BTreeSet::new();
@@ -743,11 +779,12 @@ impl Sweep {
     /// loaded and nothing of this machine is asked ([`Sweep::preflight`] does that).
     pub fn load(path: &Path) -> Result<Sweep, ConfigError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
-            file: file.clone(),
-            location: None,
-            message: format!("cannot read: {e}"),
-        })?;
+        let text = input::read_text_bounded(path, input::SWEEP_MAX_BYTES, "an experiment file")
+            .map_err(|e| ConfigError {
+                file: file.clone(),
+                location: None,
+                message: format!("cannot read: {e}"),
+            })?;
         Sweep::parse(&text, &file)
     }
 
@@ -908,14 +945,17 @@ mod tests {
         let after = Sweep::parse(&per_algo, "s.yaml").unwrap();
         assert_eq!(before.jobs[..], after.jobs[..before.jobs.len()]);
         let all = per_algo.replace("{abq: [0, 1, 2, 3]}", "[5]");
-        assert_eq!(keys(&all)[keys(&all).len() - 2..], ["Ant-v4/abq/seed-5", "Ant-v4/td3/seed-5"]);
+        assert_eq!(
+            keys(&all)[keys(&all).len() - 2..],
+            ["Ant-v4/abq/seed-5", "Ant-v4/td3/seed-5"]
+        );
         for (bad, says, line) in [
             ("{dqn: [3]}", "'dqn' is not an algorithm this env runs", 18),
             ("{abq: [3, 3]}", "seed 3 is listed twice for abq", 18),
             ("[]", "at least one seed is needed", 18),
         ] {
-            let e = Sweep::parse(&per_algo.replace("{abq: [0, 1, 2, 3]}", bad), "s.yaml")
-                .unwrap_err();
+            let e =
+                Sweep::parse(&per_algo.replace("{abq: [0, 1, 2, 3]}", bad), "s.yaml").unwrap_err();
             assert!(e.message.contains(says), "{bad}: {e}");
             assert_eq!(e.location.map(|l| l.0), Some(line), "{bad}: {e}");
         }
