@@ -119,6 +119,9 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
         Some(p) => Normalization::load(p)?,
         None => Normalization::embedded()?,
     };
+    if let Some(d) = a.min_effect {
+        report::check_min_effect("--min-effect", d).map_err(anyhow::Error::msg)?;
+    }
     let mut jobs = abq_bench::results::scan(&a.dir)?;
     jobs.retain(|j| selected(&j.env, &j.algo, j.seed));
     if let Some(out) = &a.write_baseline {
@@ -164,9 +167,7 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
             .min_effect
             .or(baseline.min_effect)
             .unwrap_or(report::DEFAULT_MIN_EFFECT);
-        if !(delta.is_finite() && delta >= 0.0) {
-            anyhow::bail!("--min-effect: expected a finite number >= 0, found {delta}");
-        }
+        report::check_min_effect("--min-effect", delta).map_err(anyhow::Error::msg)?;
         let r = report::gate(
             &jobs,
             &baseline,

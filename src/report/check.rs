@@ -1,6 +1,7 @@
 //! The regression gate: every job of a baseline against the same job of a results folder.
 
 use super::ReportError;
+use crate::input;
 use crate::results::{self, JobEntry, JobStatus};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashSet};
@@ -63,6 +64,27 @@ struct BaselineMap {
     jobs: Vec<BaselineEntry>,
 }
 
+/// The largest minimum effect δ: normalised scores put the random policy at 0 and the
+/// baseline's mean at 1, so a δ past 100 could never fail a cell: a typo, not a gate.
+pub const MAX_MIN_EFFECT: f64 = 100.0;
+
+/// Refuses a minimum effect δ that is not a number from 0 to [`MAX_MIN_EFFECT`] (NaN,
+/// negative, infinite or absurd); `what` names where it comes from.
+pub fn check_min_effect(what: &str, d: f64) -> Result<(), String> {
+    if d.is_finite() && (0.0..=MAX_MIN_EFFECT).contains(&d) {
+        return Ok(());
+    }
+    // `{:e}` for the huge ones: 1e308 is not printed as 309 digits.
+    let shown = if d.is_finite() && d.abs() >= 1e6 {
+        format!("{d:e}")
+    } else {
+        d.to_string()
+    };
+    Err(format!(
+        "{what}: expected a number from 0 to {MAX_MIN_EFFECT} (a normalised score: 0 the random policy, 1 the baseline's mean), found {shown}"
+    ))
+}
+
 /// serde_yaml ends most messages with the position; we print it as `file:line:column`.
 fn yaml_error(origin: &str, e: &serde_yaml::Error) -> ReportError {
     let location = e.location().map(|l| (l.line(), l.column()));
@@ -86,19 +108,22 @@ fn yaml_error(origin: &str, e: &serde_yaml::Error) -> ReportError {
 impl Baseline {
     /// Reads and validates a baseline file.
     pub fn load(path: &Path) -> Result<Baseline, ReportError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ReportError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = input::read_text_bounded(path, input::TABLE_MAX_BYTES, "a baseline").map_err(
+            |source| ReportError::Io {
+                path: path.display().to_string(),
+                source,
+            },
+        )?;
         Baseline::parse(&text, &path.display().to_string())
     }
 
     /// Parses and validates baseline YAML; `origin` names the file in errors.
     pub fn parse(text: &str, origin: &str) -> Result<Baseline, ReportError> {
-        let is_map = matches!(
-            serde_yaml::from_str::<serde_yaml::Value>(text),
-            Ok(serde_yaml::Value::Mapping(_))
-        );
+        // YAML that does not parse at all (`jobs: [` unterminated) is reported as such,
+        // with its line, before the typed parse would name a type it half-read.
+        let value: serde_yaml::Value =
+            serde_yaml::from_str(text).map_err(|e| yaml_error(origin, &e))?;
+        let is_map = matches!(value, serde_yaml::Value::Mapping(_));
         let baseline = if is_map {
             let m: BaselineMap = serde_yaml::from_str(text).map_err(|e| yaml_error(origin, &e))?;
             Baseline {
@@ -118,11 +143,7 @@ impl Baseline {
             message,
         };
         if let Some(d) = baseline.min_effect {
-            if !(d.is_finite() && d >= 0.0) {
-                return Err(invalid(format!(
-                    "min_effect must be a finite number >= 0, found {d}"
-                )));
-            }
+            check_min_effect("min_effect", d).map_err(invalid)?;
         }
         if let Some((env, r)) = baseline.random.iter().find(|(_, r)| !r.is_finite()) {
             return Err(invalid(format!(
@@ -179,7 +200,10 @@ impl Baseline {
                 message: "refusing to write an empty baseline: no finished jobs".into(),
             });
         }
-        Ok(results::write_atomic(path, self.to_yaml().as_bytes())?)
+        // What `check` would refuse to read is refused before anything is written.
+        let text = self.to_yaml();
+        Baseline::parse(&text, &path.display().to_string())?;
+        Ok(results::write_atomic(path, text.as_bytes())?)
     }
 
     fn get(&self, env: &str, algo: &str, seed: u64) -> Option<&BaselineEntry> {

@@ -18,8 +18,8 @@ pub mod stats;
 mod table;
 
 pub use check::{
-    baseline_from, check, check_dir, check_exact, Baseline, BaselineEntry, CheckOptions,
-    CheckReport, CheckRow, Verdict,
+    baseline_from, check, check_dir, check_exact, check_min_effect, Baseline, BaselineEntry,
+    CheckOptions, CheckReport, CheckRow, Verdict, MAX_MIN_EFFECT,
 };
 pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
 pub use learning::{Learning, LearningRow, LearningWindow, WINDOWS as LEARNING_WINDOWS};
