@@ -13,7 +13,7 @@ pub struct PlayArgs {
     /// A job folder: RESULTS/<env>/<algo>/seed-<k> (config.yaml and agent.safetensors).
     job_dir: PathBuf,
     /// Greedy episodes (default: the job's test episodes; 1 with --video).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_episodes)]
     episodes: Option<usize>,
     /// Seed of the first reset (default: the job's test seed, which reproduces test.csv).
     #[arg(long)]
@@ -28,14 +28,81 @@ pub struct PlayArgs {
     #[arg(long, value_name = "WxH", value_parser = parse_size, requires = "video")]
     size: Option<(usize, usize)>,
     /// Frames per second of the video (default: the env's render_fps over --every).
-    #[arg(long, requires = "video")]
+    #[arg(long, requires = "video", value_parser = parse_fps)]
     fps: Option<f64>,
     /// Keep every k-th frame only (smaller files).
     #[arg(long, value_name = "K", default_value_t = 1, requires = "video")]
     every: usize,
     /// Stop recording after N frames (the episodes still run to their end).
-    #[arg(long, value_name = "N", requires = "video")]
+    #[arg(long, value_name = "N", requires = "video", value_parser = parse_max_frames)]
     max_frames: Option<usize>,
+}
+
+/// `--episodes`: 1 to [`MAX_EPISODES`], refused before the job is even opened.
+fn parse_episodes(s: &str) -> Result<usize, String> {
+    let n: usize = s
+        .parse()
+        .map_err(|e| format!("{s:?}: expected a whole number of episodes ({e})"))?;
+    abq_bench::sweep::config::check_episodes("--episodes", n)?;
+    Ok(n)
+}
+
+/// The slowest and fastest `--fps` a player shows as a video (a GIF's delay is at most
+/// 655 s a frame, and past 1000 fps nothing displays the frames).
+const FPS_RANGE: std::ops::RangeInclusive<f64> = 0.1..=1000.0;
+
+fn parse_fps(s: &str) -> Result<f64, String> {
+    let f: f64 = s
+        .parse()
+        .map_err(|e| format!("{s:?}: not a number ({e})"))?;
+    if !FPS_RANGE.contains(&f) {
+        return Err(format!(
+            "{s}: expected {} to {} frames per second",
+            FPS_RANGE.start(),
+            FPS_RANGE.end()
+        ));
+    }
+    Ok(f)
+}
+
+fn parse_max_frames(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(0) => Err("0: a video needs at least 1 frame".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(format!("{s:?}: expected a whole number of frames ({e})")),
+    }
+}
+
+/// Stdout for `play`: with a video being recorded, a write that fails (the reader of
+/// `| head -1` went away, a full disk) is kept and returned once the video is written,
+/// since the video is what the command is for; without one it ends the command at once.
+struct Lines {
+    defer: bool,
+    failed: Option<crate::cli::output::StdoutError>,
+}
+
+impl Lines {
+    fn line(&mut self, args: std::fmt::Arguments<'_>) -> Result<()> {
+        if self.failed.is_some() {
+            return Ok(());
+        }
+        match crate::cli::output::write_stdout(format_args!("{args}\n")) {
+            Ok(()) => Ok(()),
+            Err(e) if self.defer => {
+                self.failed = Some(e);
+                Ok(())
+            }
+            Err(e) => Err(e.into()),
+        }
+    }
+
+    /// The kept error, if any, now that nothing else is to be lost.
+    fn finish(self) -> Result<()> {
+        match self.failed {
+            Some(e) => Err(e.into()),
+            None => Ok(()),
+        }
+    }
 }
 
 /// `640x480` -> (640, 480).
@@ -53,23 +120,20 @@ pub fn play(models: &ModelSource, a: &PlayArgs) -> Result<ExitCode> {
     use abq_bench::play::{
         self, Job, PlayError, PlayOptions, Recorder, Reproduction, VideoOptions,
     };
+    // Every check of the video's path before the job is loaded and an episode played.
     if let Some(path) = &a.video {
-        play::video::Format::of(path).map_err(anyhow::Error::msg)?;
+        play::video::check_path(path).map_err(anyhow::Error::msg)?;
+    }
+    if a.every == 0 {
+        anyhow::bail!("--every must be at least 1");
     }
     let mut job = Job::open(&a.job_dir, models)?;
     let episodes = a.episodes.unwrap_or(match a.video {
         Some(_) => 1,
         None => job.cfg.test_episodes,
     });
-    if episodes == 0 {
-        anyhow::bail!("--episodes must be at least 1");
-    }
-    if a.fps.is_some_and(|f| !(f.is_finite() && f > 0.0)) {
-        anyhow::bail!("--fps must be a positive number");
-    }
-    if a.every == 0 {
-        anyhow::bail!("--every must be at least 1");
-    }
+    // (A default from the job's config.yaml, which --episodes did not check.)
+    abq_bench::sweep::config::check_episodes("--episodes", episodes).map_err(anyhow::Error::msg)?;
     let opts = PlayOptions {
         episodes,
         seed: a.seed.unwrap_or(job.test_seed()),
@@ -94,14 +158,26 @@ pub fn play(models: &ModelSource, a: &PlayArgs) -> Result<ExitCode> {
         }
     };
     let (env, algo, seed) = (job.cfg.env.clone(), job.cfg.algo.clone(), job.cfg.seed);
-    outln!(
+    let mut out = Lines {
+        defer: recorder.is_some(),
+        failed: None,
+    };
+    out.line(format_args!(
         "{env} {algo} seed {seed}: {episodes} greedy episodes from env seed {}",
         opts.seed
-    )?;
-    outln!("episode,return,length")?;
+    ))?;
+    out.line(format_args!("episode,return,length"))?;
+    let mut row_error = None;
     let played = play::play(&mut job, &opts, models, recorder.as_mut(), |row| {
-        let _ = outln!("{},{},{}", row.episode, row.ret, row.length);
+        if row_error.is_none() {
+            row_error = out
+                .line(format_args!("{},{},{}", row.episode, row.ret, row.length))
+                .err();
+        }
     });
+    if let Some(e) = row_error {
+        return Err(e);
+    }
     let rows = match played {
         Ok(rows) => rows,
         Err(e @ (PlayError::Episode { .. } | PlayError::Video(_))) => {
@@ -111,7 +187,10 @@ pub fn play(models: &ModelSource, a: &PlayArgs) -> Result<ExitCode> {
         Err(e) => return Err(e.into()),
     };
     let mean = rows.iter().map(|r| r.ret).sum::<f64>() / rows.len() as f64;
-    outln!("mean return {mean:.3} over {} episodes", rows.len())?;
+    out.line(format_args!(
+        "mean return {mean:.3} over {} episodes",
+        rows.len()
+    ))?;
     if let Some(r) = recorder.as_mut() {
         let name = r.renderer_name();
         match r.finish() {
@@ -124,9 +203,9 @@ pub fn play(models: &ModelSource, a: &PlayArgs) -> Result<ExitCode> {
     }
     match play::compare(&job, &opts, &rows) {
         Reproduction::Same { episodes } => {
-            outln!(
+            out.line(format_args!(
                 "test.csv reproduced: {episodes} of {episodes} returns and lengths bit for bit"
-            )?;
+            ))?;
         }
         Reproduction::Differs {
             episode,
@@ -149,5 +228,8 @@ pub fn play(models: &ModelSource, a: &PlayArgs) -> Result<ExitCode> {
         }
         Reproduction::NotCompared(_) => {}
     }
+    // The video is written: a stdout that failed meanwhile is reported now (a reader
+    // gone away is exit 0 as for every command, a full disk exit 1).
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

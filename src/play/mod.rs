@@ -11,6 +11,7 @@ pub mod video;
 
 use crate::agent::{make_agent, Agent};
 use crate::env::{self, Env, ModelSource, View};
+use crate::input;
 use crate::mujoco::render::{Camera, Renderer};
 use crate::results::{self, TestRow};
 use crate::run::rollout::{run_episode_watched, RolloutError};
@@ -55,20 +56,40 @@ impl Job {
     /// the job's kind and shape.
     pub fn open(dir: &Path, models: &ModelSource) -> Result<Job, PlayError> {
         let cfg_path = dir.join("config.yaml");
-        if !dir.is_dir() {
-            return Err(job_err(dir, "no such folder"));
+        match std::fs::metadata(dir) {
+            Ok(m) if m.is_dir() => {}
+            Ok(_) => {
+                return Err(job_err(
+                    dir,
+                    "is a file, not a folder: play takes a job folder (RESULTS/<env>/<algo>/seed-<k>, as `abq-bench run` writes it), not an experiment file",
+                ))
+            }
+            Err(_) => {
+                return Err(job_err(
+                    dir,
+                    "no such folder: play takes a job folder (RESULTS/<env>/<algo>/seed-<k>)",
+                ))
+            }
         }
-        let text = std::fs::read_to_string(&cfg_path).map_err(|e| {
+        let text = input::read_text_bounded(&cfg_path, input::SWEEP_MAX_BYTES, "a job config")
+            .map_err(|e| {
             job_err(&cfg_path, format!("cannot read it ({e}): is this a job folder (DIR/<env>/<algo>/seed-<k>) of `abq-bench run`?"))
         })?;
         let cfg: JobConfig = serde_yaml::from_str(&text)
             .map_err(|e| job_err(&cfg_path, format!("not a job config: {e}")))?;
         let weights = dir.join("agent.safetensors");
-        if !weights.is_file() {
-            return Err(job_err(
-                &weights,
-                "not found: the job has not finished, or ran with --no-weights",
-            ));
+        match std::fs::metadata(&weights) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(job_err(
+                    &weights,
+                    "not found: the job has not finished, or ran with --no-weights",
+                ))
+            }
+            Err(e) => return Err(job_err(&weights, format!("cannot read it: {e}"))),
+            // A folder, a device (a symlink to /dev/zero) or a FIFO is named as what it
+            // is, before anything reads it.
+            Ok(m) => input::check_regular(&m, u64::MAX, "a weights file")
+                .map_err(|e| job_err(&weights, e.to_string()))?,
         }
         let env = env::make(&cfg.env, &cfg.env_kwargs, models)
             .map_err(|e| job_err(&cfg_path, e.to_string()))?;
@@ -124,7 +145,8 @@ pub fn play(
     let own = opts.seed == job.test_seed();
     let mut rng = ChaCha8Rng::seed_from_u64(if own { job.cfg.seed } else { opts.seed });
     rng.set_stream(1);
-    let mut rows = Vec::with_capacity(opts.episodes);
+    // Grown as episodes end: never an allocation sized by a count from the command line.
+    let mut rows = Vec::new();
     for ep in 0..opts.episodes {
         let seed = (ep == 0).then_some(opts.seed);
         let stats = run_episode_watched(

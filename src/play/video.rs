@@ -49,17 +49,67 @@ impl Format {
     }
 }
 
+/// Refuses a video path that could only fail after the episodes were played: not
+/// .mp4 or .gif, an existing folder (or anything but a regular file) in its place, a
+/// folder that does not exist, or a leftover `.partial` that is not a file.
+pub fn check_path(path: &Path) -> Result<Format, String> {
+    let format = Format::of(path)?;
+    let what = |m: &std::fs::Metadata| {
+        if m.is_dir() {
+            "a directory"
+        } else {
+            "not a regular file"
+        }
+    };
+    if let Ok(m) = std::fs::metadata(path) {
+        if !m.is_file() {
+            return Err(format!(
+                "{}: is {}; the video would replace it: give a file name",
+                path.display(),
+                what(&m)
+            ));
+        }
+    }
+    let tmp = partial_path(path);
+    if let Ok(m) = std::fs::symlink_metadata(&tmp) {
+        if !m.is_file() {
+            return Err(format!(
+                "{}: is {}, where the video is written before it is moved into place",
+                tmp.display(),
+                what(&m)
+            ));
+        }
+    }
+    let parent = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !parent.is_dir() {
+        return Err(format!(
+            "{}: the folder {} does not exist",
+            path.display(),
+            parent.display()
+        ));
+    }
+    Ok(format)
+}
+
+/// `path.partial`, where a video is written until it is complete.
+fn partial_path(path: &Path) -> PathBuf {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".partial");
+    PathBuf::from(tmp)
+}
+
 impl Video {
     /// Starts `path` (written as `path.partial`, renamed by `finish`) for `width` x
     /// `height` frames at `fps` frames per second.
     pub fn create(path: &Path, width: usize, height: usize, fps: f64) -> Result<Video, String> {
-        let format = Format::of(path)?;
+        let format = check_path(path)?;
         if !(fps.is_finite() && fps > 0.0) {
             return Err(format!("--fps {fps}: must be a positive number"));
         }
-        let mut tmp = path.as_os_str().to_owned();
-        tmp.push(".partial");
-        let tmp = PathBuf::from(tmp);
+        let tmp = partial_path(path);
         let sink = match format {
             Format::Gif => {
                 let (w, h) = (u16::try_from(width), u16::try_from(height));
@@ -150,8 +200,11 @@ impl Video {
     }
 
     fn rename(&self) -> Result<PathBuf, String> {
-        std::fs::rename(&self.tmp, &self.path)
-            .map_err(|e| format!("cannot move {} into place: {e}", self.tmp.display()))?;
+        std::fs::rename(&self.tmp, &self.path).map_err(|e| {
+            // Nothing half-made is left behind (Drop keeps a finished tmp otherwise).
+            let _ = std::fs::remove_file(&self.tmp);
+            format!("cannot move {} into place: {e}", self.tmp.display())
+        })?;
         Ok(self.path.clone())
     }
 }
@@ -169,6 +222,13 @@ impl Drop for Video {
     }
 }
 
+/// `path` as ffmpeg's `file:` URL.
+fn file_url(path: &Path) -> std::ffi::OsString {
+    let mut url = std::ffi::OsString::from("file:");
+    url.push(path);
+    url
+}
+
 /// `ffmpeg` reading raw RGB frames on stdin and writing H.264 in yuv420p (what browsers
 /// and players expect; odd sizes are padded to even).
 fn spawn_ffmpeg(tmp: &Path, width: usize, height: usize, fps: f64) -> Result<Sink, String> {
@@ -180,7 +240,9 @@ fn spawn_ffmpeg(tmp: &Path, width: usize, height: usize, fps: f64) -> Result<Sin
         .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"])
         .args(["-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "23"])
         .args(["-f", "mp4"])
-        .arg(tmp)
+        // `file:` makes ffmpeg read the rest as a file name: `-x.mp4` is not an option
+        // and `pipe:1.mp4` not its stdout.
+        .arg(file_url(tmp))
         .stdin(Stdio::piped())
         .stdout(Stdio::null())
         .stderr(Stdio::piped());
