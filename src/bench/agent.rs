@@ -28,7 +28,7 @@ pub struct AgentBenchOptions {
     #[arg(long, default_value_t = 300)]
     pub updates: usize,
     /// Timed repetitions per (agent, shape) (the best is reported, with the spread).
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = at_least_one())]
     pub reps: usize,
     /// Untimed warm-up updates.
     #[arg(long, default_value_t = 20)]
@@ -48,6 +48,12 @@ pub struct AgentBenchOptions {
     /// Only these network shapes (default: both).
     #[arg(long = "shape", value_enum)]
     pub shapes: Vec<BenchShape>,
+}
+
+/// A clap parser of counts from 1: a count of 0 would silently run once (the timing
+/// loops take at least one repetition), so it is refused at parse, exit 2.
+pub fn at_least_one() -> clap::builder::RangedU64ValueParser<usize> {
+    clap::builder::RangedU64ValueParser::<usize>::new().range(1..)
 }
 
 /// The network shapes `bench agent` measures: the smallest and the largest paper env.

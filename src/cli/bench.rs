@@ -1,6 +1,7 @@
 //! `bench env`, `bench agent`, `bench checkpoint` and `bench sweep`: throughput,
 //! checkpoint cost and the projected cost of a sweep.
 
+use abq_bench::bench::agent::at_least_one;
 use abq_bench::bench::env::{bench_env, EnvBenches};
 use abq_bench::bench::machine::MachineInfo;
 use abq_bench::env::{self, ModelSource};
@@ -42,7 +43,7 @@ pub struct BenchSweepArgs {
     #[arg(long)]
     results: Option<PathBuf>,
     /// Timed training steps with updates per (env, algo).
-    #[arg(long, default_value_t = 500)]
+    #[arg(long, default_value_t = 500, value_parser = at_least_one())]
     steps: usize,
     /// Print JSON.
     #[arg(long)]
@@ -77,10 +78,10 @@ pub struct BenchAgentArgs {
 #[derive(Args)]
 pub struct BenchEnvArgs {
     /// Env steps per repetition.
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, default_value_t = 20_000, value_parser = at_least_one())]
     steps: usize,
     /// Alternating env/raw repetitions (the best of each is kept).
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = at_least_one())]
     reps: usize,
     /// Only these envs (default: all).
     #[arg(long = "env")]
@@ -109,7 +110,7 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
     let machine = MachineInfo::measure(1024, 3);
     let mut out = Vec::new();
     for id in &ids {
-        out.push(bench_env(id, models, a.steps.max(1), a.reps)?);
+        out.push(bench_env(id, models, a.steps, a.reps)?);
     }
     if a.json {
         let v = serde_json::json!({ "machine": machine, "envs": out });
@@ -177,7 +178,7 @@ fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
     let sweep = Sweep::load_with(&a.file, models)?;
     let jobs = Selection::only(a.only.as_deref()).jobs(&sweep, &a.file)?;
     let mut opts = SweepBenchOptions {
-        steps: a.steps.max(1),
+        steps: a.steps,
         results: a.results.clone(),
         ..SweepBenchOptions::default()
     };
@@ -186,6 +187,20 @@ fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
             anyhow::bail!("--jobs must be at least 1");
         }
         opts.jobs = n;
+    }
+    // Each (env, algo) is timed with `opts.jobs` copies at once: their buffers must fit
+    // together, as `run --jobs` checks, or the allocation aborts the process.
+    let mut copies = Vec::new();
+    for j in &jobs {
+        if !copies
+            .iter()
+            .any(|c: &abq_bench::sweep::JobConfig| c.env == j.env && c.algo == j.algo)
+        {
+            copies.extend(std::iter::repeat_n(j.clone(), opts.jobs));
+        }
+    }
+    if let Err(e) = abq_bench::sweep::config::check_memory(&copies, opts.jobs, models) {
+        anyhow::bail!("{}: {e}", a.file.display());
     }
     let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)
         .map_err(|e| anyhow::anyhow!(e))?;
