@@ -9,7 +9,15 @@ fn model_files_match_their_sha256() {
     let assets: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("assets.json")).unwrap()).unwrap();
     let files = assets["files"].as_object().unwrap();
-    assert_eq!(files.len(), 3);
+    // Every MuJoCo env of the registry has its model listed, and nothing else is.
+    let mut wanted: Vec<&str> = abq_bench::env::registry::REGISTRY
+        .iter()
+        .filter_map(|e| e.model_file())
+        .collect();
+    let mut listed: Vec<&str> = files.keys().map(String::as_str).collect();
+    wanted.sort();
+    listed.sort();
+    assert_eq!(listed, wanted);
     for (name, meta) in files {
         let bytes = std::fs::read(dir.join(name)).unwrap();
         let hex: String = Sha256::digest(&bytes)
@@ -27,8 +35,10 @@ fn model_files_match_their_sha256() {
             "{name}"
         );
     }
-    // The embedded copies are the same bytes.
-    for (name, bytes) in abq_bench::env::registry::EMBEDDED_MODELS {
+    // The embedded copies are the same bytes, one for every listed file.
+    let embedded = abq_bench::env::registry::EMBEDDED_MODELS;
+    assert_eq!(embedded.len(), files.len());
+    for (name, bytes) in embedded {
         assert_eq!(
             *bytes,
             std::fs::read(dir.join(name)).unwrap().as_slice(),

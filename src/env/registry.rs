@@ -3,7 +3,11 @@
 //! it, and [`make`] builds an env from its Gymnasium id and constructor kwargs.
 
 use super::bipedal::BipedalKwargs;
-use super::mujoco_envs::{AntKwargs, HalfCheetahKwargs, HumanoidKwargs, MujocoEnv, MujocoParams};
+use super::mujoco_envs::{
+    AntKwargs, HalfCheetahKwargs, HopperKwargs, HumanoidKwargs, HumanoidStandupKwargs,
+    InvertedDoublePendulumKwargs, InvertedPendulumKwargs, MujocoEnv, MujocoParams, PusherKwargs,
+    ReacherKwargs, SwimmerKwargs, Walker2dKwargs,
+};
 use super::pendulum::{Pendulum, PendulumKwargs};
 use super::time_limit::{TimeLimit, Unwrapped};
 use super::{Env, EnvError, EnvSpec};
@@ -30,7 +34,7 @@ pub enum Family {
 pub enum EnvKwargs {
     /// [`PendulumKwargs`].
     Pendulum(PendulumKwargs),
-    /// HalfCheetah, Ant or Humanoid kwargs, as the shared MuJoCo task parameters.
+    /// A MuJoCo task's kwargs, as the shared MuJoCo task parameters.
     Mujoco(MujocoParams),
     /// [`BipedalKwargs`].
     BipedalWalker(BipedalKwargs),
@@ -66,11 +70,11 @@ pub const PENDULUM: RegisteredEnv = RegisteredEnv {
     time_limit: 200,
     kwargs: |v| parse::<PendulumKwargs>(v).map(EnvKwargs::Pendulum),
 };
-/// A Gymnasium v4 MuJoCo env (all three have the 1000-step TimeLimit).
+/// A Gymnasium v4 MuJoCo env with its TimeLimit (`max_episode_steps` of its registration).
 const fn mujoco_v4(
     id: &'static str,
     model_file: &'static str,
-    (obs_dim, action_dim): (usize, usize),
+    (obs_dim, action_dim, time_limit): (usize, usize, usize),
     kwargs: fn(&serde_json::Value) -> Result<EnvKwargs, serde_json::Error>,
 ) -> RegisteredEnv {
     RegisteredEnv {
@@ -78,24 +82,39 @@ const fn mujoco_v4(
         family: Family::Mujoco { model_file },
         obs_dim,
         action_dim,
-        time_limit: 1000,
+        time_limit,
         kwargs,
     }
 }
 
+/// Parses kwargs of type `K` into the shared MuJoCo parameters.
+fn mujoco_kwargs<K: DeserializeOwned + Into<MujocoParams>>(
+    v: &serde_json::Value,
+) -> Result<EnvKwargs, serde_json::Error> {
+    parse::<K>(v).map(|k| EnvKwargs::Mujoco(k.into()))
+}
+
 /// HalfCheetah-v4 (`mujoco/half_cheetah_v4.py`).
-pub const HALF_CHEETAH: RegisteredEnv =
-    mujoco_v4("HalfCheetah-v4", "half_cheetah.xml", (17, 6), |v| {
-        parse::<HalfCheetahKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
-    });
+pub const HALF_CHEETAH: RegisteredEnv = mujoco_v4(
+    "HalfCheetah-v4",
+    "half_cheetah.xml",
+    (17, 6, 1000),
+    mujoco_kwargs::<HalfCheetahKwargs>,
+);
 /// Ant-v4 (`mujoco/ant_v4.py`).
-pub const ANT: RegisteredEnv = mujoco_v4("Ant-v4", "ant.xml", (27, 8), |v| {
-    parse::<AntKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
-});
+pub const ANT: RegisteredEnv = mujoco_v4(
+    "Ant-v4",
+    "ant.xml",
+    (27, 8, 1000),
+    mujoco_kwargs::<AntKwargs>,
+);
 /// Humanoid-v4 (`mujoco/humanoid_v4.py`).
-pub const HUMANOID: RegisteredEnv = mujoco_v4("Humanoid-v4", "humanoid.xml", (376, 17), |v| {
-    parse::<HumanoidKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
-});
+pub const HUMANOID: RegisteredEnv = mujoco_v4(
+    "Humanoid-v4",
+    "humanoid.xml",
+    (376, 17, 1000),
+    mujoco_kwargs::<HumanoidKwargs>,
+);
 /// BipedalWalker-v3 (`box2d/bipedal_walker.py`; the same 1600-step limit with
 /// `hardcore=True`).
 pub const BIPEDAL_WALKER: RegisteredEnv = RegisteredEnv {
@@ -106,33 +125,127 @@ pub const BIPEDAL_WALKER: RegisteredEnv = RegisteredEnv {
     time_limit: 1600,
     kwargs: |v| parse::<BipedalKwargs>(v).map(EnvKwargs::BipedalWalker),
 };
+/// InvertedPendulum-v4 (`mujoco/inverted_pendulum_v4.py`).
+pub const INVERTED_PENDULUM: RegisteredEnv = mujoco_v4(
+    "InvertedPendulum-v4",
+    "inverted_pendulum.xml",
+    (4, 1, 1000),
+    mujoco_kwargs::<InvertedPendulumKwargs>,
+);
+/// InvertedDoublePendulum-v4 (`mujoco/inverted_double_pendulum_v4.py`).
+pub const INVERTED_DOUBLE_PENDULUM: RegisteredEnv = mujoco_v4(
+    "InvertedDoublePendulum-v4",
+    "inverted_double_pendulum.xml",
+    (11, 1, 1000),
+    mujoco_kwargs::<InvertedDoublePendulumKwargs>,
+);
+/// Reacher-v4 (`mujoco/reacher_v4.py`; 50 steps).
+pub const REACHER: RegisteredEnv = mujoco_v4(
+    "Reacher-v4",
+    "reacher.xml",
+    (11, 2, 50),
+    mujoco_kwargs::<ReacherKwargs>,
+);
+/// Swimmer-v4 (`mujoco/swimmer_v4.py`).
+pub const SWIMMER: RegisteredEnv = mujoco_v4(
+    "Swimmer-v4",
+    "swimmer.xml",
+    (8, 2, 1000),
+    mujoco_kwargs::<SwimmerKwargs>,
+);
+/// Hopper-v4 (`mujoco/hopper_v4.py`).
+pub const HOPPER: RegisteredEnv = mujoco_v4(
+    "Hopper-v4",
+    "hopper.xml",
+    (11, 3, 1000),
+    mujoco_kwargs::<HopperKwargs>,
+);
+/// Walker2d-v4 (`mujoco/walker2d_v4.py`).
+pub const WALKER2D: RegisteredEnv = mujoco_v4(
+    "Walker2d-v4",
+    "walker2d.xml",
+    (17, 6, 1000),
+    mujoco_kwargs::<Walker2dKwargs>,
+);
+/// Pusher-v4 (`mujoco/pusher_v4.py`; 100 steps).
+pub const PUSHER: RegisteredEnv = mujoco_v4(
+    "Pusher-v4",
+    "pusher.xml",
+    (23, 7, 100),
+    mujoco_kwargs::<PusherKwargs>,
+);
+/// HumanoidStandup-v4 (`mujoco/humanoidstandup_v4.py`).
+pub const HUMANOID_STANDUP: RegisteredEnv = mujoco_v4(
+    "HumanoidStandup-v4",
+    "humanoidstandup.xml",
+    (376, 17, 1000),
+    mujoco_kwargs::<HumanoidStandupKwargs>,
+);
 
-/// Every registered env in the order of the paper's Table 1; the Box2D one comes last, so
-/// that a build without the `box2d` feature knows a prefix of it.
-pub const REGISTRY: [&RegisteredEnv; 5] =
-    [&PENDULUM, &HALF_CHEETAH, &ANT, &HUMANOID, &BIPEDAL_WALKER];
+/// Every registered env: the paper's Table 1 in its order, then the rest of Gymnasium's
+/// MuJoCo v4 suite by action dimensions. Adding an env is one line here; nothing else
+/// counts them.
+pub const REGISTRY: &[&RegisteredEnv] = &[
+    &PENDULUM,
+    &HALF_CHEETAH,
+    &ANT,
+    &HUMANOID,
+    &BIPEDAL_WALKER,
+    &INVERTED_PENDULUM,
+    &INVERTED_DOUBLE_PENDULUM,
+    &REACHER,
+    &SWIMMER,
+    &HOPPER,
+    &WALKER2D,
+    &PUSHER,
+    &HUMANOID_STANDUP,
+];
 
-/// How many of [`REGISTRY`] this build can make.
-const AVAILABLE: usize = if cfg!(feature = "box2d") { 5 } else { 4 };
+/// Whether this build can make `env` (Box2D needs the `box2d` feature).
+const fn buildable(env: &RegisteredEnv) -> bool {
+    !matches!(env.family, Family::Box2d) || cfg!(feature = "box2d")
+}
 
-const fn ids<const N: usize>(envs: &[&RegisteredEnv]) -> [&'static str; N] {
-    let mut out = [""; N];
-    let mut i = 0;
-    while i < N {
-        out[i] = envs[i].id;
+/// How many of [`REGISTRY`] this build can make (computed, never written by hand).
+const AVAILABLE: usize = {
+    let (mut n, mut i) = (0, 0);
+    while i < REGISTRY.len() {
+        n += buildable(REGISTRY[i]) as usize;
+        i += 1;
+    }
+    n
+};
+
+/// The envs of [`REGISTRY`] this build can make, in its order.
+const AVAILABLE_ENVS: [&RegisteredEnv; AVAILABLE] = {
+    let mut out = [REGISTRY[0]; AVAILABLE];
+    let (mut n, mut i) = (0, 0);
+    while i < REGISTRY.len() {
+        if buildable(REGISTRY[i]) {
+            out[n] = REGISTRY[i];
+            n += 1;
+        }
         i += 1;
     }
     out
-}
+};
 
-const AVAILABLE_IDS: [&str; AVAILABLE] = ids(&REGISTRY);
+const AVAILABLE_IDS: [&str; AVAILABLE] = {
+    let mut out = [""; AVAILABLE];
+    let mut i = 0;
+    while i < AVAILABLE {
+        out[i] = AVAILABLE_ENVS[i].id;
+        i += 1;
+    }
+    out
+};
 
-/// Every env id this build can make, in the order of the paper's Table 1.
+/// Every env id this build can make, in the order of [`REGISTRY`].
 pub const ENV_IDS: &[&str] = &AVAILABLE_IDS;
 
 /// The envs this build can make.
 pub fn available() -> &'static [&'static RegisteredEnv] {
-    &REGISTRY[..AVAILABLE]
+    &AVAILABLE_ENVS
 }
 
 /// The registered env `id`, whether or not this build can make it.
@@ -144,9 +257,11 @@ pub fn find(id: &str) -> Option<&'static RegisteredEnv> {
 /// with a registered env's name, e.g. Gymnasium's `BipedalWalkerHardcore-v3`), so that a
 /// trace of a variant is read with its family's schema and rejected with a precise error.
 pub fn family_of(id: &str) -> Option<Family> {
+    // The longest matching name wins: `HumanoidStandup-v4` is not a Humanoid variant.
     REGISTRY
         .iter()
-        .find(|e| id.starts_with(e.name()))
+        .filter(|e| id.starts_with(e.name()))
+        .max_by_key(|e| e.name().len())
         .map(|e| e.family)
 }
 
@@ -159,23 +274,29 @@ pub fn lookup(id: &str) -> Result<&'static RegisteredEnv, EnvError> {
         .ok_or_else(|| EnvError::UnknownEnv { id: id.into() })
 }
 
+/// `(name, bytes)` of `models/<name>`, embedded at build time.
+macro_rules! embedded {
+    ($file:literal) => {
+        (
+            $file,
+            include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/models/", $file)),
+        )
+    };
+}
+
 /// The Gymnasium v4 model files, embedded so the binary runs from any directory.
 pub const EMBEDDED_MODELS: &[(&str, &[u8])] = &[
-    (
-        "half_cheetah.xml",
-        include_bytes!(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/models/half_cheetah.xml"
-        )),
-    ),
-    (
-        "ant.xml",
-        include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/models/ant.xml")),
-    ),
-    (
-        "humanoid.xml",
-        include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/models/humanoid.xml")),
-    ),
+    embedded!("half_cheetah.xml"),
+    embedded!("ant.xml"),
+    embedded!("humanoid.xml"),
+    embedded!("inverted_pendulum.xml"),
+    embedded!("inverted_double_pendulum.xml"),
+    embedded!("reacher.xml"),
+    embedded!("swimmer.xml"),
+    embedded!("hopper.xml"),
+    embedded!("walker2d.xml"),
+    embedded!("pusher.xml"),
+    embedded!("humanoidstandup.xml"),
 ];
 
 /// Where the MuJoCo model files come from.

@@ -6,6 +6,11 @@ use super::random_policy::RandomScore;
 use super::EnvInfo;
 use std::fmt;
 
+/// The width of the env column: 18, or the longest id (`InvertedDoublePendulum-v4`).
+fn id_width<'a>(ids: impl Iterator<Item = &'a str>) -> usize {
+    ids.map(str::len).max().unwrap_or(0).max(18)
+}
+
 /// `env list`: one row per env, the joint action space at `bins` bins per dimension.
 pub struct EnvList<'a> {
     /// The rows.
@@ -16,9 +21,10 @@ pub struct EnvList<'a> {
 
 impl fmt::Display for EnvList<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let w = id_width(self.rows.iter().map(|r| r.id.as_str()));
         writeln!(
             f,
-            "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} {:>9}",
+            "{:<w$} {:>5} {:>5} {:>10} {:>7} {:>6} {:>9}",
             "env",
             "n_S",
             "n_A",
@@ -36,7 +42,7 @@ impl fmt::Display for EnvList<'_> {
                 .fold(f64::NEG_INFINITY, f64::max);
             writeln!(
                 f,
-                "{:<18} {:>5} {:>5} {:>10} {:>7} {:>6} [{lo}, {hi}]",
+                "{:<w$} {:>5} {:>5} {:>10} {:>7} {:>6} [{lo}, {hi}]",
                 r.id,
                 r.obs_dim,
                 r.action_dim,
@@ -97,15 +103,16 @@ pub struct RandomScores<'a>(pub &'a [RandomScore]);
 
 impl fmt::Display for RandomScores<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let w = id_width(self.0.iter().map(|s| s.env.as_str()));
         writeln!(
             f,
-            "{:<18} {:>12} {:>10} {:>9}",
+            "{:<w$} {:>12} {:>10} {:>9}",
             "env", "random mean", "std", "episodes"
         )?;
         for s in self.0 {
             writeln!(
                 f,
-                "{:<18} {:>12.3} {:>10.3} {:>9}",
+                "{:<w$} {:>12.3} {:>10.3} {:>9}",
                 s.env,
                 s.mean,
                 s.std,

@@ -232,6 +232,10 @@ impl Model {
     pub fn nbody(&self) -> usize {
         self.raw().nbody as usize
     }
+    /// Number of sites.
+    pub fn nsite(&self) -> usize {
+        self.raw().nsite as usize
+    }
     /// Simulation timestep (`opt.timestep`).
     pub fn timestep(&self) -> f64 {
         self.raw().opt.timestep
@@ -418,6 +422,10 @@ impl Data {
         qfrc_actuator, qfrc_actuator_mut, |m: &Model| m.nv());
     field!(/// External contact forces per body (nbody x 6), after `rne_post_constraint`.
         cfrc_ext, cfrc_ext_mut, |m: &Model| 6 * m.nbody());
+    field!(/// Site positions (nsite x 3).
+        site_xpos, site_xpos_mut, |m: &Model| 3 * m.nsite());
+    field!(/// Constraint forces in joint space (nv).
+        qfrc_constraint, qfrc_constraint_mut, |m: &Model| m.nv());
 }
 
 impl Drop for Data {

@@ -1,14 +1,22 @@
 #!/usr/bin/env python3
 """Record conformance traces from Gymnasium 0.29.1 in abq-bench's trace schema.
 
-Developer tooling only (never used by the Rust binary). Set up with:
-    pip install gymnasium==0.29.1 "numpy<2" "imageio>=2.14.1" mujoco==2.3.3
-(for HalfCheetah, Ant and Humanoid MuJoCo 2.3.3 steps bit-identically to Debian's 2.2.2.)
+Developer tooling only (never used by the Rust binary). Set up with the MuJoCo 2.2.2
+wheel built against Debian's libmujoco (the library the project links):
+    OUT=target/mujoco222 bash ../shared/tools/build_mujoco222.sh
+    target/mujoco222/venv/bin/python tools/reference/record_traces.py ...
+(mujoco==2.3.3 from PyPI steps HalfCheetah, Ant and Humanoid bit-identically to 2.2.2 but
+not every model in every contact state: record new envs with 2.2.2.)
+
+Any Gymnasium MuJoCo env id works (the model file is the env's own, `xml` in the trace is
+its basename), and Pendulum-v1. `max_episode_steps` in --kwargs is gym.make's TimeLimit.
 
 Examples:
     tools/reference/record_traces.py --env Ant-v4 --seed 7 --policy uniform --out /tmp/traces
     tools/reference/record_traces.py --env Humanoid-v4 --seed 3 --policy grid25 \
         --kwargs '{"terminate_when_unhealthy": false}' --max-steps 300 --tag alive
+    tools/reference/record_traces.py --env Hopper-v4 --seed 2 --policy uniform \
+        --kwargs '{"max_episode_steps": 40, "healthy_angle_range": [-1, 1]}' --tag short
 
 Schema: tests/data/conformance/README.md. The random policy uses
 numpy.random.default_rng(seed), independent of the env's RNG (seeded by reset(seed)).
@@ -21,7 +29,6 @@ import os
 import gymnasium as gym
 import numpy as np
 
-MUJOCO_XML = {"HalfCheetah-v4": "half_cheetah.xml", "Ant-v4": "ant.xml", "Humanoid-v4": "humanoid.xml"}
 
 
 def floats(a):
@@ -30,7 +37,7 @@ def floats(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--env", required=True, choices=sorted(list(MUJOCO_XML) + ["Pendulum-v1"]))
+    ap.add_argument("--env", required=True, help="a Gymnasium MuJoCo id (e.g. Hopper-v4) or Pendulum-v1")
     ap.add_argument("--seed", type=int, required=True)
     ap.add_argument("--policy", choices=["grid25", "uniform"], default="uniform")
     ap.add_argument("--kwargs", default="{}", help="Gymnasium constructor kwargs as JSON")
@@ -42,7 +49,11 @@ def main():
     kwargs = json.loads(args.kwargs)
     env = gym.make(args.env, **kwargs)
     u = env.unwrapped
-    is_mujoco = args.env in MUJOCO_XML
+    from gymnasium.envs.mujoco.mujoco_env import MujocoEnv
+
+    is_mujoco = isinstance(u, MujocoEnv)
+    if not is_mujoco and args.env != "Pendulum-v1":
+        ap.error(f"{args.env}: not a MuJoCo env (BipedalWalker has record_bipedal_traces.py)")
     if is_mujoco:
         import mujoco
         low, high = (u.model.actuator_ctrlrange[:, 0].copy(), u.model.actuator_ctrlrange[:, 1].copy())
@@ -84,7 +95,7 @@ def main():
         "action_high": floats(env.action_space.high),
     }
     if is_mujoco:
-        trace.update({"xml": MUJOCO_XML[args.env], "nq": int(u.model.nq), "nv": int(u.model.nv), "nu": int(u.model.nu)})
+        trace.update({"xml": os.path.basename(u.fullpath), "nq": int(u.model.nq), "nv": int(u.model.nv), "nu": int(u.model.nu)})
     trace.update({"obs_dim": int(np.asarray(obs).size), "init": init, "init_obs": floats(obs)})
 
     steps = []
