@@ -43,6 +43,14 @@ fn env_list_is_the_papers_table_1() {
         ("HalfCheetah-v4", 17, 6, "2.4e8"),
         ("Ant-v4", 27, 8, "1.5e11"),
         ("Humanoid-v4", 376, 17, "5.8e23"),
+        ("InvertedPendulum-v4", 4, 1, "2.5e1"),
+        ("InvertedDoublePendulum-v4", 11, 1, "2.5e1"),
+        ("Reacher-v4", 11, 2, "6.2e2"),
+        ("Swimmer-v4", 8, 2, "6.2e2"),
+        ("Hopper-v4", 11, 3, "1.6e4"),
+        ("Walker2d-v4", 17, 6, "2.4e8"),
+        ("Pusher-v4", 23, 7, "6.1e9"),
+        ("HumanoidStandup-v4", 376, 17, "5.8e23"),
     ] {
         let r = get(id);
         assert_eq!(r["obs_dim"], obs, "{id}");
@@ -55,8 +63,20 @@ fn env_list_is_the_papers_table_1() {
     }
     assert_eq!(get("Humanoid-v4")["time_limit"], 1000);
     assert_eq!(get("Pendulum-v1")["time_limit"], 200);
+    assert_eq!(get("Reacher-v4")["time_limit"], 50);
+    assert_eq!(get("Pusher-v4")["time_limit"], 100);
+    assert_eq!(get("Hopper-v4")["dt"], 0.008);
+    // All thirteen with the box2d feature, the twelve others without it.
+    let n = rows.as_array().unwrap().len();
+    assert_eq!(n, if cfg!(feature = "box2d") { 13 } else { 12 });
     let plain = run(&["env", "list"]);
     assert!(text(&plain).contains("5.8e23"));
+    // The longest id keeps its columns apart.
+    assert!(
+        text(&plain).contains("InvertedDoublePendulum-v4    11"),
+        "{}",
+        text(&plain)
+    );
 }
 
 #[test]

@@ -48,6 +48,44 @@ fn check_all(files: &[PathBuf]) -> Vec<String> {
     bad
 }
 
+/// The last step's (terminated, truncated) of a trace file.
+fn end_flags(path: &std::path::Path) -> (String, bool, bool) {
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap();
+    let last = v["steps"].as_array().and_then(|s| s.last()).cloned();
+    let last = last.unwrap_or_else(|| panic!("{}: no steps", path.display()));
+    let flag = |k: &str| last[k].as_bool().unwrap();
+    let id = v["env"].as_str().unwrap().to_string();
+    (id, flag("terminated"), flag("truncated"))
+}
+
+/// The eight envs of issue 42 have recorded traces (replayed by the test below), with
+/// episodes that end both ways where the env can terminate at all.
+#[test]
+fn the_suites_new_envs_have_terminating_and_truncating_traces() {
+    let ends: Vec<(String, bool, bool)> = traces("recorded").iter().map(|p| end_flags(p)).collect();
+    // (id, can terminate)
+    let expect = [
+        ("InvertedPendulum-v4", true),
+        ("InvertedDoublePendulum-v4", true),
+        ("Reacher-v4", false),
+        ("Swimmer-v4", false),
+        ("Hopper-v4", true),
+        ("Walker2d-v4", true),
+        ("Pusher-v4", false),
+        ("HumanoidStandup-v4", false),
+    ];
+    for (id, terminates) in expect {
+        let mine: Vec<_> = ends.iter().filter(|e| e.0 == id).collect();
+        assert!(mine.len() >= 2, "{id}: {} traces", mine.len());
+        assert!(mine.iter().any(|e| e.2), "{id}: no truncating trace");
+        assert_eq!(
+            mine.iter().any(|e| e.1),
+            terminates,
+            "{id}: terminating traces"
+        );
+    }
+}
+
 #[test]
 fn traces_recorded_with_other_seeds_and_kwargs_replay_exactly() {
     let files = traces("recorded");

@@ -474,7 +474,16 @@ mod tests {
             ("Humanoid-v4", 376, 17, "5.8e23"),
             #[cfg(feature = "box2d")]
             ("BipedalWalker-v3", 24, 4, "3.9e5"),
+            ("InvertedPendulum-v4", 4, 1, "2.5e1"),
+            ("InvertedDoublePendulum-v4", 11, 1, "2.5e1"),
+            ("Reacher-v4", 11, 2, "6.2e2"),
+            ("Swimmer-v4", 8, 2, "6.2e2"),
+            ("Hopper-v4", 11, 3, "1.6e4"),
+            ("Walker2d-v4", 17, 6, "2.4e8"),
+            ("Pusher-v4", 23, 7, "6.1e9"),
+            ("HumanoidStandup-v4", 376, 17, "5.8e23"),
         ];
+        assert_eq!(expect.len(), available().len());
         for (id, obs, act, size) in expect {
             let env = make(id, &serde_json::Value::Null, &ModelSource::Embedded).unwrap();
             let info = EnvInfo::of(env.spec(), 25);
@@ -489,6 +498,135 @@ mod tests {
         assert_eq!(family_of("BipedalWalkerHardcore-v3"), Some(Family::Box2d));
         assert_eq!(family_of("Ant-v4"), ANT.family.into());
         assert_eq!(family_of("Walker-v9"), None);
+        assert_eq!(
+            family_of("HumanoidStandup-v4"),
+            HUMANOID_STANDUP.family.into()
+        );
+        // No hand-kept count: the ids are the registry's, the Box2D one only with box2d.
+        let buildable = REGISTRY
+            .iter()
+            .filter(|e| cfg!(feature = "box2d") || e.family != Family::Box2d);
+        assert!(buildable.map(|e| e.id).eq(ENV_IDS.iter().copied()));
+        // Every MuJoCo env's model is embedded.
+        for e in REGISTRY {
+            if let Some(f) = e.model_file() {
+                assert!(EMBEDDED_MODELS.iter().any(|(n, _)| *n == f), "{f}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_new_envs_kwargs_are_gymnasiums() {
+        // Kwargs that change the observation length.
+        for (id, kwargs, obs) in [
+            (
+                "Hopper-v4",
+                serde_json::json!({"exclude_current_positions_from_observation": false}),
+                12,
+            ),
+            (
+                "Walker2d-v4",
+                serde_json::json!({"exclude_current_positions_from_observation": false}),
+                18,
+            ),
+            (
+                "Swimmer-v4",
+                serde_json::json!({"exclude_current_positions_from_observation": false}),
+                10,
+            ),
+        ] {
+            let env = make(id, &kwargs, &ModelSource::Embedded).unwrap();
+            assert_eq!(env.spec().obs_dim, obs, "{id}");
+        }
+        // The five without task kwargs refuse any, as Gymnasium's MujocoEnv would (typed).
+        for id in [
+            "Reacher-v4",
+            "Pusher-v4",
+            "InvertedPendulum-v4",
+            "InvertedDoublePendulum-v4",
+            "HumanoidStandup-v4",
+        ] {
+            let e = make(
+                id,
+                &serde_json::json!({"reset_noise_scale": 0.1}),
+                &ModelSource::Embedded,
+            )
+            .err()
+            .unwrap();
+            assert!(matches!(e, EnvError::BadKwargs { .. }), "{id}: {e}");
+            assert!(e.to_string().contains("reset_noise_scale"), "{e}");
+        }
+        let e = make(
+            "Hopper-v4",
+            &serde_json::json!({"healthy_z_range": 0.7}),
+            &ModelSource::Embedded,
+        )
+        .err()
+        .unwrap();
+        assert!(matches!(e, EnvError::BadKwargs { .. }), "{e}");
+    }
+
+    #[test]
+    fn reacher_and_pusher_resets_follow_gymnasiums_rules() {
+        for seed in 0..20 {
+            let mut env = make(
+                "Reacher-v4",
+                &serde_json::Value::Null,
+                &ModelSource::Embedded,
+            )
+            .unwrap();
+            env.reset(Some(seed)).unwrap();
+            let crate::env::EnvState::Mujoco { qpos, qvel } = env.state() else {
+                panic!()
+            };
+            assert!((qpos[2] * qpos[2] + qpos[3] * qpos[3]).sqrt() < 0.2);
+            assert_eq!(&qvel[2..], &[0.0, 0.0]);
+            assert!(qpos[..2].iter().all(|q| q.abs() <= 0.1));
+            assert!(qvel[..2].iter().all(|v| v.abs() <= 0.005));
+            let mut env = make(
+                "Pusher-v4",
+                &serde_json::Value::Null,
+                &ModelSource::Embedded,
+            )
+            .unwrap();
+            env.reset(Some(seed)).unwrap();
+            let crate::env::EnvState::Mujoco { qpos, qvel } = env.state() else {
+                panic!()
+            };
+            let (x, y) = (qpos[7], qpos[8]);
+            assert!((x * x + y * y).sqrt() > 0.17 && (-0.3..=0.0).contains(&x) && y.abs() <= 0.2);
+            assert_eq!(&qpos[9..], &[0.0, 0.0]);
+            assert_eq!(&qvel[7..], &[0.0; 4]);
+            assert!(qvel[..7].iter().all(|v| v.abs() <= 0.005));
+        }
+    }
+
+    #[test]
+    fn hoppers_health_rule_reads_the_state_range() {
+        // A state range that the first step's velocities leave at once terminates it.
+        let tight = serde_json::json!({"healthy_state_range": [-1e-9, 1e-9]});
+        let mut env = make("Hopper-v4", &tight, &ModelSource::Embedded).unwrap();
+        env.reset(Some(0)).unwrap();
+        let out = env.step(&[1.0, -1.0, 1.0]).unwrap();
+        assert!(out.terminated);
+        // Without termination the healthy reward is withheld instead.
+        let alive = serde_json::json!({"healthy_state_range": [-1e-9, 1e-9], "terminate_when_unhealthy": false});
+        let mut env = make("Hopper-v4", &alive, &ModelSource::Embedded).unwrap();
+        env.reset(Some(0)).unwrap();
+        let out = env.step(&[1.0, -1.0, 1.0]).unwrap();
+        assert!(!out.terminated);
+        let x_velocity = env
+            .info()
+            .iter()
+            .find(|(n, _)| *n == "x_velocity")
+            .unwrap()
+            .1;
+        let expect = x_velocity - 1e-3 * 3.0;
+        assert!(
+            (out.reward - expect).abs() < 1e-12,
+            "{} vs {expect}",
+            out.reward
+        );
     }
 
     #[test]
