@@ -36,3 +36,51 @@ envs:
   random_episodes: 50
   reference: 415.08
   reference_source: 'paper Table 2, best cell: ABQ'
+- env: InvertedPendulum-v4
+  random: 6.18
+  random_std: 3.9430445090056994
+  random_episodes: 50
+  reference: 950.0
+  reference_source: 'Gymnasium 0.29.1 registration: InvertedPendulum-v4 reward_threshold 950.0; the zoo benchmark.md has no InvertedPendulum row'
+- env: InvertedDoublePendulum-v4
+  random: 55.993634494563665
+  random_std: 17.61558656796199
+  random_episodes: 50
+  reference: 9100.0
+  reference_source: 'Gymnasium 0.29.1 registration: InvertedDoublePendulum-v4 reward_threshold 9100.0; the zoo benchmark.md has no InvertedDoublePendulum row'
+- env: Reacher-v4
+  random: -42.44477874111007
+  random_std: 4.300728081403409
+  random_episodes: 50
+  reference: -3.75
+  reference_source: 'Gymnasium 0.29.1 registration: Reacher-v4 reward_threshold -3.75; the zoo benchmark.md has only ReacherBulletEnv-v0 (another task)'
+- env: Swimmer-v4
+  random: -0.5026980689583957
+  random_std: 10.597937400410357
+  random_episodes: 50
+  reference: 359.127
+  reference_source: 'rl-baselines3-zoo benchmark.md (commit 0088472b): TD3 on Swimmer-v3, 1M steps, 359.127 +- 1.244 (Gymnasium reward_threshold 360)'
+- env: Hopper-v4
+  random: 18.470837003086626
+  random_std: 14.304180231893078
+  random_episodes: 50
+  reference: 3606.39
+  reference_source: 'rl-baselines3-zoo benchmark.md (commit 0088472b): TD3 on Hopper-v3, 1M steps, 3606.390 +- 4.027'
+- env: Walker2d-v4
+  random: 2.5985031055276666
+  random_std: 6.290557597755862
+  random_episodes: 50
+  reference: 4717.823
+  reference_source: 'rl-baselines3-zoo benchmark.md (commit 0088472b): TD3 on Walker2d-v3, 1M steps, 4717.823 +- 46.303 (Gymnasium registers no reward_threshold)'
+- env: Pusher-v4
+  random: -149.23497365886715
+  random_std: 7.754401124508459
+  random_episodes: 50
+  reference: 0.0
+  reference_source: 'Gymnasium 0.29.1 registration: Pusher-v4 reward_threshold 0.0; the zoo benchmark.md has no Pusher row'
+- env: HumanoidStandup-v4
+  random: 33361.57292627449
+  random_std: 2383.4748991980464
+  random_episodes: 50
+  reference: null
+  reference_source: 'none: neither the zoo benchmark.md nor Gymnasium 0.29.1 (no reward_threshold) gives one, so it has no normalised score; random measured over 50 episodes'

@@ -177,8 +177,11 @@ mod tests {
         assert_eq!(p.normalize(p.random), Some(0.0));
         assert_eq!(p.normalize(p.reference.unwrap()), Some(1.0));
         for e in &n.envs {
+            // Every entry says where its reference comes from; HumanoidStandup-v4 alone has
+            // none to cite (no zoo benchmark row, no Gymnasium reward_threshold), and says so.
+            assert!(e.reference_source.is_some(), "{e:?}");
             assert!(
-                e.reference.is_some() && e.reference_source.is_some(),
+                e.reference.is_some() || e.env == "HumanoidStandup-v4",
                 "{e:?}"
             );
         }
