@@ -3,7 +3,11 @@
 //! it, and [`make`] builds an env from its Gymnasium id and constructor kwargs.
 
 use super::bipedal::BipedalKwargs;
-use super::mujoco_envs::{AntKwargs, HalfCheetahKwargs, HumanoidKwargs, MujocoEnv, MujocoParams};
+use super::mujoco_envs::{
+    AntKwargs, HalfCheetahKwargs, HopperKwargs, HumanoidKwargs, HumanoidStandupKwargs,
+    InvertedDoublePendulumKwargs, InvertedPendulumKwargs, MujocoEnv, MujocoParams, PusherKwargs,
+    ReacherKwargs, SwimmerKwargs, Walker2dKwargs,
+};
 use super::pendulum::{Pendulum, PendulumKwargs};
 use super::time_limit::{TimeLimit, Unwrapped};
 use super::{Env, EnvError, EnvSpec};
@@ -30,7 +34,7 @@ pub enum Family {
 pub enum EnvKwargs {
     /// [`PendulumKwargs`].
     Pendulum(PendulumKwargs),
-    /// HalfCheetah, Ant or Humanoid kwargs, as the shared MuJoCo task parameters.
+    /// A MuJoCo task's kwargs, as the shared MuJoCo task parameters.
     Mujoco(MujocoParams),
     /// [`BipedalKwargs`].
     BipedalWalker(BipedalKwargs),
@@ -66,11 +70,11 @@ pub const PENDULUM: RegisteredEnv = RegisteredEnv {
     time_limit: 200,
     kwargs: |v| parse::<PendulumKwargs>(v).map(EnvKwargs::Pendulum),
 };
-/// A Gymnasium v4 MuJoCo env (all three have the 1000-step TimeLimit).
+/// A Gymnasium v4 MuJoCo env with its TimeLimit (`max_episode_steps` of its registration).
 const fn mujoco_v4(
     id: &'static str,
     model_file: &'static str,
-    (obs_dim, action_dim): (usize, usize),
+    (obs_dim, action_dim, time_limit): (usize, usize, usize),
     kwargs: fn(&serde_json::Value) -> Result<EnvKwargs, serde_json::Error>,
 ) -> RegisteredEnv {
     RegisteredEnv {
@@ -78,24 +82,39 @@ const fn mujoco_v4(
         family: Family::Mujoco { model_file },
         obs_dim,
         action_dim,
-        time_limit: 1000,
+        time_limit,
         kwargs,
     }
 }
 
+/// Parses kwargs of type `K` into the shared MuJoCo parameters.
+fn mujoco_kwargs<K: DeserializeOwned + Into<MujocoParams>>(
+    v: &serde_json::Value,
+) -> Result<EnvKwargs, serde_json::Error> {
+    parse::<K>(v).map(|k| EnvKwargs::Mujoco(k.into()))
+}
+
 /// HalfCheetah-v4 (`mujoco/half_cheetah_v4.py`).
-pub const HALF_CHEETAH: RegisteredEnv =
-    mujoco_v4("HalfCheetah-v4", "half_cheetah.xml", (17, 6), |v| {
-        parse::<HalfCheetahKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
-    });
+pub const HALF_CHEETAH: RegisteredEnv = mujoco_v4(
+    "HalfCheetah-v4",
+    "half_cheetah.xml",
+    (17, 6, 1000),
+    mujoco_kwargs::<HalfCheetahKwargs>,
+);
 /// Ant-v4 (`mujoco/ant_v4.py`).
-pub const ANT: RegisteredEnv = mujoco_v4("Ant-v4", "ant.xml", (27, 8), |v| {
-    parse::<AntKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
-});
+pub const ANT: RegisteredEnv = mujoco_v4(
+    "Ant-v4",
+    "ant.xml",
+    (27, 8, 1000),
+    mujoco_kwargs::<AntKwargs>,
+);
 /// Humanoid-v4 (`mujoco/humanoid_v4.py`).
-pub const HUMANOID: RegisteredEnv = mujoco_v4("Humanoid-v4", "humanoid.xml", (376, 17), |v| {
-    parse::<HumanoidKwargs>(v).map(|k| EnvKwargs::Mujoco(k.into()))
-});
+pub const HUMANOID: RegisteredEnv = mujoco_v4(
+    "Humanoid-v4",
+    "humanoid.xml",
+    (376, 17, 1000),
+    mujoco_kwargs::<HumanoidKwargs>,
+);
 /// BipedalWalker-v3 (`box2d/bipedal_walker.py`; the same 1600-step limit with
 /// `hardcore=True`).
 pub const BIPEDAL_WALKER: RegisteredEnv = RegisteredEnv {
@@ -106,33 +125,127 @@ pub const BIPEDAL_WALKER: RegisteredEnv = RegisteredEnv {
     time_limit: 1600,
     kwargs: |v| parse::<BipedalKwargs>(v).map(EnvKwargs::BipedalWalker),
 };
+/// InvertedPendulum-v4 (`mujoco/inverted_pendulum_v4.py`).
+pub const INVERTED_PENDULUM: RegisteredEnv = mujoco_v4(
+    "InvertedPendulum-v4",
+    "inverted_pendulum.xml",
+    (4, 1, 1000),
+    mujoco_kwargs::<InvertedPendulumKwargs>,
+);
+/// InvertedDoublePendulum-v4 (`mujoco/inverted_double_pendulum_v4.py`).
+pub const INVERTED_DOUBLE_PENDULUM: RegisteredEnv = mujoco_v4(
+    "InvertedDoublePendulum-v4",
+    "inverted_double_pendulum.xml",
+    (11, 1, 1000),
+    mujoco_kwargs::<InvertedDoublePendulumKwargs>,
+);
+/// Reacher-v4 (`mujoco/reacher_v4.py`; 50 steps).
+pub const REACHER: RegisteredEnv = mujoco_v4(
+    "Reacher-v4",
+    "reacher.xml",
+    (11, 2, 50),
+    mujoco_kwargs::<ReacherKwargs>,
+);
+/// Swimmer-v4 (`mujoco/swimmer_v4.py`).
+pub const SWIMMER: RegisteredEnv = mujoco_v4(
+    "Swimmer-v4",
+    "swimmer.xml",
+    (8, 2, 1000),
+    mujoco_kwargs::<SwimmerKwargs>,
+);
+/// Hopper-v4 (`mujoco/hopper_v4.py`).
+pub const HOPPER: RegisteredEnv = mujoco_v4(
+    "Hopper-v4",
+    "hopper.xml",
+    (11, 3, 1000),
+    mujoco_kwargs::<HopperKwargs>,
+);
+/// Walker2d-v4 (`mujoco/walker2d_v4.py`).
+pub const WALKER2D: RegisteredEnv = mujoco_v4(
+    "Walker2d-v4",
+    "walker2d.xml",
+    (17, 6, 1000),
+    mujoco_kwargs::<Walker2dKwargs>,
+);
+/// Pusher-v4 (`mujoco/pusher_v4.py`; 100 steps).
+pub const PUSHER: RegisteredEnv = mujoco_v4(
+    "Pusher-v4",
+    "pusher.xml",
+    (23, 7, 100),
+    mujoco_kwargs::<PusherKwargs>,
+);
+/// HumanoidStandup-v4 (`mujoco/humanoidstandup_v4.py`).
+pub const HUMANOID_STANDUP: RegisteredEnv = mujoco_v4(
+    "HumanoidStandup-v4",
+    "humanoidstandup.xml",
+    (376, 17, 1000),
+    mujoco_kwargs::<HumanoidStandupKwargs>,
+);
 
-/// Every registered env in the order of the paper's Table 1; the Box2D one comes last, so
-/// that a build without the `box2d` feature knows a prefix of it.
-pub const REGISTRY: [&RegisteredEnv; 5] =
-    [&PENDULUM, &HALF_CHEETAH, &ANT, &HUMANOID, &BIPEDAL_WALKER];
+/// Every registered env: the paper's Table 1 in its order, then the rest of Gymnasium's
+/// MuJoCo v4 suite by action dimensions. Adding an env is one line here; nothing else
+/// counts them.
+pub const REGISTRY: &[&RegisteredEnv] = &[
+    &PENDULUM,
+    &HALF_CHEETAH,
+    &ANT,
+    &HUMANOID,
+    &BIPEDAL_WALKER,
+    &INVERTED_PENDULUM,
+    &INVERTED_DOUBLE_PENDULUM,
+    &REACHER,
+    &SWIMMER,
+    &HOPPER,
+    &WALKER2D,
+    &PUSHER,
+    &HUMANOID_STANDUP,
+];
 
-/// How many of [`REGISTRY`] this build can make.
-const AVAILABLE: usize = if cfg!(feature = "box2d") { 5 } else { 4 };
+/// Whether this build can make `env` (Box2D needs the `box2d` feature).
+const fn buildable(env: &RegisteredEnv) -> bool {
+    !matches!(env.family, Family::Box2d) || cfg!(feature = "box2d")
+}
 
-const fn ids<const N: usize>(envs: &[&RegisteredEnv]) -> [&'static str; N] {
-    let mut out = [""; N];
-    let mut i = 0;
-    while i < N {
-        out[i] = envs[i].id;
+/// How many of [`REGISTRY`] this build can make (computed, never written by hand).
+const AVAILABLE: usize = {
+    let (mut n, mut i) = (0, 0);
+    while i < REGISTRY.len() {
+        n += buildable(REGISTRY[i]) as usize;
+        i += 1;
+    }
+    n
+};
+
+/// The envs of [`REGISTRY`] this build can make, in its order.
+const AVAILABLE_ENVS: [&RegisteredEnv; AVAILABLE] = {
+    let mut out = [REGISTRY[0]; AVAILABLE];
+    let (mut n, mut i) = (0, 0);
+    while i < REGISTRY.len() {
+        if buildable(REGISTRY[i]) {
+            out[n] = REGISTRY[i];
+            n += 1;
+        }
         i += 1;
     }
     out
-}
+};
 
-const AVAILABLE_IDS: [&str; AVAILABLE] = ids(&REGISTRY);
+const AVAILABLE_IDS: [&str; AVAILABLE] = {
+    let mut out = [""; AVAILABLE];
+    let mut i = 0;
+    while i < AVAILABLE {
+        out[i] = AVAILABLE_ENVS[i].id;
+        i += 1;
+    }
+    out
+};
 
-/// Every env id this build can make, in the order of the paper's Table 1.
+/// Every env id this build can make, in the order of [`REGISTRY`].
 pub const ENV_IDS: &[&str] = &AVAILABLE_IDS;
 
 /// The envs this build can make.
 pub fn available() -> &'static [&'static RegisteredEnv] {
-    &REGISTRY[..AVAILABLE]
+    &AVAILABLE_ENVS
 }
 
 /// The registered env `id`, whether or not this build can make it.
@@ -144,9 +257,11 @@ pub fn find(id: &str) -> Option<&'static RegisteredEnv> {
 /// with a registered env's name, e.g. Gymnasium's `BipedalWalkerHardcore-v3`), so that a
 /// trace of a variant is read with its family's schema and rejected with a precise error.
 pub fn family_of(id: &str) -> Option<Family> {
+    // The longest matching name wins: `HumanoidStandup-v4` is not a Humanoid variant.
     REGISTRY
         .iter()
-        .find(|e| id.starts_with(e.name()))
+        .filter(|e| id.starts_with(e.name()))
+        .max_by_key(|e| e.name().len())
         .map(|e| e.family)
 }
 
@@ -159,23 +274,29 @@ pub fn lookup(id: &str) -> Result<&'static RegisteredEnv, EnvError> {
         .ok_or_else(|| EnvError::UnknownEnv { id: id.into() })
 }
 
+/// `(name, bytes)` of `models/<name>`, embedded at build time.
+macro_rules! embedded {
+    ($file:literal) => {
+        (
+            $file,
+            include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/models/", $file)),
+        )
+    };
+}
+
 /// The Gymnasium v4 model files, embedded so the binary runs from any directory.
 pub const EMBEDDED_MODELS: &[(&str, &[u8])] = &[
-    (
-        "half_cheetah.xml",
-        include_bytes!(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/models/half_cheetah.xml"
-        )),
-    ),
-    (
-        "ant.xml",
-        include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/models/ant.xml")),
-    ),
-    (
-        "humanoid.xml",
-        include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/models/humanoid.xml")),
-    ),
+    embedded!("half_cheetah.xml"),
+    embedded!("ant.xml"),
+    embedded!("humanoid.xml"),
+    embedded!("inverted_pendulum.xml"),
+    embedded!("inverted_double_pendulum.xml"),
+    embedded!("reacher.xml"),
+    embedded!("swimmer.xml"),
+    embedded!("hopper.xml"),
+    embedded!("walker2d.xml"),
+    embedded!("pusher.xml"),
+    embedded!("humanoidstandup.xml"),
 ];
 
 /// Where the MuJoCo model files come from.
@@ -353,7 +474,16 @@ mod tests {
             ("Humanoid-v4", 376, 17, "5.8e23"),
             #[cfg(feature = "box2d")]
             ("BipedalWalker-v3", 24, 4, "3.9e5"),
+            ("InvertedPendulum-v4", 4, 1, "2.5e1"),
+            ("InvertedDoublePendulum-v4", 11, 1, "2.5e1"),
+            ("Reacher-v4", 11, 2, "6.2e2"),
+            ("Swimmer-v4", 8, 2, "6.2e2"),
+            ("Hopper-v4", 11, 3, "1.6e4"),
+            ("Walker2d-v4", 17, 6, "2.4e8"),
+            ("Pusher-v4", 23, 7, "6.1e9"),
+            ("HumanoidStandup-v4", 376, 17, "5.8e23"),
         ];
+        assert_eq!(expect.len(), available().len());
         for (id, obs, act, size) in expect {
             let env = make(id, &serde_json::Value::Null, &ModelSource::Embedded).unwrap();
             let info = EnvInfo::of(env.spec(), 25);
@@ -368,6 +498,135 @@ mod tests {
         assert_eq!(family_of("BipedalWalkerHardcore-v3"), Some(Family::Box2d));
         assert_eq!(family_of("Ant-v4"), ANT.family.into());
         assert_eq!(family_of("Walker-v9"), None);
+        assert_eq!(
+            family_of("HumanoidStandup-v4"),
+            HUMANOID_STANDUP.family.into()
+        );
+        // No hand-kept count: the ids are the registry's, the Box2D one only with box2d.
+        let buildable = REGISTRY
+            .iter()
+            .filter(|e| cfg!(feature = "box2d") || e.family != Family::Box2d);
+        assert!(buildable.map(|e| e.id).eq(ENV_IDS.iter().copied()));
+        // Every MuJoCo env's model is embedded.
+        for e in REGISTRY {
+            if let Some(f) = e.model_file() {
+                assert!(EMBEDDED_MODELS.iter().any(|(n, _)| *n == f), "{f}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_new_envs_kwargs_are_gymnasiums() {
+        // Kwargs that change the observation length.
+        for (id, kwargs, obs) in [
+            (
+                "Hopper-v4",
+                serde_json::json!({"exclude_current_positions_from_observation": false}),
+                12,
+            ),
+            (
+                "Walker2d-v4",
+                serde_json::json!({"exclude_current_positions_from_observation": false}),
+                18,
+            ),
+            (
+                "Swimmer-v4",
+                serde_json::json!({"exclude_current_positions_from_observation": false}),
+                10,
+            ),
+        ] {
+            let env = make(id, &kwargs, &ModelSource::Embedded).unwrap();
+            assert_eq!(env.spec().obs_dim, obs, "{id}");
+        }
+        // The five without task kwargs refuse any, as Gymnasium's MujocoEnv would (typed).
+        for id in [
+            "Reacher-v4",
+            "Pusher-v4",
+            "InvertedPendulum-v4",
+            "InvertedDoublePendulum-v4",
+            "HumanoidStandup-v4",
+        ] {
+            let e = make(
+                id,
+                &serde_json::json!({"reset_noise_scale": 0.1}),
+                &ModelSource::Embedded,
+            )
+            .err()
+            .unwrap();
+            assert!(matches!(e, EnvError::BadKwargs { .. }), "{id}: {e}");
+            assert!(e.to_string().contains("reset_noise_scale"), "{e}");
+        }
+        let e = make(
+            "Hopper-v4",
+            &serde_json::json!({"healthy_z_range": 0.7}),
+            &ModelSource::Embedded,
+        )
+        .err()
+        .unwrap();
+        assert!(matches!(e, EnvError::BadKwargs { .. }), "{e}");
+    }
+
+    #[test]
+    fn reacher_and_pusher_resets_follow_gymnasiums_rules() {
+        for seed in 0..20 {
+            let mut env = make(
+                "Reacher-v4",
+                &serde_json::Value::Null,
+                &ModelSource::Embedded,
+            )
+            .unwrap();
+            env.reset(Some(seed)).unwrap();
+            let crate::env::EnvState::Mujoco { qpos, qvel } = env.state() else {
+                panic!()
+            };
+            assert!((qpos[2] * qpos[2] + qpos[3] * qpos[3]).sqrt() < 0.2);
+            assert_eq!(&qvel[2..], &[0.0, 0.0]);
+            assert!(qpos[..2].iter().all(|q| q.abs() <= 0.1));
+            assert!(qvel[..2].iter().all(|v| v.abs() <= 0.005));
+            let mut env = make(
+                "Pusher-v4",
+                &serde_json::Value::Null,
+                &ModelSource::Embedded,
+            )
+            .unwrap();
+            env.reset(Some(seed)).unwrap();
+            let crate::env::EnvState::Mujoco { qpos, qvel } = env.state() else {
+                panic!()
+            };
+            let (x, y) = (qpos[7], qpos[8]);
+            assert!((x * x + y * y).sqrt() > 0.17 && (-0.3..=0.0).contains(&x) && y.abs() <= 0.2);
+            assert_eq!(&qpos[9..], &[0.0, 0.0]);
+            assert_eq!(&qvel[7..], &[0.0; 4]);
+            assert!(qvel[..7].iter().all(|v| v.abs() <= 0.005));
+        }
+    }
+
+    #[test]
+    fn hoppers_health_rule_reads_the_state_range() {
+        // A state range that the first step's velocities leave at once terminates it.
+        let tight = serde_json::json!({"healthy_state_range": [-1e-9, 1e-9]});
+        let mut env = make("Hopper-v4", &tight, &ModelSource::Embedded).unwrap();
+        env.reset(Some(0)).unwrap();
+        let out = env.step(&[1.0, -1.0, 1.0]).unwrap();
+        assert!(out.terminated);
+        // Without termination the healthy reward is withheld instead.
+        let alive = serde_json::json!({"healthy_state_range": [-1e-9, 1e-9], "terminate_when_unhealthy": false});
+        let mut env = make("Hopper-v4", &alive, &ModelSource::Embedded).unwrap();
+        env.reset(Some(0)).unwrap();
+        let out = env.step(&[1.0, -1.0, 1.0]).unwrap();
+        assert!(!out.terminated);
+        let x_velocity = env
+            .info()
+            .iter()
+            .find(|(n, _)| *n == "x_velocity")
+            .unwrap()
+            .1;
+        let expect = x_velocity - 1e-3 * 3.0;
+        assert!(
+            (out.reward - expect).abs() < 1e-12,
+            "{} vs {expect}",
+            out.reward
+        );
     }
 
     #[test]
