@@ -1,0 +1,398 @@
+//! The report's default intervals, chosen by their coverage at 3-10 seeds a side
+//! (`super::coverage` measures it and holds the figures the footnote prints).
+//!
+//! The spread that matters is between seeds: a seed's 100 test episodes pin its own mean
+//! down closely, and the seeds differ by far more. So every interval here is built from
+//! one number per seed, as a t interval, whose width grows as 1/√n and by t's heavier
+//! quantile at few seeds: a percentile bootstrap over three seeds is little more than
+//! their range and covered 63-84% (issue 38).
+//! - mean of a cell, learning speed: Student's t over the per-seed values, widened from
+//!   5 seeds on to cover the studentized (bootstrap-t) interval too, which follows a
+//!   skewed spread (one seed far above) where t's symmetric interval does not; below 5
+//!   seeds the bootstrap-t is unbounded (1 resample in 9 of 3 seeds has no spread);
+//! - difference of two cells' means: Welch's t (unequal spreads, Satterthwaite's df);
+//! - IQM of a cell: the pooled-episode IQM ± t_{n−1} times its delete-one-seed jackknife
+//!   standard error (the IQM has no closed-form variance; the jackknife over seeds
+//!   measures the spread that matters);
+//! - P(X > Y) on one env: Newcombe's (2006) score interval for the Mann-Whitney
+//!   probability ("method 5"), which stays inside [0, 1] and is not a point at complete
+//!   separation (3 v 3 seeds have only 20 splits: a percentile bootstrap printed
+//!   [1.00, 1.00] there); over several envs, the same score interval on the mean of the
+//!   per-env probabilities, their variances averaged;
+//! - the mean over envs of normalised per-env means: a stratified t (each env's variance
+//!   of its mean, summed; Satterthwaite's df).
+//!
+//! With one seed on a side there is no interval: one seed says nothing about the spread.
+
+use super::dist::{normal_quantile, t_quantile, welch_df};
+use super::stats::{iqm, mean, percentile_interval, sample_std, Interval, CONFIDENCE};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Student's t interval of the mean of `values` (one per seed); `None` below two values.
+pub fn student(values: &[f64]) -> Option<Interval> {
+    let n = values.len();
+    let s = sample_std(values)?;
+    let half = t_quantile(0.5 + CONFIDENCE / 2.0, n as f64 - 1.0) * s / (n as f64).sqrt();
+    let m = mean(values);
+    Some([m - half, m + half])
+}
+
+/// Resamples of the bootstrap-t part of [`cell_mean`].
+pub const BOOTSTRAP_T_RESAMPLES: usize = 999;
+/// Seeds from which [`cell_mean`] adds the bootstrap-t interval.
+pub const BOOTSTRAP_T_FROM: usize = 5;
+
+/// The studentized bootstrap interval of the mean of `values`: the quantiles of
+/// (m* − m) / se* over resamples, `seed` starting the RNG; `None` below two values.
+pub fn bootstrap_t(values: &[f64], resamples: usize, seed: u64) -> Option<Interval> {
+    let n = values.len();
+    let se = sample_std(values)? / (n as f64).sqrt();
+    let m = mean(values);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut r = vec![0.0; n];
+    let mut ts: Vec<f64> = (0..resamples)
+        .map(|_| {
+            for v in r.iter_mut() {
+                *v = values[rng.gen_range(0..n)];
+            }
+            let (ms, ss) = (mean(&r), sample_std(&r).unwrap_or(0.0) / (n as f64).sqrt());
+            // No spread in the resample: t is ±∞, or 0 on the mean itself.
+            match (ss > 0.0, ms.total_cmp(&m)) {
+                (true, _) => (ms - m) / ss,
+                (false, std::cmp::Ordering::Greater) => f64::INFINITY,
+                (false, std::cmp::Ordering::Less) => f64::NEG_INFINITY,
+                (false, std::cmp::Ordering::Equal) => 0.0,
+            }
+        })
+        .collect();
+    let [lo, hi] = percentile_interval(&mut ts);
+    Some([m - hi * se, m - lo * se])
+}
+
+/// The default interval of a cell's mean over its per-seed values: Student's t, and from
+/// [`BOOTSTRAP_T_FROM`] seeds the hull of it and [`bootstrap_t`].
+pub fn cell_mean(values: &[f64], seed: u64) -> Option<Interval> {
+    let t = student(values)?;
+    if values.len() < BOOTSTRAP_T_FROM {
+        return Some(t);
+    }
+    let b = bootstrap_t(values, BOOTSTRAP_T_RESAMPLES, seed)?;
+    Some([t[0].min(b[0]), t[1].max(b[1])])
+}
+
+/// Welch's t for mean(x) − mean(y): the difference, its standard error and degrees of
+/// freedom; `None` unless both sides have two values. With no spread on either side the
+/// standard error is 0 and the df 1 (the narrowest honest statement: none).
+pub fn welch(x: &[f64], y: &[f64]) -> Option<(f64, f64, f64)> {
+    let (sx, sy) = (sample_std(x)?, sample_std(y)?);
+    let (nx, ny) = (x.len() as f64, y.len() as f64);
+    let se = (sx * sx / nx + sy * sy / ny).sqrt();
+    let df = welch_df(sx * sx, nx, sy * sy, ny);
+    let df = if df.is_finite() { df } else { nx.min(ny) - 1.0 };
+    Some((mean(x) - mean(y), se, df))
+}
+
+/// Welch's two-sided interval of mean(x) − mean(y) at [`CONFIDENCE`].
+pub fn welch_interval(x: &[f64], y: &[f64]) -> Option<Interval> {
+    let (d, se, df) = welch(x, y)?;
+    let half = t_quantile(0.5 + CONFIDENCE / 2.0, df) * se;
+    Some([d - half, d + half])
+}
+
+/// The one-sided upper bound of mean(x) − mean(y) at [`CONFIDENCE`]: "X is not ahead by
+/// more than this", a test of level 1 − [`CONFIDENCE`] against every larger gap.
+pub fn welch_upper(x: &[f64], y: &[f64]) -> Option<f64> {
+    let (d, se, df) = welch(x, y)?;
+    Some(d + t_quantile(CONFIDENCE, df) * se)
+}
+
+/// The pooled IQM of `seeds`' values with ± t_{n−1} times its delete-one-seed jackknife
+/// standard error; `None` below two seeds.
+pub fn iqm_jackknife(seeds: &[&[f64]]) -> Option<Interval> {
+    let n = seeds.len();
+    if n < 2 {
+        return None;
+    }
+    let pooled: Vec<f64> = seeds.iter().flat_map(|s| s.iter().copied()).collect();
+    let full = iqm(&pooled);
+    let mut rest = Vec::with_capacity(pooled.len());
+    let leave_out: Vec<f64> = (0..n)
+        .map(|i| {
+            rest.clear();
+            for (_, s) in seeds.iter().enumerate().filter(|(j, _)| *j != i) {
+                rest.extend_from_slice(s);
+            }
+            quick_iqm(&mut rest)
+        })
+        .collect();
+    let m = mean(&leave_out);
+    let var =
+        (n as f64 - 1.0) / n as f64 * leave_out.iter().map(|v| (v - m) * (v - m)).sum::<f64>();
+    let half = t_quantile(0.5 + CONFIDENCE / 2.0, n as f64 - 1.0) * var.sqrt();
+    Some([full - half, full + half])
+}
+
+/// The IQM of per-seed values and its delete-one jackknife variance (0 below two values:
+/// one seed says nothing of the spread). Up to three values the IQM is their mean and the
+/// variance is exactly s² / n, so the gate's interval below is then Welch's.
+fn iqm_and_variance(x: &[f64]) -> (f64, f64) {
+    let n = x.len();
+    if n < 2 {
+        return (iqm(x), 0.0);
+    }
+    let mut rest = Vec::with_capacity(n - 1);
+    let leave_out: Vec<f64> = (0..n)
+        .map(|i| {
+            rest.clear();
+            rest.extend(
+                x.iter()
+                    .enumerate()
+                    .filter(|(j, _)| *j != i)
+                    .map(|(_, v)| *v),
+            );
+            quick_iqm(&mut rest)
+        })
+        .collect();
+    let m = mean(&leave_out);
+    let var =
+        (n as f64 - 1.0) / n as f64 * leave_out.iter().map(|v| (v - m) * (v - m)).sum::<f64>();
+    (iqm(x), var)
+}
+
+/// The gate's interval of iqm(y) − iqm(x) over per-seed scores: the difference ± t times
+/// the root of the two jackknife variances, Satterthwaite's df (n − 1 a side). `None`
+/// below two values on both sides.
+pub fn iqm_difference(x: &[f64], y: &[f64]) -> Option<Interval> {
+    if x.len() < 2 && y.len() < 2 {
+        return None;
+    }
+    let ((ix, vx), (iy, vy)) = (iqm_and_variance(x), iqm_and_variance(y));
+    let part = |v: f64, n: usize| {
+        if n >= 2 {
+            v * v / (n as f64 - 1.0)
+        } else {
+            0.0
+        }
+    };
+    let denom = part(vx, x.len()) + part(vy, y.len());
+    let df = if denom > 0.0 {
+        (vx + vy) * (vx + vy) / denom
+    } else {
+        (x.len().max(y.len()) - 1) as f64
+    };
+    let half = t_quantile(0.5 + CONFIDENCE / 2.0, df) * (vx + vy).sqrt();
+    let d = iy - ix;
+    Some([d - half, d + half])
+}
+
+/// The IQM by two partial selections instead of a sort (the jackknife takes n of them):
+/// the same values as [`iqm`], summed in another order.
+fn quick_iqm(v: &mut [f64]) -> f64 {
+    let n = v.len();
+    let cut = n / 4;
+    if n == 0 || 2 * cut >= n {
+        return f64::NAN;
+    }
+    if cut > 0 {
+        v.select_nth_unstable_by(cut - 1, f64::total_cmp);
+        let upper = &mut v[cut..];
+        let keep = n - 2 * cut;
+        upper.select_nth_unstable_by(keep, f64::total_cmp);
+    }
+    mean(&v[cut..n - cut])
+}
+
+/// Newcombe's variance of the Mann-Whitney probability θ between `m` and `n` runs, at θ.
+fn newcombe_variance(theta: f64, m: f64, n: f64) -> f64 {
+    let k = (m + n) / 2.0 - 1.0;
+    theta * (1.0 - theta) / (m * n)
+        * (1.0 + (k - 1.0) * (1.0 - theta) / (2.0 - theta) + (k - 1.0) * theta / (1.0 + theta))
+}
+
+/// The score interval of a probability estimated as `value`: every θ in [0, 1] with
+/// (value − θ)² ≤ z² `variance(θ)`, by bisection on each side of `value`.
+fn score_interval(value: f64, variance: impl Fn(f64) -> f64) -> Interval {
+    let z = normal_quantile(0.5 + CONFIDENCE / 2.0);
+    let outside = |t: f64| (value - t) * (value - t) > z * z * variance(t);
+    let bisect = |mut inside: f64, mut out: f64| {
+        if !outside(out) {
+            return out;
+        }
+        for _ in 0..60 {
+            let mid = 0.5 * (inside + out);
+            if outside(mid) {
+                out = mid;
+            } else {
+                inside = mid;
+            }
+        }
+        inside
+    };
+    [bisect(value, 0.0), bisect(value, 1.0)]
+}
+
+/// Newcombe's score interval of P(X > Y) on one env from `m` and `n` seeds; `value` is the
+/// Mann-Whitney fraction. `None` without two seeds on some side.
+pub fn improvement_interval(value: f64, m: usize, n: usize) -> Option<Interval> {
+    if m + n < 3 || m == 0 || n == 0 {
+        return None;
+    }
+    Some(score_interval(value, |t| {
+        newcombe_variance(t, m as f64, n as f64)
+    }))
+}
+
+/// The score interval of the mean over envs of per-env P(X > Y), each env's variance from
+/// its own seed counts `sizes` (m, n) at the common θ, averaged: Var = Σ V_t(θ) / T².
+pub fn improvement_over_envs(value: f64, sizes: &[(usize, usize)]) -> Option<Interval> {
+    if sizes.is_empty() || sizes.iter().all(|&(m, n)| m + n < 3 || m == 0 || n == 0) {
+        return None;
+    }
+    let t = sizes.len() as f64;
+    Some(score_interval(value, |th| {
+        sizes
+            .iter()
+            .map(|&(m, n)| newcombe_variance(th, m as f64, n as f64))
+            .sum::<f64>()
+            / (t * t)
+    }))
+}
+
+/// How many ways `m` and `n` seeds split: C(m + n, m). With 3 v 3 there are 20, so the
+/// most extreme split has probability 1/20 under "no difference", and no rank test of
+/// those seeds can be significant two-sided at 5%.
+pub fn splits(m: usize, n: usize) -> u64 {
+    let (mut c, k) = (1u64, m.min(n) as u64);
+    let total = (m + n) as u64;
+    for i in 0..k {
+        c = c * (total - i) / (i + 1);
+    }
+    c
+}
+
+/// The stratified t interval of the mean over tasks of each task's mean (tasks: the
+/// per-seed values of each env): variance Σ s_t² / (n_t T²), Satterthwaite's df. `None`
+/// when no task has two values; a task with one value adds no variance (as the
+/// stratified bootstrap treats it).
+pub fn stratified_mean(tasks: &[Vec<f64>]) -> Option<Interval> {
+    let t = tasks.len() as f64;
+    let parts: Vec<(f64, f64)> = tasks
+        .iter()
+        .filter_map(|x| {
+            let s = sample_std(x)?;
+            let n = x.len() as f64;
+            Some((s * s / (n * t * t), n - 1.0))
+        })
+        .collect();
+    if parts.is_empty() {
+        return None;
+    }
+    let var: f64 = parts.iter().map(|p| p.0).sum();
+    let denom: f64 = parts.iter().map(|(v, df)| v * v / df).sum();
+    let df = if denom > 0.0 {
+        var * var / denom
+    } else {
+        parts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min)
+    };
+    let m = mean(&tasks.iter().map(|x| mean(x)).collect::<Vec<_>>());
+    let half = t_quantile(0.5 + CONFIDENCE / 2.0, df) * var.sqrt();
+    Some([m - half, m + half])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn near(a: f64, b: f64, tol: f64) -> bool {
+        (a - b).abs() <= tol
+    }
+
+    #[test]
+    fn t_intervals_by_hand() {
+        // 1, 2, 3: mean 2, sd 1, t(0.975, 2) = 4.3027 -> 2 ± 2.4841.
+        let [lo, hi] = student(&[1.0, 2.0, 3.0]).unwrap();
+        assert!(
+            near(lo, 2.0 - 2.4841, 1e-3) && near(hi, 2.0 + 2.4841, 1e-3),
+            "{lo} {hi}"
+        );
+        assert_eq!(student(&[1.0]), None);
+        // Equal spreads and counts: Welch's df is 2(n − 1) = 4, se = sqrt(2/3).
+        let (d, se, df) = welch(&[1.0, 2.0, 3.0], &[0.0, 1.0, 2.0]).unwrap();
+        assert!(
+            near(d, 1.0, 1e-12) && near(se, (2.0f64 / 3.0).sqrt(), 1e-12) && near(df, 4.0, 1e-12)
+        );
+        let [lo, hi] = welch_interval(&[1.0, 2.0, 3.0], &[0.0, 1.0, 2.0]).unwrap();
+        assert!(near(hi - 1.0, 2.7764 * se, 1e-3) && near(1.0 - lo, hi - 1.0, 1e-9));
+        // The one-sided bound sits inside the two-sided one (t 0.95 < t 0.975).
+        let up = welch_upper(&[1.0, 2.0, 3.0], &[0.0, 1.0, 2.0]).unwrap();
+        assert!(up < hi && up > 1.0 && near(up - 1.0, 2.1318 * se, 1e-3));
+    }
+
+    #[test]
+    fn improvement_at_complete_separation_is_not_a_point() {
+        // 3 v 3, every X above every Y: a percentile bootstrap says [1, 1]; the score
+        // interval reaches well below 1 and stays inside [0, 1].
+        let [lo, hi] = improvement_interval(1.0, 3, 3).unwrap();
+        assert!(lo > 0.4 && lo < 0.9 && hi == 1.0, "{lo} {hi}");
+        let [lo, hi] = improvement_interval(0.5, 3, 3).unwrap();
+        assert!(
+            lo < 0.2 && hi > 0.8 && near(lo, 1.0 - hi, 1e-9),
+            "{lo} {hi}"
+        );
+        // Ten seeds a side pin it down more.
+        let [lo10, _] = improvement_interval(1.0, 10, 10).unwrap();
+        assert!(lo10 > lo.max(0.8), "{lo10}");
+        assert_eq!(splits(3, 3), 20);
+        assert_eq!(splits(10, 10), 184_756);
+        // Over envs: narrower than one env's at the same value.
+        let [lo5, _] = improvement_over_envs(1.0, &[(3, 3); 5]).unwrap();
+        assert!(lo5 > improvement_interval(1.0, 3, 3).unwrap()[0]);
+    }
+
+    #[test]
+    fn the_gates_interval_is_welchs_up_to_three_seeds() {
+        let (x, y) = ([1.0, 2.0, 4.0], [0.0, 3.0, 3.5]);
+        let [lo, hi] = iqm_difference(&x, &y).unwrap();
+        let [wlo, whi] = welch_interval(&y, &x).unwrap();
+        assert!(
+            near(lo, wlo, 1e-9) && near(hi, whi, 1e-9),
+            "{lo} {hi} vs {wlo} {whi}"
+        );
+        // One seed on a side: only the other's spread, its n − 1 df.
+        let [lo, hi] = iqm_difference(&[1.0], &[1.0, 2.0, 3.0]).unwrap();
+        let half = 4.3027 / 3f64.sqrt();
+        assert!(
+            near(lo, 1.0 - half, 1e-3) && near(hi, 1.0 + half, 1e-3),
+            "{lo} {hi}"
+        );
+        assert_eq!(iqm_difference(&[1.0], &[2.0]), None);
+        // Five seeds: the trimmed mean drops the outlier from the point and the spread.
+        let [lo, hi] =
+            iqm_difference(&[1.0, 1.1, 0.9, 1.0, 1.05], &[1.0, 1.1, 0.9, 1.0, 40.0]).unwrap();
+        assert!(lo < 0.0 && hi < 1.0, "{lo} {hi}");
+    }
+
+    #[test]
+    fn jackknife_and_stratified_intervals() {
+        // Seeds with constant episodes 0, 1, 2: the IQM of 300 pooled values is 1 (the
+        // middle 150 are the middle seed's 100 and 25 of each other), and leaving a seed
+        // out moves it, so the interval has width.
+        let (a, b, c) = ([0.0; 100], [1.0; 100], [2.0; 100]);
+        let [lo, hi] = iqm_jackknife(&[&a, &b, &c]).unwrap();
+        assert!(lo < 1.0 && hi > 1.0, "{lo} {hi}");
+        assert_eq!(iqm_jackknife(&[&a]), None);
+        let mut v: Vec<f64> = (0..37).map(|i| ((i * 17) % 37) as f64).collect();
+        assert_eq!(quick_iqm(&mut v.clone()), iqm(&v));
+        v.truncate(3);
+        assert_eq!(quick_iqm(&mut v), iqm(&v));
+        // Two tasks, one of which has no spread: only the other's variance counts.
+        let [lo, hi] = stratified_mean(&[vec![1.0, 2.0, 3.0], vec![5.0, 5.0, 5.0]]).unwrap();
+        let half = 4.3027 * (1.0f64 / 3.0).sqrt() / 2.0;
+        assert!(
+            near(lo, 3.5 - half, 1e-3) && near(hi, 3.5 + half, 1e-3),
+            "{lo} {hi}"
+        );
+        assert_eq!(stratified_mean(&[vec![1.0], vec![2.0]]), None);
+    }
+}
