@@ -13,7 +13,8 @@
 //! - `run` (running jobs) uses `sweep`, `env`, `agent`, `nn`, `results`, `mujoco`,
 //!   `rng`, `planted`;
 //! - `cluster` (Slurm) uses `sweep`, `run`, `agent`, `env`, `results`;
-//! - `report` (tables, plots, the regression check) uses `results`, `agent`;
+//! - `report` (tables, plots, the regression check, the seed planner) uses `results`,
+//!   `agent`;
 //! - `play` (watching a finished job) uses `run`, `sweep`, `env`, `agent`, `mujoco`,
 //!   `results`;
 //! - `bench` (benchmarks, machine facts) uses `run`, `sweep`, `env`, `agent`, `nn`,

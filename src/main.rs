@@ -53,6 +53,9 @@ enum Command {
     Validate(cli::run::ValidateArgs),
     /// The paper's Table 2 from a results folder, and its learning-curve plots.
     Report(cli::report::ReportArgs),
+    /// Seeds a side a comparison needs, per env, to decide the paper's gap and a stated
+    /// one; --write writes the extra seeds as a sweep.
+    Plan(cli::report::PlanArgs),
     /// Regression gate: compare final test returns with a stored baseline.
     Check(cli::report::CheckArgs),
     /// What every job of a results folder is doing, and what is left of the sweep.
@@ -77,6 +80,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         Command::Run(a) => cli::run::run_sweep(models, &a),
         Command::Validate(a) => cli::run::validate(&models, &a),
         Command::Report(a) => cli::report::report(&a),
+        Command::Plan(a) => cli::report::plan(&a),
         Command::Check(a) => cli::report::check(&a),
         Command::Status(a) => cli::status::status(&a),
         Command::Slurm(a) => cli::slurm::slurm(&cli.models, &a),

@@ -5,7 +5,7 @@
 mod common;
 
 use abq_bench::report::{
-    baseline_from, check_exact, gate, Baseline, Bootstrap, NormEntry, Normalization, Verdict,
+    baseline_from, check_exact, gate, Baseline, Intervals, NormEntry, Normalization, Verdict,
 };
 use abq_bench::results::{job_dir, scan, to_csv, write_atomic, Failure, Summary, TestRow};
 use common::{run, text};
@@ -102,7 +102,7 @@ fn judge(results: &[(&str, u64, f64)], delta: f64) -> abq_bench::report::GateRep
         &baseline(),
         &norm(),
         delta,
-        &Bootstrap::default(),
+        &Intervals::default(),
     )
 }
 
@@ -169,7 +169,7 @@ fn one_seed_a_side_is_judged_by_its_point_difference() {
             &base,
             &norm(),
             0.25,
-            &Bootstrap::default(),
+            &Intervals::default(),
         )
         .cells[0]
             .clone()
@@ -191,7 +191,7 @@ fn failed_missing_and_new_cells() {
         &baseline(),
         &norm(),
         0.25,
-        &Bootstrap::default(),
+        &Intervals::default(),
     );
     let v: Vec<(&str, Verdict)> = r
         .cells
@@ -296,7 +296,7 @@ fn the_baseline_files_random_score_is_the_zero() {
     done(ours.path(), "Task-v0", "a", 9, 80.0);
     let jobs = scan(ours.path()).unwrap();
     let judge =
-        |b: &Baseline| gate(&jobs, b, &norm(), 0.25, &Bootstrap::default()).cells[0].clone();
+        |b: &Baseline| gate(&jobs, b, &norm(), 0.25, &Intervals::default()).cells[0].clone();
     assert_eq!(judge(&base).verdict, Verdict::Ok);
     base.random.insert("Task-v0".into(), 50.0);
     let c = judge(&base);

@@ -161,11 +161,24 @@ fn test_norm() -> Normalization {
     }
 }
 
+/// The table with rliable's percentile bootstrap (`report --intervals rliable`): the
+/// tests written against the bootstrap's behaviour read it by name.
+fn rliable_table(jobs: &[JobEntry], norm: &Normalization) -> Table {
+    report::build_table_with(
+        jobs,
+        norm,
+        &report::Intervals {
+            method: report::IntervalMethod::Rliable,
+            bootstrap: report::Bootstrap::default(),
+        },
+    )
+}
+
 fn sample_table() -> (tempfile::TempDir, Vec<JobEntry>, Table) {
     let dir = tempfile::tempdir().unwrap();
     sample_results(dir.path());
     let jobs = scan(dir.path()).unwrap();
-    let table = build_table(&jobs, &test_norm());
+    let table = rliable_table(&jobs, &test_norm());
     (dir, jobs, table)
 }
 
@@ -349,7 +362,7 @@ fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
     assert_eq!(
         md,
         render(
-            &build_table(&scan(_dir.path()).unwrap(), &test_norm()),
+            &rliable_table(&scan(_dir.path()).unwrap(), &test_norm()),
             &opts(Format::Md, false)
         )
     );
@@ -404,7 +417,7 @@ fn paper_numbers_beside_ours() {
             write_done(dir.path(), env, algo, 0, m, &c);
         }
     }
-    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let t = rliable_table(&scan(dir.path()).unwrap(), &test_norm());
     let md = render(&t, &opts(Format::Md, true));
     assert!(md.starts_with(
         "| Environment | ABQ | ABQ (paper) | BDQ | BDQ (paper) | DDPG | DDPG (paper) | TD3 | \
@@ -507,7 +520,7 @@ fn variants_results(root: &Path) {
 fn kinds_not_names_decide_the_comparisons() {
     let dir = tempfile::tempdir().unwrap();
     variants_results(dir.path());
-    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let t = rliable_table(&scan(dir.path()).unwrap(), &test_norm());
     assert_eq!(t.algo_names(), ["abq", "abq-lr3e-4", "bdq-old"]);
     assert_eq!(t.algos[2].kind, Some(Kind::Bdq), "from config.yaml");
     assert_eq!(
@@ -563,7 +576,7 @@ fn kinds_not_names_decide_the_comparisons() {
 fn aggregates_of_normalised_scores_by_hand() {
     let dir = tempfile::tempdir().unwrap();
     variants_results(dir.path());
-    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let t = rliable_table(&scan(dir.path()).unwrap(), &test_norm());
     let agg = &t.aggregate;
     assert_eq!(agg.envs, ["Pendulum-v1", "HalfCheetah-v4"]);
     assert!(agg.excluded.is_empty());
@@ -645,7 +658,7 @@ fn non_default_kwargs_and_missing_references_leave_envs_out() {
     .unwrap();
     let mut norm = test_norm();
     norm.envs[0].reference = None;
-    let t = build_table(&scan(dir.path()).unwrap(), &norm);
+    let t = rliable_table(&scan(dir.path()).unwrap(), &norm);
     assert!(t.aggregate.envs.is_empty());
     let reasons: Vec<&str> = t
         .aggregate
@@ -707,7 +720,7 @@ fn plots_are_written_decode_and_have_text_and_curves() {
         &curve(50, -1500.0, 20.0, 0),
     );
     let jobs = scan(dir.path()).unwrap();
-    let table = build_table(&jobs, &test_norm());
+    let table = rliable_table(&jobs, &test_norm());
     let out = dir.path().join("plots");
     let files = write_plots(dir.path(), &jobs, &table, &out, 100).unwrap();
     let names: Vec<String> = files
@@ -794,7 +807,7 @@ fn aggregate_plots_are_written() {
         }
     }
     let jobs = scan(dir.path()).unwrap();
-    let table = build_table(&jobs, &test_norm());
+    let table = rliable_table(&jobs, &test_norm());
     let out = dir.path().join("plots");
     let files = write_plots(dir.path(), &jobs, &table, &out, 50).unwrap();
     assert_eq!(
@@ -821,7 +834,7 @@ fn plot_errors_name_the_file() {
     let train = job_dir(dir.path(), "Ant-v4", "abq", 0).join("train.csv");
     std::fs::write(&train, "episode,env_steps,return\n0,x,1\n").unwrap();
     let jobs = scan(dir.path()).unwrap();
-    let table = build_table(&jobs, &test_norm());
+    let table = rliable_table(&jobs, &test_norm());
     let e = write_plots(dir.path(), &jobs, &table, &dir.path().join("p"), 10)
         .unwrap_err()
         .to_string();
@@ -830,7 +843,7 @@ fn plot_errors_name_the_file() {
     let dir = tempfile::tempdir().unwrap();
     write_failed(dir.path(), "Ant-v4", "abq", 0, "boom");
     let jobs = scan(dir.path()).unwrap();
-    let table = build_table(&jobs, &test_norm());
+    let table = rliable_table(&jobs, &test_norm());
     let e = write_plots(dir.path(), &jobs, &table, &dir.path().join("p"), 10).unwrap_err();
     assert!(matches!(e, ReportError::NothingToPlot { .. }), "{e}");
     // The report still has its table.
@@ -1166,7 +1179,7 @@ fn learning_speed_is_the_area_under_each_seeds_training_curve() {
     // The JSON carries it; a table built from test returns alone has none.
     assert!(render(&out.table, &opts(Format::Json, false)).contains("\"seed_values\""));
     let jobs = scan(dir.path()).unwrap();
-    assert!(build_table(&jobs, &test_norm()).learning.rows.is_empty());
+    assert!(rliable_table(&jobs, &test_norm()).learning.rows.is_empty());
 }
 
 #[test]
@@ -1186,7 +1199,7 @@ fn the_order_the_papers_text_states_where_table_2_has_no_row() {
             write_done(dir.path(), env, algo, seed as u64, m, &c);
         }
     }
-    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let t = rliable_table(&scan(dir.path()).unwrap(), &test_norm());
     let bw = &t.row(env).unwrap().paper_order;
     let pairs: Vec<(&str, &str, Option<f64>)> = bw
         .iter()
@@ -1252,7 +1265,7 @@ fn the_papers_ordering_pair_by_pair() {
     let expected = if lo > 0.0 {
         OrderVerdict::Supported
     } else {
-        OrderVerdict::CannotTell
+        OrderVerdict::Undecided
     };
     assert_eq!(hc[0].verdict(), Some(expected));
     // The paper's gap (250.8) is far outside an interval around 15.
@@ -1277,6 +1290,7 @@ fn the_papers_ordering_pair_by_pair() {
         behind: "bdq".into(),
         paper_difference: Some(3.0),
         ours: Some(report::Estimate { value, ci95 }),
+        upper95: ci95.map(|c| c[1]),
     };
     assert_eq!(
         order(-5.0, Some([-8.0, -2.0])).verdict(),
@@ -1314,4 +1328,102 @@ fn the_papers_ordering_pair_by_pair() {
         .rows
         .iter()
         .all(|r| r.paper_order.is_empty()));
+}
+
+#[test]
+fn four_formats_carry_the_same_abq_minus_bdq_numbers() {
+    // HalfCheetah has three ABQ and two BDQ seeds: a difference with an interval, an
+    // upper bound and P; Pendulum one seed a side: the difference and P alone.
+    let dir = tempfile::tempdir().unwrap();
+    sample_results(dir.path());
+    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    let json: Table = serde_json::from_str(&render(&t, &opts(Format::Json, false))).unwrap();
+    let md = render(&t, &opts(Format::Md, false));
+    let tex = render(&t, &opts(Format::Latex, false));
+    let csv_text = render(&t, &opts(Format::Csv, false));
+    let mut r = csv::Reader::from_reader(csv_text.as_bytes());
+    let header = r.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+    let mut checked = 0;
+    for row in &json.rows {
+        let Some(e) = row.abq_vs_bdq_estimates[0].as_ref() else {
+            continue;
+        };
+        let d = &e.difference;
+        let mut text = format!("{:.1}", d.value);
+        if let Some([lo, hi]) = d.ci95 {
+            text.push_str(&format!(" [{lo:.1}, {hi:.1}]"));
+        }
+        // Markdown's pair table.
+        let line = format!("| {} | {text} |", row.env);
+        assert!(md.contains(&line), "{line}\n{md}");
+        // LaTeX's pair tabular.
+        let tex_line = tex
+            .lines()
+            .find(|l| l.starts_with(&format!("{} & {:.1}", row.env, d.value)))
+            .unwrap_or_else(|| panic!("{}\n{tex}", row.env));
+        if let Some([lo, hi]) = d.ci95 {
+            assert!(
+                tex_line.contains(&format!("[{lo:.1}, {hi:.1}]")),
+                "{tex_line}"
+            );
+        }
+        if let Some(u) = e.upper95 {
+            assert!(tex_line.contains(&format!(" & {u:.1} & ")), "{tex_line}");
+            assert!(md.contains(&format!("| {text} | {u:.1} |")), "{md}");
+        }
+        // CSV: the numbers at full precision.
+        let rec = rows.iter().find(|r| r[0] == *row.env).unwrap();
+        let f = |name: &str| rec[col(name)].parse::<f64>().ok();
+        assert_eq!(f("abq_vs_bdq_diff"), Some(d.value));
+        assert_eq!(f("abq_vs_bdq_diff_ci95_low"), d.ci95.map(|c| c[0]));
+        assert_eq!(f("abq_vs_bdq_diff_ci95_high"), d.ci95.map(|c| c[1]));
+        assert_eq!(f("abq_vs_bdq_diff_upper95"), e.upper95);
+        assert_eq!(f("abq_vs_bdq_p"), Some(e.probability.value));
+        checked += 1;
+    }
+    assert_eq!(checked, 2, "HalfCheetah and Pendulum");
+    // The footnote names the calibrated methods in markdown and in LaTeX's comments.
+    for text in [&md, &tex] {
+        assert!(
+            text.contains("Welch t over per-seed means, measured coverage"),
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn calibrated_intervals_are_t_intervals_and_no_point_at_separation() {
+    let dir = tempfile::tempdir().unwrap();
+    sample_results(dir.path());
+    let t = build_table(&scan(dir.path()).unwrap(), &test_norm());
+    assert_eq!(t.intervals, report::IntervalMethod::Calibrated);
+    // ABQ's seed means 100, 110, 120: 110 ± t(0.975, 2) · 10 / √3 = 110 ± 24.84.
+    let [lo, hi] = t.cell("HalfCheetah-v4", "abq").unwrap().ci95.unwrap();
+    assert!(
+        (lo - 85.16).abs() < 0.01 && (hi - 134.84).abs() < 0.01,
+        "{lo} {hi}"
+    );
+    // The rliable table's interval is about the seeds' range: narrower.
+    let r = rliable_table(&scan(dir.path()).unwrap(), &test_norm());
+    let [rlo, rhi] = r.cell("HalfCheetah-v4", "abq").unwrap().ci95.unwrap();
+    assert!(rhi - rlo < hi - lo, "{rlo} {rhi} vs {lo} {hi}");
+    // ABQ − BDQ by Welch, its one-sided bound inside the two-sided interval.
+    let e = t.row("HalfCheetah-v4").unwrap().abq_vs_bdq_estimates[0]
+        .clone()
+        .unwrap();
+    let [dlo, dhi] = e.difference.ci95.unwrap();
+    let up = e.upper95.unwrap();
+    assert!(dlo < 15.0 && 15.0 < up && up < dhi, "{dlo} {up} {dhi}");
+    assert_eq!(e.seeds, [3, 2]);
+    // P(ABQ > BDQ) = 5.5/6 from 3 v 2 seeds: the score interval reaches far below it.
+    let [plo, phi] = e.probability.ci95.unwrap();
+    assert!(plo < 0.6 && phi <= 1.0 && phi > 5.5 / 6.0, "{plo} {phi}");
+    let md = render(&t, &opts(Format::Md, false));
+    assert!(md.contains("3 v 2 (10 splits)"), "{md}");
+    assert!(
+        md.contains("Newcombe score interval, measured coverage"),
+        "{md}"
+    );
 }

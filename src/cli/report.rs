@@ -2,11 +2,57 @@
 //! Table 2 and plots, as a regression verdict against a baseline, as TensorBoard files.
 
 use crate::exit;
-use abq_bench::report::{self, CheckOptions, Format, Normalization, ReportOptions};
+use abq_bench::report::{self, CheckOptions, Format, IntervalMethod, Normalization, ReportOptions};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+/// `--format`: the library's [`Format`], named for the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FormatArg {
+    /// GitHub markdown: **best**, <u>second</u>.
+    #[value(alias = "markdown")]
+    Md,
+    /// CSV, one row per environment, columns per algorithm.
+    Csv,
+    /// LaTeX booktabs tabular: \textbf best, \underline second.
+    #[value(alias = "tex")]
+    Latex,
+    /// The table serialised as JSON.
+    Json,
+}
+
+impl From<FormatArg> for Format {
+    fn from(f: FormatArg) -> Format {
+        match f {
+            FormatArg::Md => Format::Md,
+            FormatArg::Csv => Format::Csv,
+            FormatArg::Latex => Format::Latex,
+            FormatArg::Json => Format::Json,
+        }
+    }
+}
+
+/// `--intervals`: which intervals the report prints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum IntervalsArg {
+    /// Chosen by measured coverage at 3-10 seeds (t intervals over per-seed values, score
+    /// intervals for P(X > Y)).
+    Calibrated,
+    /// rliable's percentile stratified bootstrap (to compare with published rliable
+    /// figures; undercovers at few seeds).
+    Rliable,
+}
+
+impl From<IntervalsArg> for IntervalMethod {
+    fn from(i: IntervalsArg) -> IntervalMethod {
+        match i {
+            IntervalsArg::Calibrated => IntervalMethod::Calibrated,
+            IntervalsArg::Rliable => IntervalMethod::Rliable,
+        }
+    }
+}
 
 #[derive(Args)]
 pub struct ReportArgs {
@@ -16,13 +62,20 @@ pub struct ReportArgs {
     dirs: Vec<PathBuf>,
     /// Table format.
     #[arg(long, value_enum, default_value = "md")]
-    format: Format,
+    format: FormatArg,
+    /// Which intervals: calibrated (default), or rliable's percentile bootstrap.
+    #[arg(long, value_enum, default_value = "calibrated")]
+    intervals: IntervalsArg,
     /// Also write one PNG per env (against episodes and against env steps) into DIR.
     #[arg(long, value_name = "DIR")]
     plots: Option<PathBuf>,
     /// Print the paper's published Table 2 numbers beside ours.
     #[arg(long)]
     paper: bool,
+    /// Print only the paper's claims, one by one (each ordered pair's verdict, the paper's
+    /// gap excluded or not), and the verdicts that differ under rliable's bootstrap.
+    #[arg(long)]
+    claims: bool,
     /// Moving-average window of the plots, in episodes.
     #[arg(long, default_value_t = 100)]
     window: usize,
@@ -74,6 +127,113 @@ pub struct CheckArgs {
 }
 
 #[derive(Args)]
+pub struct PlanArgs {
+    /// Results folder (or several, reported together as `report` does).
+    #[arg(required = true, value_name = "DIR")]
+    dirs: Vec<PathBuf>,
+    /// The two algorithms compared, X:Y.
+    #[arg(long, default_value = "abq:bdq", value_name = "X:Y")]
+    pair: String,
+    /// The stated gap in return units.
+    #[arg(long, value_name = "X", conflicts_with = "relative")]
+    effect: Option<f64>,
+    /// The stated gap relative to |mean of Y| (e.g. 10%).
+    #[arg(long, value_name = "P%", default_value = "10%")]
+    relative: String,
+    /// Power wanted.
+    #[arg(long, default_value_t = 0.8)]
+    power: f64,
+    /// The most seeds a side worth proposing.
+    #[arg(long, default_value_t = 20)]
+    max_seeds: usize,
+    /// Write the extra seeds (up to the count the paper's gap needs, within --max-seeds)
+    /// as a sweep file with the same job configurations as DIR's jobs.
+    #[arg(long, value_name = "FILE")]
+    write: Option<PathBuf>,
+    /// Print the plan as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn plan(a: &PlanArgs) -> Result<ExitCode> {
+    use report::plan::{PlanOptions, StatedGap};
+    let Some((x, y)) = a
+        .pair
+        .split_once(':')
+        .filter(|(x, y)| !x.is_empty() && !y.is_empty())
+    else {
+        anyhow::bail!("--pair {:?}: expected X:Y, e.g. abq:bdq", a.pair);
+    };
+    let gap = match a.effect {
+        Some(e) if e.is_finite() && e > 0.0 => StatedGap::Absolute(e),
+        Some(e) => anyhow::bail!("--effect: expected a positive number, found {e}"),
+        None => {
+            let p = a.relative.trim().trim_end_matches('%').trim();
+            match p.parse::<f64>() {
+                Ok(p) if p.is_finite() && p > 0.0 => StatedGap::Relative(p),
+                _ => anyhow::bail!(
+                    "--relative {:?}: expected a positive percentage such as 10%",
+                    a.relative
+                ),
+            }
+        }
+    };
+    if !(a.power > 0.05 && a.power < 1.0) {
+        anyhow::bail!(
+            "--power: expected a number between 0.05 and 1, found {}",
+            a.power
+        );
+    }
+    if a.max_seeds < 2 {
+        anyhow::bail!("--max-seeds: expected 2 or more, found {}", a.max_seeds);
+    }
+    let out = report::report_many(&a.dirs, &ReportOptions::default())?;
+    for name in [x, y] {
+        if !out.table.algos.iter().any(|c| c.name == name) {
+            anyhow::bail!(
+                "--pair: no algorithm {name} in {} (found {})",
+                a.dirs[0].display(),
+                out.table.algo_names().join(", ")
+            );
+        }
+    }
+    let opts = PlanOptions {
+        pair: [x.to_string(), y.to_string()],
+        gap,
+        power: a.power,
+        max_seeds: a.max_seeds,
+    };
+    let plan = report::plan::plan(&out.table, &opts);
+    if a.json {
+        outln!("{}", serde_json::to_string_pretty(&plan)?)?;
+    } else {
+        out!("{}", plan.render())?;
+    }
+    if let Some(file) = &a.write {
+        if a.dirs.len() != 1 {
+            anyhow::bail!("--write: give one results folder (the jobs' configs come from it)");
+        }
+        match report::plan::write_sweep(&a.dirs[0], &plan)? {
+            Some(yaml) => {
+                std::fs::write(file, yaml)
+                    .map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+                errln!(
+                    "wrote {}: the extra seeds; run it with --out {}",
+                    file.display(),
+                    a.dirs[0].display()
+                );
+            }
+            None => errln!(
+                "no seeds to add within --max-seeds {}: {} not written",
+                a.max_seeds,
+                file.display()
+            ),
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[derive(Args)]
 pub struct TensorboardArgs {
     /// Results folder.
     dir: PathBuf,
@@ -84,7 +244,9 @@ pub fn report(a: &ReportArgs) -> Result<ExitCode> {
         anyhow::bail!("--window must be at least 1");
     }
     let opts = ReportOptions {
-        format: a.format,
+        format: a.format.into(),
+        intervals: a.intervals.into(),
+        claims: a.claims,
         paper: a.paper,
         plots: a.plots.clone(),
         window: a.window,
@@ -172,7 +334,7 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
             &baseline,
             &norm,
             delta,
-            &report::Bootstrap::default(),
+            &report::Intervals::default(),
         );
         (r.regressed(), r.render_table(), r.to_json())
     };

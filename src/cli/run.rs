@@ -101,7 +101,9 @@ pub fn validate(models: &ModelSource, a: &ValidateArgs) -> Result<ExitCode> {
             let mut per_cell: std::collections::BTreeMap<(&str, &str), usize> =
                 std::collections::BTreeMap::new();
             for j in &s.jobs {
-                *per_cell.entry((j.env.as_str(), j.algo.as_str())).or_default() += 1;
+                *per_cell
+                    .entry((j.env.as_str(), j.algo.as_str()))
+                    .or_default() += 1;
             }
             let (lo, hi) = per_cell
                 .values()

@@ -1,6 +1,8 @@
 //! CSV: one row per environment; per algorithm its mean, std, 95% interval, IQM and its
 //! interval, rank and job counts. Empty fields are values that do not exist (no finished
-//! seed, a single seed). The aggregates are in the JSON format.
+//! seed, a single seed). Per pair of ABQ- and BDQ-kind columns, ABQ − BDQ with its interval
+//! and one-sided upper bound and P(ABQ > BDQ) with its interval, as the markdown's pair
+//! table. The aggregates are in the JSON format.
 
 use super::{paper_after, Exporter, Table};
 
@@ -44,6 +46,19 @@ impl Exporter for CsvExporter {
         if paper {
             header.push("abq_vs_bdq_percent_paper".to_string());
         }
+        for [a, b] in &table.abq_vs_bdq {
+            for field in [
+                "diff",
+                "diff_ci95_low",
+                "diff_ci95_high",
+                "diff_upper95",
+                "p",
+                "p_ci95_low",
+                "p_ci95_high",
+            ] {
+                header.push(format!("{a}_vs_{b}_{field}"));
+            }
+        }
         let mut w = ::csv::Writer::from_writer(Vec::new());
         let mut records = vec![header];
         for row in &table.rows {
@@ -67,6 +82,20 @@ impl Exporter for CsvExporter {
             rec.extend(row.abq_vs_bdq_percent.iter().map(|p| num(*p)));
             if paper {
                 rec.push(num(row.paper_abq_vs_bdq_percent));
+            }
+            for k in 0..table.abq_vs_bdq.len() {
+                match row.abq_vs_bdq_estimates.get(k).and_then(Option::as_ref) {
+                    Some(e) => {
+                        rec.push(num(Some(e.difference.value)));
+                        rec.push(num(e.difference.ci95.map(|c| c[0])));
+                        rec.push(num(e.difference.ci95.map(|c| c[1])));
+                        rec.push(num(e.upper95));
+                        rec.push(num(Some(e.probability.value)));
+                        rec.push(num(e.probability.ci95.map(|c| c[0])));
+                        rec.push(num(e.probability.ci95.map(|c| c[1])));
+                    }
+                    None => rec.extend(std::iter::repeat_n(String::new(), 7)),
+                }
             }
             records.push(rec);
         }

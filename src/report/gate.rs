@@ -5,9 +5,11 @@
 //! random policy (`results/normalization.yaml`) and 1 is the baseline's own mean for that
 //! cell: a difference of −0.3 means "30% of the baseline's gain over random lost", the
 //! same on Pendulum as on Humanoid. The statistic is the difference of IQMs (25% trimmed
-//! means, robust to one chaotic seed) of the two seed sets, with a 95% percentile-bootstrap
-//! interval that resamples each side's seeds independently (rliable's
-//! `StratifiedIndependentBootstrap` on one task). A cell regresses when the whole interval
+//! means, robust to one chaotic seed) of the two seed sets, with the report's calibrated
+//! interval: the difference ± t times each side's delete-one-seed jackknife standard
+//! error (Welch's t exactly up to three seeds a side, whose coverage `coverage` measures);
+//! with `Method::Rliable`, the old 95% percentile bootstrap resampling each side's seeds
+//! independently. A cell regresses when the whole interval
 //! lies below −δ, δ being the minimum effect worth failing for (`--min-effect`, or the
 //! baseline file's `min_effect`). With one seed on each side there is no interval: the
 //! point difference is compared with −δ instead.
@@ -15,7 +17,9 @@
 //! The seed sets need not be the same: a baseline of seeds 0-4 judges results of seeds
 //! 10-14 (the false-alarm rate of the gate is measured that way, see the README).
 
+use super::calibrated;
 use super::check::Baseline;
+use super::intervals::{Intervals, Method};
 use super::normalize::Normalization;
 use super::stats::{iqm, percentile_interval, Bootstrap, Interval};
 use super::Verdict;
@@ -53,7 +57,7 @@ pub struct CellCheck {
     pub scale: f64,
     /// Normalised IQM difference, ours − baseline.
     pub diff: Option<f64>,
-    /// Its 95% bootstrap interval (none with one seed on each side).
+    /// Its 95% interval (none with one seed on each side).
     pub ci95: Option<Interval>,
     /// The verdict.
     pub verdict: Verdict,
@@ -105,7 +109,7 @@ pub fn gate(
     baseline: &Baseline,
     norm: &Normalization,
     min_effect: f64,
-    bootstrap: &Bootstrap,
+    iv: &Intervals,
 ) -> GateReport {
     let mut cells_seen: Vec<(String, String)> = Vec::new();
     for e in &baseline.entries {
@@ -165,7 +169,10 @@ pub fn gate(
             let d = iqm(&os) - iqm(&bs);
             cell.diff = Some(d);
             let varies = os.len() >= 2 || bs.len() >= 2;
-            cell.ci95 = varies.then(|| diff_interval(&bs, &os, bootstrap));
+            cell.ci95 = match iv.method {
+                Method::Calibrated => calibrated::iqm_difference(&bs, &os),
+                Method::Rliable => varies.then(|| diff_interval(&bs, &os, &iv.bootstrap)),
+            };
             // The interval's top (or the point) below −δ; NaN fails too.
             let top = cell.ci95.map_or(d, |[_, hi]| hi);
             cell.verdict = if top >= -min_effect {

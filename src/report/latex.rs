@@ -62,13 +62,59 @@ fn estimate(e: &Estimate) -> String {
     s
 }
 
+/// Per pair of ABQ- and BDQ-kind columns: per env the difference with its interval, its
+/// one-sided upper bound and P(ABQ > BDQ), the markdown's pair table entry for entry.
+fn pair_tabulars(table: &Table, out: &mut String) {
+    for (k, pair) in table.abq_vs_bdq.iter().enumerate() {
+        let rows: Vec<String> = table
+            .rows
+            .iter()
+            .filter_map(|row| {
+                let e = row.abq_vs_bdq_estimates.get(k)?.as_ref()?;
+                Some(format!(
+                    "{} & {} & {} & {} \\\\\n",
+                    escape(&row.env),
+                    estimate_at(&e.difference, 1),
+                    e.upper95.map_or("--".into(), |u| format!("{u:.1}")),
+                    estimate_at(&e.probability, 2)
+                ))
+            })
+            .collect();
+        if rows.is_empty() {
+            continue;
+        }
+        let (a, b) = (escape(&algo_label(&pair[0])), escape(&algo_label(&pair[1])));
+        out.push_str(&format!(
+            "\n% {a} - {b}: difference of the mean test returns over seeds [95% interval], its\n\
+             % one-sided 95% upper bound, and P({a} > {b}) on that env [95% interval].\n\
+             \\begin{{tabular}}{{lrrr}}\n\\toprule\n\
+             Environment & {a} $-$ {b} & {a} ahead by at most & $P({a} > {b})$ \\\\\n\\midrule\n"
+        ));
+        for r in rows {
+            out.push_str(&r);
+        }
+        out.push_str("\\bottomrule\n\\end{tabular}\n");
+    }
+}
+
+/// "value {\scriptsize [lo, hi]}" with `decimals` decimals.
+fn estimate_at(e: &Estimate, decimals: usize) -> String {
+    let mut s = format!("{:.decimals$}", e.value);
+    if let Some([lo, hi]) = e.ci95 {
+        s.push_str(&format!(
+            " {{\\scriptsize [{lo:.decimals$}, {hi:.decimals$}]}}"
+        ));
+    }
+    s
+}
+
 /// The aggregate and probability-of-improvement tabulars (nothing without them).
 fn aggregate_tabulars(table: &Table, out: &mut String) {
     let agg = &table.aggregate;
     if !agg.algos.is_empty() {
         out.push_str(&format!(
-            "\n% Normalised scores (0 = random policy, 1 = reference) over {}; 95% stratified\n\
-             % bootstrap intervals ({} resamples, seed {:#x}).\n\
+            "\n% Normalised scores (0 = random policy, 1 = reference) over {}; 95% intervals\n\
+             % (the mean's by the report's method; the others a stratified bootstrap, {} resamples, seed {:#x}).\n\
              \\begin{{tabular}}{{lrrrr}}\n\\toprule\n\
              Algorithm & IQM & Mean & Median & Optimality gap \\\\\n\\midrule\n",
             escape(&agg.envs.join(", ")),
@@ -120,8 +166,8 @@ impl Exporter for LatexExporter {
         }
         let mut out = String::from(
             "% Mean test return over seeds (each seed: mean of its greedy test episodes);\n\
-             % with several seeds, $\\pm$ std across seeds and [95% bootstrap interval over\n\
-             % seeds x test episodes]. Bold best, underlined second among this run's columns.\n",
+             % with several seeds, $\\pm$ std across seeds and [95% interval of the mean over\n\
+             % seeds; methods below]. Bold best, underlined second among this run's columns.\n",
         );
         if paper {
             out.push_str(&format!(
@@ -149,7 +195,11 @@ impl Exporter for LatexExporter {
             out.push_str(&format!("{} \\\\\n", cols.join(" & ")));
         }
         out.push_str("\\bottomrule\n\\end{tabular}\n");
+        pair_tabulars(table, &mut out);
         aggregate_tabulars(table, &mut out);
+        for line in super::intervals::footnote(table.intervals, &table.bootstrap) {
+            out.push_str(&format!("% {line}\n"));
+        }
         if !table.failed.is_empty() || !table.unfinished.is_empty() {
             out.push_str(&format!(
                 "% {} failed and {} unfinished jobs are not in the means.\n",

@@ -8,10 +8,11 @@
 //! training returns are what Figs. 3-7 plot: with exploration on (epsilon-greedy for the
 //! branching agents, Gaussian noise and the first random steps for DDPG and TD3).
 //!
-//! Intervals resample seeds only: one run's episodes follow one another and are not
-//! independent draws, unlike its greedy test episodes.
+//! Intervals are over seeds only (one value per run): one run's episodes follow one
+//! another and are not independent draws, unlike its greedy test episodes.
 
-use super::stats::{self, Bootstrap, Estimate};
+use super::intervals::Intervals;
+use super::stats::{self, Estimate};
 use super::table::{pair_of_seeds, Improvement, PairOnEnv, Table};
 use serde::{Deserialize, Serialize};
 
@@ -61,7 +62,7 @@ pub struct LearningWindow {
 pub fn learning(
     table: &Table,
     curves: impl Fn(&str, &str) -> Vec<Vec<f64>>,
-    bootstrap: &Bootstrap,
+    iv: &Intervals,
 ) -> Learning {
     let column = |name: &str| table.algos.iter().position(|c| c.name == name);
     let pairs: Vec<Option<(usize, usize)>> = table
@@ -94,10 +95,9 @@ pub fn learning(
                 let cells = seed_values
                     .iter()
                     .map(|v| {
-                        let s = stats::cell_stats(&singletons(v), bootstrap)?;
-                        Some(Estimate {
-                            value: s.mean,
-                            ci95: s.mean_ci95,
+                        (!v.is_empty()).then(|| Estimate {
+                            value: stats::mean(v),
+                            ci95: iv.mean_of_values(v),
                         })
                     })
                     .collect();
@@ -106,7 +106,7 @@ pub fn learning(
                     .map(|p| {
                         let (i, j) = (*p)?;
                         let (x, y) = (singletons(&seed_values[i]), singletons(&seed_values[j]));
-                        pair_of_seeds(&x, &y, bootstrap)
+                        pair_of_seeds(&x, &y, iv)
                     })
                     .collect();
                 LearningWindow {
@@ -126,7 +126,7 @@ pub fn learning(
         .iter()
         .map(|p| {
             (0..WINDOWS.len())
-                .map(|w| over_envs(table, &rows, (*p)?, w, bootstrap))
+                .map(|w| over_envs(table, &rows, (*p)?, w, iv))
                 .collect()
         })
         .collect();
@@ -145,7 +145,7 @@ fn over_envs(
     rows: &[LearningRow],
     (i, j): (usize, usize),
     w: usize,
-    bootstrap: &Bootstrap,
+    iv: &Intervals,
 ) -> Option<Improvement> {
     let shared: Vec<&LearningRow> = rows
         .iter()
@@ -167,6 +167,6 @@ fn over_envs(
         x: table.algos[i].name.clone(),
         y: table.algos[j].name.clone(),
         envs: shared.iter().map(|r| r.env.clone()).collect(),
-        probability: bootstrap.improvement(&side(i), &side(j)),
+        probability: iv.improvement(&side(i), &side(j)),
     })
 }

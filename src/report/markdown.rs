@@ -89,8 +89,8 @@ fn table2(table: &Table, paper: bool, out: &mut String) {
     table_rows(out, &header, &rows);
     out.push_str(
         "\nMean test return over seeds (each seed: the mean of its greedy test episodes); \
-         with several seeds ± the standard deviation across seeds and [a 95% bootstrap \
-         interval of the mean over seeds × test episodes]. **Best**, <u>second</u> among \
+         with several seeds ± the standard deviation across seeds and [a 95% interval of the \
+         mean over seeds; method and coverage below]. **Best**, <u>second</u> among \
          this run's columns. ABQ vs BDQ = (ABQ − BDQ) / |BDQ|.\n",
     );
     if paper {
@@ -115,8 +115,8 @@ fn iqm_table(table: &Table, out: &mut String) {
     out.push('\n');
     table_rows(out, &header, &rows);
     out.push_str(
-        "\nInterquartile mean of all test episodes of all seeds [95% bootstrap interval over \
-         seeds × test episodes].\n",
+        "\nInterquartile mean of all test episodes of all seeds [95% interval; method and \
+         coverage below].\n",
     );
 }
 
@@ -128,8 +128,10 @@ fn pair_tables(table: &Table, out: &mut String) {
         let header = vec![
             pair_label(pair),
             format!("{a} − {b}"),
+            format!("{a} ahead by at most"),
             "Relative".to_string(),
             format!("P({a} > {b})"),
+            "Seeds".to_string(),
         ];
         let mut rows: Vec<Vec<String>> = table
             .rows
@@ -140,8 +142,15 @@ fn pair_tables(table: &Table, out: &mut String) {
                 Some(vec![
                     row.env.clone(),
                     fmt_estimate(&e.difference, 1),
+                    e.upper95.map_or("—".into(), |u| format!("{u:.1}")),
                     relative.map_or("—".into(), fmt_percent),
                     fmt_estimate(&e.probability, 2),
+                    format!(
+                        "{} v {} ({} splits)",
+                        e.seeds[0],
+                        e.seeds[1],
+                        super::calibrated::splits(e.seeds[0], e.seeds[1])
+                    ),
                 ])
             })
             .collect();
@@ -157,16 +166,20 @@ fn pair_tables(table: &Table, out: &mut String) {
                 format!("over {} envs", i.envs.len()),
                 "—".into(),
                 "—".into(),
+                "—".into(),
                 fmt_estimate(&i.probability, 2),
+                "—".into(),
             ]);
         }
         out.push('\n');
         table_rows(out, &header, &rows);
         out.push_str(&format!(
-            "\n{a} − {b}: the difference of the mean test returns over seeds [95% interval: each \
-             side's seeds and their test episodes resampled independently; with two or more \
-             seeds a side]. P({a} > {b}): that a seed of {a} scores above a seed of {b} on \
-             that env, ties 1/2 [95% interval: each side's seeds resampled].\n"
+            "\n{a} − {b}: the difference of the mean test returns over seeds [95% interval; with \
+             two or more seeds a side]; ahead by at most: its one-sided 95% upper bound. \
+             P({a} > {b}): that a seed of {a} scores above a seed of {b} on that env, ties 1/2 \
+             [95% interval]. Splits: the ways the seeds of both sides can be split into the two \
+             sides' counts; with fewer than 40 no rank test of them reaches two-sided 5% (3 v 3: \
+             20). Methods and coverage below.\n"
         ));
     }
 }
@@ -187,9 +200,10 @@ fn paper_order_table(table: &Table, out: &mut String) {
                         .map_or("in words".into(), |d| format!("{d:+.1}")),
                     o.ours.map_or("—".into(), |e| fmt_estimate(&e, 1)),
                     o.verdict().map_or("—", |v| v.label()).to_string(),
-                    match o.paper_gap_inside() {
-                        Some(true) => "inside".to_string(),
-                        Some(false) => "outside".to_string(),
+                    o.upper95.map_or("—".into(), |u| format!("{u:.1}")),
+                    match o.paper_gap_excluded() {
+                        Some(true) => "excluded".to_string(),
+                        Some(false) => "not excluded".to_string(),
                         None => "—".to_string(),
                     },
                 ]
@@ -205,7 +219,8 @@ fn paper_order_table(table: &Table, out: &mut String) {
         "Paper's gap",
         "Ours [95%]",
         "Ours says",
-        "Paper's gap vs our interval",
+        "Ahead by at most",
+        "Paper's gap",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -215,8 +230,9 @@ fn paper_order_table(table: &Table, out: &mut String) {
     out.push_str(
         "\nEach pair of the paper's Table 2 row, ahead first; ours: the difference of our mean \
          test returns in the same order [95% interval as for ABQ − BDQ]. Supported: our \
-         interval lies above 0; reversed: below 0; cannot tell: it contains 0; with one seed \
-         on a side only the order of our means is given.\n",
+         interval lies above 0; reversed: below 0; undecided: it contains 0; with one seed \
+         on a side only the order of our means is given. Ahead by at most: the one-sided 95% \
+         upper bound of ours; the paper's gap is excluded when it lies above that bound.\n",
     );
     for row in table
         .rows
@@ -294,8 +310,7 @@ fn learning_tables(table: &Table, out: &mut String) {
     out.push_str(
         "\nLearning speed: each seed's mean training return over the episodes named (the area \
          under its training curve, exploration on, as the paper's figures plot it), then the \
-         mean over seeds [95% interval: seeds resampled, not episodes, which follow one \
-         another; with two or more seeds]. The differences and P(ABQ > BDQ) are taken on \
+         mean over seeds [95% interval over seeds, as a cell's mean; with two or more seeds]. The differences and P(ABQ > BDQ) are taken on \
          these per-seed values as above; over envs, P is averaged over the envs both ran.\n",
     );
 }
@@ -316,11 +331,10 @@ fn aggregate_tables(table: &Table, out: &mut String) {
     if !table.improvement.is_empty() {
         improvement_table(table, out);
     }
-    let b = &table.bootstrap;
-    out.push_str(&format!(
-        "Intervals: 95% percentile bootstrap, {} resamples, ChaCha8 seed {:#x}.\n",
-        b.resamples, b.seed
-    ));
+    for line in super::intervals::footnote(table.intervals, &table.bootstrap) {
+        out.push_str(&line);
+        out.push('\n');
+    }
 }
 
 /// IQM, mean, median and optimality gap of the normalised scores, and what 0 and 1 are.
@@ -366,7 +380,7 @@ fn normalised_table(table: &Table, out: &mut String) {
         })
         .collect();
     out.push_str(&format!(
-        "\nOver {} (stratified bootstrap: seeds resampled within each env). Normalised \
+        "\nOver {} (seeds within each env). Normalised \
          score = (return − random) / (reference − random), each seed's test mean; \
          0 = the uniform random policy, 1 = the reference. {}.\n",
         agg.envs.join(", "),
@@ -396,8 +410,7 @@ fn improvement_table(table: &Table, out: &mut String) {
     table_rows(out, &header, &rows);
     out.push_str(
         "\nProbability that a seed of X scores above a seed of Y on the same env (Mann-Whitney \
-         U / (n m), ties 1/2), averaged over the envs both ran [95% interval: X's and Y's \
-         seeds resampled independently within each env].\n",
+         U / (n m), ties 1/2), averaged over the envs both ran [95% interval].\n",
     );
 }
 

@@ -4,32 +4,46 @@
 //!
 //! Reads only the result files (`crate::results`); prints nothing.
 
+mod calibrated;
 mod check;
+mod claims;
+pub mod coverage;
 mod csv;
+mod dist;
 mod gate;
+pub mod intervals;
 mod json;
 mod latex;
 mod learning;
 mod markdown;
 pub mod normalize;
 mod paper;
+pub mod plan;
 mod plot;
 pub mod stats;
 mod table;
+mod text;
 
 pub use check::{
     baseline_from, check, check_dir, check_exact, Baseline, BaselineEntry, CheckOptions,
     CheckReport, CheckRow, Verdict,
 };
 pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
+pub use intervals::{Intervals, Method as IntervalMethod};
 pub use learning::{Learning, LearningRow, LearningWindow, WINDOWS as LEARNING_WINDOWS};
 pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, stated_order, PaperRow, FIGURE_ORDER, PAPER_CITATION, PAPER_KINDS};
 pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
-    abq_vs_bdq_percent, build_table, Aggregate, AlgoAggregate, Cell, CellState, Column, EnvRow,
-    Excluded, Improvement, JobRef, Kind, OrderVerdict, PairOnEnv, PaperOrder, Table,
+    abq_vs_bdq_percent, build_table, build_table_with, Aggregate, AlgoAggregate, Cell, CellState,
+    Column, EnvRow, Excluded, Improvement, JobRef, Kind, OrderVerdict, PairOnEnv, PaperOrder,
+    Table,
+};
+
+pub use text::reading;
+pub(crate) use text::{
+    algo_label, fmt_estimate, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label, paper_after,
 };
 
 use crate::results::{self, ResultsError};
@@ -79,16 +93,14 @@ pub enum ReportError {
     },
 }
 
-/// Output format of the table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+/// Output format of the table (the CLI's `--format` maps onto it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
     /// GitHub markdown: **best**, <u>second</u>.
-    #[value(alias = "markdown")]
     Md,
     /// CSV, one row per environment, columns per algorithm.
     Csv,
     /// LaTeX booktabs tabular: \textbf best, \underline second.
-    #[value(alias = "tex")]
     Latex,
     /// The [`Table`] serialised as JSON.
     Json,
@@ -108,6 +120,11 @@ pub struct ReportOptions {
     /// Normalisation file (random and reference scores); `None`: the embedded
     /// `results/normalization.yaml`.
     pub normalization: Option<PathBuf>,
+    /// Which intervals: the calibrated ones, or rliable's percentile bootstrap.
+    pub intervals: IntervalMethod,
+    /// Print only the paper's claims, one by one, with the verdicts that differ from
+    /// rliable's bootstrap (what the README's section of that name is).
+    pub claims: bool,
 }
 
 impl Default for ReportOptions {
@@ -118,6 +135,8 @@ impl Default for ReportOptions {
             plots: None,
             window: 100,
             normalization: None,
+            intervals: IntervalMethod::Calibrated,
+            claims: false,
         }
     }
 }
@@ -195,19 +214,35 @@ pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutp
             .collect::<Vec<_>>()
             .join(" + "),
     );
-    let mut table = build_table(&jobs, &normalization);
-    table.learning = learning_of(&jobs, &table)?;
-    let text = render(&table, opts);
+    let iv = Intervals {
+        method: opts.intervals,
+        bootstrap: Bootstrap::default(),
+    };
+    let mut table = build_table_with(&jobs, &normalization, &iv);
+    let curves = TrainCurves::read(&jobs)?;
+    table.learning = learning_of(&jobs, &curves, &table);
+    let text = if opts.claims {
+        let other = Intervals {
+            method: IntervalMethod::Rliable,
+            ..iv
+        };
+        let rliable = build_table_with(&jobs, &normalization, &other);
+        claims::claims(&table, Some(&rliable))
+    } else {
+        render(&table, opts)
+    };
     let plots = match &opts.plots {
         // A folder where nothing finished still has a table (of "failed" and "—").
-        Some(dir) => match write_plots(&root, &jobs, &table, dir, opts.window) {
-            Err(ReportError::NothingToPlot { .. }) => Vec::new(),
-            other => other?,
-        },
+        Some(dir) => {
+            match plot::write_plots_from(&root, &jobs, &curves, &table, dir, opts.window) {
+                Err(ReportError::NothingToPlot { .. }) => Vec::new(),
+                other => other?,
+            }
+        }
         None => Vec::new(),
     };
     let notes = match opts.plots {
-        Some(_) => plot_notes(&jobs, &table, &plots),
+        Some(_) => plot_notes(&jobs, &curves, &table, &plots),
         None => Vec::new(),
     };
     Ok(ReportOutput {
@@ -218,35 +253,64 @@ pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutp
     })
 }
 
-/// [`Learning`] of `table` from the finished jobs' `train.csv` (an unreadable one is an
-/// error naming it).
-fn learning_of(jobs: &[results::JobEntry], table: &Table) -> Result<Learning, ReportError> {
+/// The training curves of the finished jobs, each `train.csv` read once per report.
+pub(crate) struct TrainCurves(std::collections::HashMap<PathBuf, Vec<results::TrainRow>>);
+
+impl TrainCurves {
+    /// Reads every finished job's `train.csv` (an unreadable one is an error naming it).
+    pub(crate) fn read(jobs: &[results::JobEntry]) -> Result<TrainCurves, ReportError> {
+        let mut map = std::collections::HashMap::new();
+        for j in jobs
+            .iter()
+            .filter(|j| matches!(j.status, results::JobStatus::Done(_)))
+        {
+            map.insert(j.dir.clone(), j.train_rows()?);
+        }
+        Ok(TrainCurves(map))
+    }
+
+    /// The rows of `job` (none for a job that did not finish).
+    pub(crate) fn of(&self, job: &results::JobEntry) -> &[results::TrainRow] {
+        self.0.get(&job.dir).map_or(&[], Vec::as_slice)
+    }
+}
+
+/// [`Learning`] of `table` from the finished jobs' training curves.
+fn learning_of(jobs: &[results::JobEntry], train: &TrainCurves, table: &Table) -> Learning {
     let mut curves: std::collections::HashMap<(&str, &str), Vec<Vec<f64>>> = Default::default();
     for j in jobs
         .iter()
         .filter(|j| matches!(j.status, results::JobStatus::Done(_)))
     {
-        let returns = j.train_rows()?.iter().map(|r| r.ret).collect();
+        let returns = train.of(j).iter().map(|r| r.ret).collect();
         curves
             .entry((j.env.as_str(), j.algo.as_str()))
             .or_default()
             .push(returns);
     }
-    Ok(learning::learning(
+    learning::learning(
         table,
         |env, algo| curves.get(&(env, algo)).cloned().unwrap_or_default(),
-        &table.bootstrap,
-    ))
+        &Intervals {
+            method: table.intervals,
+            bootstrap: table.bootstrap,
+        },
+    )
 }
 
 /// Says which plots were not drawn and why, so `--plots` never stays silent.
-fn plot_notes(jobs: &[results::JobEntry], table: &Table, plots: &[PathBuf]) -> Vec<String> {
+fn plot_notes(
+    jobs: &[results::JobEntry],
+    curves: &TrainCurves,
+    table: &Table,
+    plots: &[PathBuf],
+) -> Vec<String> {
     let mut notes = Vec::new();
     for j in jobs
         .iter()
         .filter(|j| matches!(j.status, results::JobStatus::Done(_)))
     {
-        if j.train_rows().is_ok_and(|r| r.is_empty()) {
+        if curves.of(j).is_empty() {
             notes.push(format!(
                 "{}: train.csv has no rows; left out of the curves",
                 j.dir.join("train.csv").display()
@@ -269,126 +333,4 @@ fn plot_notes(jobs: &[results::JobEntry], table: &Table, plots: &[PathBuf]) -> V
         notes.push("no finished job: no plots written".into());
     }
     notes
-}
-
-/// Display name of an algorithm in table headers: the paper's four in capitals.
-pub(crate) fn algo_label(algo: &str) -> String {
-    match Kind::parse(algo) {
-        Some(k) => k.label().to_string(),
-        None => algo.to_string(),
-    }
-}
-
-/// The paper's published value as the paper prints it (three decimals).
-pub(crate) fn fmt_paper(x: f64) -> String {
-    format!("{x:.3}")
-}
-
-/// Our mean test return, with the precision of its spread (one decimal), so a cell never
-/// mixes precisions.
-pub(crate) fn fmt_mean(x: f64) -> String {
-    format!("{x:.1}")
-}
-
-/// "± std [lo, hi]" of a cell with several seeds (one decimal).
-pub(crate) fn fmt_spread(cell: &Cell, pm: &str) -> Option<String> {
-    let std = cell.std?;
-    let mut s = format!("{pm} {std:.1}");
-    if let Some([lo, hi]) = cell.ci95 {
-        s.push_str(&format!(" [{lo:.1}, {hi:.1}]"));
-    }
-    Some(s)
-}
-
-/// "+3.5%" (one decimal, signed).
-pub(crate) fn fmt_percent(p: f64) -> String {
-    format!("{p:+.1}%")
-}
-
-/// "0.62 [0.40, 0.85]" with `decimals` decimals.
-pub(crate) fn fmt_estimate(e: &Estimate, decimals: usize) -> String {
-    let mut s = format!("{:.decimals$}", e.value);
-    if let Some([lo, hi]) = e.ci95 {
-        s.push_str(&format!(" [{lo:.decimals$}, {hi:.decimals$}]"));
-    }
-    s
-}
-
-/// The paper column printed after column `i`, if any: the paper's value for the kind of
-/// column `i`, after the last of our columns of that kind.
-pub(crate) fn paper_after(table: &Table, i: usize) -> Option<Kind> {
-    let kind = table.algos.get(i)?.kind?;
-    // Only the kinds the paper's Table 2 has (DecQN has none).
-    if !paper::PAPER_KINDS.contains(&kind) {
-        return None;
-    }
-    let last = table.algos.iter().rposition(|c| c.kind == Some(kind))?;
-    (last == i).then_some(kind)
-}
-
-/// Header of the i-th ABQ-vs-BDQ column: "ABQ vs BDQ" for the usual pair.
-pub(crate) fn pair_label(pair: &[String; 2]) -> String {
-    format!("{} vs {}", algo_label(&pair[0]), algo_label(&pair[1]))
-}
-
-/// A one-line reading of the table: per env, the columns whose 95% interval of the mean
-/// (or, with one seed, whose mean) lies above the random policy's score, and ABQ vs BDQ
-/// as P(ABQ > BDQ) with its interval.
-pub fn reading(table: &Table) -> String {
-    let mut parts = Vec::new();
-    let mut beat = Vec::new();
-    for row in &table.rows {
-        let Some(norm) = &row.normalization else {
-            continue;
-        };
-        let (mut yes, mut no) = (Vec::new(), Vec::new());
-        for c in &row.cells {
-            let Some(mean) = c.mean else { continue };
-            let low = c.ci95.map_or(mean, |ci| ci[0]);
-            let name = algo_label(&c.algo);
-            if low > norm.random {
-                yes.push(name);
-            } else {
-                no.push(name);
-            }
-        }
-        if yes.is_empty() && no.is_empty() {
-            continue;
-        }
-        let mut s = format!(
-            "{} {}",
-            row.env,
-            if yes.is_empty() {
-                "none".to_string()
-            } else {
-                yes.join(", ")
-            }
-        );
-        if !no.is_empty() && !yes.is_empty() {
-            s.push_str(&format!(" (not {})", no.join(", ")));
-        }
-        beat.push(s);
-    }
-    if !beat.is_empty() {
-        parts.push(format!(
-            "beat the random policy (95% interval of the mean above its score): {}",
-            beat.join("; ")
-        ));
-    }
-    if let Some([a, b]) = table.abq_vs_bdq.first() {
-        if let Some(imp) = table.improvement.iter().find(|i| &i.x == a && &i.y == b) {
-            parts.push(format!(
-                "P({} > {}) = {} over {} env{}",
-                algo_label(a),
-                algo_label(b),
-                fmt_estimate(&imp.probability, 2),
-                imp.envs.len(),
-                if imp.envs.len() == 1 { "" } else { "s" }
-            ));
-        }
-    }
-    if parts.is_empty() {
-        return "Reading: no finished job to read.".to_string();
-    }
-    format!("Reading: {}.", parts.join(". "))
 }

@@ -860,6 +860,20 @@ pub fn write_plots(
     out_dir: &Path,
     window: usize,
 ) -> Result<Vec<PathBuf>, ReportError> {
+    let curves = super::TrainCurves::read(jobs)?;
+    write_plots_from(root, jobs, &curves, table, out_dir, window)
+}
+
+/// [`write_plots`] from training curves already read (the report reads each train.csv
+/// once, for the learning speed, the plots and its notes).
+pub(crate) fn write_plots_from(
+    root: &Path,
+    jobs: &[JobEntry],
+    curves: &super::TrainCurves,
+    table: &Table,
+    out_dir: &Path,
+    window: usize,
+) -> Result<Vec<PathBuf>, ReportError> {
     register_font()?;
     let done: Vec<&JobEntry> = jobs
         .iter()
@@ -877,7 +891,7 @@ pub fn write_plots(
     let colours = colours(&table.algos);
     let plots = Plots {
         table,
-        train: TrainRuns::read(&done)?,
+        train: TrainRuns::read(&done, curves),
         colours,
         out_dir,
         window,
@@ -891,10 +905,10 @@ pub fn write_plots(
 struct TrainRuns<'a>(std::collections::HashMap<(&'a str, &'a str), Vec<Vec<TrainRow>>>);
 
 impl<'a> TrainRuns<'a> {
-    fn read(done: &[&'a JobEntry]) -> Result<TrainRuns<'a>, ReportError> {
+    fn read(done: &[&'a JobEntry], curves: &super::TrainCurves) -> TrainRuns<'a> {
         let mut train = std::collections::HashMap::new();
         for j in done {
-            let rows = j.train_rows()?;
+            let rows = curves.of(j).to_vec();
             if !rows.is_empty() {
                 train
                     .entry((j.env.as_str(), j.algo.as_str()))
@@ -902,7 +916,7 @@ impl<'a> TrainRuns<'a> {
                     .push(rows);
             }
         }
-        Ok(TrainRuns(train))
+        TrainRuns(train)
     }
 
     fn of(&self, env: &str, algo: &str) -> Vec<Vec<TrainRow>> {

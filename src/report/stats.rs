@@ -359,20 +359,20 @@ pub struct CellStats {
     pub std: Option<f64>,
     /// IQM of every test episode of every seed, pooled.
     pub iqm: f64,
-    /// Interval of `mean` (see [`Bootstrap::seeds_and_episodes`]).
+    /// Interval of `mean` (see [`super::intervals::Intervals::cell`]).
     pub mean_ci95: Option<Interval>,
     /// Interval of `iqm`.
     pub iqm_ci95: Option<Interval>,
 }
 
-/// [`CellStats`] of the seeds' test returns; `None` without seeds.
-pub fn cell_stats(seeds: &[&[f64]], bootstrap: &Bootstrap) -> Option<CellStats> {
+/// [`CellStats`] of the seeds' test returns, intervals by `iv`; `None` without seeds.
+pub fn cell_stats(seeds: &[&[f64]], iv: &super::intervals::Intervals) -> Option<CellStats> {
     if seeds.is_empty() {
         return None;
     }
     let seed_means: Vec<f64> = seeds.iter().map(|s| mean(s)).collect();
     let all: Vec<f64> = seeds.iter().flat_map(|s| s.iter().copied()).collect();
-    let cis = bootstrap.seeds_and_episodes(seeds);
+    let cis = iv.cell(seeds);
     Some(CellStats {
         mean: mean(&seed_means),
         std: sample_std(&seed_means),
@@ -385,7 +385,15 @@ pub fn cell_stats(seeds: &[&[f64]], bootstrap: &Bootstrap) -> Option<CellStats> 
 
 #[cfg(test)]
 mod tests {
+    use super::super::intervals::{Intervals, Method};
     use super::*;
+
+    fn rliable() -> Intervals {
+        Intervals {
+            method: Method::Rliable,
+            bootstrap: Bootstrap::default(),
+        }
+    }
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-12
@@ -482,14 +490,14 @@ mod tests {
         // the interval is exactly [a, b], for the mean and for the IQM alike.
         let a = [10.0; 5];
         let b = [20.0; 5];
-        let s = cell_stats(&[&a, &b], &Bootstrap::default()).unwrap();
+        let s = cell_stats(&[&a, &b], &rliable()).unwrap();
         assert_eq!(s.mean, 15.0);
         assert_eq!(s.iqm, 15.0);
         assert_eq!(s.mean_ci95, Some([10.0, 20.0]));
         assert_eq!(s.iqm_ci95, Some([10.0, 20.0]));
         assert!(close(s.std.unwrap(), 50f64.sqrt()));
         // One seed: no spread, no interval.
-        let one = cell_stats(&[&a], &Bootstrap::default()).unwrap();
+        let one = cell_stats(&[&a], &rliable()).unwrap();
         assert_eq!((one.std, one.mean_ci95, one.iqm_ci95), (None, None, None));
     }
 
@@ -498,7 +506,7 @@ mod tests {
         // Pooled 8 episodes: 2 cut each end -> mean(1, 2, 3, 4) of the middle four.
         let a = [1.0, 2.0, -500.0, 3.0];
         let b = [4.0, 900.0, 2.0, 3.0];
-        let s = cell_stats(&[&a, &b], &Bootstrap::default()).unwrap();
+        let s = cell_stats(&[&a, &b], &rliable()).unwrap();
         assert_eq!(s.iqm, 2.5);
         assert_eq!(s.seed_means, [-123.5, 227.25]);
         let [lo, hi] = s.iqm_ci95.unwrap();

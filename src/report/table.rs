@@ -2,6 +2,7 @@
 //! rows, algorithms as columns) with per-cell statistics over seeds and test episodes,
 //! the cross-env aggregates of normalised scores and the probabilities of improvement.
 
+use super::intervals::{self, Intervals, Method};
 use super::learning::Learning;
 use super::normalize::{NormEntry, Normalization};
 use super::paper::{paper_row, stated_order, PaperRow};
@@ -41,7 +42,11 @@ pub struct Table {
     pub aggregate: Aggregate,
     /// P(X > Y) for every pair of columns, ABQ-kind vs BDQ-kind pairs first.
     pub improvement: Vec<Improvement>,
-    /// How every interval was drawn.
+    /// Which intervals (calibrated by default, or rliable's percentile bootstrap).
+    #[serde(default)]
+    pub intervals: Method,
+    /// The bootstrap settings (rliable's intervals, the calibrated cell mean's
+    /// bootstrap-t part, the aggregates other than the mean).
     pub bootstrap: Bootstrap,
     /// Every failed job, with its reason.
     pub failed: Vec<Failure>,
@@ -101,9 +106,13 @@ pub struct PaperOrder {
     /// The paper's published difference, ahead − behind (0 or more); `None` where the
     /// paper states the order in words only.
     pub paper_difference: Option<f64>,
-    /// Ours, ahead − behind, with its interval ([`Bootstrap::difference_of_means`] of the
-    /// test returns); `None` without a finished seed on a side.
+    /// Ours, ahead − behind, with its interval (the report's method over the test
+    /// returns); `None` without a finished seed on a side.
     pub ours: Option<Estimate>,
+    /// The one-sided 95% upper bound of ours (Welch over per-seed means): ahead is not
+    /// ahead by more than this. `None` below two seeds a side.
+    #[serde(default)]
+    pub upper95: Option<f64>,
 }
 
 /// What our cells say about one pair of the paper's ordering.
@@ -114,8 +123,9 @@ pub enum OrderVerdict {
     Supported,
     /// Our interval lies below 0: the order is the other way round.
     Reversed,
-    /// Our interval contains 0.
-    CannotTell,
+    /// Our interval contains 0: undecided.
+    #[serde(alias = "cannot_tell")]
+    Undecided,
     /// A side has one seed (no interval); our means are in the paper's order.
     OneSeedSameOrder,
     /// A side has one seed; our means are in the other order.
@@ -129,7 +139,7 @@ impl PaperOrder {
         Some(match ours.ci95 {
             Some([lo, _]) if lo > 0.0 => OrderVerdict::Supported,
             Some([_, hi]) if hi < 0.0 => OrderVerdict::Reversed,
-            Some(_) => OrderVerdict::CannotTell,
+            Some(_) => OrderVerdict::Undecided,
             None if ours.value > 0.0 => OrderVerdict::OneSeedSameOrder,
             None => OrderVerdict::OneSeedReversed,
         })
@@ -140,6 +150,14 @@ impl PaperOrder {
         let [lo, hi] = self.ours?.ci95?;
         Some((lo..=hi).contains(&self.paper_difference?))
     }
+
+    /// The equivalence reading: whether our one-sided 95% upper bound lies below the
+    /// paper's gap, i.e. "ahead is not ahead by as much as the paper says" is a test at
+    /// level 5% (`None` without a bound or a published gap, or for a gap of 0).
+    pub fn paper_gap_excluded(&self) -> Option<bool> {
+        let gap = self.paper_difference.filter(|g| *g > 0.0)?;
+        Some(self.upper95? < gap)
+    }
 }
 
 impl OrderVerdict {
@@ -148,7 +166,7 @@ impl OrderVerdict {
         match self {
             OrderVerdict::Supported => "supported",
             OrderVerdict::Reversed => "reversed",
-            OrderVerdict::CannotTell => "cannot tell",
+            OrderVerdict::Undecided => "undecided",
             OrderVerdict::OneSeedSameOrder => "one seed: same order",
             OrderVerdict::OneSeedReversed => "one seed: reversed",
         }
@@ -162,8 +180,15 @@ pub struct PairOnEnv {
     /// episodes of each side resampled independently; with two or more seeds a side).
     pub difference: Estimate,
     /// P(ABQ > BDQ) on this env: that a seed of ABQ scores above a seed of BDQ, with its
-    /// interval (each side's seeds resampled independently).
+    /// interval.
     pub probability: Estimate,
+    /// The one-sided 95% upper bound of `difference` (Welch): ABQ is not ahead by more.
+    #[serde(default)]
+    pub upper95: Option<f64>,
+    /// Seeds a side (ABQ, BDQ): with 3 v 3 only 20 splits exist, which bounds what any
+    /// rank statement of P can say.
+    #[serde(default)]
+    pub seeds: [usize; 2],
 }
 
 /// One (env, algorithm) cell: statistics over the seeds that finished.
@@ -181,8 +206,8 @@ pub struct Cell {
     pub mean: Option<f64>,
     /// Sample standard deviation (n − 1) of `seed_means`; with two or more seeds.
     pub std: Option<f64>,
-    /// 95% interval of `mean`: bootstrap over seeds and, within each, its test episodes
-    /// (`stats::Bootstrap::seeds_and_episodes`); with two or more seeds.
+    /// 95% interval of `mean` (the table's method, see `Intervals::cell`); with two or
+    /// more seeds.
     pub ci95: Option<Interval>,
     /// IQM of all test episodes of the finished seeds.
     pub iqm: Option<f64>,
@@ -424,7 +449,7 @@ fn finished_returns<'a>(jobs: &'a [JobEntry], env: &str, algo: &str) -> Vec<&'a 
         .collect()
 }
 
-fn cell(jobs: &[JobEntry], env: &str, algo: &str, bootstrap: &Bootstrap) -> Cell {
+fn cell(jobs: &[JobEntry], env: &str, algo: &str, iv: &Intervals) -> Cell {
     let done = finished(jobs, env, algo);
     let (mut failed, mut unfinished) = (0, 0);
     for j in jobs.iter().filter(|j| j.env == env && j.algo == algo) {
@@ -435,7 +460,7 @@ fn cell(jobs: &[JobEntry], env: &str, algo: &str, bootstrap: &Bootstrap) -> Cell
         }
     }
     let returns: Vec<&[f64]> = done.iter().map(|(_, r)| *r).collect();
-    let s = stats::cell_stats(&returns, bootstrap);
+    let s = stats::cell_stats(&returns, iv);
     Cell {
         algo: algo.to_string(),
         seeds: done.iter().map(|(seed, _)| *seed).collect(),
@@ -458,24 +483,22 @@ fn pair_on_env(
     env: &str,
     a: &str,
     b: &str,
-    bootstrap: &Bootstrap,
+    iv: &Intervals,
 ) -> Option<PairOnEnv> {
     let returns = |algo| finished_returns(jobs, env, algo);
-    pair_of_seeds(&returns(a), &returns(b), bootstrap)
+    pair_of_seeds(&returns(a), &returns(b), iv)
 }
 
 /// [`PairOnEnv`] of two sides' seeds (each seed: its values, e.g. test-episode returns);
 /// `None` without a seed on either side.
-pub(crate) fn pair_of_seeds(
-    x: &[&[f64]],
-    y: &[&[f64]],
-    bootstrap: &Bootstrap,
-) -> Option<PairOnEnv> {
-    let difference = bootstrap.difference_of_means(x, y)?;
+pub(crate) fn pair_of_seeds(x: &[&[f64]], y: &[&[f64]], iv: &Intervals) -> Option<PairOnEnv> {
+    let difference = iv.difference(x, y)?;
     let seed_means = |r: &[&[f64]]| vec![r.iter().map(|s| stats::mean(s)).collect::<Vec<f64>>()];
     Some(PairOnEnv {
         difference,
-        probability: bootstrap.improvement(&seed_means(x), &seed_means(y)),
+        probability: iv.improvement(&seed_means(x), &seed_means(y)),
+        upper95: intervals::upper_bound(x, y),
+        seeds: [x.len(), y.len()],
     })
 }
 
@@ -487,7 +510,7 @@ fn paper_order(
     env: &str,
     algos: &[Column],
     paper: Option<&PaperRow>,
-    bootstrap: &Bootstrap,
+    iv: &Intervals,
 ) -> Vec<PaperOrder> {
     let stated = stated_order(env).map_or(&[][..], |(_, pairs)| pairs);
     // Whether `a` is ahead of `b`, and the published gap, if the paper orders their kinds.
@@ -514,11 +537,13 @@ fn paper_order(
                 continue;
             };
             let (ahead, behind) = if a_ahead { (a, b) } else { (b, a) };
+            let (x, y) = (returns(&ahead.name), returns(&behind.name));
             out.push(PaperOrder {
                 ahead: ahead.name.clone(),
                 behind: behind.name.clone(),
                 paper_difference: gap,
-                ours: bootstrap.difference_of_means(&returns(&ahead.name), &returns(&behind.name)),
+                ours: iv.difference(&x, &y),
+                upper95: intervals::upper_bound(&x, &y),
             });
         }
     }
@@ -543,12 +568,7 @@ pub(crate) fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 
 /// Across envs: the normalised scores of every env that can be aggregated (see
 /// [`why_excluded`]), with their rliable aggregates and performance profiles.
-fn aggregate(
-    jobs: &[JobEntry],
-    algos: &[Column],
-    rows: &[EnvRow],
-    bootstrap: &Bootstrap,
-) -> Aggregate {
+fn aggregate(jobs: &[JobEntry], algos: &[Column], rows: &[EnvRow], iv: &Intervals) -> Aggregate {
     let mut envs = Vec::new();
     let mut excluded = Vec::new();
     for row in rows {
@@ -591,7 +611,7 @@ fn aggregate(
     let algos = algos
         .iter()
         .zip(scores)
-        .map(|(col, s)| algo_aggregate(&col.name, s, &profile_taus, bootstrap))
+        .map(|(col, s)| algo_aggregate(&col.name, s, &profile_taus, iv))
         .collect();
     Aggregate {
         envs: envs.iter().map(|r| r.env.clone()).collect(),
@@ -626,14 +646,16 @@ fn why_excluded(jobs: &[JobEntry], row: &EnvRow) -> Option<String> {
     (!missing.is_empty()).then(|| format!("no finished run of {}", missing.join(", ")))
 }
 
-/// One algorithm's aggregates over its normalised `scores[env][seed]`, with stratified
-/// bootstrap intervals (the profile's only when some env has two or more seeds).
+/// One algorithm's aggregates over its normalised `scores[env][seed]`: the mean's
+/// interval by the table's method, the others' by the stratified percentile bootstrap
+/// (the profile's only when some env has two or more seeds).
 fn algo_aggregate(
     algo: &str,
     scores: Vec<Vec<f64>>,
     profile_taus: &[f64],
-    bootstrap: &Bootstrap,
+    iv: &Intervals,
 ) -> AlgoAggregate {
+    let bootstrap = &iv.bootstrap;
     let s = scores;
     let varies = s.iter().any(|t| t.len() >= 2);
     let profile_ci95 =
@@ -641,7 +663,7 @@ fn algo_aggregate(
     AlgoAggregate {
         algo: algo.to_string(),
         iqm: bootstrap.estimate(&s, stats::aggregate_iqm),
-        mean: bootstrap.estimate(&s, stats::aggregate_mean),
+        mean: iv.aggregate_mean(&s),
         median: bootstrap.estimate(&s, stats::aggregate_median),
         optimality_gap: bootstrap.estimate(&s, stats::optimality_gap),
         profile: stats::performance_profile(&s, profile_taus),
@@ -668,7 +690,7 @@ fn improvement_pairs(algos: &[Column]) -> Vec<(usize, usize)> {
     first
 }
 
-fn improvements(algos: &[Column], rows: &[EnvRow], bootstrap: &Bootstrap) -> Vec<Improvement> {
+fn improvements(algos: &[Column], rows: &[EnvRow], iv: &Intervals) -> Vec<Improvement> {
     improvement_pairs(algos)
         .into_iter()
         .filter_map(|(i, j)| {
@@ -691,7 +713,7 @@ fn improvements(algos: &[Column], rows: &[EnvRow], bootstrap: &Bootstrap) -> Vec
                 x: algos[i].name.clone(),
                 y: algos[j].name.clone(),
                 envs: shared.iter().map(|r| r.env.clone()).collect(),
-                probability: bootstrap.improvement(&x, &y),
+                probability: iv.improvement(&x, &y),
             })
         })
         .collect()
@@ -700,9 +722,14 @@ fn improvements(algos: &[Column], rows: &[EnvRow], bootstrap: &Bootstrap) -> Vec
 /// Builds the table from scanned jobs: per cell the mean over finished seeds of each
 /// seed's test mean, its spread, the IQM of the test episodes and their intervals, the
 /// best two per row ranked; the aggregates over the envs `normalization` covers; P(X > Y)
-/// for every pair. Intervals use [`Bootstrap::default`].
+/// for every pair. Intervals: the calibrated ones, [`Bootstrap::default`].
 pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
-    let bootstrap = Bootstrap::default();
+    build_table_with(jobs, normalization, &Intervals::default())
+}
+
+/// [`build_table`] with the intervals of `iv`.
+pub fn build_table_with(jobs: &[JobEntry], normalization: &Normalization, iv: &Intervals) -> Table {
+    let bootstrap = iv.bootstrap;
     let envs = sorted_names(jobs.iter().map(|j| j.env.as_str()), &ENV_ORDER);
     let algos = columns(jobs);
     let abq_vs_bdq: Vec<[String; 2]> = algos
@@ -718,10 +745,7 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
     let rows: Vec<EnvRow> = envs
         .iter()
         .map(|env| {
-            let mut cells: Vec<Cell> = algos
-                .iter()
-                .map(|a| cell(jobs, env, &a.name, &bootstrap))
-                .collect();
+            let mut cells: Vec<Cell> = algos.iter().map(|a| cell(jobs, env, &a.name, iv)).collect();
             let ranks = top_two_ranks(&cells.iter().map(|c| c.mean).collect::<Vec<_>>());
             for (c, r) in cells.iter_mut().zip(ranks) {
                 c.rank = r;
@@ -733,13 +757,13 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
                 .collect();
             let abq_vs_bdq_estimates = abq_vs_bdq
                 .iter()
-                .map(|[a, b]| pair_on_env(jobs, env, a, b, &bootstrap))
+                .map(|[a, b]| pair_on_env(jobs, env, a, b, iv))
                 .collect();
             let paper = paper_row(env);
             let paper_abq_vs_bdq_percent = paper
                 .as_ref()
                 .and_then(|p| percent_of(p.value("abq"), p.value("bdq")));
-            let paper_order = paper_order(jobs, env, &algos, paper.as_ref(), &bootstrap);
+            let paper_order = paper_order(jobs, env, &algos, paper.as_ref(), iv);
             EnvRow {
                 env: env.clone(),
                 cells,
@@ -752,8 +776,8 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
             }
         })
         .collect();
-    let aggregate = aggregate(jobs, &algos, &rows, &bootstrap);
-    let improvement = improvements(&algos, &rows, &bootstrap);
+    let aggregate = aggregate(jobs, &algos, &rows, iv);
+    let improvement = improvements(&algos, &rows, iv);
     let failed = jobs
         .iter()
         .filter_map(|j| match &j.status {
@@ -776,6 +800,7 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
         rows,
         aggregate,
         improvement,
+        intervals: iv.method,
         bootstrap,
         failed,
         unfinished,
