@@ -58,3 +58,6 @@ tar -C results/paper --exclude='*.safetensors' -cf - "${finished[@]}" | tar -C t
 # by the same statistical gate, and bit for bit (the baseline is written from these files).
 "$bin" check results/paper --baseline results/baseline-paper.yaml
 "$bin" check results/paper --baseline results/baseline-paper.yaml --exact
+# The README's report blocks and readings ("The paper's claims, one by one") are what the
+# report prints now: a number or verdict word there cannot go stale.
+tools/readme_report.sh --check "$bin"
