@@ -311,7 +311,9 @@ fn abq_vs_bdq_per_env_difference_and_probability_with_intervals() {
 
     let md = render(&t, &opts(Format::Md, false));
     assert!(
-        md.contains("| ABQ vs BDQ | ABQ − BDQ | Relative | P(ABQ > BDQ) |\n"),
+        md.contains(
+            "| ABQ vs BDQ | ABQ − BDQ | ABQ ahead by at most | Relative | P(ABQ > BDQ) | Seeds |\n"
+        ),
         "{md}"
     );
     let row = md
@@ -319,9 +321,12 @@ fn abq_vs_bdq_per_env_difference_and_probability_with_intervals() {
         .find(|l| l.starts_with("| HalfCheetah-v4 | 15.0 ["))
         .unwrap_or_else(|| panic!("{md}"));
     assert!(row.contains("| +15.8% | 0.92 ["), "{row}");
-    assert!(md.contains("| Pendulum-v1 | 10.0 | +6.2% | 1.00 |"), "{md}");
+    assert!(
+        md.contains("| Pendulum-v1 | 10.0 | — | +6.2% | 1.00 | 1 v 1 (2 splits) |"),
+        "{md}"
+    );
     assert!(!md.contains("| Ant-v4 | -"), "{md}");
-    assert!(md.contains("| over 2 envs | — | — | 0.96 ["), "{md}");
+    assert!(md.contains("| over 2 envs | — | — | — | 0.96 ["), "{md}");
 }
 
 #[test]
@@ -1122,7 +1127,12 @@ fn learning_speed_is_the_area_under_each_seeds_training_curve() {
     // A run with no rows is left out; a longer run counts only its first episodes.
     write_done(dir.path(), "Ant-v4", "td3", 0, 1.0, &[]);
     write_done(dir.path(), "Ant-v4", "td3", 1, 1.0, &rows_of(&[2.0; 12]));
-    let out = report::report(dir.path(), &ReportOptions::default()).unwrap();
+    // rliable's bootstrap, whose behaviour the intervals below are written against.
+    let rliable = ReportOptions {
+        intervals: report::IntervalMethod::Rliable,
+        ..ReportOptions::default()
+    };
+    let out = report::report(dir.path(), &rliable).unwrap();
     let l = &out.table.learning;
     assert_eq!(l.rows.len(), 1);
     let [early, whole] = &l.rows[0].windows[..] else {

@@ -131,7 +131,7 @@ pub fn footnote(method: Method, bootstrap: &Bootstrap) -> Vec<String> {
         Method::Calibrated => {
             lines.push(
                 "Intervals: 95%, chosen by their coverage simulated at 3/5/10 seeds a side \
-                 (100 test episodes a seed; seed effects normal, lognormal or two-point, \
+                 (100 test episodes a seed; seed effects normal, lognormal (σ = 0.5) or two-point, \
                  \"one seed in three walks\")."
                     .to_string(),
             );

@@ -277,13 +277,13 @@ impl Plan {
     }
 
     /// The extra seeds per env and column: up to the count the paper's gap needs at the
-    /// observed spread (the stated gap's where the paper has none), the next unused seeds;
-    /// envs whose count is above `max_seeds` get none.
+    /// observed spread, the next unused seeds; envs without a paper gap, or whose count is
+    /// above `max_seeds`, get none (the stated gap is for reading, not for running).
     pub fn extra_seeds(&self) -> Vec<(String, [Vec<u64>; 2])> {
         self.envs
             .iter()
             .filter_map(|e| {
-                let need = e.paper.as_ref().unwrap_or(&e.stated);
+                let need = e.paper.as_ref()?;
                 let n = need.seeds.filter(|_| need.within_max)?;
                 let more = |have: &[u64]| -> Vec<u64> {
                     let mut next = have.iter().max().map_or(0, |m| m + 1);
