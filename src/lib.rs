@@ -4,18 +4,19 @@
 //! list and fails on any `crate::` path outside tests that runs against it:
 //! - leaves, using nothing of the crate: `rng`, `planted` (bugs planted on purpose to
 //!   measure the regression gate), `space` (observation and action spaces, the
-//!   discretiser), `mujoco` (the physics engine's bindings);
-//! - `nn` (layers, Adam, GEMM) uses `planted`;
+//!   discretiser), `mujoco` (the physics engine's bindings), `fsafe` (writing files
+//!   without following a symlink, the one way every writer writes);
+//! - `nn` (layers, Adam, GEMM) uses `planted`, `fsafe`;
 //! - `env` (Gymnasium's environments) uses `mujoco`, `space`;
 //! - `agent` (the agents) uses `nn`, `space`, `planted`;
-//! - `results` (the result files, the interface between commands) uses `agent`;
+//! - `results` (the result files, the interface between commands) uses `agent`, `fsafe`;
 //! - `sweep` (experiment files, jobs, selection) uses `agent`, `env`, `results`;
 //! - `run` (running jobs) uses `sweep`, `env`, `agent`, `nn`, `results`, `mujoco`,
-//!   `rng`, `planted`;
+//!   `rng`, `planted`, `fsafe`;
 //! - `cluster` (Slurm) uses `sweep`, `run`, `agent`, `env`, `results`;
-//! - `report` (tables, plots, the regression check) uses `results`, `agent`;
+//! - `report` (tables, plots, the regression check) uses `results`, `agent`, `fsafe`;
 //! - `play` (watching a finished job) uses `run`, `sweep`, `env`, `agent`, `mujoco`,
-//!   `results`;
+//!   `results`, `rng`, `fsafe`;
 //! - `bench` (benchmarks, machine facts) uses `run`, `sweep`, `env`, `agent`, `nn`,
 //!   `results`, `mujoco`, `rng`.
 
@@ -23,6 +24,7 @@ pub mod agent;
 pub mod bench;
 pub mod cluster;
 pub mod env;
+pub mod fsafe;
 pub mod mujoco;
 pub mod nn;
 pub mod planted;

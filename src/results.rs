@@ -6,7 +6,6 @@
 //! Every file is written atomically (temp file in the same folder, then rename).
 
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Errors reading or writing result files; each names the file.
@@ -142,25 +141,10 @@ pub fn mean_std(x: &[f64]) -> (f64, f64) {
     (mean, var.sqrt())
 }
 
-/// Writes `bytes` to `path` atomically: a temp file in the same folder, fsync, rename.
+/// Writes `bytes` to `path` atomically: a temp file in the same folder, fsync, rename;
+/// a symlink, FIFO or folder at `path` is refused by name ([`crate::fsafe`]).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ResultsError> {
-    let dir = path.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(io_err(dir))?;
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    // Errors name the file being written, not its temp file.
-    let mut f = std::fs::File::create(&tmp).map_err(io_err(path))?;
-    let written = f
-        .write_all(bytes)
-        .and_then(|_| f.sync_all())
-        .and_then(|_| std::fs::rename(&tmp, path));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written.map_err(io_err(path))
+    crate::fsafe::write_atomic(path, bytes).map_err(io_err(path))
 }
 
 /// Serialises rows as CSV with a header.
@@ -175,10 +159,8 @@ pub fn to_csv<T: Serialize>(rows: &[T]) -> Vec<u8> {
 
 /// Reads a CSV file of rows.
 pub fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<Vec<T>, ResultsError> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| ResultsError::Corrupt {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let file = crate::fsafe::open_to_read(path).map_err(io_err(path))?;
+    let mut r = csv::Reader::from_reader(std::io::BufReader::new(file));
     r.deserialize()
         .enumerate()
         .map(|(i, row)| {
@@ -192,7 +174,7 @@ pub fn read_csv<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<Vec<T>, Res
 
 /// Reads a JSON file into `T`.
 pub fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, ResultsError> {
-    let bytes = std::fs::read(path).map_err(io_err(path))?;
+    let bytes = crate::fsafe::read(path).map_err(io_err(path))?;
     serde_json::from_slice(&bytes).map_err(|e| ResultsError::Corrupt {
         path: path.display().to_string(),
         message: e.to_string(),
@@ -245,7 +227,7 @@ impl JobEntry {
 /// plain YAML so that `report` need not know the experiment schema. A missing or
 /// unreadable config gives nothing (the summary, if any, is what the report relies on).
 fn config_meta(dir: &Path) -> (Option<String>, serde_json::Value) {
-    let Ok(text) = std::fs::read_to_string(dir.join("config.yaml")) else {
+    let Ok(text) = crate::fsafe::read_to_string(&dir.join("config.yaml")) else {
         return (None, serde_json::Value::Null);
     };
     let Ok(v) = serde_yaml::from_str::<serde_yaml::Value>(&text) else {

@@ -432,3 +432,234 @@ fn status_names_a_checkpoint_that_run_would_refuse() {
         "{l}"
     );
 }
+
+// ---- Every write path, with a symlink, a FIFO or a folder in place of its file. ----
+
+/// What a hostile user leaves where the harness will write a file.
+#[derive(Debug, Clone, Copy)]
+enum Trap {
+    /// A symlink to a file of theirs (the victim).
+    Symlink,
+    /// A named pipe: opening it for writing waits for a reader for ever.
+    Fifo,
+    /// A folder.
+    Folder,
+}
+
+const TRAPS: [Trap; 3] = [Trap::Symlink, Trap::Fifo, Trap::Folder];
+const VICTIM: &str = "the victim's own data\n";
+
+/// Plants `trap` at `p` (its folders made); symlinks point at `victim`.
+fn plant(p: &Path, trap: Trap, victim: &Path) {
+    std::fs::create_dir_all(p.parent().unwrap()).unwrap();
+    match trap {
+        Trap::Symlink => std::os::unix::fs::symlink(victim, p).unwrap(),
+        Trap::Fifo => assert!(Command::new("mkfifo").arg(p).status().unwrap().success()),
+        Trap::Folder => std::fs::create_dir(p).unwrap(),
+    }
+}
+
+/// Runs abq-bench; a command still running after `limit` is killed and fails the test
+/// (a hang is the failure looked for, not a measure of speed: the limit is generous).
+fn run_bounded(args: &[&str], limit: std::time::Duration) -> Output {
+    let logs = tempfile::tempdir().unwrap();
+    let (out, err) = (logs.path().join("out"), logs.path().join("err"));
+    let mut child = common::bin()
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(std::fs::File::create(&out).unwrap())
+        .stderr(std::fs::File::create(&err).unwrap())
+        .spawn()
+        .unwrap();
+    let t = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if t.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!(
+                "{args:?} still running after {limit:?}: hung; stderr: {}",
+                std::fs::read_to_string(&err).unwrap_or_default()
+            );
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50)); // poll interval
+    };
+    Output {
+        status,
+        stdout: std::fs::read(&out).unwrap(),
+        stderr: std::fs::read(&err).unwrap(),
+    }
+}
+
+/// The command failed cleanly (not 0, no panic or abort, not killed by a signal) with a
+/// message naming `at`, the victim is untouched, and the trap is still what it was.
+fn refused_by_name(o: &Output, what: &str, at: &Path, trap: Trap, victim: &Path) {
+    let code = o.status.code();
+    assert!(
+        code.is_some_and(|c| c != 0 && c != 101 && c != 134),
+        "{what}: {trap:?}: exit {:?}: {}",
+        o.status,
+        text(o)
+    );
+    no_panic(o, what);
+    assert!(
+        text(o).contains(path(at)),
+        "{what}: {trap:?}: the message names {}: {}",
+        at.display(),
+        text(o)
+    );
+    assert_eq!(
+        std::fs::read_to_string(victim).unwrap(),
+        VICTIM,
+        "{what}: {trap:?}: the victim was written through"
+    );
+    let m = std::fs::symlink_metadata(at).unwrap();
+    let same = match trap {
+        Trap::Symlink => m.file_type().is_symlink(),
+        Trap::Fifo => std::os::unix::fs::FileTypeExt::is_fifo(&m.file_type()),
+        Trap::Folder => m.is_dir(),
+    };
+    assert!(same, "{what}: {trap:?}: the trap was replaced");
+}
+
+const LIMIT: std::time::Duration = std::time::Duration::from_secs(300);
+
+#[test]
+fn no_write_of_run_follows_a_symlink_or_waits_on_a_fifo_or_lands_in_a_folder() {
+    let job = "Pendulum-v1/abq/seed-0";
+    // (file under OUT, extra options): every file a run of the job writes.
+    let cases: &[(&str, &[&str])] = &[
+        ("Pendulum-v1/abq/seed-0/.lock", &[]),
+        ("Pendulum-v1/abq/seed-0/config.yaml", &[]),
+        ("Pendulum-v1/abq/seed-0/train.csv", &[]),
+        ("Pendulum-v1/abq/seed-0/test.csv", &[]),
+        ("Pendulum-v1/abq/seed-0/summary.json", &[]),
+        ("Pendulum-v1/abq/seed-0/failure.json", &[]),
+        ("Pendulum-v1/abq/seed-0/agent.safetensors", &[]),
+        ("Pendulum-v1/abq/seed-0/tb", &[]),
+        (
+            "Pendulum-v1/abq/seed-0/tb/events.out.tfevents.abq-bench",
+            &[],
+        ),
+        ("jobs.json", &[]),
+        (
+            "Pendulum-v1/abq/seed-0/checkpoint",
+            &["--max-episodes", "1"],
+        ),
+        (
+            "Pendulum-v1/abq/seed-0/checkpoint/checkpoint.json",
+            &["--max-episodes", "1"],
+        ),
+    ];
+    for (file, extra) in cases {
+        for trap in TRAPS {
+            // A folder is what belongs at a folder's name.
+            let a_folder = file.ends_with("/tb") || file.ends_with("/checkpoint");
+            if a_folder && matches!(trap, Trap::Folder) {
+                continue;
+            }
+            let f = folder(false);
+            let victim = write(f.out.parent().unwrap(), "victim.txt", VICTIM);
+            let at = f.out.join(file);
+            plant(&at, trap, &victim);
+            let mut args = vec!["run", path(&f.file), "--out", path(&f.out), "--quiet"];
+            args.extend_from_slice(&["--only", "Pendulum-v1/abq/*"]);
+            args.extend_from_slice(extra);
+            let o = run_bounded(&args, LIMIT);
+            refused_by_name(&o, file, &at, trap, &victim);
+            let summary = std::fs::symlink_metadata(f.out.join(job).join("summary.json"));
+            assert!(
+                !summary.is_ok_and(|m| m.is_file()),
+                "{file}: {trap:?}: the job was not reported done"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_lock_linked_to_a_file_or_to_dev_zero_is_refused_by_name_with_exit_2() {
+    // The issue's two cases: the victim was truncated to 0 bytes, /dev/zero hung the run.
+    for target in ["victim", "/dev/zero"] {
+        let f = folder(false);
+        let victim = write(f.out.parent().unwrap(), "victim.txt", VICTIM);
+        let lock = f.out.join("Pendulum-v1/abq/seed-0/.lock");
+        std::fs::create_dir_all(lock.parent().unwrap()).unwrap();
+        let to = if target == "victim" {
+            victim.clone()
+        } else {
+            PathBuf::from(target)
+        };
+        std::os::unix::fs::symlink(&to, &lock).unwrap();
+        let o = run_bounded(
+            &["run", path(&f.file), "--out", path(&f.out), "--quiet"],
+            LIMIT,
+        );
+        assert_eq!(o.status.code(), Some(2), "{target}: {}", text(&o));
+        assert!(
+            text(&o).contains(&format!("{}: is a symbolic link", lock.display())),
+            "{target}: {}",
+            text(&o)
+        );
+        assert_eq!(std::fs::read_to_string(&victim).unwrap(), VICTIM);
+        // The other job ran all the same.
+        assert!(f.out.join("Pendulum-v1/td3/seed-0/summary.json").is_file());
+    }
+}
+
+#[test]
+fn no_write_of_report_check_tensorboard_or_play_follows_a_trap() {
+    let f = folder(true);
+    let job = f.out.join("Pendulum-v1/td3/seed-0");
+    let plots = f.out.with_file_name("plots");
+    let baseline = f.out.with_file_name("baseline.yaml");
+    let video = f.out.with_file_name("v.gif");
+    let partial = f.out.with_file_name("v.gif.partial");
+    let tb = job.join("tb/events.out.tfevents.abq-bench");
+    std::fs::remove_dir_all(job.join("tb")).unwrap();
+    let report = |_: &Path| vec!["report", path(&f.out), "--plots", path(&plots)];
+    let cases: Vec<(PathBuf, Vec<&str>)> = vec![
+        (plots.join("Pendulum-v1.png"), report(&plots)),
+        (plots.join("Pendulum-v1_steps.png"), report(&plots)),
+        (
+            baseline.clone(),
+            vec!["check", path(&f.out), "--write-baseline", path(&baseline)],
+        ),
+        (tb.clone(), vec!["tensorboard", path(&f.out)]),
+        (
+            video.clone(),
+            vec![
+                "play",
+                path(&job),
+                "--video",
+                path(&video),
+                "--max-frames",
+                "3",
+            ],
+        ),
+        (
+            partial.clone(),
+            vec![
+                "play",
+                path(&job),
+                "--video",
+                path(&video),
+                "--max-frames",
+                "3",
+            ],
+        ),
+    ];
+    for (at, args) in &cases {
+        for trap in TRAPS {
+            let victim = write(f.out.parent().unwrap(), "victim.txt", VICTIM);
+            plant(at, trap, &victim);
+            let o = run_bounded(args, LIMIT);
+            refused_by_name(&o, &args.join(" "), at, trap, &victim);
+            match trap {
+                Trap::Folder => std::fs::remove_dir(at).unwrap(),
+                _ => std::fs::remove_file(at).unwrap(),
+            }
+        }
+    }
+}

@@ -101,7 +101,9 @@ pub fn validate(models: &ModelSource, a: &ValidateArgs) -> Result<ExitCode> {
             let mut per_cell: std::collections::BTreeMap<(&str, &str), usize> =
                 std::collections::BTreeMap::new();
             for j in &s.jobs {
-                *per_cell.entry((j.env.as_str(), j.algo.as_str())).or_default() += 1;
+                *per_cell
+                    .entry((j.env.as_str(), j.algo.as_str()))
+                    .or_default() += 1;
             }
             let (lo, hi) = per_cell
                 .values()
@@ -222,7 +224,8 @@ fn watch_signals(stop: Arc<StopSignal>) -> Result<()> {
 }
 
 /// Prints what happened and picks the exit code: 130 interrupted, 1 a job failed, 3
-/// stopped with work left, 2 nothing could run (every job busy or conflicting), else 0.
+/// stopped with work left, 2 a job was refused for what its folder holds or nothing could
+/// run (every job busy), else 0.
 fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> ExitCode {
     let Tally {
         done,
@@ -231,6 +234,7 @@ fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> E
         stopped,
         not_started,
         busy,
+        refused,
         stuck,
         train_left,
         test_left,
@@ -271,6 +275,10 @@ fn summarise(name: &str, opts: &RunOptions, outcome: &runner::SweepOutcome) -> E
         };
         sayln!("stopped ({why}), resumable: {stopped} jobs stopped with {train_left} training and {test_left} test episodes left, {not_started} not started; re-run the same command to continue (`abq-bench status {}` shows where each is)", opts.out.display());
         return ExitCode::from(exit::STOPPED);
+    }
+    if refused > 0 {
+        errln!("error: {refused} jobs not run: their folders hold what this run will not write over (see above)");
+        return ExitCode::from(exit::UNUSABLE);
     }
     if busy > 0 && done + skipped == 0 {
         errln!("error: none of the jobs could run: all are busy or conflicting");

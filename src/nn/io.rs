@@ -68,13 +68,7 @@ pub fn write<F: Scalar>(
 ) -> Result<(), WeightsError> {
     let bytes = to_bytes::<F>(path, tensors, metadata)?;
     let p = path.display().to_string();
-    let tmp = path.with_extension("safetensors.tmp");
-    let io = |e| WeightsError::Io {
-        path: p.clone(),
-        source: e,
-    };
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
+    crate::fsafe::write_atomic(path, &bytes).map_err(|source| WeightsError::Io { path: p, source })
 }
 
 /// Reads a safetensors file into memory.

@@ -57,18 +57,24 @@ impl Video {
         if !(fps.is_finite() && fps > 0.0) {
             return Err(format!("--fps {fps}: must be a positive number"));
         }
+        // Refused before any frame is rendered: a symlink, FIFO or folder at the name.
+        crate::fsafe::check_target(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut tmp = path.as_os_str().to_owned();
         tmp.push(".partial");
         let tmp = PathBuf::from(tmp);
+        // The temp file is made new by this process (never a name planted there); ffmpeg
+        // then writes the file it was given, which is that one.
+        let fresh = || {
+            crate::fsafe::create_fresh(&tmp)
+                .map_err(|e| format!("cannot create {}: {e}", tmp.display()))
+        };
         let sink = match format {
             Format::Gif => {
                 let (w, h) = (u16::try_from(width), u16::try_from(height));
                 let (Ok(w), Ok(h)) = (w, h) else {
                     return Err(format!("{width}x{height} is too large for a GIF"));
                 };
-                let file = std::fs::File::create(&tmp)
-                    .map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
-                let mut enc = gif::Encoder::new(std::io::BufWriter::new(file), w, h, &[])
+                let mut enc = gif::Encoder::new(std::io::BufWriter::new(fresh()?), w, h, &[])
                     .map_err(|e| format!("{}: {e}", tmp.display()))?;
                 enc.set_repeat(gif::Repeat::Infinite)
                     .map_err(|e| format!("{}: {e}", tmp.display()))?;
@@ -77,7 +83,12 @@ impl Video {
                 let delay = (100.0 / fps).round().max(2.0) as u16;
                 Sink::Gif(Box::new(enc), delay)
             }
-            Format::Mp4 => spawn_ffmpeg(&tmp, width, height, fps)?,
+            Format::Mp4 => {
+                drop(fresh()?);
+                spawn_ffmpeg(&tmp, width, height, fps).inspect_err(|_| {
+                    let _ = std::fs::remove_file(&tmp);
+                })?
+            }
         };
         Ok(Video {
             path: path.to_path_buf(),
@@ -150,7 +161,8 @@ impl Video {
     }
 
     fn rename(&self) -> Result<PathBuf, String> {
-        std::fs::rename(&self.tmp, &self.path)
+        crate::fsafe::check_target(&self.path)
+            .and_then(|()| std::fs::rename(&self.tmp, &self.path))
             .map_err(|e| format!("cannot move {} into place: {e}", self.tmp.display()))?;
         Ok(self.path.clone())
     }

@@ -840,6 +840,16 @@ fn sample_efficiency(
     Some((series, hi))
 }
 
+/// Draws a PNG into a temp file this process made new beside `path`, then moves it over
+/// `path` ([`crate::fsafe`]): the image encoder opens the name it is given and would
+/// follow a symlink there, so it is given only that fresh name.
+fn safe_png(path: &Path, draw: impl FnOnce(&Path) -> DrawResult) -> DrawResult {
+    let tmp = crate::fsafe::AtomicFile::create_suffixed(path, ".png")?;
+    draw(tmp.temp_path())?;
+    tmp.commit()?;
+    Ok(())
+}
+
 fn plot_err(path: &Path) -> impl FnOnce(Box<dyn std::error::Error>) -> ReportError + '_ {
     move |e| ReportError::Plot {
         path: path.display().to_string(),
@@ -963,7 +973,8 @@ impl Plots<'_> {
                 (steps_name, "Environment steps", &by_steps),
             ] {
                 let path = out_dir.join(name);
-                draw_env(&path, &row.env, x_desc, curves, window).map_err(plot_err(&path))?;
+                safe_png(&path, |p| draw_env(p, &row.env, x_desc, curves, window))
+                    .map_err(plot_err(&path))?;
                 written.push(path);
             }
         }
@@ -998,21 +1009,21 @@ impl Plots<'_> {
                 legend: SeriesLabelPosition::LowerRight,
                 steps: false,
             };
-                draw_lines(&path, plot, &series).map_err(plot_err(&path))?;
+                safe_png(&path, |p| draw_lines(p, plot, &series)).map_err(plot_err(&path))?;
                 written.push(path);
             }
             let path = out_dir.join(estimates_name);
-            draw_estimates(&path, table, colours).map_err(plot_err(&path))?;
+            safe_png(&path, |p| draw_estimates(p, table, colours)).map_err(plot_err(&path))?;
             written.push(path);
         }
         if !table.improvement.is_empty() {
             let path = out_dir.join(improvement_name);
-            draw_improvement(&path, table, colours).map_err(plot_err(&path))?;
+            safe_png(&path, |p| draw_improvement(p, table, colours)).map_err(plot_err(&path))?;
             written.push(path);
         }
         if !agg.algos.is_empty() {
             let path = out_dir.join(profile_name);
-            draw_profile(&path, table, colours).map_err(plot_err(&path))?;
+            safe_png(&path, |p| draw_profile(p, table, colours)).map_err(plot_err(&path))?;
             written.push(path);
         }
         Ok(written)

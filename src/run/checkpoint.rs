@@ -292,24 +292,23 @@ impl<R: Read> Read for Hashing<R> {
     }
 }
 
-/// Writes one data file durably (temp, fsync, rename) and returns its entry.
+/// Writes one data file durably (temp, fsync, rename: [`crate::fsafe::AtomicFile`]) and
+/// returns its entry.
 fn write_file(
     dir: &Path,
     name: String,
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<FileEntry, CheckpointError> {
     let path = dir.join(&name);
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
     let written = (|| {
-        let file = std::fs::File::create(&tmp)?;
+        let file = crate::fsafe::AtomicFile::create(&path)?;
         let mut w = Hashing::new(BufWriter::with_capacity(1 << 20, file));
         fill(&mut w)?;
         w.flush()?;
         let Hashing { inner, hash, bytes } = w;
-        let file = inner.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        drop(file);
-        std::fs::rename(&tmp, &path)?;
+        // A failed write (full disk, a file in the way) leaves no temp file behind: the
+        // uncommitted file removes its temp name when dropped.
+        inner.into_inner().map_err(|e| e.into_error())?.commit()?;
         Ok((hash, bytes))
     })();
     match written {
@@ -318,11 +317,7 @@ fn write_file(
             bytes,
             crc32: crc_hex(hash),
         }),
-        Err(e) => {
-            // A failed write (full disk, a file in the way) leaves no temp file behind.
-            let _ = std::fs::remove_file(&tmp);
-            Err(io_err(&path, e))
-        }
+        Err(e) => Err(io_err(&path, e)),
     }
 }
 
@@ -335,7 +330,7 @@ pub fn write(
     agent: &dyn Agent,
 ) -> Result<Written, CheckpointError> {
     let started = Instant::now();
-    std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    crate::fsafe::ensure_dir(dir).map_err(|e| io_err(dir, e))?;
     // Every checkpoint names its files after its own position, so a new one never
     // overwrites a file the committed manifest still lists.
     let tag = match &job.test {
@@ -480,7 +475,7 @@ pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, CheckpointError> {
             ),
         ));
     }
-    let bytes = std::fs::read(&path).map_err(|e| io_err(&path, e))?;
+    let bytes = crate::fsafe::read(&path).map_err(|e| io_err(&path, e))?;
     let corrupt = |e: serde_json::Error| err(&path, format!("torn or corrupt manifest: {e}"));
     let value: serde_json::Value = serde_json::from_slice(&bytes).map_err(corrupt)?;
     // Another layout version is named as such, not as a parse error of its fields.

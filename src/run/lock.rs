@@ -2,7 +2,10 @@
 //! trains the job. The kernel drops it when the process ends, however it ends, so a
 //! lock is never left behind; the file's content (pid, host, start time) says who holds
 //! it, and content left by a process that died names the run whose lock is taken over.
-//! The file is never deleted: deleting a lock file races with a second opener.
+//! The file is never deleted: deleting a lock file races with a second opener. It is
+//! opened without following a symlink and without waiting on a FIFO, and anything but a
+//! regular file at its name is refused ([`LockError::NotAFile`]): a lock that is a link
+//! to a victim file would be truncated, one to /dev/zero read for ever.
 
 use serde::{Deserialize, Serialize};
 use std::fs::{File, OpenOptions, TryLockError};
@@ -59,6 +62,15 @@ pub enum LockError {
     /// Another live process holds it.
     #[error("busy: being run by {}", .0.as_ref().map_or("another process".to_string(), |h| h.to_string()))]
     Busy(Option<Holder>),
+    /// Something other than a regular file is at the lock's name (a symlink, a FIFO, a
+    /// folder): unusable input, left as it is.
+    #[error("{path}: {source}")]
+    NotAFile {
+        /// The lock file.
+        path: String,
+        /// What is there.
+        source: std::io::Error,
+    },
     /// The lock file could not be opened or written.
     #[error("{path}: {source}")]
     Io {
@@ -94,13 +106,24 @@ impl JobLock {
             source,
         };
         std::fs::create_dir_all(dir).map_err(io)?;
-        let mut file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(&path)
-            .map_err(io)?;
+        let opened = crate::fsafe::open_regular(
+            &path,
+            OpenOptions::new()
+                .read(true)
+                .write(true)
+                .create(true)
+                .truncate(false),
+        );
+        let mut file = match opened {
+            Ok(f) => f,
+            Err(source) if crate::fsafe::is_refusal(&source) => {
+                return Err(LockError::NotAFile {
+                    path: path.display().to_string(),
+                    source,
+                })
+            }
+            Err(e) => return Err(io(e)),
+        };
         match file.try_lock() {
             Ok(()) => {}
             Err(TryLockError::WouldBlock) => return Err(LockError::Busy(read_holder(&mut file))),
@@ -122,7 +145,8 @@ impl JobLock {
 
     /// Whether someone holds the lock of `dir` now, and who: `Some` while held.
     pub fn holder(dir: &Path) -> Option<Option<Holder>> {
-        let mut file = File::options().read(true).open(dir.join(LOCK_FILE)).ok()?;
+        let mut file =
+            crate::fsafe::open_regular(&dir.join(LOCK_FILE), File::options().read(true)).ok()?;
         match file.try_lock_shared() {
             Ok(()) => {
                 let _ = file.unlock();
@@ -177,5 +201,25 @@ mod tests {
         .unwrap();
         let l = JobLock::acquire(dir.path()).unwrap();
         assert_eq!(l.stale, Some(dead));
+    }
+
+    #[test]
+    fn a_lock_that_is_not_a_regular_file_is_refused_and_left_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let victim = dir.path().join("victim.txt");
+        std::fs::write(&victim, "precious").unwrap();
+        let lock = dir.path().join(LOCK_FILE);
+        for target in [victim.as_path(), Path::new("/dev/zero")] {
+            let _ = std::fs::remove_file(&lock);
+            std::os::unix::fs::symlink(target, &lock).unwrap();
+            match JobLock::acquire(dir.path()) {
+                Err(e @ LockError::NotAFile { .. }) => {
+                    assert!(e.to_string().contains("symbolic link"), "{e}")
+                }
+                other => panic!("expected a refusal, got {other:?}"),
+            }
+            assert!(JobLock::holder(dir.path()).is_none());
+        }
+        assert_eq!(std::fs::read_to_string(&victim).unwrap(), "precious");
     }
 }

@@ -242,7 +242,7 @@ pub fn plan(jobs: &[JobConfig], opts: &RunOptions) -> Result<Vec<PlannedJob>, Ru
         let before = conflicts.len();
         let cfg_path = dir.join("config.yaml");
         if cfg_path.exists() && !opts.force {
-            let found = std::fs::read_to_string(&cfg_path)
+            let found = crate::fsafe::read_to_string(&cfg_path)
                 .map_err(|e| e.to_string())
                 .and_then(|t| serde_yaml::from_str::<JobConfig>(&t).map_err(|e| e.to_string()));
             match found {
@@ -381,6 +381,8 @@ fn run_locked(
         Err(LockError::Busy(h)) => {
             return JobOutcome::Busy(h.map_or("another process".into(), |h| h.to_string()))
         }
+        // Unusable input, like a folder of another config: nothing of the job is touched.
+        Err(e @ LockError::NotAFile { .. }) => return JobOutcome::Conflict(e.to_string()),
         Err(e) => return fail_job(&job.config, &job.dir, None, JobError::Lock(e)),
     };
     if let Some(h) = &lock.stale {
@@ -396,6 +398,9 @@ fn run_locked(
             }
         }
         Err(e) => return JobOutcome::Conflict(e.to_string()),
+    }
+    if let Err(e) = check_job_files(&job.dir, opts) {
+        return JobOutcome::Conflict(e);
     }
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         run_job(&job.config, &job.dir, opts, slot, progress, stop)
@@ -484,6 +489,46 @@ fn fail_job(cfg: &JobConfig, dir: &Path, episode: Option<usize>, error: JobError
 fn moving_avg(rows: &[f64], w: usize) -> f64 {
     let tail = &rows[rows.len().saturating_sub(w)..];
     tail.iter().sum::<f64>() / tail.len().max(1) as f64
+}
+
+/// The files a job writes into its folder, besides its checkpoint.
+fn job_files(opts: &RunOptions) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = [
+        "config.yaml",
+        "train.csv",
+        "test.csv",
+        "summary.json",
+        "failure.json",
+    ]
+    .iter()
+    .map(PathBuf::from)
+    .collect();
+    if opts.save_weights {
+        files.push("agent.safetensors".into());
+    }
+    if opts.tensorboard {
+        files.push(Path::new(crate::run::tensorboard::DIR).join(crate::run::tensorboard::FILE));
+    }
+    files
+}
+
+/// Refuses, before anything is trained, a job folder where a file the job will write is a
+/// symlink, a FIFO or a folder (each write would refuse it anyway, but only once the
+/// training it would hold had been spent).
+fn check_job_files(dir: &Path, opts: &RunOptions) -> Result<(), String> {
+    let tb = dir.join(crate::run::tensorboard::DIR);
+    let tb_is_dir = std::fs::symlink_metadata(&tb).map_or(true, |m| m.is_dir());
+    if opts.tensorboard && !tb_is_dir {
+        return Err(format!(
+            "{}: not a folder; refusing to write into it (remove it, and run again)",
+            tb.display()
+        ));
+    }
+    for f in job_files(opts) {
+        let p = dir.join(f);
+        crate::fsafe::check_target(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    Ok(())
 }
 
 /// Clears what a previous attempt left that must not outlive this one, and writes

@@ -220,7 +220,7 @@ pub fn status(
             if entries.iter().any(|e| e.key == key) {
                 continue;
             }
-            let cfg: Option<JobConfig> = std::fs::read_to_string(j.dir.join("config.yaml"))
+            let cfg: Option<JobConfig> = crate::fsafe::read_to_string(&j.dir.join("config.yaml"))
                 .ok()
                 .and_then(|t| serde_yaml::from_str(&t).ok());
             let Some(cfg) = cfg else { continue };

@@ -58,6 +58,9 @@ pub struct Tally {
     pub not_started: usize,
     /// Held by another run, or another config's job in the folder.
     pub busy: usize,
+    /// Jobs refused for what their folder holds (another config's job, a lock or result
+    /// file that is a symlink, a FIFO or a folder): counted in `busy` too.
+    pub refused: usize,
     /// Stopped jobs that re-running as is will not resume ([`Stuck`]).
     pub stuck: usize,
     /// Training episodes left in the stopped jobs.
@@ -87,7 +90,11 @@ impl Tally {
                     t.test_left += tests_of - test_episode;
                 }
                 JobOutcome::NotStarted => t.not_started += 1,
-                JobOutcome::Busy(_) | JobOutcome::Conflict(_) => t.busy += 1,
+                JobOutcome::Busy(_) => t.busy += 1,
+                JobOutcome::Conflict(_) => {
+                    t.busy += 1;
+                    t.refused += 1;
+                }
             }
             if Stuck::of(o).is_some() {
                 t.stuck += 1;

@@ -178,8 +178,13 @@ impl Board {
         rows: &[TrainRow],
         wall_before: f64,
     ) -> io::Result<Board> {
+        // Errors name the folder or file they are about.
+        let named = |p: &Path| {
+            let p = p.display().to_string();
+            move |e: io::Error| io::Error::new(e.kind(), format!("{p}: {e}"))
+        };
         let dir = job_dir.join(DIR);
-        std::fs::create_dir_all(&dir)?;
+        crate::fsafe::ensure_dir(&dir).map_err(named(&dir))?;
         let path = dir.join(FILE);
         let tags = Tags::of(kind);
         let epoch = now_unix() - wall_before;
@@ -188,10 +193,11 @@ impl Board {
         for r in rows {
             train_events(&mut buf, tags, epoch, r);
         }
-        let tmp = dir.join(format!("{FILE}.partial"));
-        std::fs::write(&tmp, &buf)?;
-        std::fs::rename(&tmp, &path)?;
-        let file = std::fs::OpenOptions::new().append(true).open(&path)?;
+        // The committed temp file is the one appended to: the name is never opened again,
+        // so nothing planted there meanwhile is written through.
+        let file = crate::fsafe::AtomicFile::create(&path)
+            .and_then(|mut tmp| tmp.write_all(&buf).and_then(|()| tmp.commit()))
+            .map_err(named(&path))?;
         buf.clear();
         Ok(Board {
             path,
@@ -246,8 +252,7 @@ pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, String> {
         let tests: Vec<TestRow> =
             results::read_csv(&job.dir.join("test.csv")).map_err(|e| e.to_string())?;
         let wall = rows.last().map_or(summary.wall_seconds, |r| r.wall_seconds);
-        let mut board =
-            Board::open(&job.dir, kind, &rows, wall).map_err(|e| format!("{where_}/{DIR}: {e}"))?;
+        let mut board = Board::open(&job.dir, kind, &rows, wall).map_err(|e| e.to_string())?;
         board
             .tests_done(summary.wall_seconds, summary.env_steps, &tests)
             .map_err(|e| format!("{where_}/{DIR}: {e}"))?;

@@ -597,7 +597,10 @@ impl Parser<'_> {
         if seeds.is_empty() {
             return Err(self.err(
                 at(),
-                format!("envs[{}].seeds: at least one seed is needed for {algo}", e.id),
+                format!(
+                    "envs[{}].seeds: at least one seed is needed for {algo}",
+                    e.id
+                ),
             ));
         }
         let mut seen = std::collections::BTreeSet::new();
@@ -908,14 +911,17 @@ mod tests {
         let after = Sweep::parse(&per_algo, "s.yaml").unwrap();
         assert_eq!(before.jobs[..], after.jobs[..before.jobs.len()]);
         let all = per_algo.replace("{abq: [0, 1, 2, 3]}", "[5]");
-        assert_eq!(keys(&all)[keys(&all).len() - 2..], ["Ant-v4/abq/seed-5", "Ant-v4/td3/seed-5"]);
+        assert_eq!(
+            keys(&all)[keys(&all).len() - 2..],
+            ["Ant-v4/abq/seed-5", "Ant-v4/td3/seed-5"]
+        );
         for (bad, says, line) in [
             ("{dqn: [3]}", "'dqn' is not an algorithm this env runs", 18),
             ("{abq: [3, 3]}", "seed 3 is listed twice for abq", 18),
             ("[]", "at least one seed is needed", 18),
         ] {
-            let e = Sweep::parse(&per_algo.replace("{abq: [0, 1, 2, 3]}", bad), "s.yaml")
-                .unwrap_err();
+            let e =
+                Sweep::parse(&per_algo.replace("{abq: [0, 1, 2, 3]}", bad), "s.yaml").unwrap_err();
             assert!(e.message.contains(says), "{bad}: {e}");
             assert_eq!(e.location.map(|l| l.0), Some(line), "{bad}: {e}");
         }
