@@ -663,3 +663,94 @@ fn no_write_of_report_check_tensorboard_or_play_follows_a_trap() {
         }
     }
 }
+
+/// The job's line of `status DIR --json`.
+fn status_of(out: &Path, key: &str) -> (serde_json::Value, serde_json::Value) {
+    let s = run(&["status", path(out), "--json"]);
+    assert_eq!(s.status.code(), Some(0), "{}", text(&s));
+    let v: serde_json::Value = serde_json::from_slice(&s.stdout).unwrap();
+    let job = v["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["key"] == key)
+        .cloned()
+        .unwrap();
+    (job, v)
+}
+
+#[test]
+fn status_of_a_running_and_of_a_killed_job_reads_its_checkpoints_progress() {
+    let dir = tempfile::tempdir().unwrap();
+    let long = SWEEP
+        .replace("train_episodes: 3", "train_episodes: 100000")
+        .replace("  td3: {", "  #td3: {");
+    let file = write(dir.path(), "long.yaml", &long);
+    let out = dir.path().join("out");
+    let mut child = common::bin()
+        .args(["run", path(&file), "--out", path(&out), "--quiet"])
+        .args(["--checkpoint-every", "1s"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let manifest = out.join("Pendulum-v1/abq/seed-0/checkpoint/checkpoint.json");
+    common::wait_for(|| manifest.is_file(), std::time::Duration::from_secs(300));
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&manifest).unwrap()).unwrap();
+    let (episode, steps) = (
+        m["episode"].as_u64().unwrap(),
+        m["env_steps"].as_u64().unwrap(),
+    );
+    assert!(episode > 0 && steps > 0, "{m}");
+    let (job, _) = status_of(&out, "Pendulum-v1/abq/seed-0");
+    assert_eq!(job["state"], "running", "{job}");
+    assert!(job["episode"].as_u64().unwrap() >= episode, "{job}");
+    assert!(job["env_steps"].as_u64().unwrap() >= steps, "{job}");
+    assert!(job["steps_left"].as_u64().unwrap() > 0, "{job}");
+    child.kill().unwrap();
+    child.wait().unwrap();
+    // kill -9: train.csv may hold fewer rows than the checkpoint, or none.
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&manifest).unwrap()).unwrap();
+    let (job, all) = status_of(&out, "Pendulum-v1/abq/seed-0");
+    assert_eq!(job["state"], "resumable", "{job}");
+    assert_eq!(job["episode"], m["episode"], "{job}");
+    assert_eq!(job["env_steps"], m["env_steps"], "{job}");
+    assert!(job["steps_left"].as_u64().unwrap() > 0, "{job}");
+    assert!(all["core_hours_left"].as_f64().unwrap() > 0.0, "{all}");
+}
+
+#[test]
+fn a_checkpoint_that_cannot_be_updated_names_the_one_that_remains() {
+    let f = folder(false);
+    let only = ["--only", "Pendulum-v1/abq/*"];
+    assert_eq!(stop_after(&f, "1", &only).status.code(), Some(3));
+    // The next checkpoint's first file cannot be written (as on a full disk).
+    let ck = f.out.join("Pendulum-v1/abq/seed-0/checkpoint");
+    std::fs::create_dir(ck.join("state-2.safetensors")).unwrap();
+    let before = std::fs::read(ck.join("checkpoint.json")).unwrap();
+    let mut args = vec!["--max-episodes", "1"];
+    args.extend_from_slice(&only);
+    let o = run_into(&f.file, &f.out, &args);
+    assert_eq!(o.status.code(), Some(3), "resumable: {}", text(&o));
+    assert!(
+        text(&o).contains("could not write the checkpoint")
+            && text(&o).contains("state-2.safetensors")
+            && text(&o).contains(
+                "the checkpoint at episode 1 of 3 remains, and the next run resumes from it"
+            )
+            && !text(&o).contains("WITHOUT a checkpoint"),
+        "{}",
+        text(&o)
+    );
+    assert_eq!(std::fs::read(ck.join("checkpoint.json")).unwrap(), before);
+    std::fs::remove_dir(ck.join("state-2.safetensors")).unwrap();
+    let o = run_into(&f.file, &f.out, &only);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        text(&o).contains("resuming at episode 1 of 3"),
+        "{}",
+        text(&o)
+    );
+}

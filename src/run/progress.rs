@@ -150,6 +150,7 @@ impl Progress for CliProgress {
                 test_episode,
                 tests_of,
                 checkpoint,
+                older_checkpoint,
                 ..
             } => format!(
                 "stopped {} at {}{}",
@@ -159,10 +160,12 @@ impl Progress for CliProgress {
                 } else {
                     format!("test episode {test_episode} of {tests_of}")
                 },
-                if *checkpoint {
-                    ", checkpoint written"
-                } else {
-                    ", NO checkpoint (it will start over)"
+                match (checkpoint, older_checkpoint) {
+                    (_, Some(at)) => format!(
+                        ", checkpoint NOT updated: the one at {at} remains (the next run resumes from it)"
+                    ),
+                    (true, None) => ", checkpoint written".to_string(),
+                    (false, None) => ", NO checkpoint (it will start over)".to_string(),
                 }
             ),
             JobOutcome::Busy(who) => format!("busy {}: being run by {who}; skipped", job.key()),

@@ -164,6 +164,9 @@ pub enum JobOutcome {
         /// A checkpoint holds the job's position (false: it could not be written, and
         /// the next run starts the job over).
         checkpoint: bool,
+        /// Writing this run's checkpoint failed but an older one remains, which the next
+        /// run resumes from: its position ("episode 25 of 200"); `checkpoint` is then true.
+        older_checkpoint: Option<String>,
         /// Runs in a row, this one included, that stopped the job without it finishing
         /// an episode (0: this run made progress); at [`STALL_LIMIT`] re-running as is
         /// will not help.
@@ -637,10 +640,7 @@ impl Training {
             Ok(None) => Ok(t),
             Ok(Some(r)) => {
                 let m = &r.manifest;
-                let at = match &m.test {
-                    None => format!("episode {} of {}", m.episode, cfg.train_episodes),
-                    Some(p) => format!("test episode {} of {}", p.episode, cfg.test_episodes),
-                };
+                let at = position(cfg, m);
                 progress.note(
                     cfg,
                     &format!(
@@ -1021,12 +1021,25 @@ impl JobRun<'_> {
             t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t), stalled_runs)
                 .map(|_| ())
         };
-        let checkpoint = match saved {
-            Ok(()) => true,
+        let (checkpoint, older_checkpoint) = match saved {
+            Ok(()) => (true, None),
             Err(e) => {
-                self.progress
-                    .note(self.cfg, &format!("could not write the checkpoint: {e}"));
-                false
+                // The write leaves the previous checkpoint as it was: say which it is.
+                let older = checkpoint::read_manifest(&self.ckpt_dir)
+                    .ok()
+                    .flatten()
+                    .map(|m| position(self.cfg, &m));
+                let then = match &older {
+                    Some(at) => format!(
+                        "; the checkpoint at {at} remains, and the next run resumes from it"
+                    ),
+                    None => String::new(),
+                };
+                self.progress.note(
+                    self.cfg,
+                    &format!("could not write the checkpoint: {e}{then}"),
+                );
+                (older.is_some(), older)
             }
         };
         JobOutcome::Stopped {
@@ -1036,8 +1049,18 @@ impl JobRun<'_> {
             test_episode: t.test.as_ref().map_or(0, |x| x.rows.len()),
             tests_of: self.cfg.test_episodes,
             checkpoint,
+            older_checkpoint,
             stalled_runs,
         }
+    }
+}
+
+/// Where a checkpoint stands, as people read it: "episode 25 of 200" in training,
+/// "test episode 3 of 100" in the test phase.
+fn position(cfg: &JobConfig, m: &checkpoint::Manifest) -> String {
+    match &m.test {
+        None => format!("episode {} of {}", m.episode, cfg.train_episodes),
+        Some(p) => format!("test episode {} of {}", p.episode, cfg.test_episodes),
     }
 }
 

@@ -102,7 +102,8 @@ pub enum JobState {
     },
     /// A run holds its lock.
     Running {
-        /// Training episodes done (train.csv rows flushed so far).
+        /// Training episodes done (train.csv rows flushed so far, or the checkpoint's count
+        /// when it is ahead).
         episode: usize,
         /// Test episodes done, as far as the last checkpoint knows.
         test_episode: usize,
@@ -188,16 +189,37 @@ pub struct StatusReport {
     pub tensorboard_jobs: usize,
 }
 
+/// How far a job's training got, and in what time: from train.csv or from the job's
+/// checkpoint, whichever is further (train.csv is flushed only every 20 s, so a running
+/// or killed job's checkpoint may be ahead of it).
 struct Measured {
-    rows: Vec<TrainRow>,
+    episodes: usize,
+    steps: u64,
+    wall: f64,
 }
 
 impl Measured {
+    fn of(rows: &[TrainRow], manifest: Option<&checkpoint::Manifest>) -> Option<Measured> {
+        let csv = rows.last().map(|r| Measured {
+            episodes: rows.len(),
+            steps: r.env_steps,
+            wall: r.wall_seconds,
+        });
+        let ckpt = manifest.filter(|m| m.episode > 0).map(|m| Measured {
+            episodes: m.episode,
+            steps: m.env_steps,
+            wall: m.wall_seconds,
+        });
+        match (csv, ckpt) {
+            (Some(c), Some(k)) if k.episodes > c.episodes => Some(k),
+            (c, k) => c.or(k),
+        }
+    }
     fn steps(&self) -> u64 {
-        self.rows.last().map_or(0, |r| r.env_steps)
+        self.steps
     }
     fn wall(&self) -> f64 {
-        self.rows.last().map_or(0.0, |r| r.wall_seconds)
+        self.wall
     }
 }
 
@@ -248,15 +270,22 @@ pub fn status(
             Some(r) => results::job_dir(r, &e.env, &e.algo, e.seed),
             None => jd.join("checkpoint"),
         };
-        let state = job_state(&jd, &ckpt, rows.len())?;
-        measured.push((!rows.is_empty()).then_some(Measured { rows }));
+        let read = checkpoint::read_manifest(&ckpt);
+        let m = Measured::of(&rows, read.as_ref().ok().and_then(Option::as_ref));
+        let state = job_state(&jd, read, m.as_ref().map_or(0, |m| m.episodes))?;
+        measured.push(m);
         states.push(state);
     }
     Ok(project(dir, &entries, states, measured))
 }
 
-fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::ResultsError> {
-    let read = checkpoint::read_manifest(ckpt);
+/// A job's state from its folder and its checkpoint's manifest; `rows`: the training
+/// episodes known done (train.csv or the checkpoint, whichever is further).
+fn job_state(
+    jd: &Path,
+    read: Result<Option<checkpoint::Manifest>, checkpoint::CheckpointError>,
+    rows: usize,
+) -> Result<JobState, results::ResultsError> {
     // What `run` would refuse, and so start over from (it says why when it does).
     let unusable = match &read {
         Err(e) => Some(format!("checkpoint unusable ({e})")),
@@ -274,7 +303,7 @@ fn job_state(jd: &Path, ckpt: &Path, rows: usize) -> Result<JobState, results::R
             episode: manifest
                 .as_ref()
                 .filter(|m| m.test.is_some())
-                .map_or(rows, |m| m.episode),
+                .map_or(rows, |m| m.episode.max(rows)),
             test_episode: manifest
                 .as_ref()
                 .and_then(|m| m.test.as_ref())
@@ -336,7 +365,7 @@ fn project(
         ] {
             acc.0 += m.wall();
             acc.1 += m.steps();
-            acc.2 += m.rows.len();
+            acc.2 += m.episodes;
         }
     }
     let rate = |e: &IndexEntry| -> Option<(f64, f64)> {

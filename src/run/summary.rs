@@ -122,6 +122,7 @@ mod tests {
             test_episode: 0,
             tests_of: 4,
             checkpoint,
+            older_checkpoint: None,
             stalled_runs,
         }
     }
