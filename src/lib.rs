@@ -10,7 +10,7 @@
 //! - `env` (Gymnasium's environments) uses `mujoco`, `space`;
 //! - `agent` (the agents) uses `nn`, `space`, `planted`;
 //! - `results` (the result files, the interface between commands) uses `agent`, `fsafe`;
-//! - `sweep` (experiment files, jobs, selection) uses `agent`, `env`, `results`;
+//! - `sweep` (experiment files, jobs, selection) uses `agent`, `env`, `results`, `rng`;
 //! - `run` (running jobs) uses `sweep`, `env`, `agent`, `nn`, `results`, `mujoco`,
 //!   `rng`, `planted`, `fsafe`;
 //! - `cluster` (Slurm) uses `sweep`, `run`, `agent`, `env`, `results`;

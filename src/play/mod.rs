@@ -13,8 +13,8 @@ use crate::agent::{make_agent, Agent};
 use crate::env::{self, Env, ModelSource, View};
 use crate::mujoco::render::{Camera, Renderer};
 use crate::results::{self, TestRow};
+use crate::rng::{JobStreams, TEST_SEED_OFFSET};
 use crate::run::rollout::{run_episode_watched, RolloutError};
-use crate::run::runner::TEST_SEED_OFFSET;
 use crate::sweep::config::JobConfig;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -74,7 +74,7 @@ impl Job {
             .map_err(|e| job_err(&cfg_path, e.to_string()))?;
         let spec = env.spec();
         // The initial weights are overwritten by the load; the RNG only shapes them.
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let mut rng = JobStreams::of(cfg.seed, cfg.rng_streams).agent_init();
         let mut agent = make_agent(
             &cfg.agent,
             spec.obs_dim,
@@ -119,14 +119,21 @@ pub fn play(
 ) -> Result<Vec<TestRow>, PlayError> {
     let mut env = env::make(&job.cfg.env, &job.cfg.env_kwargs, models)
         .map_err(|e| job_err(&job.dir, e.to_string()))?;
-    // The test phase's RNG (runner::Testing): the job's seed on stream 1; another env
-    // seed gets a stream of its own made the same way.
+    // The job's own test phase: its test streams (runner::Testing). Another env seed
+    // resets with that seed and gets a loop stream of its own made like layout 1's.
     let own = opts.seed == job.test_seed();
-    let mut rng = ChaCha8Rng::seed_from_u64(if own { job.cfg.seed } else { opts.seed });
-    rng.set_stream(1);
+    let mut rng = if own {
+        let streams = JobStreams::of(job.cfg.seed, job.cfg.rng_streams);
+        env.set_reset_rng(streams.test_env());
+        streams.test_loop()
+    } else {
+        let mut r = ChaCha8Rng::seed_from_u64(opts.seed);
+        r.set_stream(1);
+        r
+    };
     let mut rows = Vec::with_capacity(opts.episodes);
     for ep in 0..opts.episodes {
-        let seed = (ep == 0).then_some(opts.seed);
+        let seed = (ep == 0 && !own).then_some(opts.seed);
         let stats = run_episode_watched(
             env.as_mut(),
             job.agent.as_mut(),

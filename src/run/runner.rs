@@ -7,12 +7,12 @@ use crate::env::{self, Env, ModelSource};
 use crate::results::{
     self, job_dir, mean_std, write_atomic, Failure, JobStatus, Summary, TestRow, TrainRow,
 };
+use crate::rng::JobStreams;
 use crate::run::checkpoint;
 use crate::run::lock::{JobLock, LockError};
 use crate::run::rollout::{run_episode, run_random_episode, RolloutError};
 use crate::run::tensorboard::Board;
 use crate::sweep::config::JobConfig;
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
@@ -20,9 +20,7 @@ use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-/// Offset between a job's seed and the seed of its test env, so that test episodes start
-/// from states the training never saw and the test stream is its own.
-pub const TEST_SEED_OFFSET: u64 = 1_000_000;
+pub use crate::rng::TEST_SEED_OFFSET;
 
 /// How to run.
 #[derive(Debug, Clone)]
@@ -588,12 +586,12 @@ struct Testing {
 impl Testing {
     /// The test env and stream of a job that has just finished training.
     fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Testing, JobError> {
-        let env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-        rng.set_stream(1);
+        let mut env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
+        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
+        env.set_reset_rng(streams.test_env());
         Ok(Testing {
             env,
-            rng,
+            rng: streams.test_loop(),
             rows: Vec::with_capacity(cfg.test_episodes),
         })
     }
@@ -602,20 +600,24 @@ impl Testing {
 impl Training {
     /// Fresh envs, RNG and agent from the job's seed.
     fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Training, JobError> {
-        let train_env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let mut train_env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
+        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
+        // The env's reset noise is set here, before its first reset, which then passes no
+        // seed (the same draws as `reset(seed)` under layout 1).
+        train_env.set_reset_rng(streams.train_env());
+        let mut init = streams.agent_init();
         let spec = train_env.spec().clone();
         let agent = make_agent(
             &cfg.agent,
             spec.obs_dim,
             &spec.action_low,
             &spec.action_high,
-            &mut rng,
+            &mut init,
         )?;
         Ok(Training {
             train_env,
             agent,
-            rng,
+            rng: streams.train_loop(init),
             rows: Vec::with_capacity(cfg.train_episodes),
             env_steps: 0,
             wall_before: 0.0,
@@ -912,15 +914,15 @@ impl JobRun<'_> {
         Ok(None)
     }
 
-    /// One training episode (the job's seed on the first), its row and its progress line.
+    /// One training episode (the env's reset stream was set from the job's streams),
+    /// its row and its progress line.
     fn train_episode(&self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), JobError> {
         let ep = t.episode();
-        let seed = (ep == 0).then_some(self.cfg.seed);
         let stats = run_episode(
             t.train_env.as_mut(),
             t.agent.as_mut(),
             true,
-            seed,
+            None,
             &mut t.rng,
         )
         .map_err(JobError::TrainEpisode)?;
@@ -954,7 +956,7 @@ impl JobRun<'_> {
         Ok(())
     }
 
-    /// The greedy test episodes left (the test env's own seed on the first): `Ok(None)`
+    /// The greedy test episodes left (the test env's own stream): `Ok(None)`
     /// when all are done, `Ok(Some(reason))` when a stop came first.
     fn test(&self, t: &mut Training) -> Result<Option<StopReason>, JobError> {
         let cfg = self.cfg;
@@ -975,7 +977,8 @@ impl JobRun<'_> {
             if let Some(reason) = self.stop_now() {
                 return Ok(Some(reason));
             }
-            let seed = (ep == 0).then_some(cfg.seed + TEST_SEED_OFFSET);
+            // The test env's reset stream was set from the job's streams (Testing::fresh).
+            let seed = None;
             let s = match crate::planted::weakened_test_episode(cfg.seed, ep) {
                 Some(mut r) => run_random_episode(x.env.as_mut(), seed, &mut r),
                 None => run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng),

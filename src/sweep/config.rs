@@ -110,6 +110,20 @@ pub struct ExperimentFile {
     /// Wall time between mid-job checkpoints (`10m` by default, `0` turns them off).
     #[serde(default)]
     pub checkpoint_every: Option<String>,
+    /// Layout of each job's random streams (`rng::JobStreams`): 1, the default, is the
+    /// layout every committed result was made with; 2 gives every consumer its own stream.
+    #[serde(default = "rng_streams_v1")]
+    pub rng_streams: u32,
+}
+
+/// The stream layout of every job made before the key existed.
+fn rng_streams_v1() -> u32 {
+    1
+}
+
+/// Left out of a job's JSON at 1, so that every hash written before the key stays valid.
+fn is_rng_streams_v1(v: &u32) -> bool {
+    *v == 1
 }
 
 /// One (env, algorithm, seed) job, fully resolved: everything its result depends on.
@@ -132,6 +146,10 @@ pub struct JobConfig {
     pub train_episodes: usize,
     /// Greedy test episodes.
     pub test_episodes: usize,
+    /// Layout of the job's random streams (`rng::JobStreams`); absent means 1, the layout
+    /// of every job made before the key existed.
+    #[serde(default = "rng_streams_v1", skip_serializing_if = "is_rng_streams_v1")]
+    pub rng_streams: u32,
 }
 
 impl JobConfig {
@@ -298,6 +316,15 @@ fn check_header(exp: &ExperimentFile, text: &str, file: &str) -> Result<(), Conf
         return Err(err(
             at(&["test_episodes"]),
             "test_episodes must be at least 1, found 0".into(),
+        ));
+    }
+    if !crate::rng::JobStreams::LAYOUTS.contains(&exp.rng_streams) {
+        return Err(err(
+            at(&["rng_streams"]),
+            format!(
+                "rng_streams must be 1 (the layout of every result made before the key) or 2 (a stream per consumer), found {}",
+                exp.rng_streams
+            ),
         ));
     }
     if exp.algorithms.is_empty() {
@@ -558,6 +585,7 @@ impl Parser<'_> {
                     seed,
                     train_episodes,
                     test_episodes,
+                    rng_streams: exp.rng_streams,
                 });
             }
         }
