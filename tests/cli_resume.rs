@@ -560,6 +560,11 @@ fn corrupt_torn_and_foreign_checkpoints_are_refused_by_name() {
     std::os::unix::fs::symlink("/dev/zero", &manifest).unwrap();
     let o = step(&c, job, "1");
     refused(&o, "checkpoint.json", "not a regular file");
+    // Nor is it written through or replaced at the stop (src/fsafe.rs): removed by hand,
+    // the next stop writes a checkpoint again.
+    assert!(std::fs::symlink_metadata(&manifest).unwrap().is_symlink());
+    std::fs::remove_file(&manifest).unwrap();
+    assert_eq!(step(&c, job, "1").status.code(), Some(3));
 
     // Another job's (another config's) checkpoint.
     let other = c.out.join("HalfCheetah-v4/bdq/seed-0/checkpoint");
