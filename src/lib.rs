@@ -5,19 +5,21 @@
 //! - leaves, using nothing of the crate: `rng`, `planted` (bugs planted on purpose to
 //!   measure the regression gate), `space` (observation and action spaces, the
 //!   discretiser), `mujoco` (the physics engine's bindings), `input` (reading a user's
-//!   file within bounds of type and size);
-//! - `nn` (layers, Adam, GEMM) uses `planted`;
+//!   file within bounds of type and size), `fsafe` (writing files without following a
+//!   symlink, the one way every writer writes);
+//! - `nn` (layers, Adam, GEMM) uses `planted`, `fsafe`;
 //! - `env` (Gymnasium's environments) uses `mujoco`, `space`, `input`;
 //! - `agent` (the agents) uses `nn`, `space`, `planted`;
-//! - `results` (the result files, the interface between commands) uses `agent`;
-//! - `sweep` (experiment files, jobs, selection) uses `agent`, `env`, `results`, `input`;
+//! - `results` (the result files, the interface between commands) uses `agent`, `fsafe`;
+//! - `sweep` (experiment files, jobs, selection) uses `agent`, `env`, `results`, `input`,
+//!   `rng`;
 //! - `run` (running jobs) uses `sweep`, `env`, `agent`, `nn`, `results`, `mujoco`,
-//!   `rng`, `planted`;
+//!   `rng`, `planted`, `fsafe`;
 //! - `cluster` (Slurm) uses `sweep`, `run`, `agent`, `env`, `results`;
 //! - `report` (tables, plots, the regression check, the seed planner) uses `results`,
-//!   `agent`, `input`;
+//!   `agent`, `input`, `fsafe`;
 //! - `play` (watching a finished job) uses `run`, `sweep`, `env`, `agent`, `mujoco`,
-//!   `results`, `input`;
+//!   `results`, `input`, `rng`, `fsafe`;
 //! - `bench` (benchmarks, machine facts) uses `run`, `sweep`, `env`, `agent`, `nn`,
 //!   `results`, `mujoco`, `rng`.
 
@@ -31,6 +33,7 @@ pub mod agent;
 pub mod bench;
 pub mod cluster;
 pub mod env;
+pub mod fsafe;
 pub mod input;
 #[allow(unsafe_code)]
 pub mod mujoco;

@@ -7,12 +7,12 @@ use crate::env::{self, Env, ModelSource};
 use crate::results::{
     self, job_dir, mean_std, write_atomic, Failure, JobStatus, Summary, TestRow, TrainRow,
 };
+use crate::rng::JobStreams;
 use crate::run::checkpoint;
 use crate::run::lock::{JobLock, LockError};
 use crate::run::rollout::{run_episode, run_random_episode, RolloutError};
 use crate::run::tensorboard::Board;
 use crate::sweep::config::JobConfig;
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
@@ -20,9 +20,7 @@ use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-/// Offset between a job's seed and the seed of its test env, so that test episodes start
-/// from states the training never saw and the test stream is its own.
-pub const TEST_SEED_OFFSET: u64 = 1_000_000;
+pub use crate::rng::TEST_SEED_OFFSET;
 
 /// How to run.
 #[derive(Debug, Clone)]
@@ -164,6 +162,9 @@ pub enum JobOutcome {
         /// A checkpoint holds the job's position (false: it could not be written, and
         /// the next run starts the job over).
         checkpoint: bool,
+        /// Writing this run's checkpoint failed but an older one remains, which the next
+        /// run resumes from: its position ("episode 25 of 200"); `checkpoint` is then true.
+        older_checkpoint: Option<String>,
         /// Runs in a row, this one included, that stopped the job without it finishing
         /// an episode (0: this run made progress); at [`STALL_LIMIT`] re-running as is
         /// will not help.
@@ -242,7 +243,7 @@ pub fn plan(jobs: &[JobConfig], opts: &RunOptions) -> Result<Vec<PlannedJob>, Ru
         let before = conflicts.len();
         let cfg_path = dir.join("config.yaml");
         if cfg_path.exists() && !opts.force {
-            let found = std::fs::read_to_string(&cfg_path)
+            let found = crate::fsafe::read_to_string(&cfg_path)
                 .map_err(|e| e.to_string())
                 .and_then(|t| serde_yaml::from_str::<JobConfig>(&t).map_err(|e| e.to_string()));
             match found {
@@ -381,6 +382,8 @@ fn run_locked(
         Err(LockError::Busy(h)) => {
             return JobOutcome::Busy(h.map_or("another process".into(), |h| h.to_string()))
         }
+        // Unusable input, like a folder of another config: nothing of the job is touched.
+        Err(e @ LockError::NotAFile { .. }) => return JobOutcome::Conflict(e.to_string()),
         Err(e) => return fail_job(&job.config, &job.dir, None, JobError::Lock(e)),
     };
     if let Some(h) = &lock.stale {
@@ -396,6 +399,9 @@ fn run_locked(
             }
         }
         Err(e) => return JobOutcome::Conflict(e.to_string()),
+    }
+    if let Err(e) = check_job_files(&job.dir, opts) {
+        return JobOutcome::Conflict(e);
     }
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         run_job(&job.config, &job.dir, opts, slot, progress, stop)
@@ -486,6 +492,46 @@ fn moving_avg(rows: &[f64], w: usize) -> f64 {
     tail.iter().sum::<f64>() / tail.len().max(1) as f64
 }
 
+/// The files a job writes into its folder, besides its checkpoint.
+fn job_files(opts: &RunOptions) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = [
+        "config.yaml",
+        "train.csv",
+        "test.csv",
+        "summary.json",
+        "failure.json",
+    ]
+    .iter()
+    .map(PathBuf::from)
+    .collect();
+    if opts.save_weights {
+        files.push("agent.safetensors".into());
+    }
+    if opts.tensorboard {
+        files.push(Path::new(crate::run::tensorboard::DIR).join(crate::run::tensorboard::FILE));
+    }
+    files
+}
+
+/// Refuses, before anything is trained, a job folder where a file the job will write is a
+/// symlink, a FIFO or a folder (each write would refuse it anyway, but only once the
+/// training it would hold had been spent).
+fn check_job_files(dir: &Path, opts: &RunOptions) -> Result<(), String> {
+    let tb = dir.join(crate::run::tensorboard::DIR);
+    let tb_is_dir = std::fs::symlink_metadata(&tb).map_or(true, |m| m.is_dir());
+    if opts.tensorboard && !tb_is_dir {
+        return Err(format!(
+            "{}: not a folder; refusing to write into it (remove it, and run again)",
+            tb.display()
+        ));
+    }
+    for f in job_files(opts) {
+        let p = dir.join(f);
+        crate::fsafe::check_target(&p).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    Ok(())
+}
+
 /// Clears what a previous attempt left that must not outlive this one, and writes
 /// `config.yaml`.
 fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), JobError> {
@@ -540,12 +586,12 @@ struct Testing {
 impl Testing {
     /// The test env and stream of a job that has just finished training.
     fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Testing, JobError> {
-        let env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-        rng.set_stream(1);
+        let mut env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
+        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
+        env.set_reset_rng(streams.test_env());
         Ok(Testing {
             env,
-            rng,
+            rng: streams.test_loop(),
             // Grown as episodes end: a capacity from the count is an allocation that a
             // large count turns into an abort (the sweep checks the count, not this).
             rows: Vec::new(),
@@ -556,22 +602,25 @@ impl Testing {
 impl Training {
     /// Fresh envs, RNG and agent from the job's seed.
     fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Training, JobError> {
-        let train_env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
-        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let mut train_env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
+        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
+        // The env's reset noise is set here, before its first reset, which then passes no
+        // seed (the same draws as `reset(seed)` under layout 1).
+        train_env.set_reset_rng(streams.train_env());
+        let mut init = streams.agent_init();
         let spec = train_env.spec().clone();
         let agent = make_agent(
             &cfg.agent,
             spec.obs_dim,
             &spec.action_low,
             &spec.action_high,
-            &mut rng,
+            &mut init,
         )?;
         Ok(Training {
             train_env,
             agent,
-            rng,
+            rng: streams.train_loop(init),
             rows: Vec::new(), // grown as episodes end, as Testing's
-
             env_steps: 0,
             wall_before: 0.0,
             test: None,
@@ -595,10 +644,7 @@ impl Training {
             Ok(None) => Ok(t),
             Ok(Some(r)) => {
                 let m = &r.manifest;
-                let at = match &m.test {
-                    None => format!("episode {} of {}", m.episode, cfg.train_episodes),
-                    Some(p) => format!("test episode {} of {}", p.episode, cfg.test_episodes),
-                };
+                let at = position(cfg, m);
                 progress.note(
                     cfg,
                     &format!(
@@ -870,15 +916,15 @@ impl JobRun<'_> {
         Ok(None)
     }
 
-    /// One training episode (the job's seed on the first), its row and its progress line.
+    /// One training episode (the env's reset stream was set from the job's streams),
+    /// its row and its progress line.
     fn train_episode(&self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), JobError> {
         let ep = t.episode();
-        let seed = (ep == 0).then_some(self.cfg.seed);
         let stats = run_episode(
             t.train_env.as_mut(),
             t.agent.as_mut(),
             true,
-            seed,
+            None,
             &mut t.rng,
         )
         .map_err(JobError::TrainEpisode)?;
@@ -912,7 +958,7 @@ impl JobRun<'_> {
         Ok(())
     }
 
-    /// The greedy test episodes left (the test env's own seed on the first): `Ok(None)`
+    /// The greedy test episodes left (the test env's own stream): `Ok(None)`
     /// when all are done, `Ok(Some(reason))` when a stop came first.
     fn test(&self, t: &mut Training) -> Result<Option<StopReason>, JobError> {
         let cfg = self.cfg;
@@ -933,7 +979,8 @@ impl JobRun<'_> {
             if let Some(reason) = self.stop_now() {
                 return Ok(Some(reason));
             }
-            let seed = (ep == 0).then_some(cfg.seed + TEST_SEED_OFFSET);
+            // The test env's reset stream was set from the job's streams (Testing::fresh).
+            let seed = None;
             let s = match crate::planted::weakened_test_episode(cfg.seed, ep) {
                 Some(mut r) => run_random_episode(x.env.as_mut(), seed, &mut r),
                 None => run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng),
@@ -979,12 +1026,25 @@ impl JobRun<'_> {
             t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t), stalled_runs)
                 .map(|_| ())
         };
-        let checkpoint = match saved {
-            Ok(()) => true,
+        let (checkpoint, older_checkpoint) = match saved {
+            Ok(()) => (true, None),
             Err(e) => {
-                self.progress
-                    .note(self.cfg, &format!("could not write the checkpoint: {e}"));
-                false
+                // The write leaves the previous checkpoint as it was: say which it is.
+                let older = checkpoint::read_manifest(&self.ckpt_dir)
+                    .ok()
+                    .flatten()
+                    .map(|m| position(self.cfg, &m));
+                let then = match &older {
+                    Some(at) => format!(
+                        "; the checkpoint at {at} remains, and the next run resumes from it"
+                    ),
+                    None => String::new(),
+                };
+                self.progress.note(
+                    self.cfg,
+                    &format!("could not write the checkpoint: {e}{then}"),
+                );
+                (older.is_some(), older)
             }
         };
         JobOutcome::Stopped {
@@ -994,8 +1054,18 @@ impl JobRun<'_> {
             test_episode: t.test.as_ref().map_or(0, |x| x.rows.len()),
             tests_of: self.cfg.test_episodes,
             checkpoint,
+            older_checkpoint,
             stalled_runs,
         }
+    }
+}
+
+/// Where a checkpoint stands, as people read it: "episode 25 of 200" in training,
+/// "test episode 3 of 100" in the test phase.
+fn position(cfg: &JobConfig, m: &checkpoint::Manifest) -> String {
+    match &m.test {
+        None => format!("episode {} of {}", m.episode, cfg.train_episodes),
+        Some(p) => format!("test episode {} of {}", p.episode, cfg.test_episodes),
     }
 }
 
