@@ -165,6 +165,10 @@ jobs:
   seed: 2
   test_mean: 572.3288348399291
 - env: Humanoid-v4
+  algo: abq
+  seed: 3
+  test_mean: 441.7179358915866
+- env: Humanoid-v4
   algo: bdq
   seed: 0
   test_mean: 549.3424044159148
@@ -176,6 +180,10 @@ jobs:
   algo: bdq
   seed: 2
   test_mean: 413.6866460118648
+- env: Humanoid-v4
+  algo: bdq
+  seed: 3
+  test_mean: 402.6552792847457
 - env: Humanoid-v4
   algo: ddpg
   seed: 0
