@@ -169,6 +169,10 @@ jobs:
   seed: 3
   test_mean: 441.7179358915866
 - env: Humanoid-v4
+  algo: abq
+  seed: 4
+  test_mean: 489.64360481296734
+- env: Humanoid-v4
   algo: bdq
   seed: 0
   test_mean: 549.3424044159148
@@ -184,6 +188,10 @@ jobs:
   algo: bdq
   seed: 3
   test_mean: 402.6552792847457
+- env: Humanoid-v4
+  algo: bdq
+  seed: 4
+  test_mean: 344.6454778910821
 - env: Humanoid-v4
   algo: ddpg
   seed: 0
