@@ -102,15 +102,12 @@ fn bad_sweeps_exit_2_naming_cause_and_place_and_change_nothing() {
 
 #[test]
 fn jobs_that_fit_alone_but_not_together_are_refused_for_that_jobs_count() {
-    let Some(mem) = std::fs::read_to_string("/proc/meminfo").ok().and_then(|t| {
-        t.lines()
-            .find(|l| l.starts_with("MemTotal:"))
-            .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
-    }) else {
+    // The memory the preflight itself compares against.
+    let Some(mem_bytes) = abq_bench::agent::memory::machine_memory() else {
         return;
     };
     // Each Humanoid job's buffer takes 60% of the machine: one fits, two do not.
-    let per = (mem * 1024) * 6 / 10 / 3030;
+    let per = mem_bytes * 6 / 10 / 3030;
     let dir = tempfile::tempdir().unwrap();
     let body = GOOD
         .replace("buffer_size: 500", &format!("buffer_size: {per}"))

@@ -556,14 +556,11 @@ fn bench_counts_of_zero_are_refused_not_run_once() {
 #[test]
 fn bench_sweep_checks_that_its_copies_fit_in_memory_before_starting() {
     // Each job's buffer takes 60% of the machine: one fits, two at once do not.
-    let Some(mem) = std::fs::read_to_string("/proc/meminfo").ok().and_then(|t| {
-        t.lines()
-            .find(|l| l.starts_with("MemTotal:"))
-            .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
-    }) else {
+    // The memory the preflight itself compares against.
+    let Some(mem_bytes) = abq_bench::agent::memory::machine_memory() else {
         return;
     };
-    let per = (mem * 1024) * 6 / 10 / 3030;
+    let per = mem_bytes * 6 / 10 / 3030;
     let dir = tempfile::tempdir().unwrap();
     let body = SWEEP
         .replace("buffer_size: 500", &format!("buffer_size: {per}"))
