@@ -1,5 +1,5 @@
 # The regression sweep CI runs (scripts/test.sh) and `abq-bench check` judges against
-# results/baseline-ci.yaml with the statistical gate (README, "Regression check"):
+# results/baseline-ci.yaml with the statistical gate (docs/statistics.md, "Regression check"):
 # five seeds of each cell, all four agents on Pendulum-v1 and ABQ and BDQ on HalfCheetah-v4,
 # small networks, 1.5-3 minutes on two cores (150-350 core-seconds on the Intel Xeon @ 2.00GHz).
 #

@@ -81,7 +81,7 @@ envs:
   - id: BipedalWalker-v3      # [paper] Fig. 4; Gymnasium's default (normal terrain)
   - id: HalfCheetah-v4
   # [ours] more ABQ and BDQ seeds where the paper's ABQ - BDQ gap can be decided at a
-  # cost this project can carry (README, "Planning seeds": `abq-bench plan results/paper --pair abq:bdq`): at three seeds a side
+  # cost this project can carry (docs/statistics.md, "Planning seeds": `abq-bench plan results/paper --pair abq:bdq`): at three seeds a side
   # the power to see the paper's Ant gap is about 0.76 and its Humanoid gap about 0.46.
   - id: Ant-v4
     seeds: {abq: [0, 1, 2, 3, 4, 5], bdq: [0, 1, 2, 3, 4, 5]}

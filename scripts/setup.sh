@@ -13,7 +13,7 @@
 # venv with TensorBoard (pinned below) whose own reader checks the event files.
 # With ABQ_WITH_SLURM=1 also (for the local-cluster test, scripts/slurm-local.sh):
 #   slurm-wlm, munge   Slurm's daemons and client tools, and its authentication
-# With ABQ_BLAS=mkl also (for the `mkl` build, faster on Intel CPUs; README, Performance):
+# With ABQ_BLAS=mkl also (for the `mkl` build, faster on Intel CPUs; docs/performance.md):
 #   libmkl-rt          Intel MKL from Debian's non-free component, which this enables
 # Uses sudo only when not root. Set ABQ_SKIP_APT=1 to skip (packages already present).
 set -euo pipefail

@@ -29,7 +29,7 @@ if [ "${ABQ_BLAS:-openblas}" = "mkl" ]; then
   cargo build --release --locked "${features[@]}"
   cargo test --release --locked "${features[@]}"
   # MKL's bits differ from OpenBLAS's; the statistical gate judges them against the
-  # OpenBLAS baseline as distributions (README, "Regression check").
+  # OpenBLAS baseline as distributions (docs/statistics.md, "Regression check").
   target-mkl/release/abq-bench run experiments/ci.yaml --out target-mkl/ci-results --force --quiet
   target-mkl/release/abq-bench check target-mkl/ci-results --baseline results/baseline-ci.yaml
   "$tb_python" tools/check_tensorboard.py target-mkl/ci-results
@@ -39,7 +39,7 @@ fi
 cargo build --release --locked
 cargo test --release --locked
 bin=target/release/abq-bench
-# The gate (README, "Regression check"): five seeds of each (env, algo) of the CI sweep
+# The gate (docs/statistics.md, "Regression check"): five seeds of each (env, algo) of the CI sweep
 # against the baseline's five, as distributions; a cell fails when the 95% interval of its
 # normalised IQM difference lies below the baseline file's minimum effect.
 "$bin" run experiments/ci.yaml --out target/ci-results --force --quiet
@@ -58,6 +58,7 @@ tar -C results/paper --exclude='*.safetensors' -cf - "${finished[@]}" | tar -C t
 # by the same statistical gate, and bit for bit (the baseline is written from these files).
 "$bin" check results/paper --baseline results/baseline-paper.yaml
 "$bin" check results/paper --baseline results/baseline-paper.yaml --exact
-# The README's report blocks and readings ("The paper's claims, one by one") are what the
-# report prints now: a number or verdict word there cannot go stale.
+# The report blocks and readings of README.md and docs/ (docs/reproduction.md, "The
+# paper's claims, one by one") are what the report prints now: a number or verdict word
+# there cannot go stale.
 tools/readme_report.sh --check "$bin"

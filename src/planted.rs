@@ -1,5 +1,5 @@
 //! Known regressions, planted on purpose, that the statistical regression gate must catch
-//! (`tools/gate_power.sh`, README "Regression check"), and one rounding-only change it
+//! (`tools/gate_power.sh`, docs/statistics.md), and one rounding-only change it
 //! must let through.
 //!
 //! They exist only in a build with the `planted-bugs` feature, where the environment

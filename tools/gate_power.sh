@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The regression gate's power (README, "Regression check"): how often `abq-bench check`
+# The regression gate's power (docs/statistics.md, "Regression check"): how often `abq-bench check`
 # fails the CI sweep (experiments/ci.yaml) when nothing changed, and how often it catches
 # each planted regression (src/planted.rs).
 #
@@ -79,9 +79,9 @@ for ((k = 0; k < false_alarm_sets; k++)); do
   fi
 done
 
-# The two ABQ-only changes move no return measurably at the CI sweep's budget (README,
-# "Regression check"); the unit tests see them: each must fail its test, which passes
-# without it.
+# The two ABQ-only changes move no return measurably at the CI sweep's budget
+# (docs/statistics.md, "Regression check"); the unit tests see them: each must fail its
+# test, which passes without it.
 unit_checks=(
   "abq-baseline-zero|--lib|abq_subtracts_the_largest_branch_mean"
   "wrong-branch-target|--test gradients|per_branch_targets_are_each_branchs_own"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's GIFs: the first greedy test episode of each committed seed-0 agent (or the
+# The GIFs of docs/reproduction.md: the first greedy test episode of each committed seed-0 agent (or the
 # lowest seed with weights) of
 # results/paper (ABQ and TD3; BDQ and DDPG with ALGOS="abq bdq ddpg td3"), drawn by
 # `abq-bench play --video`, small enough for a README (under 1 MB each).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# tools/same_sitting.sh OUT [LABEL=]BIN... : the speed comparison of the README's "Performance"
-# section in one sitting, every process pinned to one CPU (taskset -c ${CPU:-0}):
+# tools/same_sitting.sh OUT [LABEL=]BIN... : the speed comparison of docs/performance.md
+# in one sitting, every process pinned to one CPU (taskset -c ${CPU:-0}):
 #   ROUNDS (default 2) rounds, each running `bench agent --json` of every BIN in turn
 #   (alternating, so drifting load hits every build alike), then once each the references
 #   that are installed: tools/reference/bench_jax.py (the venv target/jax-venv), and

@@ -95,7 +95,7 @@ impl<F: Scalar> Adam<F> {
         // denominator multiplied by sqrt(bc2) (Kingma & Ba's "more efficient" order, Sec. 2,
         // keeping PyTorch's eps): p - (lr sqrt(bc2)/bc1) m / (sqrt(v) + eps sqrt(bc2)). The
         // same function of m and v, one division per element instead of two; it rounds
-        // differently (the regression gate judged the change: README, "Performance").
+        // differently (the regression gate judged the change: docs/performance.md).
         let bc1 = 1.0 - c.beta1.powi(self.t);
         let bc2 = 1.0 - c.beta2.powi(self.t);
         let lr = if crate::planted::active(crate::planted::Bug::LrTenth) {

@@ -5,8 +5,8 @@
 //! system OpenBLAS `cblas_sgemm` (Debian `libopenblas-dev`), forced to one thread; build
 //! with `--no-default-features` for ndarray's built-in matrixmultiply, or with
 //! `--no-default-features --features mkl,box2d` for Intel's MKL (the same `cblas_sgemm`
-//! through `libmkl_rt`, sequential; 9-25% faster updates on the Intel dev machine, see the
-//! README's Performance section). Measured with
+//! through `libmkl_rt`, sequential; 9-25% faster updates on the Intel dev machine, see
+//! docs/performance.md). Measured with
 //! `bench agent` on an earlier 2-core dev machine (OpenBLAS 0.3.21, COOPERLAKE kernel),
 //! same process, shared cores; `bench agent --json` records the CPU and kernel of every
 //! run (the machine of the latest figures is an Intel Xeon on the SKYLAKEX kernel):

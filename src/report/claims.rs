@@ -1,5 +1,5 @@
 //! The paper's claims, one by one, as sentences generated from the report's data (the
-//! README's "The paper's claims, one by one" is this text, refreshed by
+//! "The paper's claims, one by one" in docs/reproduction.md is this text, refreshed by
 //! `tools/readme_report.sh`, so its numbers and verdict words cannot go stale), and the
 //! verdicts that differ between the calibrated intervals and rliable's bootstrap.
 

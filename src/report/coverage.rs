@@ -368,7 +368,7 @@ mod tests {
     }
 
     /// The same figures at ten times the repetitions (Monte Carlo error 0.0015): minutes,
-    /// so not in the default suite. Prints the table for the README.
+    /// so not in the default suite. Prints the table for docs/statistics.md.
     #[test]
     #[ignore]
     fn coverage_at_ten_times_the_repetitions() {

@@ -15,7 +15,7 @@
 //! point difference is compared with −δ instead.
 //!
 //! The seed sets need not be the same: a baseline of seeds 0-4 judges results of seeds
-//! 10-14 (the false-alarm rate of the gate is measured that way, see the README).
+//! 10-14 (the false-alarm rate of the gate is measured that way, see docs/statistics.md).
 
 use super::calibrated;
 use super::check::Baseline;
@@ -31,7 +31,7 @@ use serde::{Deserialize, Serialize};
 /// Minimum effect when neither the flag nor the baseline file sets one: a tenth of the
 /// baseline's gain over the random policy. On the CI sweep (five seeds a side) it gave no
 /// false alarm in 10 disjoint seed sets and caught every planted change that moves the
-/// returns; 0 gave 2 false alarms in 10, 0.25 missed a 30% loss in 2 of 3 (README,
+/// returns; 0 gave 2 false alarms in 10, 0.25 missed a 30% loss in 2 of 3 (docs/statistics.md,
 /// "Regression check").
 pub const DEFAULT_MIN_EFFECT: f64 = 0.1;
 

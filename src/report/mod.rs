@@ -123,7 +123,7 @@ pub struct ReportOptions {
     /// Which intervals: the calibrated ones, or rliable's percentile bootstrap.
     pub intervals: IntervalMethod,
     /// Print only the paper's claims, one by one, with the verdicts that differ from
-    /// rliable's bootstrap (what the README's section of that name is).
+    /// rliable's bootstrap (what docs/reproduction.md's section of that name is).
     pub claims: bool,
 }
 
