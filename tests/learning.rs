@@ -8,6 +8,7 @@
 //! or a subset by name filter (`pendulum`, `halfcheetah`, `pendulum_abq`, `quick`, ...).
 //! Each test prints the greedy return per seed.
 
+use abq_bench::agent::AgentKind;
 use abq_bench::bench::agent::{run_agent_bench, AgentBenchOptions};
 use abq_bench::env::{self, ModelSource};
 use abq_bench::run::runner::{self, JobOutcome, RunOptions, Silent, StopSignal, TEST_SEED_OFFSET};
@@ -271,7 +272,7 @@ fn agent_bench_report() {
     if let Ok(a) = std::env::var("BENCH_AGENTS") {
         opts.agents = a
             .split(',')
-            .map(|k| clap::ValueEnum::from_str(k, false).expect("BENCH_AGENTS: known agents"))
+            .map(|k| AgentKind::named(k).expect("BENCH_AGENTS: known agents"))
             .collect();
     }
     if let Some(n) = std::env::var("BENCH_TD3_STEPS")

@@ -10,17 +10,7 @@ use std::fmt;
 
 /// Which algorithm an agent runs.
 #[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    PartialOrd,
-    Ord,
-    Hash,
-    clap::ValueEnum,
-    serde::Serialize,
-    serde::Deserialize,
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
 )]
 #[serde(rename_all = "lowercase")]
 pub enum AgentKind {
@@ -67,6 +57,22 @@ impl AgentKind {
             AgentKind::Td3 => "TD3",
             AgentKind::Decqn => "DecQN",
         }
+    }
+
+    /// What the algorithm is, in a line (the CLI lists it beside the name).
+    pub fn description(self) -> &'static str {
+        match self {
+            AgentKind::Abq => "Advantage Branching Dueling Q-network (the paper)",
+            AgentKind::Bdq => "Branching Dueling Q-network (Tavakoli et al. 2018)",
+            AgentKind::Ddpg => "DDPG as in the TD3 authors' \"OurDDPG\"",
+            AgentKind::Td3 => "TD3 (Fujimoto et al. 2018)",
+            AgentKind::Decqn => "DecQN (Seyde et al. 2023), decoupled Q-learning",
+        }
+    }
+
+    /// The kind named exactly `s` (as files and the CLI spell it).
+    pub fn named(s: &str) -> Option<AgentKind> {
+        AgentKind::ALL.into_iter().find(|k| k.name() == s)
     }
 
     /// The kind named `s` (`abq`, ..., any case).
@@ -152,11 +158,24 @@ mod tests {
 
     #[test]
     fn all_lists_every_kind_in_declaration_order() {
-        // ALL is written by hand: a new variant missing from it fails here.
-        let variants = <AgentKind as clap::ValueEnum>::value_variants();
-        assert_eq!(AgentKind::ALL.as_slice(), variants);
+        // ALL is written by hand: a new variant missing from it fails here. serde's
+        // derive knows every variant, in declaration order, and names them all when it
+        // refuses an unknown one.
+        let refused = serde_json::from_str::<AgentKind>("\"none\"")
+            .expect_err("not a kind")
+            .to_string();
+        let names: Vec<String> = AgentKind::ALL
+            .iter()
+            .map(|k| format!("`{}`", k.name()))
+            .collect();
+        assert!(
+            refused.contains(&format!("expected one of {}", names.join(", "))),
+            "{refused}"
+        );
+        for (i, k) in AgentKind::ALL.into_iter().enumerate() {
+            assert_eq!(k as usize, i, "{k}: ALL is in declaration order");
+        }
     }
-    use clap::ValueEnum;
 
     #[test]
     fn a_kind_has_one_name_in_yaml_on_the_command_line_and_in_files() {
@@ -165,9 +184,11 @@ mod tests {
             assert_eq!(cfg.kind(), kind);
             let yaml = serde_yaml::to_value(&cfg).expect("serialises");
             assert_eq!(yaml["kind"].as_str(), Some(kind.name()), "{kind:?}");
-            let cli = kind.to_possible_value().expect("every kind is a CLI value");
-            assert_eq!(cli.get_name(), kind.name());
-            assert_eq!(AgentKind::from_str(kind.name(), false), Ok(kind));
+            assert_eq!(AgentKind::parse(kind.name()), Some(kind));
+            assert_eq!(AgentKind::named(kind.name()), Some(kind));
+            assert_eq!(AgentKind::named(kind.label()), None, "named is exact");
+            let json = serde_json::to_string(&kind).expect("serialises");
+            assert_eq!(json, format!("\"{}\"", kind.name()));
             let only_kind: AgentConfig =
                 serde_yaml::from_str(&format!("kind: {kind}\n")).expect("parses");
             assert_eq!(

@@ -21,73 +21,87 @@ use serde::Serialize;
 use std::fmt;
 use std::time::Instant;
 
-/// What to measure; also the options of `abq-bench bench agent` (their defaults are these).
-#[derive(Debug, Clone, clap::Args)]
+/// What to measure: the options of `abq-bench bench agent`, whose defaults are these.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AgentBenchOptions {
     /// Timed updates per repetition of each (agent, shape).
-    #[arg(long, default_value_t = 300)]
     pub updates: usize,
-    /// Timed repetitions per (agent, shape) (the best is reported, with the spread).
-    #[arg(long, default_value_t = 3, value_parser = at_least_one())]
+    /// Timed repetitions per (agent, shape), at least 1 (the best is reported, with the
+    /// spread).
     pub reps: usize,
     /// Untimed warm-up updates.
-    #[arg(long, default_value_t = 20)]
     pub warmup: usize,
     /// Timed greedy actions per (agent, shape).
-    #[arg(long, default_value_t = 2000)]
     pub acts: usize,
     /// Side of the square reference GEMM.
-    #[arg(long, default_value_t = 1024)]
     pub gemm_size: usize,
     /// Env steps of TD3 training timed on HalfCheetah-v4 (0 skips it).
-    #[arg(long, default_value_t = 2000)]
     pub td3_train_steps: usize,
-    /// Only these agents (default: all).
-    #[arg(long = "agent", value_enum)]
+    /// Only these agents (empty: all).
     pub agents: Vec<AgentKind>,
-    /// Only these network shapes (default: both).
-    #[arg(long = "shape", value_enum)]
+    /// Only these network shapes (empty: both).
     pub shapes: Vec<BenchShape>,
 }
 
-/// A clap parser of counts from 1: a count of 0 would silently run once (the timing
-/// loops take at least one repetition), so it is refused at parse, exit 2.
-pub fn at_least_one() -> clap::builder::RangedU64ValueParser<usize> {
-    clap::builder::RangedU64ValueParser::<usize>::new().range(1..)
+impl Default for AgentBenchOptions {
+    /// The defaults of the command line (which shows these).
+    fn default() -> Self {
+        AgentBenchOptions {
+            updates: 300,
+            reps: 3,
+            warmup: 20,
+            acts: 2000,
+            gemm_size: 1024,
+            td3_train_steps: 2000,
+            agents: Vec::new(),
+            shapes: Vec::new(),
+        }
+    }
 }
 
 /// The network shapes `bench agent` measures: the smallest and the largest paper env.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BenchShape {
     /// HalfCheetah-v4: 17 observations, 6 action dimensions.
-    #[value(name = "halfcheetah")]
     HalfCheetah,
     /// Humanoid-v4: 376 observations, 17 action dimensions.
-    #[value(name = "humanoid")]
     Humanoid,
 }
 
 impl BenchShape {
-    const ALL: [BenchShape; 2] = [BenchShape::HalfCheetah, BenchShape::Humanoid];
+    /// Both shapes, smallest first.
+    pub const ALL: [BenchShape; 2] = [BenchShape::HalfCheetah, BenchShape::Humanoid];
+
+    /// `halfcheetah` or `humanoid`: the value of `bench agent --shape`.
+    pub fn name(self) -> &'static str {
+        match self {
+            BenchShape::HalfCheetah => "halfcheetah",
+            BenchShape::Humanoid => "humanoid",
+        }
+    }
+
+    /// `HalfCheetah-v4: 17 observations, 6 action dimensions`: what the shape is.
+    pub fn description(self) -> String {
+        let env = self.env();
+        format!(
+            "{}: {} observations, {} action dimensions",
+            env.id, env.obs_dim, env.action_dim
+        )
+    }
+
+    /// The registered env whose dimensions this is.
+    fn env(self) -> &'static env::registry::RegisteredEnv {
+        match self {
+            BenchShape::HalfCheetah => &env::registry::HALF_CHEETAH,
+            BenchShape::Humanoid => &env::registry::HUMANOID,
+        }
+    }
 
     /// Label, observation length and action dimensions.
     fn dims(self) -> (&'static str, usize, usize) {
-        let env = match self {
-            BenchShape::HalfCheetah => &env::registry::HALF_CHEETAH,
-            BenchShape::Humanoid => &env::registry::HUMANOID,
-        };
+        let env = self.env();
         let label = env.id.split('-').next().expect("ids are Name-vN");
         (label, env.obs_dim, env.action_dim)
-    }
-}
-
-impl Default for AgentBenchOptions {
-    /// The defaults of the command line, which is where they are written.
-    fn default() -> Self {
-        use clap::{Args, FromArgMatches};
-        let cmd = AgentBenchOptions::augment_args(clap::Command::new("bench-agent"));
-        AgentBenchOptions::from_arg_matches(&cmd.get_matches_from(["bench-agent"]))
-            .expect("the defaults parse")
     }
 }
 
@@ -622,5 +636,28 @@ impl fmt::Display for AgentBenchReport {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_shape_is_named_and_described_by_its_env() {
+        let named: Vec<_> = BenchShape::ALL.iter().map(|s| s.name()).collect();
+        assert_eq!(named, ["halfcheetah", "humanoid"]);
+        assert_eq!(
+            BenchShape::HalfCheetah.description(),
+            "HalfCheetah-v4: 17 observations, 6 action dimensions"
+        );
+        assert_eq!(
+            BenchShape::Humanoid.description(),
+            "Humanoid-v4: 376 observations, 17 action dimensions"
+        );
+        for s in BenchShape::ALL {
+            let (label, _, _) = s.dims();
+            assert_eq!(label.to_ascii_lowercase(), s.name());
+        }
     }
 }

@@ -1,7 +1,8 @@
 //! `bench env`, `bench agent`, `bench checkpoint` and `bench sweep`: throughput,
 //! checkpoint cost and the projected cost of a sweep.
 
-use abq_bench::bench::agent::at_least_one;
+use abq_bench::agent::AgentKind;
+use abq_bench::bench::agent::{AgentBenchOptions, BenchShape};
 use abq_bench::bench::env::{bench_env, EnvBenches};
 use abq_bench::bench::machine::MachineInfo;
 use abq_bench::env::{self, ModelSource};
@@ -9,6 +10,7 @@ use abq_bench::run::options;
 use abq_bench::sweep::config::Sweep;
 use abq_bench::sweep::Selection;
 use anyhow::Result;
+use clap::builder::{PossibleValue, PossibleValuesParser, RangedU64ValueParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -68,11 +70,78 @@ pub struct BenchCheckpointArgs {
 
 #[derive(Args)]
 pub struct BenchAgentArgs {
-    #[command(flatten)]
-    opts: abq_bench::bench::agent::AgentBenchOptions,
+    /// Timed updates per repetition of each (agent, shape).
+    #[arg(long, default_value_t = AgentBenchOptions::default().updates)]
+    updates: usize,
+    /// Timed repetitions per (agent, shape) (the best is reported, with the spread).
+    #[arg(long, default_value_t = AgentBenchOptions::default().reps, value_parser = at_least_one())]
+    reps: usize,
+    /// Untimed warm-up updates.
+    #[arg(long, default_value_t = AgentBenchOptions::default().warmup)]
+    warmup: usize,
+    /// Timed greedy actions per (agent, shape).
+    #[arg(long, default_value_t = AgentBenchOptions::default().acts)]
+    acts: usize,
+    /// Side of the square reference GEMM.
+    #[arg(long, default_value_t = AgentBenchOptions::default().gemm_size)]
+    gemm_size: usize,
+    /// Env steps of TD3 training timed on HalfCheetah-v4 (0 skips it).
+    #[arg(long, default_value_t = AgentBenchOptions::default().td3_train_steps)]
+    td3_train_steps: usize,
+    /// Only these agents (default: all).
+    #[arg(long = "agent", value_parser = agent_kinds())]
+    agents: Vec<AgentKind>,
+    /// Only these network shapes (default: both).
+    #[arg(long = "shape", value_parser = bench_shapes())]
+    shapes: Vec<BenchShape>,
     /// Print JSON.
     #[arg(long)]
     json: bool,
+}
+
+impl BenchAgentArgs {
+    /// The library's options, as given.
+    fn options(&self) -> AgentBenchOptions {
+        AgentBenchOptions {
+            updates: self.updates,
+            reps: self.reps,
+            warmup: self.warmup,
+            acts: self.acts,
+            gemm_size: self.gemm_size,
+            td3_train_steps: self.td3_train_steps,
+            agents: self.agents.clone(),
+            shapes: self.shapes.clone(),
+        }
+    }
+}
+
+/// A parser of counts from 1: a count of 0 would silently run once (the timing loops
+/// take at least one repetition), so it is refused at parse, exit 2.
+fn at_least_one() -> RangedU64ValueParser<usize> {
+    RangedU64ValueParser::<usize>::new().range(1..)
+}
+
+/// `--agent`'s parser: one of [`AgentKind::ALL`] by its name, each listed with its
+/// description in `--help`.
+fn agent_kinds() -> impl TypedValueParser<Value = AgentKind> {
+    PossibleValuesParser::new(
+        AgentKind::ALL.map(|k| PossibleValue::new(k.name()).help(k.description())),
+    )
+    .map(|name| AgentKind::named(&name).expect("the parser admits only the kinds' names"))
+}
+
+/// `--shape`'s parser: one of [`BenchShape::ALL`] by its name, each listed with its
+/// description in `--help`.
+fn bench_shapes() -> impl TypedValueParser<Value = BenchShape> {
+    PossibleValuesParser::new(
+        BenchShape::ALL.map(|s| PossibleValue::new(s.name()).help(s.description())),
+    )
+    .map(|name| {
+        BenchShape::ALL
+            .into_iter()
+            .find(|s| s.name() == name)
+            .expect("the parser admits only the names of BenchShape::ALL")
+    })
 }
 
 #[derive(Args)]
@@ -123,7 +192,8 @@ fn bench_envs(models: &ModelSource, a: &BenchEnvArgs) -> Result<ExitCode> {
 }
 
 fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
-    let gemm_size = a.opts.gemm_size;
+    let opts = a.options();
+    let gemm_size = opts.gemm_size;
     // Three n x n f32 matrices; past 16384 (3 GB) the reference GEMM is the benchmark.
     if gemm_size > 16384 {
         anyhow::bail!(
@@ -131,7 +201,7 @@ fn bench_agents(a: &BenchAgentArgs) -> Result<ExitCode> {
             3.0 * 4.0 * (gemm_size as f64).powi(2) / 1e9
         );
     }
-    let report = abq_bench::bench::agent::run_agent_bench(&a.opts)?;
+    let report = abq_bench::bench::agent::run_agent_bench(&opts)?;
     if a.json {
         outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {

@@ -21,10 +21,57 @@ pub struct SlurmArgs {
     #[arg(long, value_name = "PATTERN")]
     only: Option<String>,
     #[command(flatten)]
-    resources: slurm::Resources,
+    resources: ResourceArgs,
     /// Submit the array with sbatch and print its job id.
     #[arg(long)]
     submit: bool,
+}
+
+/// What each task asks Slurm for (the library's [`slurm::Resources`], as options).
+#[derive(Args)]
+struct ResourceArgs {
+    /// Slurm partition.
+    #[arg(long, value_name = "P")]
+    partition: Option<String>,
+    /// Wall-time limit per task, HH:MM:SS or D-HH:MM:SS (default: the partition's).
+    #[arg(long, value_name = "HH:MM:SS")]
+    time: Option<String>,
+    /// Memory per task, e.g. 4G (default: estimated from the largest job's replay buffer
+    /// and networks).
+    #[arg(long = "mem", value_name = "SIZE", value_parser = slurm::parse_mem)]
+    mem_mib: Option<u64>,
+    /// CPUs reserved per task (each job runs on one thread).
+    #[arg(long, value_name = "N", default_value_t = slurm::Resources::default().cpus_per_task)]
+    cpus_per_task: usize,
+    /// At most N tasks at a time (`--array=...%N`).
+    #[arg(long, value_name = "N")]
+    max_parallel: Option<usize>,
+    /// Slurm account to charge.
+    #[arg(long, value_name = "A")]
+    account: Option<String>,
+    /// One more #SBATCH line (repeatable), e.g. --sbatch-arg=--qos=long.
+    #[arg(long = "sbatch-arg", value_name = "ARG", allow_hyphen_values = true)]
+    sbatch_args: Vec<String>,
+    /// Seconds before the time limit at which a task gets SIGTERM to checkpoint and
+    /// requeue itself.
+    #[arg(long = "grace", value_name = "SECONDS", default_value_t = slurm::Resources::default().grace_seconds)]
+    grace_seconds: u64,
+}
+
+impl ResourceArgs {
+    /// The library's resources, as given.
+    fn resources(&self) -> slurm::Resources {
+        slurm::Resources {
+            partition: self.partition.clone(),
+            time: self.time.clone(),
+            mem_mib: self.mem_mib,
+            cpus_per_task: self.cpus_per_task,
+            max_parallel: self.max_parallel,
+            account: self.account.clone(),
+            sbatch_args: self.sbatch_args.clone(),
+            grace_seconds: self.grace_seconds,
+        }
+    }
 }
 
 /// An absolute form of `p` (made absolute against the working directory; not resolved).
@@ -57,7 +104,7 @@ pub fn slurm(cli_models: &Option<PathBuf>, a: &SlurmArgs) -> Result<ExitCode> {
         binary: std::env::current_exe().context("finding the abq-bench binary")?,
         models_dir: cli_models.as_deref().map(absolute).transpose()?,
         only: a.only.clone(),
-        resources: a.resources.clone(),
+        resources: a.resources.resources(),
     };
     let plan = slurm::plan(&sweep, &bytes, &opts)?;
     let written = slurm::write(&plan, &opts)?;

@@ -55,35 +55,41 @@ pub struct SlurmOptions {
 }
 
 /// What each task of the array asks Slurm for: the `slurm` command's options as given
-/// (the CLI parses straight into this), checked by [`plan`].
-#[derive(Debug, Clone, clap::Args)]
+/// (the CLI maps its arguments onto this), checked by [`plan`].
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Resources {
     /// Slurm partition.
-    #[arg(long, value_name = "P")]
     pub partition: Option<String>,
-    /// Wall-time limit per task, HH:MM:SS or D-HH:MM:SS (default: the partition's).
-    #[arg(long, value_name = "HH:MM:SS")]
+    /// Wall-time limit per task, `HH:MM:SS` or `D-HH:MM:SS` (default: the partition's).
     pub time: Option<String>,
-    /// Memory per task, e.g. 4G (default: estimated from the largest job's replay buffer
-    /// and networks).
-    #[arg(long = "mem", value_name = "SIZE", value_parser = parse_mem)]
+    /// Memory per task in MiB (default: estimated from the largest job).
     pub mem_mib: Option<u64>,
     /// CPUs reserved per task (each job runs on one thread).
-    #[arg(long, value_name = "N", default_value_t = 1)]
     pub cpus_per_task: usize,
-    /// At most N tasks at a time (`--array=...%N`).
-    #[arg(long, value_name = "N")]
+    /// At most this many tasks at a time (`--array=...%N`).
     pub max_parallel: Option<usize>,
     /// Slurm account to charge.
-    #[arg(long, value_name = "A")]
     pub account: Option<String>,
-    /// One more #SBATCH line (repeatable), e.g. --sbatch-arg=--qos=long.
-    #[arg(long = "sbatch-arg", value_name = "ARG", allow_hyphen_values = true)]
+    /// Extra `#SBATCH` lines, in order.
     pub sbatch_args: Vec<String>,
-    /// Seconds before the time limit at which a task gets SIGTERM to checkpoint and
-    /// requeue itself.
-    #[arg(long = "grace", value_name = "SECONDS", default_value_t = DEFAULT_GRACE_SECONDS)]
+    /// Seconds before the time limit at which a task gets SIGTERM.
     pub grace_seconds: u64,
+}
+
+impl Default for Resources {
+    /// Nothing asked for but one CPU and the default grace: the `slurm` command's defaults.
+    fn default() -> Self {
+        Resources {
+            partition: None,
+            time: None,
+            mem_mib: None,
+            cpus_per_task: 1,
+            max_parallel: None,
+            account: None,
+            sbatch_args: Vec::new(),
+            grace_seconds: DEFAULT_GRACE_SECONDS,
+        }
+    }
 }
 
 /// Why no array can be written.
