@@ -260,3 +260,115 @@ fn unsafe_code_is_fenced_and_every_block_says_why_it_is_sound() {
     assert_eq!(unsafe_lines(probe).len(), 1);
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
+
+/// Whether `text` names clap: the word `clap` (any case), not inside a longer identifier.
+fn mentions_clap(text: &str) -> bool {
+    let lower = text.to_ascii_lowercase();
+    let ident = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+    lower.match_indices("clap").any(|(i, _)| {
+        !ident(lower[..i].chars().next_back()) && !ident(lower[i + 4..].chars().next())
+    })
+}
+
+#[test]
+fn clap_belongs_to_the_binary() {
+    // The library takes plain types; `src/main.rs` and `src/cli/` map the command line's
+    // arguments onto them (CONTRIBUTING.md, "The rooms").
+    let mut files = Vec::new();
+    rust_files(Path::new("src"), &mut files);
+    let wrong: Vec<String> = files
+        .iter()
+        .map(|f| f.display().to_string())
+        .filter(|name| name != "src/main.rs" && !name.starts_with("src/cli/"))
+        .filter(|name| mentions_clap(&std::fs::read_to_string(name).unwrap()))
+        .collect();
+    assert!(mentions_clap("use clap::Args;\n"));
+    assert!(mentions_clap("#[derive(Clap)]"));
+    assert!(!mentions_clap("let clapham = 1; // a thunderclap"));
+    assert!(
+        wrong.is_empty(),
+        "clap outside src/main.rs and src/cli/:\n{}",
+        wrong.join("\n")
+    );
+}
+
+/// The `Result<T, String>` types written in `code`: each `Result<` whose last of two or
+/// more type arguments is `String` (an `io::Result<String>` or anyhow's `Result<String>`
+/// returns a String, and is not one).
+fn string_results(code: &str) -> usize {
+    let mut n = 0;
+    for (i, _) in code.match_indices("Result<") {
+        let preceded = code[..i]
+            .chars()
+            .next_back()
+            .is_some_and(|c| c.is_alphanumeric() || c == '_');
+        if preceded {
+            continue;
+        }
+        let args = &code[i + "Result<".len()..];
+        let (mut depth, mut start, mut parts) = (0usize, 0usize, Vec::new());
+        let bytes = args.as_bytes();
+        for (j, c) in args.char_indices() {
+            match c {
+                '<' | '(' | '[' => depth += 1,
+                // The `>` of a `->` in a closure type closes nothing.
+                '>' if j > 0 && bytes[j - 1] == b'-' => {}
+                '>' | ')' | ']' if depth > 0 => depth -= 1,
+                '>' => {
+                    parts.push(args[start..j].trim());
+                    break;
+                }
+                ',' if depth == 0 => {
+                    parts.push(args[start..j].trim());
+                    start = j + 1;
+                }
+                ';' | '{' => break,
+                _ => {}
+            }
+        }
+        if parts.len() >= 2 && parts.last() == Some(&"String") {
+            n += 1;
+        }
+    }
+    n
+}
+
+#[test]
+fn errors_are_typed_with_few_strings_left() {
+    // Issue 40: typed errors (thiserror) where a caller matches, anyhow at the binary's
+    // edge; a handful of `Result<_, String>` may stay where the string is the value
+    // passed on (a parser's message). Tests included: they are code to read too.
+    const AT_MOST: usize = 10;
+    assert_eq!(string_results("fn f() -> Result<(), String> {"), 1);
+    assert_eq!(
+        string_results("Result<HashMap<String, String>, E>; io::Result<String>"),
+        0
+    );
+    assert_eq!(
+        string_results("Vec<Result<Box<dyn Fn(u8) -> u8>, String>>"),
+        1
+    );
+    let mut files = Vec::new();
+    rust_files(Path::new("src"), &mut files);
+    files.sort();
+    let mut counts = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let code: String = text
+            .lines()
+            .map(|l| l.split("//").next().unwrap_or(""))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let n = string_results(&code);
+        if n > 0 {
+            counts.push((f.display().to_string(), n));
+        }
+    }
+    let total: usize = counts.iter().map(|(_, n)| n).sum();
+    let listed: Vec<String> = counts.iter().map(|(f, n)| format!("{n:3} {f}")).collect();
+    assert!(
+        total <= AT_MOST,
+        "{total} Result<_, String> in src/ (at most {AT_MOST}):\n{}",
+        listed.join("\n")
+    );
+}

@@ -1006,8 +1006,17 @@ fn tolerance_edges_and_non_finite_results() {
     assert_eq!(v(94.999), Verdict::Regressed);
     assert_eq!(v(500.0), Verdict::Ok);
     assert_eq!(v(f64::NAN), Verdict::Regressed);
-    assert!(CheckOptions::new(-0.1, 0.0).is_err());
+    assert_eq!(
+        CheckOptions::new(-0.1, 0.0).unwrap_err().to_string(),
+        "--rel-tol: expected a finite number >= 0, found -0.1"
+    );
     assert!(CheckOptions::new(0.1, f64::NAN).is_err());
+    assert_eq!(
+        abq_bench::report::check_min_effect("--min-effect", 1e300)
+            .unwrap_err()
+            .to_string(),
+        "--min-effect: expected a number from 0 to 100 (a normalised score: 0 the random policy, 1 the baseline's mean), found 1e300"
+    );
 }
 
 #[test]

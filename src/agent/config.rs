@@ -294,57 +294,92 @@ impl ActorCriticKind for Td3Extras {
     }
 }
 
-pub(super) fn positive(key: &str, v: f64) -> Result<(), String> {
+/// A config value that cannot work: the key's dotted path (`exploration.end`) and what is
+/// wrong with it, so that a caller can point at the key without reading the message.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key} {problem}")]
+pub struct InvalidValue {
+    /// The key, dotted from the agent's block (`lr`, `exploration.end`).
+    pub key: &'static str,
+    /// What was expected and what was found (`must be in [0, 1], found 1.5`).
+    pub problem: String,
+}
+
+impl InvalidValue {
+    /// The last part of the key's path (`end` of `exploration.end`).
+    pub fn leaf(&self) -> &'static str {
+        self.key.rsplit('.').next().unwrap_or(self.key)
+    }
+}
+
+fn invalid(key: &'static str, problem: String) -> InvalidValue {
+    InvalidValue { key, problem }
+}
+
+pub(super) fn positive(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if v > 0.0 && v.is_finite() {
         Ok(())
     } else {
-        Err(format!("{key} must be a finite number > 0, found {v}"))
+        Err(invalid(
+            key,
+            format!("must be a finite number > 0, found {v}"),
+        ))
     }
 }
 
-pub(super) fn at_least(key: &str, v: usize, min: usize) -> Result<(), String> {
+pub(super) fn at_least(key: &'static str, v: usize, min: usize) -> Result<(), InvalidValue> {
     if v >= min {
         Ok(())
     } else {
-        Err(format!("{key} must be at least {min}, found {v}"))
+        Err(invalid(key, format!("must be at least {min}, found {v}")))
     }
 }
 
-pub(super) fn unit_interval(key: &str, v: f64) -> Result<(), String> {
+pub(super) fn unit_interval(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if (0.0..=1.0).contains(&v) {
         Ok(())
     } else {
-        Err(format!("{key} must be in [0, 1], found {v}"))
+        Err(invalid(key, format!("must be in [0, 1], found {v}")))
     }
 }
 
-pub(super) fn non_negative(key: &str, v: f64) -> Result<(), String> {
+pub(super) fn non_negative(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if v >= 0.0 && v.is_finite() {
         Ok(())
     } else {
-        Err(format!("{key} must be a finite number >= 0, found {v}"))
+        Err(invalid(
+            key,
+            format!("must be a finite number >= 0, found {v}"),
+        ))
     }
 }
 
-pub(super) fn widths(key: &str, w: &[usize]) -> Result<(), String> {
+pub(super) fn widths(key: &'static str, w: &[usize]) -> Result<(), InvalidValue> {
     if w.is_empty() || w.contains(&0) {
-        Err(format!(
-            "{key} must be a non-empty list of widths >= 1, found {w:?}"
+        Err(invalid(
+            key,
+            format!("must be a non-empty list of widths >= 1, found {w:?}"),
         ))
     } else {
         Ok(())
     }
 }
 
+/// Bins are stored as `u8` in the replay buffer.
+pub(super) fn at_most_256_bins(bins: usize) -> Result<(), InvalidValue> {
+    if bins > 256 {
+        return Err(invalid(
+            "bins",
+            format!("must be at most 256 (stored as u8), found {bins}"),
+        ));
+    }
+    Ok(())
+}
+
 impl BranchingConfig {
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), InvalidValue> {
         at_least("bins", self.bins, 2)?;
-        if self.bins > 256 {
-            return Err(format!(
-                "bins must be at most 256 (stored as u8), found {}",
-                self.bins
-            ));
-        }
+        at_most_256_bins(self.bins)?;
         widths("trunk", &self.trunk)?;
         at_least("value_hidden", self.value_hidden, 1)?;
         at_least("branch_hidden", self.branch_hidden, 1)?;
@@ -369,7 +404,7 @@ impl BranchingConfig {
 }
 
 impl<X: ActorCriticKind> ActorCriticConfig<X> {
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), InvalidValue> {
         widths("actor_hidden", &self.actor_hidden)?;
         widths("critic_hidden", &self.critic_hidden)?;
         positive("actor_lr", self.actor_lr)?;
@@ -410,7 +445,7 @@ pub struct ReplayKeysMut<'a> {
 
 impl AgentConfig {
     /// Rejects impossible values, naming the key.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), InvalidValue> {
         match self {
             AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.validate(),
             AgentConfig::Ddpg(c) => c.validate(),
@@ -422,9 +457,12 @@ impl AgentConfig {
         let mut c = self.clone();
         let keys = c.replay_keys_mut();
         if *keys.batch_size > *keys.buffer_size {
-            return Err(format!(
-                "batch_size {} is larger than buffer_size {}: a batch is drawn from the buffer",
-                keys.batch_size, keys.buffer_size
+            return Err(invalid(
+                "batch_size",
+                format!(
+                    "{} is larger than buffer_size {}: a batch is drawn from the buffer",
+                    keys.batch_size, keys.buffer_size
+                ),
             ));
         }
         Ok(())
@@ -543,11 +581,22 @@ mod tests {
                 .validate()
                 .unwrap_err()
         };
-        assert!(bad("kind: abq\nbins: 1\n").contains("bins"));
-        assert!(bad("kind: abq\nbins: 300\n").contains("bins"));
-        assert!(bad("kind: bdq\nlr: 0\n").contains("lr"));
-        assert!(bad("kind: ddpg\nbatch_size: 0\n").contains("batch_size"));
-        assert!(bad("kind: td3\ngamma: 1.5\n").contains("gamma"));
-        assert!(bad("kind: td3\npolicy_delay: 0\n").contains("policy_delay"));
+        let e = bad("kind: abq\nexploration: {kind: epsilon_greedy, start: 1.0, end: 1.5, decay_episodes: 50}\n");
+        assert_eq!((e.key, e.leaf()), ("exploration.end", "end"));
+        assert_eq!(
+            e.to_string(),
+            "exploration.end must be in [0, 1], found 1.5"
+        );
+        let e = bad("kind: ddpg\nbatch_size: 9\nbuffer_size: 8\n");
+        assert_eq!(e.key, "batch_size");
+        assert!(e
+            .to_string()
+            .starts_with("batch_size 9 is larger than buffer_size 8"));
+        assert_eq!(bad("kind: abq\nbins: 1\n").key, "bins");
+        assert_eq!(bad("kind: abq\nbins: 300\n").key, "bins");
+        assert_eq!(bad("kind: bdq\nlr: 0\n").key, "lr");
+        assert_eq!(bad("kind: ddpg\nbatch_size: 0\n").key, "batch_size");
+        assert_eq!(bad("kind: td3\ngamma: 1.5\n").key, "gamma");
+        assert_eq!(bad("kind: td3\npolicy_delay: 0\n").key, "policy_delay");
     }
 }

@@ -12,7 +12,9 @@
 //! target copy every `target_update_every` updates (right after the first one too), and
 //! `|td_i|` as the sampled transitions' new priorities.
 
-use super::config::{at_least, non_negative, positive, unit_interval, widths};
+use super::config::{
+    at_least, at_most_256_bins, non_negative, positive, unit_interval, widths, InvalidValue,
+};
 use super::priority::SumTree;
 use super::replay::{ActionStorage, ReplayBuffer, Transitions};
 use super::state::{check_kind, collect_nets, load_nets, Counters, OnlineTarget, StateMeta};
@@ -95,14 +97,9 @@ impl Default for DecqnConfig {
 
 impl DecqnConfig {
     /// Rejects impossible values, naming the key.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), InvalidValue> {
         at_least("bins", self.bins, 2)?;
-        if self.bins > 256 {
-            return Err(format!(
-                "bins must be at most 256 (stored as u8), found {}",
-                self.bins
-            ));
-        }
+        at_most_256_bins(self.bins)?;
         widths("hidden", &self.hidden)?;
         positive("lr", self.lr)?;
         positive("adam_eps", self.adam_eps)?;

@@ -3,10 +3,10 @@
 //! it (its capacity, or every step of `train_episodes` at the time limit if fewer), so
 //! the cost of checkpointing every `checkpoint_every` can be read off per env.
 
-use crate::agent::make_agent_for;
-use crate::env::{self, ModelSource};
+use crate::agent::{make_agent_for, AgentError};
+use crate::env::{self, EnvError, ModelSource};
 use crate::results::TrainRow;
-use crate::run::checkpoint::{self, JobState};
+use crate::run::checkpoint::{self, CheckpointError, JobState};
 use crate::sweep::config::JobConfig;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -29,17 +29,31 @@ pub struct CheckpointBench {
     pub read_seconds: f64,
 }
 
+/// Why a checkpoint could not be measured.
+#[derive(Debug, thiserror::Error)]
+pub enum CheckpointBenchError {
+    /// The job's env cannot be made.
+    #[error("{0}")]
+    Env(EnvError),
+    /// The job's agent cannot be made.
+    #[error("{0}")]
+    Agent(AgentError),
+    /// Writing the checkpoint failed.
+    #[error("{0}")]
+    Checkpoint(CheckpointError),
+}
+
 /// Measures the checkpoint of `cfg` in a folder under `scratch` (removed afterwards).
 pub fn bench_checkpoint(
     cfg: &JobConfig,
     models: &ModelSource,
     scratch: &Path,
-) -> Result<CheckpointBench, String> {
-    let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(|e| e.to_string())?;
+) -> Result<CheckpointBench, CheckpointBenchError> {
+    let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(CheckpointBenchError::Env)?;
     let spec = env.spec().clone();
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     let make = |rng: &mut ChaCha8Rng| {
-        make_agent_for(&cfg.agent, spec.spaces(), rng).map_err(|e| e.to_string())
+        make_agent_for(&cfg.agent, spec.spaces(), rng).map_err(CheckpointBenchError::Agent)
     };
     let mut agent = make(&mut rng)?;
     let reachable = cfg.train_episodes.saturating_mul(spec.time_limit);
@@ -90,7 +104,7 @@ pub fn bench_checkpoint(
         },
         agent.as_ref(),
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(CheckpointBenchError::Checkpoint)?;
     drop(agent);
     let mut fresh = make(&mut ChaCha8Rng::seed_from_u64(cfg.seed))?;
     let t = Instant::now();

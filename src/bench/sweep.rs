@@ -9,11 +9,11 @@
 //! episode early in the window; where one did (Ant, Humanoid, BipedalWalker), the job
 //! projection is an upper bound, marked as such.
 
-use crate::agent::{make_agent_for, Agent};
+use crate::agent::{make_agent_for, Agent, AgentError};
 use crate::bench::agent::write_report_head;
 use crate::bench::machine::{thread_cpu_ns, MachineInfo};
-use crate::env::{self, Env, ModelSource};
-use crate::results::{self, JobStatus};
+use crate::env::{self, Env, EnvError, ModelSource};
+use crate::results::{self, JobStatus, ResultsError};
 use crate::sweep::config::JobConfig;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -22,6 +22,44 @@ use std::collections::HashSet;
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// Why a sweep could not be timed. Each variant says what its source says (the CLI prints
+/// the message alone).
+#[derive(Debug, thiserror::Error)]
+pub enum SweepBenchError {
+    /// An env cannot be made or stepped.
+    #[error("{0}")]
+    Env(EnvError),
+    /// An agent cannot be made or updated.
+    #[error("{0}")]
+    Agent(AgentError),
+    /// A timing thread panicked.
+    #[error("a timing thread panicked")]
+    Panicked,
+    /// Timing one (env, algorithm) failed; `key` is the job it was timed on.
+    #[error("{key}: {error}")]
+    Pair {
+        /// The job's key.
+        key: String,
+        /// What failed.
+        error: Box<SweepBenchError>,
+    },
+    /// The results folder cannot be read.
+    #[error("{0}")]
+    Results(ResultsError),
+}
+
+impl From<EnvError> for SweepBenchError {
+    fn from(e: EnvError) -> Self {
+        SweepBenchError::Env(e)
+    }
+}
+
+impl From<AgentError> for SweepBenchError {
+    fn from(e: AgentError) -> Self {
+        SweepBenchError::Agent(e)
+    }
+}
 
 /// What to measure.
 #[derive(Debug, Clone)]
@@ -167,13 +205,13 @@ impl Walker {
         rng: &mut ChaCha8Rng,
         n: usize,
         train: bool,
-    ) -> Result<(f64, usize), String> {
+    ) -> Result<(f64, usize), SweepBenchError> {
         let time_limit = env.spec().time_limit;
         let mut updates = 0;
         let (t, cpu0) = (Instant::now(), thread_cpu_ns());
         for _ in 0..n {
             agent.act(&self.obs, train, rng, &mut self.action);
-            let out = env.step(&self.action).map_err(|e| e.to_string())?;
+            let out = env.step(&self.action)?;
             for (d, &x) in self.next.iter_mut().zip(env.obs()) {
                 *d = x as f32;
             }
@@ -185,14 +223,14 @@ impl Walker {
                     &self.next,
                     out.terminated,
                 );
-                updates += agent.update(rng).map_err(|e| e.to_string())?.is_some() as usize;
+                updates += agent.update(rng)?.is_some() as usize;
             }
             if out.terminated || out.truncated {
                 self.ends_early |= env.elapsed_steps() < time_limit;
                 if train {
                     agent.end_episode(agent.episodes_trained());
                 }
-                let o = env.reset(None).map_err(|e| e.to_string())?;
+                let o = env.reset(None)?;
                 self.obs.iter_mut().zip(o).for_each(|(d, &x)| *d = x as f32);
             } else {
                 std::mem::swap(&mut self.obs, &mut self.next);
@@ -211,8 +249,8 @@ fn time_pair(
     job: &JobConfig,
     models: &ModelSource,
     opts: &SweepBenchOptions,
-) -> Result<PairTiming, String> {
-    let mut env = env::make(&job.env, &job.env_kwargs, models).map_err(|e| e.to_string())?;
+) -> Result<PairTiming, SweepBenchError> {
+    let mut env = env::make(&job.env, &job.env_kwargs, models)?;
     let spec = env.spec().clone();
     // Learning starts after the pre-learning window instead of the job's own start: what
     // a step costs does not depend on when the updates began.
@@ -222,8 +260,8 @@ fn time_pair(
     let pre = opts.pre_steps.min(start).max(1);
     *keys.learning_start = pre;
     let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
-    let mut agent = make_agent_for(&cfg, spec.spaces(), &mut rng).map_err(|e| e.to_string())?;
-    let o = env.reset(Some(job.seed)).map_err(|e| e.to_string())?;
+    let mut agent = make_agent_for(&cfg, spec.spaces(), &mut rng)?;
+    let o = env.reset(Some(job.seed))?;
     let mut w = Walker {
         obs: o.iter().map(|&x| x as f32).collect(),
         next: vec![0.0; o.len()],
@@ -273,17 +311,14 @@ fn time_pair_at_once(
     job: &JobConfig,
     models: &ModelSource,
     opts: &SweepBenchOptions,
-) -> Result<PairTiming, String> {
-    let copies: Vec<Result<PairTiming, String>> = std::thread::scope(|s| {
+) -> Result<PairTiming, SweepBenchError> {
+    let copies: Vec<Result<PairTiming, SweepBenchError>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..opts.jobs.max(1))
             .map(|_| s.spawn(|| time_pair(job, models, opts)))
             .collect();
         handles
             .into_iter()
-            .map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| Err("a timing thread panicked".into()))
-            })
+            .map(|h| h.join().unwrap_or(Err(SweepBenchError::Panicked)))
             .collect()
     });
     let copies = copies.into_iter().collect::<Result<Vec<_>, _>>()?;
@@ -317,13 +352,16 @@ pub fn bench_sweep(
     jobs: &[JobConfig],
     models: &ModelSource,
     opts: &SweepBenchOptions,
-) -> Result<SweepBenchReport, String> {
+) -> Result<SweepBenchReport, SweepBenchError> {
     let machine = MachineInfo::measure(1024, 5);
     let mut pairs: Vec<PairTiming> = Vec::new();
     for j in jobs {
         if !pairs.iter().any(|p| p.env == j.env && p.algo == j.algo) {
-            pairs
-                .push(time_pair_at_once(j, models, opts).map_err(|e| format!("{}: {e}", j.key()))?);
+            let timed = time_pair_at_once(j, models, opts).map_err(|e| SweepBenchError::Pair {
+                key: j.key().to_string(),
+                error: Box::new(e),
+            })?;
+            pairs.push(timed);
         }
     }
     let projections: Vec<JobProjection> = jobs
@@ -379,8 +417,8 @@ fn measure_jobs(
     root: &Path,
     jobs: &[JobConfig],
     pairs: &[PairTiming],
-) -> Result<(Vec<MeasuredJob>, HashSet<String>), String> {
-    let entries = results::scan(root).map_err(|e| e.to_string())?;
+) -> Result<(Vec<MeasuredJob>, HashSet<String>), SweepBenchError> {
+    let entries = results::scan(root).map_err(SweepBenchError::Results)?;
     let mut done = HashSet::new();
     let mut measured = Vec::new();
     for e in &entries {

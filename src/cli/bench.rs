@@ -272,8 +272,7 @@ fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
     if let Err(e) = abq_bench::sweep::config::check_memory(&copies, opts.jobs, models) {
         anyhow::bail!("{}: {e}", a.file.display());
     }
-    let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)
-        .map_err(|e| anyhow::anyhow!(e))?;
+    let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)?;
     if a.json {
         outln!("{}", serde_json::to_string_pretty(&report)?)?;
     } else {

@@ -39,11 +39,11 @@ pub struct PlayArgs {
 }
 
 /// `--episodes`: 1 to [`MAX_EPISODES`], refused before the job is even opened.
-fn parse_episodes(s: &str) -> Result<usize, String> {
+fn parse_episodes(s: &str) -> Result<usize> {
     let n: usize = s
         .parse()
-        .map_err(|e| format!("{s:?}: expected a whole number of episodes ({e})"))?;
-    abq_bench::sweep::config::check_episodes("--episodes", n)?;
+        .map_err(|e| anyhow::anyhow!("{s:?}: expected a whole number of episodes ({e})"))?;
+    abq_bench::sweep::config::check_episodes("--episodes", n).map_err(anyhow::Error::msg)?;
     Ok(n)
 }
 
@@ -51,25 +51,25 @@ fn parse_episodes(s: &str) -> Result<usize, String> {
 /// 655 s a frame, and past 1000 fps nothing displays the frames).
 const FPS_RANGE: std::ops::RangeInclusive<f64> = 0.1..=1000.0;
 
-fn parse_fps(s: &str) -> Result<f64, String> {
+fn parse_fps(s: &str) -> Result<f64> {
     let f: f64 = s
         .parse()
-        .map_err(|e| format!("{s:?}: not a number ({e})"))?;
+        .map_err(|e| anyhow::anyhow!("{s:?}: not a number ({e})"))?;
     if !FPS_RANGE.contains(&f) {
-        return Err(format!(
+        anyhow::bail!(
             "{s}: expected {} to {} frames per second",
             FPS_RANGE.start(),
             FPS_RANGE.end()
-        ));
+        );
     }
     Ok(f)
 }
 
-fn parse_max_frames(s: &str) -> Result<usize, String> {
+fn parse_max_frames(s: &str) -> Result<usize> {
     match s.parse::<usize>() {
-        Ok(0) => Err("0: a video needs at least 1 frame".into()),
+        Ok(0) => anyhow::bail!("0: a video needs at least 1 frame"),
         Ok(n) => Ok(n),
-        Err(e) => Err(format!("{s:?}: expected a whole number of frames ({e})")),
+        Err(e) => anyhow::bail!("{s:?}: expected a whole number of frames ({e})"),
     }
 }
 
@@ -106,12 +106,12 @@ impl Lines {
 }
 
 /// `640x480` -> (640, 480).
-fn parse_size(s: &str) -> Result<(usize, usize), String> {
-    let bad = || format!("{s:?}: expected WIDTHxHEIGHT, e.g. 480x480");
+fn parse_size(s: &str) -> Result<(usize, usize)> {
+    let bad = || anyhow::anyhow!("{s:?}: expected WIDTHxHEIGHT, e.g. 480x480");
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let (w, h): (usize, usize) = (w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?);
     if w == 0 || h == 0 || w > 4096 || h > 4096 {
-        return Err(format!("{s:?}: each side must be 1 to 4096 pixels"));
+        anyhow::bail!("{s:?}: each side must be 1 to 4096 pixels");
     }
     Ok((w, h))
 }
@@ -122,7 +122,7 @@ pub fn play(models: &ModelSource, a: &PlayArgs) -> Result<ExitCode> {
     };
     // Every check of the video's path before the job is loaded and an episode played.
     if let Some(path) = &a.video {
-        play::video::check_path(path).map_err(anyhow::Error::msg)?;
+        play::video::check_path(path)?;
     }
     if a.every == 0 {
         anyhow::bail!("--every must be at least 1");

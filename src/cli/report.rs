@@ -282,7 +282,7 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
         None => Normalization::embedded()?,
     };
     if let Some(d) = a.min_effect {
-        report::check_min_effect("--min-effect", d).map_err(anyhow::Error::msg)?;
+        report::check_min_effect("--min-effect", d)?;
     }
     let mut jobs = abq_bench::results::scan(&a.dir)?;
     jobs.retain(|j| selected(&j.env, &j.algo, j.seed));
@@ -320,8 +320,7 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
         let r = report::check_exact(&jobs, &baseline);
         (r.regressed(), r.render_table(), r.to_json())
     } else if a.rel_tol.is_some() || a.abs_tol.is_some() {
-        let opts = CheckOptions::new(a.rel_tol.unwrap_or(0.0), a.abs_tol.unwrap_or(0.0))
-            .map_err(anyhow::Error::msg)?;
+        let opts = CheckOptions::new(a.rel_tol.unwrap_or(0.0), a.abs_tol.unwrap_or(0.0))?;
         let r = report::check(&jobs, &baseline, &opts);
         (r.regressed(), r.render_table(), r.to_json())
     } else {
@@ -329,7 +328,7 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
             .min_effect
             .or(baseline.min_effect)
             .unwrap_or(report::DEFAULT_MIN_EFFECT);
-        report::check_min_effect("--min-effect", delta).map_err(anyhow::Error::msg)?;
+        report::check_min_effect("--min-effect", delta)?;
         let r = report::gate(
             &jobs,
             &baseline,
@@ -353,7 +352,7 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
 
 pub fn tensorboard(a: &TensorboardArgs) -> Result<ExitCode> {
     let dir = &a.dir;
-    let files = abq_bench::run::tensorboard::write_from_results(dir).map_err(anyhow::Error::msg)?;
+    let files = abq_bench::run::tensorboard::write_from_results(dir)?;
     if files.is_empty() {
         anyhow::bail!("{}: no finished job", dir.display());
     }

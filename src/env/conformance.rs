@@ -362,7 +362,7 @@ fn trace_kwargs(trace: &Trace) -> serde_json::Value {
 
 /// The state `init` records: what `set_state` was passed when the recorder captured it
 /// (exact resets), else the MuJoCo or Pendulum state after reset.
-fn init_state(init: &Init) -> Result<EnvState, String> {
+fn init_state(init: &Init, err: impl Fn(String) -> TraceError) -> Result<EnvState, TraceError> {
     Ok(
         match (&init.set_state, &init.qpos, &init.qvel, &init.state) {
             (Some(a), _, _, _) => EnvState::MujocoSetState {
@@ -377,20 +377,29 @@ fn init_state(init: &Init) -> Result<EnvState, String> {
                 theta: s[0],
                 theta_dot: s[1],
             },
-            _ => return Err("'init' needs {qpos, qvel} or {state: [theta, thetadot]}".into()),
+            _ => {
+                return Err(err(
+                    "'init' needs {qpos, qvel} or {state: [theta, thetadot]}".into(),
+                ))
+            }
         },
     )
 }
 
 /// Rejects a trace whose vectors do not have the env's lengths (`nq`, `nv`: the init state's).
-fn check_lengths(trace: &Trace, spec: &EnvSpec, nq: usize, nv: usize) -> Result<(), String> {
+fn check_lengths(
+    trace: &Trace,
+    spec: &EnvSpec,
+    (nq, nv): (usize, usize),
+    err: impl Fn(String) -> TraceError,
+) -> Result<(), TraceError> {
     if trace.init_obs.len() != spec.obs_dim {
-        return Err(format!(
+        return Err(err(format!(
             "init_obs has {} values, {} has obs_dim {}",
             trace.init_obs.len(),
             spec.id,
             spec.obs_dim
-        ));
+        )));
     }
     for (i, s) in trace.steps.iter().enumerate() {
         let lens = [
@@ -402,10 +411,10 @@ fn check_lengths(trace: &Trace, spec: &EnvSpec, nq: usize, nv: usize) -> Result<
         ];
         for (name, found, verb, want) in lens {
             if let Some(n) = found.filter(|&n| n != want) {
-                return Err(format!(
+                return Err(err(format!(
                     "step {i}: {name} has {n} values, {} {verb} {want}",
                     spec.id
-                ));
+                )));
             }
         }
     }
@@ -464,7 +473,7 @@ fn replay(
         message,
     };
     let mut env = make(&trace.env, &trace_kwargs(trace), models).map_err(|e| err(e.to_string()))?;
-    let init = init_state(&trace.init).map_err(err)?;
+    let init = init_state(&trace.init, &err)?;
     // Recorded state lengths: what the init state has (checked by reset_to below).
     let (nq, nv) = match &init {
         EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
@@ -472,7 +481,7 @@ fn replay(
         }
         _ => (0, 0),
     };
-    check_lengths(trace, env.spec(), nq, nv).map_err(err)?;
+    check_lengths(trace, env.spec(), (nq, nv), &err)?;
     let mut cmp = Comparator::new(file, &trace.env);
     match env.reset_to(&init) {
         Ok(obs) => cmp.values("obs", 0, obs, &trace.init_obs, tol.state),

@@ -145,41 +145,42 @@ pub fn to_bytes<F: Scalar>(
         })
         .collect::<Result<Vec<_>, WeightsError>>()?;
     let bytes = safetensors::serialize(views, &Some(metadata)).map_err(fmt)?;
-    canonical_header(bytes).map_err(|message| WeightsError::Format {
-        path: path.display().to_string(),
-        message,
-    })
+    canonical_header(path, bytes)
 }
 
 /// Rewrites the JSON header with sorted keys: safetensors serialises the metadata from a
 /// `HashMap`, whose order changes from process to process, and the same weights must
 /// give the same bytes. The header keeps its length (same text, reordered; the padding
 /// to 8 bytes is spaces), so the data offsets stay valid.
-fn canonical_header(mut bytes: Vec<u8>) -> Result<Vec<u8>, String> {
+fn canonical_header(path: &Path, mut bytes: Vec<u8>) -> Result<Vec<u8>, WeightsError> {
     use std::collections::BTreeMap;
+    let bad = |message: String| WeightsError::Format {
+        path: path.display().to_string(),
+        message,
+    };
     let n = bytes
         .get(..8)
         .map(|b| u64::from_le_bytes(b.try_into().unwrap_or_default()) as usize)
-        .ok_or("safetensors output too short")?;
+        .ok_or_else(|| bad("safetensors output too short".into()))?;
     let header = bytes
         .get(8..8 + n)
-        .ok_or("safetensors header length out of range")?;
+        .ok_or_else(|| bad("safetensors header length out of range".into()))?;
     let mut map: BTreeMap<String, serde_json::Value> =
-        serde_json::from_slice(header).map_err(|e| format!("safetensors header: {e}"))?;
+        serde_json::from_slice(header).map_err(|e| bad(format!("safetensors header: {e}")))?;
     if let Some(meta) = map.remove("__metadata__") {
         let sorted: BTreeMap<String, String> =
-            serde_json::from_value(meta).map_err(|e| format!("safetensors metadata: {e}"))?;
+            serde_json::from_value(meta).map_err(|e| bad(format!("safetensors metadata: {e}")))?;
         map.insert(
             "__metadata__".into(),
             serde_json::to_value(sorted).unwrap_or_default(),
         );
     }
-    let mut text = serde_json::to_vec(&map).map_err(|e| e.to_string())?;
+    let mut text = serde_json::to_vec(&map).map_err(|e| bad(e.to_string()))?;
     if text.len() > n {
-        return Err(format!(
+        return Err(bad(format!(
             "canonical header of {} bytes exceeds {n}",
             text.len()
-        ));
+        )));
     }
     text.resize(n, b' ');
     bytes[8..8 + n].copy_from_slice(&text);

@@ -8,6 +8,17 @@
 use crate::env::View;
 use plotters::prelude::*;
 
+/// Why a frame could not be drawn.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DrawError {
+    /// A MuJoCo view, which MuJoCo's renderer draws.
+    #[error("a MuJoCo env is drawn by MuJoCo")]
+    Mujoco,
+    /// The drawing backend failed (its message).
+    #[error("drawing failed: {0}")]
+    Failed(String),
+}
+
 /// A canvas of `width` x `height` RGB pixels, top row first.
 pub struct Canvas {
     width: u32,
@@ -28,7 +39,7 @@ impl Canvas {
     }
 
     /// Draws `view` and returns the frame; Err for a view this canvas cannot draw.
-    pub fn draw(&mut self, view: &View<'_>) -> Result<&[u8], String> {
+    pub fn draw(&mut self, view: &View<'_>) -> Result<&[u8], DrawError> {
         let size = (self.width, self.height);
         {
             let area = BitMapBackend::with_buffer(&mut self.rgb, size).into_drawing_area();
@@ -37,10 +48,11 @@ impl Canvas {
                 #[cfg(feature = "box2d")]
                 View::Bipedal(p) => bipedal(&area, size, p),
                 View::Empty => area.fill(&BLACK),
-                View::Mujoco { .. } => return Err("a MuJoCo env is drawn by MuJoCo".into()),
+                View::Mujoco { .. } => return Err(DrawError::Mujoco),
             }
-            .map_err(|e| format!("drawing failed: {e}"))?;
-            area.present().map_err(|e| format!("drawing failed: {e}"))?;
+            .map_err(|e| DrawError::Failed(e.to_string()))?;
+            area.present()
+                .map_err(|e| DrawError::Failed(e.to_string()))?;
         }
         Ok(&self.rgb)
     }

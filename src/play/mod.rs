@@ -35,6 +35,23 @@ pub enum PlayError {
     Video(String),
 }
 
+/// Why a frame could not be recorded.
+#[derive(Debug, thiserror::Error)]
+pub enum FrameError {
+    /// MuJoCo's renderer failed.
+    #[error("{0}")]
+    Render(crate::mujoco::MjError),
+    /// The 2D canvas failed.
+    #[error("{0}")]
+    Draw(draw::DrawError),
+    /// A non-MuJoCo view reached the MuJoCo renderer.
+    #[error("a MuJoCo renderer got another env's view")]
+    NotMujoco,
+    /// The video did not take the frame.
+    #[error("{0}")]
+    Video(video::VideoError),
+}
+
 fn job_err(path: &Path, message: impl Into<String>) -> PlayError {
     PlayError::Job {
         path: path.display().to_string(),
@@ -163,7 +180,7 @@ pub fn play(
             seed,
             &mut rng,
             |e: &dyn Env| match recorder.as_deref_mut() {
-                Some(r) => r.record(e.view()),
+                Some(r) => r.record(e.view()).map_err(|e| e.to_string()),
                 None => Ok(()),
             },
         )
@@ -302,7 +319,8 @@ impl Recorder {
             }
             None => Painter::Flat(draw::Canvas::new(w, h)),
         };
-        let video = video::Video::create(&opts.path, w, h, fps).map_err(PlayError::Video)?;
+        let video = video::Video::create(&opts.path, w, h, fps)
+            .map_err(|e| PlayError::Video(e.to_string()))?;
         Ok(Recorder {
             painter,
             video: Some(video),
@@ -313,7 +331,7 @@ impl Recorder {
     }
 
     /// One frame of `view`, if it is one to keep.
-    pub fn record(&mut self, view: View<'_>) -> Result<(), String> {
+    pub fn record(&mut self, view: View<'_>) -> Result<(), FrameError> {
         let k = self.seen;
         self.seen += 1;
         let Some(video) = self.video.as_mut() else {
@@ -324,14 +342,12 @@ impl Recorder {
         }
         let rgb = match (&mut self.painter, &view) {
             (Painter::Mujoco(r), View::Mujoco { qpos, qvel }) => {
-                r.frame(qpos, qvel).map_err(|e| e.to_string())?
+                r.frame(qpos, qvel).map_err(FrameError::Render)?
             }
-            (Painter::Flat(c), v) => c.draw(v)?,
-            (Painter::Mujoco(_), _) => {
-                return Err("a MuJoCo renderer got another env's view".into())
-            }
+            (Painter::Flat(c), v) => c.draw(v).map_err(FrameError::Draw)?,
+            (Painter::Mujoco(_), _) => return Err(FrameError::NotMujoco),
         };
-        video.push(rgb)
+        video.push(rgb).map_err(FrameError::Video)
     }
 
     /// Closes the video; returns its path and frame count.
@@ -341,7 +357,9 @@ impl Recorder {
             .take()
             .ok_or_else(|| PlayError::Video("already finished".into()))?;
         let n = video.frames();
-        let path = video.finish().map_err(PlayError::Video)?;
+        let path = video
+            .finish()
+            .map_err(|e| PlayError::Video(e.to_string()))?;
         Ok((path, n))
     }
 

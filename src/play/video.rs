@@ -6,6 +6,77 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdin, Command, Stdio};
 
+/// Why a video cannot be written; each message names the file or the tool.
+#[derive(Debug, thiserror::Error)]
+pub enum VideoError {
+    /// The name ends in neither `.mp4` nor `.gif`.
+    #[error("{0}: the video file must end in .mp4 or .gif")]
+    Extension(String),
+    /// Something other than a regular file is at the video's name.
+    #[error("{path}: is {what}; the video would replace it: give a file name")]
+    NotAFile { path: String, what: &'static str },
+    /// Something other than a regular file is at the `.partial` name.
+    #[error("{path}: is {what}, where the video is written before it is moved into place")]
+    PartialNotAFile { path: String, what: &'static str },
+    /// The folder the video goes into does not exist.
+    #[error("{path}: the folder {folder} does not exist")]
+    NoFolder { path: String, folder: String },
+    /// A frame rate that is not a positive number.
+    #[error("--fps {0}: must be a positive number")]
+    Fps(f64),
+    /// The name cannot be written safely (a symlink, FIFO or folder is there).
+    #[error("{path}: {error}")]
+    Target { path: String, error: std::io::Error },
+    /// The `.partial` file cannot be created.
+    #[error("cannot create {path}: {error}")]
+    Create { path: String, error: std::io::Error },
+    /// A frame size GIF cannot store (16 bits a side).
+    #[error("{width}x{height} is too large for a GIF")]
+    TooLargeForGif { width: usize, height: usize },
+    /// The GIF encoder failed on the `.partial` file.
+    #[error("{path}: {message}")]
+    Gif { path: String, message: String },
+    /// A frame of the wrong size.
+    #[error("a frame of {bytes} bytes for a {width}x{height} video")]
+    FrameSize {
+        bytes: usize,
+        width: usize,
+        height: usize,
+    },
+    /// ffmpeg closed its input.
+    #[error("ffmpeg stopped taking frames: {0}")]
+    FfmpegStopped(std::io::Error),
+    /// A frame after the video was closed.
+    #[error("the video is closed")]
+    Closed,
+    /// `finish` on a video without frames.
+    #[error("no frames to write")]
+    NoFrames,
+    /// ffmpeg could not be waited for.
+    #[error("waiting for ffmpeg: {0}")]
+    FfmpegWait(std::io::Error),
+    /// ffmpeg exited with an error.
+    #[error("ffmpeg failed ({status}): {stderr}")]
+    FfmpegFailed { status: String, stderr: String },
+    /// The finished `.partial` file cannot be renamed to the video's name.
+    #[error("cannot move {path} into place: {error}")]
+    Move { path: String, error: std::io::Error },
+    /// No ffmpeg on PATH.
+    #[error("ffmpeg is not installed (needed for .mp4): apt-get install ffmpeg (scripts/setup.sh does), or write a .gif")]
+    FfmpegMissing,
+    /// ffmpeg could not be started.
+    #[error("cannot start ffmpeg: {0}")]
+    FfmpegStart(std::io::Error),
+}
+
+/// An error of the GIF encoder (or its file) on `path`.
+fn gif_err<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> VideoError + '_ {
+    move |e| VideoError::Gif {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
 /// A video being written. Frames go in with [`Video::push`]; [`Video::finish`] closes the
 /// file (a video dropped without `finish` is removed, never left half-written).
 pub struct Video {
@@ -33,7 +104,7 @@ pub enum Format {
 
 impl Format {
     /// The format of `path` from its extension.
-    pub fn of(path: &Path) -> Result<Format, String> {
+    pub fn of(path: &Path) -> Result<Format, VideoError> {
         match path
             .extension()
             .and_then(|e| e.to_str())
@@ -41,10 +112,7 @@ impl Format {
         {
             Some(e) if e == "gif" => Ok(Format::Gif),
             Some(e) if e == "mp4" => Ok(Format::Mp4),
-            _ => Err(format!(
-                "{}: the video file must end in .mp4 or .gif",
-                path.display()
-            )),
+            _ => Err(VideoError::Extension(path.display().to_string())),
         }
     }
 }
@@ -52,7 +120,7 @@ impl Format {
 /// Refuses a video path that could only fail after the episodes were played: not
 /// .mp4 or .gif, an existing folder (or anything but a regular file) in its place, a
 /// folder that does not exist, or a leftover `.partial` that is not a file.
-pub fn check_path(path: &Path) -> Result<Format, String> {
+pub fn check_path(path: &Path) -> Result<Format, VideoError> {
     let format = Format::of(path)?;
     let what = |m: &std::fs::Metadata| {
         if m.is_dir() {
@@ -63,21 +131,19 @@ pub fn check_path(path: &Path) -> Result<Format, String> {
     };
     if let Ok(m) = std::fs::metadata(path) {
         if !m.is_file() {
-            return Err(format!(
-                "{}: is {}; the video would replace it: give a file name",
-                path.display(),
-                what(&m)
-            ));
+            return Err(VideoError::NotAFile {
+                path: path.display().to_string(),
+                what: what(&m),
+            });
         }
     }
     let tmp = partial_path(path);
     if let Ok(m) = std::fs::symlink_metadata(&tmp) {
         if !m.is_file() {
-            return Err(format!(
-                "{}: is {}, where the video is written before it is moved into place",
-                tmp.display(),
-                what(&m)
-            ));
+            return Err(VideoError::PartialNotAFile {
+                path: tmp.display().to_string(),
+                what: what(&m),
+            });
         }
     }
     let parent = match path.parent() {
@@ -85,11 +151,10 @@ pub fn check_path(path: &Path) -> Result<Format, String> {
         _ => Path::new("."),
     };
     if !parent.is_dir() {
-        return Err(format!(
-            "{}: the folder {} does not exist",
-            path.display(),
-            parent.display()
-        ));
+        return Err(VideoError::NoFolder {
+            path: path.display().to_string(),
+            folder: parent.display().to_string(),
+        });
     }
     Ok(format)
 }
@@ -104,30 +169,35 @@ fn partial_path(path: &Path) -> PathBuf {
 impl Video {
     /// Starts `path` (written as `path.partial`, renamed by `finish`) for `width` x
     /// `height` frames at `fps` frames per second.
-    pub fn create(path: &Path, width: usize, height: usize, fps: f64) -> Result<Video, String> {
+    pub fn create(path: &Path, width: usize, height: usize, fps: f64) -> Result<Video, VideoError> {
         let format = check_path(path)?;
         if !(fps.is_finite() && fps > 0.0) {
-            return Err(format!("--fps {fps}: must be a positive number"));
+            return Err(VideoError::Fps(fps));
         }
         // Refused before any frame is rendered: a symlink, FIFO or folder at the name.
-        crate::fsafe::check_target(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        crate::fsafe::check_target(path).map_err(|error| VideoError::Target {
+            path: path.display().to_string(),
+            error,
+        })?;
         let tmp = partial_path(path);
         // The temp file is made new by this process (never a name planted there); ffmpeg
         // then writes the file it was given, which is that one.
         let fresh = || {
-            crate::fsafe::create_fresh(&tmp)
-                .map_err(|e| format!("cannot create {}: {e}", tmp.display()))
+            crate::fsafe::create_fresh(&tmp).map_err(|error| VideoError::Create {
+                path: tmp.display().to_string(),
+                error,
+            })
         };
         let sink = match format {
             Format::Gif => {
                 let (w, h) = (u16::try_from(width), u16::try_from(height));
                 let (Ok(w), Ok(h)) = (w, h) else {
-                    return Err(format!("{width}x{height} is too large for a GIF"));
+                    return Err(VideoError::TooLargeForGif { width, height });
                 };
                 let mut enc = gif::Encoder::new(std::io::BufWriter::new(fresh()?), w, h, &[])
-                    .map_err(|e| format!("{}: {e}", tmp.display()))?;
+                    .map_err(gif_err(&tmp))?;
                 enc.set_repeat(gif::Repeat::Infinite)
-                    .map_err(|e| format!("{}: {e}", tmp.display()))?;
+                    .map_err(gif_err(&tmp))?;
                 // GIF delays are in 1/100 s; viewers slow delays under 2 down to 10, so
                 // faster videos play at 50 fps.
                 let delay = (100.0 / fps).round().max(2.0) as u16;
@@ -150,25 +220,23 @@ impl Video {
     }
 
     /// Appends one frame (`width * height * 3` RGB bytes, top row first).
-    pub fn push(&mut self, rgb: &[u8]) -> Result<(), String> {
+    pub fn push(&mut self, rgb: &[u8]) -> Result<(), VideoError> {
         let (w, h) = self.size;
         if rgb.len() != w * h * 3 {
-            return Err(format!(
-                "a frame of {} bytes for a {w}x{h} video",
-                rgb.len()
-            ));
+            return Err(VideoError::FrameSize {
+                bytes: rgb.len(),
+                width: w,
+                height: h,
+            });
         }
         match &mut self.sink {
             Sink::Gif(enc, delay) => {
                 let mut frame = gif::Frame::from_rgb_speed(w as u16, h as u16, rgb, 10);
                 frame.delay = *delay;
-                enc.write_frame(&frame)
-                    .map_err(|e| format!("{}: {e}", self.tmp.display()))?;
+                enc.write_frame(&frame).map_err(gif_err(&self.tmp))?;
             }
-            Sink::Mp4(_, Some(stdin)) => stdin
-                .write_all(rgb)
-                .map_err(|e| format!("ffmpeg stopped taking frames: {e}"))?,
-            Sink::Mp4(_, None) | Sink::Done => return Err("the video is closed".into()),
+            Sink::Mp4(_, Some(stdin)) => stdin.write_all(rgb).map_err(VideoError::FfmpegStopped)?,
+            Sink::Mp4(_, None) | Sink::Done => return Err(VideoError::Closed),
         }
         self.frames += 1;
         Ok(())
@@ -180,29 +248,23 @@ impl Video {
     }
 
     /// Closes the file and moves it into place; returns its path.
-    pub fn finish(mut self) -> Result<PathBuf, String> {
+    pub fn finish(mut self) -> Result<PathBuf, VideoError> {
         if self.frames == 0 {
-            return Err("no frames to write".into());
+            return Err(VideoError::NoFrames);
         }
         match std::mem::replace(&mut self.sink, Sink::Done) {
             Sink::Gif(enc, _) => {
-                let mut w = enc
-                    .into_inner()
-                    .map_err(|e| format!("{}: {e}", self.tmp.display()))?;
-                w.flush()
-                    .map_err(|e| format!("{}: {e}", self.tmp.display()))?;
+                let mut w = enc.into_inner().map_err(gif_err(&self.tmp))?;
+                w.flush().map_err(gif_err(&self.tmp))?;
             }
             Sink::Mp4(child, stdin) => {
                 drop(stdin);
-                let out = child
-                    .wait_with_output()
-                    .map_err(|e| format!("waiting for ffmpeg: {e}"))?;
+                let out = child.wait_with_output().map_err(VideoError::FfmpegWait)?;
                 if !out.status.success() {
-                    return Err(format!(
-                        "ffmpeg failed ({}): {}",
-                        out.status,
-                        String::from_utf8_lossy(&out.stderr).trim()
-                    ));
+                    return Err(VideoError::FfmpegFailed {
+                        status: out.status.to_string(),
+                        stderr: String::from_utf8_lossy(&out.stderr).trim().to_string(),
+                    });
                 }
             }
             Sink::Done => {}
@@ -210,13 +272,16 @@ impl Video {
         self.rename()
     }
 
-    fn rename(&self) -> Result<PathBuf, String> {
+    fn rename(&self) -> Result<PathBuf, VideoError> {
         crate::fsafe::check_target(&self.path)
             .and_then(|()| std::fs::rename(&self.tmp, &self.path))
             .map_err(|e| {
                 // Nothing half-made is left behind (Drop keeps a finished tmp otherwise).
                 let _ = std::fs::remove_file(&self.tmp);
-                format!("cannot move {} into place: {e}", self.tmp.display())
+                VideoError::Move {
+                    path: self.tmp.display().to_string(),
+                    error: e,
+                }
             })?;
         Ok(self.path.clone())
     }
@@ -244,7 +309,7 @@ fn file_url(path: &Path) -> std::ffi::OsString {
 
 /// `ffmpeg` reading raw RGB frames on stdin and writing H.264 in yuv420p (what browsers
 /// and players expect; odd sizes are padded to even).
-fn spawn_ffmpeg(tmp: &Path, width: usize, height: usize, fps: f64) -> Result<Sink, String> {
+fn spawn_ffmpeg(tmp: &Path, width: usize, height: usize, fps: f64) -> Result<Sink, VideoError> {
     let mut cmd = Command::new("ffmpeg");
     cmd.args(["-hide_banner", "-loglevel", "error", "-y"])
         .args(["-f", "rawvideo", "-pix_fmt", "rgb24"])
@@ -260,10 +325,8 @@ fn spawn_ffmpeg(tmp: &Path, width: usize, height: usize, fps: f64) -> Result<Sin
         .stdout(Stdio::null())
         .stderr(Stdio::piped());
     let mut child = cmd.spawn().map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => "ffmpeg is not installed (needed for .mp4): \
-            apt-get install ffmpeg (scripts/setup.sh does), or write a .gif"
-            .to_string(),
-        _ => format!("cannot start ffmpeg: {e}"),
+        std::io::ErrorKind::NotFound => VideoError::FfmpegMissing,
+        _ => VideoError::FfmpegStart(e),
     })?;
     let stdin = child.stdin.take();
     Ok(Sink::Mp4(child, stdin))

@@ -70,7 +70,7 @@ pub const MAX_MIN_EFFECT: f64 = 100.0;
 
 /// Refuses a minimum effect δ that is not a number from 0 to [`MAX_MIN_EFFECT`] (NaN,
 /// negative, infinite or absurd); `what` names where it comes from.
-pub fn check_min_effect(what: &str, d: f64) -> Result<(), String> {
+pub fn check_min_effect(what: &str, d: f64) -> Result<(), SettingError> {
     if d.is_finite() && (0.0..=MAX_MIN_EFFECT).contains(&d) {
         return Ok(());
     }
@@ -80,9 +80,31 @@ pub fn check_min_effect(what: &str, d: f64) -> Result<(), String> {
     } else {
         d.to_string()
     };
-    Err(format!(
-        "{what}: expected a number from 0 to {MAX_MIN_EFFECT} (a normalised score: 0 the random policy, 1 the baseline's mean), found {shown}"
-    ))
+    Err(SettingError::MinEffect {
+        what: what.to_string(),
+        shown,
+    })
+}
+
+/// A setting of the check out of its range; the message names where it comes from.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SettingError {
+    /// A minimum effect δ that is not a number from 0 to [`MAX_MIN_EFFECT`].
+    #[error("{what}: expected a number from 0 to {max} (a normalised score: 0 the random policy, 1 the baseline's mean), found {shown}", max = MAX_MIN_EFFECT)]
+    MinEffect {
+        /// Where δ comes from (`--min-effect`, the baseline's `min_effect`).
+        what: String,
+        /// The value as given.
+        shown: String,
+    },
+    /// A tolerance that is not a finite number >= 0.
+    #[error("--{name}: expected a finite number >= 0, found {value}")]
+    Tolerance {
+        /// `rel-tol` or `abs-tol`.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
 }
 
 /// serde_yaml ends most messages with the position; we print it as `file:line:column`.
@@ -143,7 +165,7 @@ impl Baseline {
             message,
         };
         if let Some(d) = baseline.min_effect {
-            check_min_effect("min_effect", d).map_err(invalid)?;
+            check_min_effect("min_effect", d).map_err(|e| invalid(e.to_string()))?;
         }
         if let Some((env, r)) = baseline.random.iter().find(|(_, r)| !r.is_finite()) {
             return Err(invalid(format!(
@@ -255,12 +277,10 @@ impl Default for CheckOptions {
 
 impl CheckOptions {
     /// Tolerances, both finite and non-negative.
-    pub fn new(rel_tol: f64, abs_tol: f64) -> Result<CheckOptions, String> {
-        for (name, v) in [("rel-tol", rel_tol), ("abs-tol", abs_tol)] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!(
-                    "--{name}: expected a finite number >= 0, found {v}"
-                ));
+    pub fn new(rel_tol: f64, abs_tol: f64) -> Result<CheckOptions, SettingError> {
+        for (name, value) in [("rel-tol", rel_tol), ("abs-tol", abs_tol)] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(SettingError::Tolerance { name, value });
             }
         }
         Ok(CheckOptions { rel_tol, abs_tol })

@@ -26,7 +26,7 @@ mod text;
 
 pub use check::{
     baseline_from, check, check_dir, check_exact, check_min_effect, Baseline, BaselineEntry,
-    CheckOptions, CheckReport, CheckRow, Verdict, MAX_MIN_EFFECT,
+    CheckOptions, CheckReport, CheckRow, SettingError, Verdict, MAX_MIN_EFFECT,
 };
 pub use gate::{gate, CellCheck, GateReport, DEFAULT_MIN_EFFECT};
 pub use intervals::{Intervals, Method as IntervalMethod};

@@ -230,31 +230,64 @@ impl Board {
     }
 }
 
+/// Why the event files of a results folder could not all be written.
+#[derive(Debug, thiserror::Error)]
+pub enum BackfillError {
+    /// The folder, or a job's train.csv or test.csv, cannot be read.
+    #[error("{0}")]
+    Results(crate::results::ResultsError),
+    /// A finished job whose algorithm kind is missing or not one of ours.
+    #[error("{dir}: unknown algorithm kind {kind:?}")]
+    UnknownKind {
+        /// The job's folder.
+        dir: String,
+        /// The kind its files name, if any.
+        kind: Option<String>,
+    },
+    /// The event file cannot be made or written (the message names it).
+    #[error("{0}")]
+    Open(io::Error),
+    /// Appending the test phase failed.
+    #[error("{dir}/{DIR}: {error}")]
+    Write {
+        /// The job's folder.
+        dir: String,
+        /// What failed.
+        error: io::Error,
+    },
+}
+
 /// Writes `<job>/tb/` for every finished job under `root` from its train.csv and
 /// test.csv: for results made before the event files existed, or committed without them
 /// (they are not in git). Returns the event files written; a job whose files cannot be
 /// read is an error naming it, and nothing of the other jobs is lost.
-pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, BackfillError> {
     use crate::results::{self, JobStatus};
     let mut written = Vec::new();
-    for job in results::scan(root).map_err(|e| e.to_string())? {
+    for job in results::scan(root).map_err(BackfillError::Results)? {
         let JobStatus::Done(summary) = &job.status else {
             continue;
         };
-        let where_ = job.dir.display();
+        let where_ = || job.dir.display().to_string();
         let kind = job
             .kind
             .as_deref()
             .and_then(AgentKind::named)
-            .ok_or_else(|| format!("{where_}: unknown algorithm kind {:?}", job.kind))?;
-        let rows = job.train_rows().map_err(|e| e.to_string())?;
+            .ok_or_else(|| BackfillError::UnknownKind {
+                dir: where_(),
+                kind: job.kind.clone(),
+            })?;
+        let rows = job.train_rows().map_err(BackfillError::Results)?;
         let tests: Vec<TestRow> =
-            results::read_csv(&job.dir.join("test.csv")).map_err(|e| e.to_string())?;
+            results::read_csv(&job.dir.join("test.csv")).map_err(BackfillError::Results)?;
         let wall = rows.last().map_or(summary.wall_seconds, |r| r.wall_seconds);
-        let mut board = Board::open(&job.dir, kind, &rows, wall).map_err(|e| e.to_string())?;
+        let mut board = Board::open(&job.dir, kind, &rows, wall).map_err(BackfillError::Open)?;
         board
             .tests_done(summary.wall_seconds, summary.env_steps, &tests)
-            .map_err(|e| format!("{where_}/{DIR}: {e}"))?;
+            .map_err(|error| BackfillError::Write {
+                dir: where_(),
+                error,
+            })?;
         written.push(board.path().to_path_buf());
     }
     Ok(written)

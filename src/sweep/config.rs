@@ -778,12 +778,8 @@ impl Parser<'_> {
             };
             self.err(loc, format!("{origin}: {msg}"))
         })?;
-        cfg.validate().map_err(|m| {
-            // Messages start with the key's dotted path (`exploration.end must ...`).
-            let first = m.split_whitespace().next().unwrap_or("");
-            let key = first.rsplit('.').next().unwrap_or("");
-            self.err(locate_key(key), format!("{origin}: {m}"))
-        })?;
+        cfg.validate()
+            .map_err(|e| self.err(locate_key(e.leaf()), format!("{origin}: {e}")))?;
         Ok(cfg)
     }
 

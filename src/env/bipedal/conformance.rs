@@ -7,7 +7,7 @@
 //! and compares the state after reset and after every step.
 
 use super::physics::BodyState;
-use super::terrain::{self, BipedalScenario, Draws, TerrainBody, FRICTION};
+use super::terrain::{self, BadState, BipedalScenario, Draws, TerrainBody, FRICTION};
 use super::{BipedalKwargs, BipedalWalker, WalkerState, ID};
 use crate::env::conformance::{
     recorded_step, replay_steps, Comparator, Tolerance, TraceError, TraceReport,
@@ -102,16 +102,41 @@ struct Recorded<'a> {
     next: usize,
 }
 
+/// A recorded draw that is not the one generation asks for.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+enum DrawError {
+    /// Generation wants more draws than the trace recorded.
+    #[error("draw {index}: generation wants {wanted}, trace has no more draws")]
+    Exhausted { index: usize, wanted: String },
+    /// The trace recorded another call (or other arguments) at this point.
+    #[error("draw {index}: generation wants {wanted}, trace recorded {recorded}")]
+    Mismatch {
+        index: usize,
+        wanted: String,
+        recorded: String,
+    },
+    /// An `integers` draw whose recorded value has a fraction.
+    #[error("integers draw {index} is not an integer: {value}")]
+    NotInteger { index: usize, value: f64 },
+    /// A recorded value generation cannot take.
+    #[error(transparent)]
+    State(#[from] BadState),
+}
+
 impl Recorded<'_> {
-    fn take(&mut self, kind: &str, args: &[f64]) -> Result<f64, String> {
-        let k = self.next;
-        let (rk, ra, v) = self.draws.get(k).ok_or_else(|| {
-            format!("draw {k}: generation wants {kind}{args:?}, trace has no more draws")
+    fn take(&mut self, kind: &str, args: &[f64]) -> Result<f64, DrawError> {
+        let index = self.next;
+        let wanted = || format!("{kind}{args:?}");
+        let (rk, ra, v) = self.draws.get(index).ok_or_else(|| DrawError::Exhausted {
+            index,
+            wanted: wanted(),
         })?;
         if rk != kind || ra.as_slice() != args {
-            return Err(format!(
-                "draw {k}: generation wants {kind}{args:?}, trace recorded {rk}{ra:?}"
-            ));
+            return Err(DrawError::Mismatch {
+                index,
+                wanted: wanted(),
+                recorded: format!("{rk}{ra:?}"),
+            });
         }
         self.next += 1;
         Ok(*v)
@@ -119,20 +144,21 @@ impl Recorded<'_> {
 }
 
 impl Draws for Recorded<'_> {
-    fn uniform(&mut self, low: f64, high: f64) -> Result<f64, String> {
+    type Error = DrawError;
+    fn uniform(&mut self, low: f64, high: f64) -> Result<f64, DrawError> {
         self.take("uniform", &[low, high])
     }
-    fn integers(&mut self, low: f64, high: f64) -> Result<i64, String> {
+    fn integers(&mut self, low: f64, high: f64) -> Result<i64, DrawError> {
         let v = self.take("integers", &[low, high])?;
         if v.fract() != 0.0 {
-            return Err(format!(
-                "integers draw {} is not an integer: {v}",
-                self.next - 1
-            ));
+            return Err(DrawError::NotInteger {
+                index: self.next - 1,
+                value: v,
+            });
         }
         Ok(v as i64)
     }
-    fn random(&mut self) -> Result<f64, String> {
+    fn random(&mut self) -> Result<f64, DrawError> {
         self.take("random", &[])
     }
 }
@@ -218,12 +244,16 @@ fn compare_bodies(
 }
 
 /// The scenario as our types, after checking the fixture constants are Gymnasium's.
-fn to_scenario(s: &Scenario, hardcore: bool) -> Result<BipedalScenario, String> {
+fn to_scenario(
+    s: &Scenario,
+    hardcore: bool,
+    err: impl Fn(String) -> TraceError,
+) -> Result<BipedalScenario, TraceError> {
     if s.hardcore != hardcore {
-        return Err(format!(
+        return Err(err(format!(
             "scenario.hardcore = {} but env_kwargs say hardcore = {hardcore}",
             s.hardcore
-        ));
+        )));
     }
     let mut bodies = Vec::with_capacity(s.terrain_bodies.len());
     for (k, b) in s.terrain_bodies.iter().enumerate() {
@@ -235,20 +265,20 @@ fn to_scenario(s: &Scenario, hardcore: bool) -> Result<BipedalScenario, String> 
             || b.category_bits != 1
             || b.mask_bits != 0xFFFF
         {
-            return Err(format!(
+            return Err(err(format!(
                 "terrain body {k}: friction {} density {} restitution {} category {:#x} \
                  mask {:#x} are not BipedalWalker's (2.5, 0, 0, 0x1, 0xffff)",
                 b.friction, b.density, b.restitution, b.category_bits, b.mask_bits
-            ));
+            )));
         }
         let v = &b.vertices_in;
         bodies.push(match (b.kind.as_str(), v.len()) {
             ("polygon", 4) => TerrainBody::Polygon([v[0], v[1], v[2], v[3]]),
             ("edge", 2) => TerrainBody::Edge([v[0], v[1]]),
             (kind, n) => {
-                return Err(format!(
+                return Err(err(format!(
                     "terrain body {k}: a {kind} with {n} vertices is not a BipedalWalker body"
-                ))
+                )))
             }
         });
     }
@@ -276,16 +306,19 @@ fn terrain_values(s: &BipedalScenario) -> Vec<f64> {
 }
 
 /// Parses `value` as a BipedalWalker trace and checks its env, kwargs and shapes.
-fn parse(value: serde_json::Value) -> Result<(Trace, BipedalKwargs), String> {
+fn parse(
+    value: serde_json::Value,
+    err: impl Fn(String) -> TraceError,
+) -> Result<(Trace, BipedalKwargs), TraceError> {
     let trace: Trace =
-        serde_json::from_value(value).map_err(|e| format!("not a {ID} trace: {e}"))?;
+        serde_json::from_value(value).map_err(|e| err(format!("not a {ID} trace: {e}")))?;
     if trace.env != ID {
-        return Err(format!("env is '{}', expected '{ID}'", trace.env));
+        return Err(err(format!("env is '{}', expected '{ID}'", trace.env)));
     }
     let kwargs: BipedalKwargs = match &trace.env_kwargs {
         None | Some(serde_json::Value::Null) => BipedalKwargs::default(),
         Some(v) => serde_json::from_value(v.clone())
-            .map_err(|e| format!("bad env_kwargs for {ID}: {e}"))?,
+            .map_err(|e| err(format!("bad env_kwargs for {ID}: {e}")))?,
     };
     let obs_dim = super::walker::OBS_DIM;
     let shapes_ok = trace.init_legs.len() == 4
@@ -298,10 +331,10 @@ fn parse(value: serde_json::Value) -> Result<(Trace, BipedalKwargs), String> {
                 && s.joints.len() == 4
         });
     if !shapes_ok {
-        return Err(
+        return Err(err(
             "every obs needs 24 values, every action 4, legs 4 rows of 6, joints 4 rows of 2"
                 .into(),
-        );
+        ));
     }
     Ok((trace, kwargs))
 }
@@ -395,8 +428,8 @@ pub fn replay_trace(
         file: file.into(),
         message,
     };
-    let (trace, kwargs) = parse(value).map_err(err)?;
-    let scenario = to_scenario(&trace.scenario, kwargs.hardcore).map_err(err)?;
+    let (trace, kwargs) = parse(value, &err)?;
+    let scenario = to_scenario(&trace.scenario, kwargs.hardcore, &err)?;
     let mut cmp = Comparator::new(file, &trace.env);
     if let Some(draws) = &trace.scenario.np_random_draws {
         compare_generation(&mut cmp, draws, &scenario);

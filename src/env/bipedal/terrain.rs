@@ -54,25 +54,34 @@ pub struct BipedalScenario {
 /// A live RNG implements it for `reset(seed)`; a recorded draw list implements it for
 /// replay, which checks that generation asks for the same draws in the same order.
 pub trait Draws {
+    /// Why a draw cannot be used: a recorded list's mismatch, or a value generation
+    /// cannot take (which a live RNG never draws).
+    type Error: From<BadState>;
     /// `uniform(low, high)`.
-    fn uniform(&mut self, low: f64, high: f64) -> Result<f64, String>;
+    fn uniform(&mut self, low: f64, high: f64) -> Result<f64, Self::Error>;
     /// `integers(low, high)`: low <= v < high.
-    fn integers(&mut self, low: f64, high: f64) -> Result<i64, String>;
+    fn integers(&mut self, low: f64, high: f64) -> Result<i64, Self::Error>;
     /// `random()`: U[0, 1).
-    fn random(&mut self) -> Result<f64, String>;
+    fn random(&mut self) -> Result<f64, Self::Error>;
 }
+
+/// A terrain-state draw outside 1..4 (numpy's `integers(1, 4)` never gives one).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("terrain state draw {0} is not in 1..4")]
+pub struct BadState(pub i64);
 
 /// Draws from any `rand` RNG, with numpy's definitions of the three calls.
 pub struct RngDraws<'a, R: rand::Rng>(pub &'a mut R);
 
 impl<R: rand::Rng> Draws for RngDraws<'_, R> {
-    fn uniform(&mut self, low: f64, high: f64) -> Result<f64, String> {
+    type Error = BadState;
+    fn uniform(&mut self, low: f64, high: f64) -> Result<f64, BadState> {
         Ok(low + (high - low) * self.0.gen::<f64>())
     }
-    fn integers(&mut self, low: f64, high: f64) -> Result<i64, String> {
+    fn integers(&mut self, low: f64, high: f64) -> Result<i64, BadState> {
         Ok(self.0.gen_range(low as i64..high as i64))
     }
-    fn random(&mut self) -> Result<f64, String> {
+    fn random(&mut self) -> Result<f64, BadState> {
         Ok(self.0.gen::<f64>())
     }
 }
@@ -101,7 +110,10 @@ fn quad(p: [(f64, f64); 4]) -> TerrainBody {
 }
 
 /// Runs reset's draws: terrain, the render-only clouds, then the hull force.
-pub fn generate(draws: &mut dyn Draws, hardcore: bool) -> Result<BipedalScenario, String> {
+pub fn generate<D: Draws + ?Sized>(
+    draws: &mut D,
+    hardcore: bool,
+) -> Result<BipedalScenario, D::Error> {
     let (terrain_x, terrain_y, terrain) = generate_terrain(draws, hardcore)?;
     // Clouds only render, but their draws sit between the terrain and the hull force.
     for _ in 0..CLOUDS {
@@ -126,7 +138,7 @@ type Terrain = (Vec<f64>, Vec<f64>, Vec<TerrainBody>);
 
 /// `_generate_terrain`, ported line by line (state machine, draws and operation order
 /// as in the Python), which is why it stays one function longer than 80 lines.
-fn generate_terrain(draws: &mut dyn Draws, hardcore: bool) -> Result<Terrain, String> {
+fn generate_terrain<D: Draws + ?Sized>(draws: &mut D, hardcore: bool) -> Result<Terrain, D::Error> {
     const TS: f64 = TERRAIN_STEP;
     let mut state = State::Grass;
     let mut velocity = 0.0_f64;
@@ -213,7 +225,7 @@ fn generate_terrain(draws: &mut dyn Draws, hardcore: bool) -> Result<Terrain, St
                     1 => State::Stump,
                     2 => State::Stairs,
                     3 => State::Pit,
-                    v => return Err(format!("terrain state draw {v} is not in 1..4")),
+                    v => return Err(BadState(v).into()),
                 }
             } else {
                 State::Grass

@@ -257,8 +257,11 @@ impl Unwrapped for BipedalWalker {
     }
 
     fn reset(&mut self, rng: &mut ChaCha8Rng) -> Result<(), EnvError> {
-        let scenario = terrain::generate(&mut RngDraws(rng), self.hardcore)
-            .map_err(|message| EnvError::Other { id: ID, message })?;
+        let scenario =
+            terrain::generate(&mut RngDraws(rng), self.hardcore).map_err(|e| EnvError::Other {
+                id: ID,
+                message: e.to_string(),
+            })?;
         self.reset_to_scenario(scenario)
     }
 
