@@ -473,7 +473,7 @@ fn replay(
         message,
     };
     let mut env = make(&trace.env, &trace_kwargs(trace), models).map_err(|e| err(e.to_string()))?;
-    let init = init_state(&trace.init, &err)?;
+    let init = init_state(&trace.init, err)?;
     // Recorded state lengths: what the init state has (checked by reset_to below).
     let (nq, nv) = match &init {
         EnvState::Mujoco { qpos, qvel } | EnvState::MujocoSetState { qpos, qvel } => {
@@ -481,7 +481,7 @@ fn replay(
         }
         _ => (0, 0),
     };
-    check_lengths(trace, env.spec(), (nq, nv), &err)?;
+    check_lengths(trace, env.spec(), (nq, nv), err)?;
     let mut cmp = Comparator::new(file, &trace.env);
     match env.reset_to(&init) {
         Ok(obs) => cmp.values("obs", 0, obs, &trace.init_obs, tol.state),

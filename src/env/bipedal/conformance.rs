@@ -428,8 +428,8 @@ pub fn replay_trace(
         file: file.into(),
         message,
     };
-    let (trace, kwargs) = parse(value, &err)?;
-    let scenario = to_scenario(&trace.scenario, kwargs.hardcore, &err)?;
+    let (trace, kwargs) = parse(value, err)?;
+    let scenario = to_scenario(&trace.scenario, kwargs.hardcore, err)?;
     let mut cmp = Comparator::new(file, &trace.env);
     if let Some(draws) = &trace.scenario.np_random_draws {
         compare_generation(&mut cmp, draws, &scenario);
