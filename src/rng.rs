@@ -101,6 +101,35 @@ pub struct RngState {
     pub word_pos: String,
 }
 
+/// A recorded RNG state that cannot be restored.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RngStateError {
+    /// The seed is not 64 characters long.
+    #[error("rng seed: expected 64 hex digits, found {0}")]
+    SeedLength(usize),
+    /// A multi-byte character splits a hex pair.
+    #[error("{0}")]
+    SeedText(std::str::Utf8Error),
+    /// A pair of the seed is not hex.
+    #[error("rng seed: {0}")]
+    SeedHex(std::num::ParseIntError),
+    /// The word position is not a decimal number.
+    #[error("rng word_pos {text:?}: {error}")]
+    WordPos {
+        /// The recorded text.
+        text: String,
+        /// Why it does not parse.
+        error: std::num::ParseIntError,
+    },
+}
+
+/// Its message: what the checkpoint reader, which words its errors as text, takes.
+impl From<RngStateError> for String {
+    fn from(e: RngStateError) -> String {
+        e.to_string()
+    }
+}
+
 impl RngState {
     /// The state of `rng` now.
     pub fn of(rng: &ChaCha8Rng) -> RngState {
@@ -112,23 +141,24 @@ impl RngState {
     }
 
     /// An RNG that continues exactly where the recorded one was.
-    pub fn restore(&self) -> Result<ChaCha8Rng, String> {
+    pub fn restore(&self) -> Result<ChaCha8Rng, RngStateError> {
         let hex = self.seed.as_bytes();
         if hex.len() != 64 {
-            return Err(format!(
-                "rng seed: expected 64 hex digits, found {}",
-                hex.len()
-            ));
+            return Err(RngStateError::SeedLength(hex.len()));
         }
         let mut seed = [0u8; 32];
         for (i, b) in seed.iter_mut().enumerate() {
-            let pair = std::str::from_utf8(&hex[2 * i..2 * i + 2]).map_err(|e| e.to_string())?;
-            *b = u8::from_str_radix(pair, 16).map_err(|e| format!("rng seed: {e}"))?;
+            let pair =
+                std::str::from_utf8(&hex[2 * i..2 * i + 2]).map_err(RngStateError::SeedText)?;
+            *b = u8::from_str_radix(pair, 16).map_err(RngStateError::SeedHex)?;
         }
         let pos: u128 = self
             .word_pos
             .parse()
-            .map_err(|e| format!("rng word_pos {:?}: {e}", self.word_pos))?;
+            .map_err(|error| RngStateError::WordPos {
+                text: self.word_pos.clone(),
+                error,
+            })?;
         let mut rng = ChaCha8Rng::from_seed(seed);
         rng.set_stream(self.stream);
         rng.set_word_pos(pos);
@@ -207,6 +237,20 @@ mod tests {
     fn a_bad_state_is_an_error() {
         let mut s = RngState::of(&ChaCha8Rng::seed_from_u64(1));
         s.seed.pop();
-        assert!(s.restore().is_err());
+        assert_eq!(s.restore().unwrap_err(), RngStateError::SeedLength(63));
+        let e = String::from(s.restore().unwrap_err());
+        assert_eq!(e, "rng seed: expected 64 hex digits, found 63");
+        let good = RngState::of(&ChaCha8Rng::seed_from_u64(1));
+        let hex = RngState {
+            seed: format!("zz{}", &good.seed[2..]),
+            ..good.clone()
+        };
+        assert!(matches!(hex.restore(), Err(RngStateError::SeedHex(_))));
+        let pos = RngState {
+            word_pos: "x".into(),
+            ..good
+        };
+        let e = pos.restore().unwrap_err().to_string();
+        assert!(e.starts_with("rng word_pos \"x\": "), "{e}");
     }
 }
