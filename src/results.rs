@@ -5,6 +5,7 @@
 //! its summary exists) or `failure.json` (the job failed; a re-run retries it).
 //! Every file is written atomically (temp file in the same folder, then rename).
 
+use crate::agent::AgentKind;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -77,10 +78,10 @@ pub struct Summary {
     pub env: String,
     /// Algorithm name as the experiment file names it (e.g. `abq`, `abq-lr3e-4`).
     pub algo: String,
-    /// The algorithm's kind (`abq`, `bdq`, `ddpg`, `td3`); absent in summaries written
-    /// before it was recorded, whose kind comes from `config.yaml` (see [`scan`]).
+    /// The algorithm's kind (written as its name: `abq`, `bdq`, ...); absent in summaries
+    /// written before it was recorded, whose kind comes from `config.yaml` (see [`scan`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kind: Option<String>,
+    pub kind: Option<AgentKind>,
     /// The job's seed.
     pub seed: u64,
     /// Training episodes run.
@@ -181,9 +182,63 @@ pub fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, Results
     })
 }
 
-/// The folder of one job.
+/// A job's identity under a results root: (env id, algorithm name as the experiment
+/// file names it, seed). Its text `<env>/<algo>/seed-<k>` is the job's folder, its name in
+/// messages, indexes and `--only` patterns; this type is the one place that writes or
+/// reads the `seed-<k>` folder name.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct JobKey {
+    /// Gymnasium env id (the first folder level).
+    pub env: String,
+    /// Algorithm name (the second level), e.g. `abq` or `decqn-25`, not only a kind.
+    pub algo: String,
+    /// The seed (the third level, `seed-<k>`).
+    pub seed: u64,
+}
+
+impl JobKey {
+    /// The key of (env, algo, seed).
+    pub fn new(env: &str, algo: &str, seed: u64) -> JobKey {
+        JobKey {
+            env: env.to_string(),
+            algo: algo.to_string(),
+            seed,
+        }
+    }
+
+    /// `seed-<k>`: the last folder level of a job.
+    pub fn seed_folder(seed: u64) -> String {
+        format!("seed-{seed}")
+    }
+
+    /// The seed of a folder named `seed-<k>`, else `None` (what [`scan`] takes for a job).
+    pub fn parse_seed_folder(name: &str) -> Option<u64> {
+        name.strip_prefix("seed-")?.parse().ok()
+    }
+
+    /// This job's folder under the results root `root`.
+    pub fn dir(&self, root: &Path) -> PathBuf {
+        root.join(&self.env)
+            .join(&self.algo)
+            .join(JobKey::seed_folder(self.seed))
+    }
+}
+
+impl std::fmt::Display for JobKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}/{}/{}",
+            self.env,
+            self.algo,
+            JobKey::seed_folder(self.seed)
+        )
+    }
+}
+
+/// The folder of one job ([`JobKey::dir`]).
 pub fn job_dir(root: &Path, env: &str, algo: &str, seed: u64) -> PathBuf {
-    root.join(env).join(algo).join(format!("seed-{seed}"))
+    JobKey::new(env, algo, seed).dir(root)
 }
 
 /// What a job folder holds.
@@ -206,8 +261,8 @@ pub struct JobEntry {
     pub algo: String,
     /// Seed (from `seed-<k>`).
     pub seed: u64,
-    /// The algorithm's kind (`abq`, `bdq`, `ddpg`, `td3`), when known; see [`scan`].
-    pub kind: Option<String>,
+    /// The algorithm's kind, when known; see [`scan`].
+    pub kind: Option<AgentKind>,
     /// The job's env kwargs from `config.yaml` (null: the env's defaults, or no config).
     pub env_kwargs: serde_json::Value,
     /// The folder.
@@ -217,6 +272,11 @@ pub struct JobEntry {
 }
 
 impl JobEntry {
+    /// Its key, `<env>/<algo>/seed-<k>`.
+    pub fn key(&self) -> JobKey {
+        JobKey::new(&self.env, &self.algo, self.seed)
+    }
+
     /// The training curve of this job.
     pub fn train_rows(&self) -> Result<Vec<TrainRow>, ResultsError> {
         read_csv(&self.dir.join("train.csv"))
@@ -226,7 +286,7 @@ impl JobEntry {
 /// What a job's `config.yaml` says about its algorithm kind and env kwargs; read as
 /// plain YAML so that `report` need not know the experiment schema. A missing or
 /// unreadable config gives nothing (the summary, if any, is what the report relies on).
-fn config_meta(dir: &Path) -> (Option<String>, serde_json::Value) {
+fn config_meta(dir: &Path) -> (Option<AgentKind>, serde_json::Value) {
     let Ok(text) = crate::fsafe::read_to_string(&dir.join("config.yaml")) else {
         return (None, serde_json::Value::Null);
     };
@@ -237,7 +297,7 @@ fn config_meta(dir: &Path) -> (Option<String>, serde_json::Value) {
         .get("agent")
         .and_then(|a| a.get("kind"))
         .and_then(|k| k.as_str())
-        .map(str::to_string);
+        .and_then(AgentKind::parse);
     let kwargs = v
         .get("env_kwargs")
         .and_then(|k| serde_json::to_value(k).ok())
@@ -305,10 +365,7 @@ pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
                     .file_name()
                     .map(|n| n.to_string_lossy().to_string())
                     .unwrap_or_default();
-                let Some(seed) = name
-                    .strip_prefix("seed-")
-                    .and_then(|s| s.parse::<u64>().ok())
-                else {
+                let Some(seed) = JobKey::parse_seed_folder(&name) else {
                     continue;
                 };
                 // An empty folder (made by hand, or by a tool gone wrong) is not a job.
@@ -327,14 +384,14 @@ pub fn scan(root: &Path) -> Result<Vec<JobEntry>, ResultsError> {
                 let algo = name_of(&algo_dir);
                 let (config_kind, env_kwargs) = config_meta(&seed_dir);
                 let summary_kind = match &status {
-                    JobStatus::Done(s) => s.kind.clone(),
+                    JobStatus::Done(s) => s.kind,
                     _ => None,
                 };
                 // A job named like a kind with no recorded kind (a hand-made or very old
                 // folder) is taken to be of that kind.
-                let kind = summary_kind.or(config_kind).or_else(|| {
-                    crate::agent::AgentKind::parse(&algo).map(|k| k.name().to_string())
-                });
+                let kind = summary_kind
+                    .or(config_kind)
+                    .or_else(|| AgentKind::parse(&algo));
                 jobs.push(JobEntry {
                     env: name_of(&env_dir),
                     algo,
@@ -456,7 +513,7 @@ mod tests {
         let jobs = scan(dir.path()).unwrap();
         let kinds: Vec<(&str, Option<&str>)> = jobs
             .iter()
-            .map(|j| (j.algo.as_str(), j.kind.as_deref()))
+            .map(|j| (j.algo.as_str(), j.kind.map(AgentKind::name)))
             .collect();
         assert_eq!(
             kinds,
@@ -476,6 +533,60 @@ mod tests {
         // A summary without a kind is written without the key (old readers keep working).
         let text = serde_json::to_string(s).unwrap();
         assert!(!text.contains("kind"), "{text}");
+    }
+
+    #[test]
+    fn a_job_key_names_its_folder_and_reads_it_back() {
+        let key = JobKey::new("Ant-v4", "decqn-25", 7);
+        assert_eq!(key.to_string(), "Ant-v4/decqn-25/seed-7");
+        let root = Path::new("results/x");
+        assert_eq!(key.dir(root), root.join("Ant-v4/decqn-25/seed-7"));
+        assert_eq!(job_dir(root, "Ant-v4", "decqn-25", 7), key.dir(root));
+        let folder = key.dir(root);
+        let last = folder.file_name().unwrap().to_str().unwrap();
+        assert_eq!(JobKey::parse_seed_folder(last), Some(7));
+        assert_eq!(
+            JobKey::parse_seed_folder(&JobKey::seed_folder(u64::MAX)),
+            Some(u64::MAX)
+        );
+        for not_a_job in [
+            "seed-",
+            "seed-x",
+            "seed--1",
+            "7",
+            "Seed-7",
+            "seed-18446744073709551616",
+        ] {
+            assert_eq!(JobKey::parse_seed_folder(not_a_job), None, "{not_a_job}");
+        }
+        // The scan finds a job where the key puts it, under the key's names.
+        let dir = tempfile::tempdir().unwrap();
+        let job = key.dir(dir.path());
+        std::fs::create_dir_all(&job).unwrap();
+        std::fs::write(job.join("train.csv"), "episode\n").unwrap();
+        let found = scan(dir.path()).unwrap();
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[0].key(), key);
+        assert_eq!(found[0].dir, job);
+    }
+
+    #[test]
+    fn a_summary_writes_its_kind_as_the_name() {
+        let mut s: Summary =
+            serde_json::from_str(&summary_json("decqn-25", Some("decqn"))).unwrap();
+        assert_eq!(s.kind, Some(AgentKind::Decqn));
+        assert!(serde_json::to_string(&s)
+            .unwrap()
+            .contains("\"kind\":\"decqn\""));
+        for k in AgentKind::ALL {
+            s.kind = Some(k);
+            let text = serde_json::to_string(&s).unwrap();
+            assert!(
+                text.contains(&format!("\"kind\":\"{}\"", k.name())),
+                "{text}"
+            );
+            assert_eq!(serde_json::from_str::<Summary>(&text).unwrap(), s);
+        }
     }
 
     #[test]

@@ -69,7 +69,7 @@ fn write_done_kind(
     let dir = job_dir(root, env, algo, seed);
     write_atomic(&dir.join("train.csv"), &to_csv(train)).unwrap();
     let mut s = summary(env, algo, seed, test_mean);
-    s.kind = kind.map(str::to_string);
+    s.kind = kind.map(|k| abq_bench::agent::AgentKind::parse(k).expect("a kind name"));
     let tests: Vec<TestRow> = s
         .test_returns
         .iter()
@@ -986,7 +986,7 @@ fn tolerance_edges_and_non_finite_results() {
         env: "Ant-v4".into(),
         algo: "abq".into(),
         seed: 0,
-        kind: Some("abq".into()),
+        kind: Some(abq_bench::agent::AgentKind::Abq),
         env_kwargs: serde_json::Value::Null,
         dir: "unused".into(),
         status: JobStatus::Done(summary("Ant-v4", "abq", 0, mean)),

@@ -384,7 +384,7 @@ fn measure_jobs(
     let mut done = HashSet::new();
     let mut measured = Vec::new();
     for e in &entries {
-        let key = format!("{}/{}/seed-{}", e.env, e.algo, e.seed);
+        let key = e.key().to_string();
         let Some(job) = jobs.iter().find(|j| j.key() == key) else {
             continue;
         };

@@ -273,9 +273,12 @@ pub fn check(a: &CheckArgs) -> Result<ExitCode> {
         anyhow::bail!("--only '': empty pattern (give a pattern such as 'Pendulum-v1/*', or leave --only out to check every job)");
     }
     let selected = |env: &str, algo: &str, seed: u64| {
-        a.only
-            .as_deref()
-            .is_none_or(|p| matches_pattern(&format!("{env}/{algo}/seed-{seed}"), p))
+        a.only.as_deref().is_none_or(|p| {
+            matches_pattern(
+                &abq_bench::results::JobKey::new(env, algo, seed).to_string(),
+                p,
+            )
+        })
     };
     let norm = match &a.normalization {
         Some(p) => Normalization::load(p)?,

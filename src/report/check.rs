@@ -157,7 +157,11 @@ impl Baseline {
         }
         let mut seen = HashSet::new();
         for (i, e) in baseline.entries.iter().enumerate() {
-            let name = format!("entry {} ({}/{}/seed-{})", i + 1, e.env, e.algo, e.seed);
+            let name = format!(
+                "entry {} ({})",
+                i + 1,
+                results::JobKey::new(&e.env, &e.algo, e.seed)
+            );
             if !e.test_mean.is_finite() {
                 return Err(invalid(format!(
                     "{name}: test_mean must be a finite number, found {}",

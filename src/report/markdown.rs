@@ -440,10 +440,8 @@ impl Exporter for MarkdownExporter {
                     .episode
                     .map(|e| format!(" (training episode {e})"))
                     .unwrap_or_default();
-                out.push_str(&format!(
-                    "- {}/{}/seed-{}{at}: {}\n",
-                    f.env, f.algo, f.seed, f.error
-                ));
+                let key = crate::results::JobKey::new(&f.env, &f.algo, f.seed);
+                out.push_str(&format!("- {key}{at}: {}\n", f.error));
             }
         }
         if !table.unfinished.is_empty() {
@@ -452,7 +450,10 @@ impl Exporter for MarkdownExporter {
                 table.unfinished.len()
             ));
             for u in &table.unfinished {
-                out.push_str(&format!("- {}/{}/seed-{}\n", u.env, u.algo, u.seed));
+                out.push_str(&format!(
+                    "- {}\n",
+                    crate::results::JobKey::new(&u.env, &u.algo, u.seed)
+                ));
             }
         }
         out.push('\n');

@@ -195,7 +195,7 @@ pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutp
     let mut from = std::collections::HashMap::new();
     for root in roots {
         for j in results::scan(root)? {
-            let key = format!("{}/{}/seed-{}", j.env, j.algo, j.seed);
+            let key = j.key().to_string();
             if let Some(first) = from.insert(key.clone(), root) {
                 return Err(ReportError::DuplicateJob {
                     job: key,

@@ -320,11 +320,7 @@ fn job_config(
     algo: &str,
     seed: u64,
 ) -> Result<serde_yaml::Mapping, PlanError> {
-    let path = root
-        .join(env)
-        .join(algo)
-        .join(format!("seed-{seed}"))
-        .join("config.yaml");
+    let path = crate::results::job_dir(root, env, algo, seed).join("config.yaml");
     let err = |message: String| PlanError::Config {
         path: path.display().to_string(),
         message,

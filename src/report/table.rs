@@ -388,7 +388,7 @@ pub(crate) fn sorted_names<'a>(
 pub(crate) fn columns(jobs: &[JobEntry]) -> Vec<Column> {
     let mut cols: Vec<Column> = Vec::new();
     for j in jobs {
-        let kind = j.kind.as_deref().and_then(Kind::parse);
+        let kind = j.kind;
         match cols.iter_mut().find(|c| c.name == j.algo) {
             Some(c) => c.kind = c.kind.or(kind),
             None => cols.push(Column {

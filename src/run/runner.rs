@@ -1092,7 +1092,7 @@ fn finish_job(
     let summary = Summary {
         env: cfg.env.clone(),
         algo: cfg.algo.clone(),
-        kind: Some(cfg.agent.kind().name().to_string()),
+        kind: Some(cfg.agent.kind()),
         seed: cfg.seed,
         train_episodes: cfg.train_episodes,
         env_steps,

@@ -238,7 +238,7 @@ pub fn status(
     // Job folders not in the index (older runs) are listed from their config.yaml.
     if let Ok(found) = results::scan(dir) {
         for j in found {
-            let key = format!("{}/{}/seed-{}", j.env, j.algo, j.seed);
+            let key = j.key().to_string();
             if entries.iter().any(|e| e.key == key) {
                 continue;
             }

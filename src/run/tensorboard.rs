@@ -236,7 +236,6 @@ impl Board {
 /// read is an error naming it, and nothing of the other jobs is lost.
 pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, String> {
     use crate::results::{self, JobStatus};
-    use clap::ValueEnum;
     let mut written = Vec::new();
     for job in results::scan(root).map_err(|e| e.to_string())? {
         let JobStatus::Done(summary) = &job.status else {
@@ -245,8 +244,6 @@ pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, String> {
         let where_ = job.dir.display();
         let kind = job
             .kind
-            .as_deref()
-            .and_then(|k| AgentKind::from_str(k, false).ok())
             .ok_or_else(|| format!("{where_}: unknown algorithm kind {:?}", job.kind))?;
         let rows = job.train_rows().map_err(|e| e.to_string())?;
         let tests: Vec<TestRow> =

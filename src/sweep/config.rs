@@ -24,6 +24,7 @@
 use crate::agent::{memory, AgentConfig};
 use crate::env::{self, ModelSource};
 use crate::input;
+use crate::results::JobKey;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
@@ -172,9 +173,14 @@ pub struct JobConfig {
 }
 
 impl JobConfig {
-    /// `<env>/<algo>/seed-<k>`, the job's folder under the results root and its name.
+    /// The job's key: its folder under the results root and its name.
+    pub fn job_key(&self) -> JobKey {
+        JobKey::new(&self.env, &self.algo, self.seed)
+    }
+
+    /// `<env>/<algo>/seed-<k>`, the text of [`JobConfig::job_key`].
     pub fn key(&self) -> String {
-        format!("{}/{}/seed-{}", self.env, self.algo, self.seed)
+        self.job_key().to_string()
     }
 
     /// sha256 of the canonical JSON of the config (first 16 hex digits): the job's
