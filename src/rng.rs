@@ -79,11 +79,17 @@ impl JobStreams {
         self.stream(v2::TEST_LOOP)
     }
 
-    /// The test env's reset noise from its first reset on (layout 1: a reset with the
-    /// job's seed plus [`TEST_SEED_OFFSET`]).
+    /// The seed of the test env's first reset under layout 1 (the job's seed plus
+    /// [`TEST_SEED_OFFSET`]); `play` takes it as the seed of the job's own test phase.
+    pub fn test_seed(&self) -> u64 {
+        self.seed.wrapping_add(TEST_SEED_OFFSET)
+    }
+
+    /// The test env's reset noise from its first reset on (layout 1: a reset with
+    /// [`JobStreams::test_seed`]).
     pub fn test_env(&self) -> ChaCha8Rng {
         match self.layout {
-            1 => ChaCha8Rng::seed_from_u64(self.seed.wrapping_add(TEST_SEED_OFFSET)),
+            1 => ChaCha8Rng::seed_from_u64(self.test_seed()),
             _ => self.stream(v2::TEST_ENV),
         }
     }
@@ -175,6 +181,13 @@ mod tests {
         assert_eq!(
             words(s.test_env()),
             words(ChaCha8Rng::seed_from_u64(7 + TEST_SEED_OFFSET))
+        );
+        // `play`'s default seed names the job's own test phase in either layout.
+        assert_eq!(s.test_seed(), 7 + TEST_SEED_OFFSET);
+        assert_eq!(JobStreams::of(7, 2).test_seed(), s.test_seed());
+        assert_eq!(
+            JobStreams::of(u64::MAX, 1).test_seed(),
+            TEST_SEED_OFFSET - 1
         );
         // The overlap layout 2 removes: the env's reset noise repeats the init's words.
         assert_eq!(words(s.train_env()), words(s.agent_init()));

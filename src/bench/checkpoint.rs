@@ -8,7 +8,7 @@ use crate::env::{self, ModelSource};
 use crate::results::TrainRow;
 use crate::run::checkpoint::{self, JobState};
 use crate::sweep::config::JobConfig;
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::path::Path;
@@ -37,7 +37,7 @@ pub fn bench_checkpoint(
 ) -> Result<CheckpointBench, String> {
     let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(|e| e.to_string())?;
     let spec = env.spec().clone();
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let mut rng = crate::rng::JobStreams::of(cfg.seed, cfg.rng_streams).agent_init();
     let make = |rng: &mut ChaCha8Rng| {
         make_agent_for(&cfg.agent, spec.spaces(), rng).map_err(|e| e.to_string())
     };
@@ -92,7 +92,7 @@ pub fn bench_checkpoint(
     )
     .map_err(|e| e.to_string())?;
     drop(agent);
-    let mut fresh = make(&mut ChaCha8Rng::seed_from_u64(cfg.seed))?;
+    let mut fresh = make(&mut crate::rng::JobStreams::of(cfg.seed, cfg.rng_streams).agent_init())?;
     let t = Instant::now();
     // The rows do not match the episode counter on purpose (no training happened): the
     // read is complete, checksums included, before that last check refuses it.

@@ -15,7 +15,6 @@ use crate::bench::machine::{thread_cpu_ns, MachineInfo};
 use crate::env::{self, Env, ModelSource};
 use crate::results::{self, JobStatus};
 use crate::sweep::config::JobConfig;
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::collections::HashSet;
@@ -221,7 +220,7 @@ fn time_pair(
     let start = *keys.learning_start;
     let pre = opts.pre_steps.min(start).max(1);
     *keys.learning_start = pre;
-    let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
+    let mut rng = crate::rng::JobStreams::of(job.seed, job.rng_streams).agent_init();
     let mut agent = make_agent_for(&cfg, spec.spaces(), &mut rng).map_err(|e| e.to_string())?;
     let o = env.reset(Some(job.seed)).map_err(|e| e.to_string())?;
     let mut w = Walker {

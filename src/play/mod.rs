@@ -14,11 +14,9 @@ use crate::env::{self, Env, ModelSource, View};
 use crate::input;
 use crate::mujoco::render::{Camera, Renderer};
 use crate::results::{self, TestRow};
-use crate::rng::{JobStreams, TEST_SEED_OFFSET};
+use crate::rng::JobStreams;
 use crate::run::rollout::{run_episode_watched, RolloutError};
 use crate::sweep::config::JobConfig;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use std::path::{Path, PathBuf};
 
 /// Why a job cannot be played.
@@ -116,7 +114,7 @@ impl Job {
 
     /// The seed of the job's own test phase (its first test reset).
     pub fn test_seed(&self) -> u64 {
-        self.cfg.seed + TEST_SEED_OFFSET
+        JobStreams::of(self.cfg.seed, self.cfg.rng_streams).test_seed()
     }
 }
 
@@ -141,16 +139,14 @@ pub fn play(
     let mut env = env::make(&job.cfg.env, &job.cfg.env_kwargs, models)
         .map_err(|e| job_err(&job.dir, e.to_string()))?;
     // The job's own test phase: its test streams (runner::Testing). Another env seed
-    // resets with that seed and gets a loop stream of its own made like layout 1's.
+    // resets with that seed and gets the test loop stream of a layout-1 job of that seed.
     let own = opts.seed == job.test_seed();
     let mut rng = if own {
         let streams = JobStreams::of(job.cfg.seed, job.cfg.rng_streams);
         env.set_reset_rng(streams.test_env());
         streams.test_loop()
     } else {
-        let mut r = ChaCha8Rng::seed_from_u64(opts.seed);
-        r.set_stream(1);
-        r
+        JobStreams::of(opts.seed, 1).test_loop()
     };
     // Grown as episodes end: never an allocation sized by a count from the command line.
     let mut rows = Vec::new();
