@@ -199,7 +199,7 @@ fn bench_sweep(models: &ModelSource, a: &BenchSweepArgs) -> Result<ExitCode> {
             copies.extend(std::iter::repeat_n(j.clone(), opts.jobs));
         }
     }
-    if let Err(e) = abq_bench::sweep::config::check_memory(&copies, opts.jobs, models) {
+    if let Err(e) = sweep.check_memory(&copies, opts.jobs, models) {
         anyhow::bail!("{}: {e}", a.file.display());
     }
     let report = sweep_bench::bench_sweep(&sweep.name, &jobs, models, &opts)

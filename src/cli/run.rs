@@ -161,7 +161,7 @@ pub fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     opts.max_episodes = a.max_episodes.map(|n| n as usize);
     opts.resume_any_build = a.resume_any_build;
     opts.checkpoint_every = options::checkpoint_every(a.checkpoint_every, sweep.checkpoint_every);
-    if let Err(e) = abq_bench::sweep::config::check_memory(&jobs, opts.jobs, &opts.models) {
+    if let Err(e) = sweep.check_memory(&jobs, opts.jobs, &opts.models) {
         anyhow::bail!("{}: {e}", a.file.display());
     }
     let planned = match runner::plan(&jobs, &opts) {

@@ -1,7 +1,8 @@
 //! Which jobs of a sweep a command works on: `--only PATTERN`, `--job-index K` and the
 //! lowest seed, the same for `run`, `slurm`, `check` and the benchmarks.
 
-use super::config::{matches_pattern, JobConfig, Sweep};
+use super::expand::Sweep;
+use super::schema::JobConfig;
 use std::path::Path;
 
 /// A selection of a sweep's jobs; the default selects every job.
@@ -113,6 +114,31 @@ impl Selection {
     }
 }
 
+/// Glob-style match with `*`, or substring match when there is no `*`.
+pub fn matches_pattern(text: &str, pattern: &str) -> bool {
+    if !pattern.contains('*') {
+        return text.contains(pattern);
+    }
+    let parts: Vec<&str> = pattern.split('*').collect();
+    let mut rest = text;
+    for (i, p) in parts.iter().enumerate() {
+        if i == 0 {
+            if !rest.starts_with(p) {
+                return false;
+            }
+            rest = &rest[p.len()..];
+        } else if i == parts.len() - 1 {
+            return rest.ends_with(p);
+        } else {
+            match rest.find(p) {
+                Some(k) => rest = &rest[k + p.len()..],
+                None => return false,
+            }
+        }
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -163,5 +189,13 @@ mod tests {
         assert_eq!(e, "--job-index 4: s.yaml has 4 jobs (0..3)");
         let e = keys(&Selection::only(Some("Ant"))).unwrap_err().to_string();
         assert_eq!(e, "no job of s.yaml matches --only \"Ant\"");
+    }
+
+    #[test]
+    fn patterns() {
+        assert!(matches_pattern("Ant-v4/abq/seed-0", "Ant"));
+        assert!(matches_pattern("Ant-v4/abq/seed-0", "*abq*"));
+        assert!(!matches_pattern("Ant-v4/abq/seed-0", "*bdq*"));
+        assert!(matches_pattern("Ant-v4/abq/seed-0", "Ant-v4/*/seed-0"));
     }
 }
