@@ -67,7 +67,7 @@ fn check_header(exp: &ExperimentFile, src: Source) -> Result<(), ConfigError> {
         ("train_episodes", exp.train_episodes),
         ("test_episodes", exp.test_episodes),
     ] {
-        check_episodes(key, n).map_err(|m| err(at(&[key]), m))?;
+        check_episodes(key, n).map_err(|m| err(at(&[key]), m.to_string()))?;
     }
     if !crate::rng::JobStreams::LAYOUTS.contains(&exp.rng_streams) {
         return Err(err(

@@ -49,17 +49,40 @@ fn default_test_episodes() -> usize {
 /// count far past this is a typo that would end in an aborted allocation, not a run.
 pub const MAX_EPISODES: usize = 1_000_000;
 
+/// An episode count out of bounds, naming its key (a YAML key or a CLI flag).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EpisodesError {
+    /// No episodes at all.
+    #[error("{key} must be at least 1, found 0")]
+    Zero {
+        /// The count's key.
+        key: String,
+    },
+    /// More than [`MAX_EPISODES`].
+    #[error("{key}: {n} is more than the {MAX_EPISODES} episodes a job may have")]
+    TooMany {
+        /// The count's key.
+        key: String,
+        /// The count.
+        n: usize,
+    },
+}
+
+/// The message, for the CLI's value parsers, whose errors are text.
+impl From<EpisodesError> for String {
+    fn from(e: EpisodesError) -> String {
+        e.to_string()
+    }
+}
+
 /// Refuses 0 and more than [`MAX_EPISODES`] for the count `key`.
-pub fn check_episodes(key: &str, n: usize) -> Result<(), String> {
-    if n == 0 {
-        return Err(format!("{key} must be at least 1, found 0"));
+pub fn check_episodes(key: &str, n: usize) -> Result<(), EpisodesError> {
+    let key = key.to_string();
+    match n {
+        0 => Err(EpisodesError::Zero { key }),
+        n if n > MAX_EPISODES => Err(EpisodesError::TooMany { key, n }),
+        _ => Ok(()),
     }
-    if n > MAX_EPISODES {
-        return Err(format!(
-            "{key}: {n} is more than the {MAX_EPISODES} episodes a job may have"
-        ));
-    }
-    Ok(())
 }
 
 /// One environment of a sweep.
@@ -275,6 +298,19 @@ mod tests {
             ..same
         };
         assert_ne!(identity_hash(&used), before);
+    }
+
+    #[test]
+    fn episode_counts() {
+        assert_eq!(check_episodes("train_episodes", 1), Ok(()));
+        assert_eq!(check_episodes("train_episodes", MAX_EPISODES), Ok(()));
+        let e = check_episodes("--episodes", 0).unwrap_err();
+        assert_eq!(e.to_string(), "--episodes must be at least 1, found 0");
+        let e = check_episodes("test_episodes", MAX_EPISODES + 1).unwrap_err();
+        assert_eq!(
+            String::from(e),
+            "test_episodes: 1000001 is more than the 1000000 episodes a job may have"
+        );
     }
 
     #[test]
