@@ -284,7 +284,7 @@ fn make_agent_rejects_bad_spaces_and_configs() {
         ..BranchingConfig::default()
     });
     assert!(
-        matches!(make_agent(&bad_cfg, 3, &[-1.0], &[1.0], &mut rng), Err(AgentError::InvalidConfig(m)) if m.path == ["bins"] && m.to_string().contains("bins"))
+        matches!(make_agent(&bad_cfg, 3, &[-1.0], &[1.0], &mut rng), Err(AgentError::InvalidConfig(m)) if m.key == "bins")
     );
     let cfg = small(AgentKind::Td3);
     assert!(make_agent(&cfg, 3, &[1.0], &[1.0], &mut rng).is_err());

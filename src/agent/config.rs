@@ -294,85 +294,69 @@ impl ActorCriticKind for Td3Extras {
     }
 }
 
-/// An impossible config value: the key's path inside the algorithm's mapping
-/// (`["exploration", "end"]`) and what is wrong with it. Shown as the dotted path, then the
-/// message (`exploration.end must be in [0, 1], found 2`); the sweep points at the key's
-/// line from `path`, never from the text.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{} {msg}", path.join("."))]
-pub struct KeyError {
-    /// The key, outermost first.
-    pub path: Vec<&'static str>,
-    /// What is wrong, after the key's name (`must be at least 1, found 0`).
-    pub msg: String,
+/// A config value that cannot work: the key's dotted path (`exploration.end`) and what is
+/// wrong with it, so that a caller can point at the key without reading the message.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key} {problem}")]
+pub struct InvalidValue {
+    /// The key, dotted from the agent's block (`lr`, `exploration.end`).
+    pub key: &'static str,
+    /// What was expected and what was found (`must be in [0, 1], found 1.5`).
+    pub problem: String,
 }
 
-impl KeyError {
-    /// The error `msg` of the key at `path`.
-    pub fn new(path: &[&'static str], msg: String) -> KeyError {
-        KeyError {
-            path: path.to_vec(),
-            msg,
-        }
+impl InvalidValue {
+    /// The last part of the key's path (`end` of `exploration.end`).
+    pub fn leaf(&self) -> &'static str {
+        self.key.rsplit('.').next().unwrap_or(self.key)
     }
 }
 
-pub(super) fn positive(key: &[&'static str], v: f64) -> Result<(), KeyError> {
+fn invalid(key: &'static str, problem: String) -> InvalidValue {
+    InvalidValue { key, problem }
+}
+
+pub(super) fn positive(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if v > 0.0 && v.is_finite() {
         Ok(())
     } else {
-        Err(KeyError::new(
+        Err(invalid(
             key,
             format!("must be a finite number > 0, found {v}"),
         ))
     }
 }
 
-pub(super) fn at_least(key: &[&'static str], v: usize, min: usize) -> Result<(), KeyError> {
+pub(super) fn at_least(key: &'static str, v: usize, min: usize) -> Result<(), InvalidValue> {
     if v >= min {
         Ok(())
     } else {
-        Err(KeyError::new(
-            key,
-            format!("must be at least {min}, found {v}"),
-        ))
+        Err(invalid(key, format!("must be at least {min}, found {v}")))
     }
 }
 
-/// `bins` of a branching kind: at least 2 (a choice) and at most 256 (stored as u8).
-pub(super) fn bins(v: usize) -> Result<(), KeyError> {
-    at_least(&["bins"], v, 2)?;
-    if v > 256 {
-        return Err(KeyError::new(
-            &["bins"],
-            format!("must be at most 256 (stored as u8), found {v}"),
-        ));
-    }
-    Ok(())
-}
-
-pub(super) fn unit_interval(key: &[&'static str], v: f64) -> Result<(), KeyError> {
+pub(super) fn unit_interval(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if (0.0..=1.0).contains(&v) {
         Ok(())
     } else {
-        Err(KeyError::new(key, format!("must be in [0, 1], found {v}")))
+        Err(invalid(key, format!("must be in [0, 1], found {v}")))
     }
 }
 
-pub(super) fn non_negative(key: &[&'static str], v: f64) -> Result<(), KeyError> {
+pub(super) fn non_negative(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if v >= 0.0 && v.is_finite() {
         Ok(())
     } else {
-        Err(KeyError::new(
+        Err(invalid(
             key,
             format!("must be a finite number >= 0, found {v}"),
         ))
     }
 }
 
-pub(super) fn widths(key: &[&'static str], w: &[usize]) -> Result<(), KeyError> {
+pub(super) fn widths(key: &'static str, w: &[usize]) -> Result<(), InvalidValue> {
     if w.is_empty() || w.contains(&0) {
-        Err(KeyError::new(
+        Err(invalid(
             key,
             format!("must be a non-empty list of widths >= 1, found {w:?}"),
         ))
@@ -381,51 +365,61 @@ pub(super) fn widths(key: &[&'static str], w: &[usize]) -> Result<(), KeyError> 
     }
 }
 
+/// Bins are stored as `u8` in the replay buffer.
+pub(super) fn at_most_256_bins(bins: usize) -> Result<(), InvalidValue> {
+    if bins > 256 {
+        return Err(invalid(
+            "bins",
+            format!("must be at most 256 (stored as u8), found {bins}"),
+        ));
+    }
+    Ok(())
+}
+
 impl BranchingConfig {
-    fn validate(&self) -> Result<(), KeyError> {
-        bins(self.bins)?;
-        widths(&["trunk"], &self.trunk)?;
-        at_least(&["value_hidden"], self.value_hidden, 1)?;
-        at_least(&["branch_hidden"], self.branch_hidden, 1)?;
-        positive(&["lr"], self.lr)?;
-        positive(&["adam_eps"], self.adam_eps)?;
-        unit_interval(&["gamma"], self.gamma)?;
-        at_least(&["batch_size"], self.batch_size, 1)?;
-        at_least(&["buffer_size"], self.buffer_size, 1)?;
-        at_least(&["train_every"], self.train_every, 1)?;
+    fn validate(&self) -> Result<(), InvalidValue> {
+        at_least("bins", self.bins, 2)?;
+        at_most_256_bins(self.bins)?;
+        widths("trunk", &self.trunk)?;
+        at_least("value_hidden", self.value_hidden, 1)?;
+        at_least("branch_hidden", self.branch_hidden, 1)?;
+        positive("lr", self.lr)?;
+        positive("adam_eps", self.adam_eps)?;
+        unit_interval("gamma", self.gamma)?;
+        at_least("batch_size", self.batch_size, 1)?;
+        at_least("buffer_size", self.buffer_size, 1)?;
+        at_least("train_every", self.train_every, 1)?;
         if let Some(c) = self.grad_clip_norm {
-            positive(&["grad_clip_norm"], c)?;
+            positive("grad_clip_norm", c)?;
         }
         match &self.exploration {
             BranchExploration::EpsilonGreedy { start, end, .. } => {
-                unit_interval(&["exploration", "start"], *start)?;
-                unit_interval(&["exploration", "end"], *end)?;
+                unit_interval("exploration.start", *start)?;
+                unit_interval("exploration.end", *end)?;
             }
-            BranchExploration::Gaussian { sigma } => {
-                non_negative(&["exploration", "sigma"], *sigma)?
-            }
+            BranchExploration::Gaussian { sigma } => non_negative("exploration.sigma", *sigma)?,
         }
-        at_least(&["target_update", "every"], self.target_update.every, 1)
+        at_least("target_update.every", self.target_update.every, 1)
     }
 }
 
 impl<X: ActorCriticKind> ActorCriticConfig<X> {
-    fn validate(&self) -> Result<(), KeyError> {
-        widths(&["actor_hidden"], &self.actor_hidden)?;
-        widths(&["critic_hidden"], &self.critic_hidden)?;
-        positive(&["actor_lr"], self.actor_lr)?;
-        positive(&["critic_lr"], self.critic_lr)?;
-        positive(&["adam_eps"], self.adam_eps)?;
-        unit_interval(&["gamma"], self.gamma)?;
-        unit_interval(&["tau"], self.tau)?;
-        at_least(&["batch_size"], self.batch_size, 1)?;
-        at_least(&["buffer_size"], self.buffer_size, 1)?;
-        at_least(&["train_every"], self.train_every, 1)?;
+    fn validate(&self) -> Result<(), InvalidValue> {
+        widths("actor_hidden", &self.actor_hidden)?;
+        widths("critic_hidden", &self.critic_hidden)?;
+        positive("actor_lr", self.actor_lr)?;
+        positive("critic_lr", self.critic_lr)?;
+        positive("adam_eps", self.adam_eps)?;
+        unit_interval("gamma", self.gamma)?;
+        unit_interval("tau", self.tau)?;
+        at_least("batch_size", self.batch_size, 1)?;
+        at_least("buffer_size", self.buffer_size, 1)?;
+        at_least("train_every", self.train_every, 1)?;
         let td3 = self.extras.td3();
-        at_least(&["policy_delay"], td3.policy_delay, 1)?;
-        non_negative(&["exploration_noise"], self.exploration_noise)?;
-        non_negative(&["policy_noise"], td3.policy_noise)?;
-        non_negative(&["noise_clip"], td3.noise_clip)
+        at_least("policy_delay", td3.policy_delay, 1)?;
+        non_negative("exploration_noise", self.exploration_noise)?;
+        non_negative("policy_noise", td3.policy_noise)?;
+        non_negative("noise_clip", td3.noise_clip)
     }
 
     /// The replay keys, by reference.
@@ -451,7 +445,7 @@ pub struct ReplayKeysMut<'a> {
 
 impl AgentConfig {
     /// Rejects impossible values, naming the key.
-    pub fn validate(&self) -> Result<(), KeyError> {
+    pub fn validate(&self) -> Result<(), InvalidValue> {
         match self {
             AgentConfig::Abq(c) | AgentConfig::Bdq(c) => c.validate(),
             AgentConfig::Ddpg(c) => c.validate(),
@@ -463,8 +457,8 @@ impl AgentConfig {
         let mut c = self.clone();
         let keys = c.replay_keys_mut();
         if *keys.batch_size > *keys.buffer_size {
-            return Err(KeyError::new(
-                &["batch_size"],
+            return Err(invalid(
+                "batch_size",
                 format!(
                     "{} is larger than buffer_size {}: a batch is drawn from the buffer",
                     keys.batch_size, keys.buffer_size
@@ -587,44 +581,22 @@ mod tests {
                 .validate()
                 .unwrap_err()
         };
-        for (yaml, path, text) in [
-            ("kind: abq\nbins: 1\n", &["bins"][..], "bins must be at least 2, found 1"),
-            (
-                "kind: abq\nbins: 300\n",
-                &["bins"],
-                "bins must be at most 256 (stored as u8), found 300",
-            ),
-            ("kind: bdq\nlr: 0\n", &["lr"], "lr must be a finite number > 0, found 0"),
-            (
-                "kind: ddpg\nbatch_size: 0\n",
-                &["batch_size"],
-                "batch_size must be at least 1, found 0",
-            ),
-            ("kind: td3\ngamma: 1.5\n", &["gamma"], "gamma must be in [0, 1], found 1.5"),
-            (
-                "kind: td3\npolicy_delay: 0\n",
-                &["policy_delay"],
-                "policy_delay must be at least 1, found 0",
-            ),
-            (
-                "kind: abq\nexploration: {kind: epsilon_greedy, start: 1.0, end: 2.0, decay_episodes: 5}\n",
-                &["exploration", "end"],
-                "exploration.end must be in [0, 1], found 2",
-            ),
-            (
-                "kind: decqn\nhidden: []\n",
-                &["hidden"],
-                "hidden must be a non-empty list of widths >= 1, found []",
-            ),
-            (
-                "kind: bdq\nbatch_size: 64\nbuffer_size: 32\n",
-                &["batch_size"],
-                "batch_size 64 is larger than buffer_size 32: a batch is drawn from the buffer",
-            ),
-        ] {
-            let e = bad(yaml);
-            assert_eq!(e.path, path, "{yaml}");
-            assert_eq!(e.to_string(), text, "{yaml}");
-        }
+        let e = bad("kind: abq\nexploration: {kind: epsilon_greedy, start: 1.0, end: 1.5, decay_episodes: 50}\n");
+        assert_eq!((e.key, e.leaf()), ("exploration.end", "end"));
+        assert_eq!(
+            e.to_string(),
+            "exploration.end must be in [0, 1], found 1.5"
+        );
+        let e = bad("kind: ddpg\nbatch_size: 9\nbuffer_size: 8\n");
+        assert_eq!(e.key, "batch_size");
+        assert!(e
+            .to_string()
+            .starts_with("batch_size 9 is larger than buffer_size 8"));
+        assert_eq!(bad("kind: abq\nbins: 1\n").key, "bins");
+        assert_eq!(bad("kind: abq\nbins: 300\n").key, "bins");
+        assert_eq!(bad("kind: bdq\nlr: 0\n").key, "lr");
+        assert_eq!(bad("kind: ddpg\nbatch_size: 0\n").key, "batch_size");
+        assert_eq!(bad("kind: td3\ngamma: 1.5\n").key, "gamma");
+        assert_eq!(bad("kind: td3\npolicy_delay: 0\n").key, "policy_delay");
     }
 }

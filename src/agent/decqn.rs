@@ -12,7 +12,9 @@
 //! target copy every `target_update_every` updates (right after the first one too), and
 //! `|td_i|` as the sampled transitions' new priorities.
 
-use super::config::{at_least, bins, non_negative, positive, unit_interval, widths, KeyError};
+use super::config::{
+    at_least, at_most_256_bins, non_negative, positive, unit_interval, widths, InvalidValue,
+};
 use super::priority::SumTree;
 use super::replay::{ActionStorage, ReplayBuffer, Transitions};
 use super::state::{check_kind, collect_nets, load_nets, Counters, OnlineTarget, StateMeta};
@@ -95,23 +97,24 @@ impl Default for DecqnConfig {
 
 impl DecqnConfig {
     /// Rejects impossible values, naming the key.
-    pub fn validate(&self) -> Result<(), KeyError> {
-        bins(self.bins)?;
-        widths(&["hidden"], &self.hidden)?;
-        positive(&["lr"], self.lr)?;
-        positive(&["adam_eps"], self.adam_eps)?;
-        unit_interval(&["gamma"], self.gamma)?;
-        at_least(&["n_step"], self.n_step, 1)?;
-        at_least(&["batch_size"], self.batch_size, 1)?;
-        at_least(&["buffer_size"], self.buffer_size, 1)?;
-        at_least(&["train_every"], self.train_every, 1)?;
+    pub fn validate(&self) -> Result<(), InvalidValue> {
+        at_least("bins", self.bins, 2)?;
+        at_most_256_bins(self.bins)?;
+        widths("hidden", &self.hidden)?;
+        positive("lr", self.lr)?;
+        positive("adam_eps", self.adam_eps)?;
+        unit_interval("gamma", self.gamma)?;
+        at_least("n_step", self.n_step, 1)?;
+        at_least("batch_size", self.batch_size, 1)?;
+        at_least("buffer_size", self.buffer_size, 1)?;
+        at_least("train_every", self.train_every, 1)?;
         if let Some(c) = self.grad_clip_norm {
-            positive(&["grad_clip_norm"], c)?;
+            positive("grad_clip_norm", c)?;
         }
-        unit_interval(&["epsilon"], self.epsilon)?;
-        at_least(&["target_update_every"], self.target_update_every, 1)?;
-        non_negative(&["priority_exponent"], self.priority_exponent)?;
-        unit_interval(&["importance_exponent"], self.importance_exponent)
+        unit_interval("epsilon", self.epsilon)?;
+        at_least("target_update_every", self.target_update_every, 1)?;
+        non_negative("priority_exponent", self.priority_exponent)?;
+        unit_interval("importance_exponent", self.importance_exponent)
     }
 
     /// (parameters, summed layer widths) of the critic for `obs_dim` inputs and

@@ -14,7 +14,7 @@ pub mod state;
 pub use branching::net::{Aggregation, TargetMode};
 pub use config::{
     ActorCriticConfig, AgentConfig, BranchExploration, BranchingConfig, DdpgConfig, DecqnConfig,
-    KeyError, TargetUnit, TargetUpdate, Td3Config,
+    InvalidValue, TargetUnit, TargetUpdate, Td3Config,
 };
 pub use kind::AgentKind;
 
@@ -28,7 +28,7 @@ use std::path::Path;
 pub enum AgentError {
     /// The configuration has an impossible value (the message names the key).
     #[error("invalid agent config: {0}")]
-    InvalidConfig(KeyError),
+    InvalidConfig(InvalidValue),
     /// The env's action space does not fit the agent.
     #[error("invalid action space: {0}")]
     ActionSpace(String),

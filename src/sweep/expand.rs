@@ -396,13 +396,11 @@ impl Parser<'_> {
             };
             self.err(loc, format!("{origin}: {msg}"))
         })?;
-        cfg.validate().map_err(|e| {
-            // The key's own name: a nested key (`exploration.end`) is looked for by its
-            // last element after the algorithm's line, as in a flow mapping
-            // (`exploration: {kind: ..., end: 2}`) the two sit on one line.
-            let key = e.path.last().copied().unwrap_or("");
-            self.err(locate_key(key), format!("{origin}: {e}"))
-        })?;
+        // The key the error names (never read from its text): a nested key
+        // (`exploration.end`) is looked for by its last part after the algorithm's line,
+        // as in a flow mapping (`exploration: {kind: ..., end: 2}`) both sit on one line.
+        cfg.validate()
+            .map_err(|e| self.err(locate_key(e.leaf()), format!("{origin}: {e}")))?;
         Ok(cfg)
     }
 
@@ -591,6 +589,24 @@ envs:
 
     #[test]
     fn errors_name_file_line_and_key() {
+        // A validation error is placed by the key it names: nested, in an override, or
+        // in the shared block under an override.
+        let e = bad(&GOOD.replace(
+            "gamma: 0.9}",
+            "gamma: 0.9,\n        exploration: {kind: epsilon_greedy, start: 1.0, end: 2.0, decay_episodes: 5}}",
+        ));
+        assert_eq!(
+            e,
+            "bad.yaml:14:57: envs[Pendulum-v1].overrides.abq over algorithms.abq: exploration.end must be in [0, 1], found 2"
+        );
+        let e = bad(&GOOD.replace("lr: 1.0e-3}", "lr: 1.0e-3, batch_size: 64, buffer_size: 8}"));
+        assert!(
+            e.starts_with("bad.yaml:6:32: ")
+                && e.ends_with(
+                    "batch_size 64 is larger than buffer_size 8: a batch is drawn from the buffer"
+                ),
+            "{e}"
+        );
         let e = bad(&GOOD.replace("test_episodes: 2", "test_episodez: 2"));
         assert!(
             e.starts_with("bad.yaml:4:") && e.contains("test_episodez"),

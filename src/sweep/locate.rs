@@ -1,6 +1,6 @@
 //! Where in an experiment file an error belongs: a path of keys mapped to a line and
-//! column of the text. Errors name their key as a path ([`crate::agent::KeyError`]'s
-//! `path`, or the key a check was about); only serde's own messages, whose text is all
+//! column of the text. Errors name their key as a path ([`crate::agent::InvalidValue`]'s
+//! `key`, or the key a check was about); only serde's own messages, whose text is all
 //! serde gives, are read for the field they name ([`serde_field`]).
 
 use super::schema::ConfigError;
