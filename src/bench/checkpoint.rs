@@ -8,7 +8,7 @@ use crate::env::{self, EnvError, ModelSource};
 use crate::results::TrainRow;
 use crate::run::checkpoint::{self, CheckpointError, JobState};
 use crate::sweep::config::JobConfig;
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::path::Path;
@@ -51,7 +51,7 @@ pub fn bench_checkpoint(
 ) -> Result<CheckpointBench, CheckpointBenchError> {
     let env = env::make(&cfg.env, &cfg.env_kwargs, models).map_err(CheckpointBenchError::Env)?;
     let spec = env.spec().clone();
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let mut rng = crate::rng::JobStreams::of(cfg.seed, cfg.rng_streams).agent_init();
     let make = |rng: &mut ChaCha8Rng| {
         make_agent_for(&cfg.agent, spec.spaces(), rng).map_err(CheckpointBenchError::Agent)
     };
@@ -106,7 +106,7 @@ pub fn bench_checkpoint(
     )
     .map_err(CheckpointBenchError::Checkpoint)?;
     drop(agent);
-    let mut fresh = make(&mut ChaCha8Rng::seed_from_u64(cfg.seed))?;
+    let mut fresh = make(&mut crate::rng::JobStreams::of(cfg.seed, cfg.rng_streams).agent_init())?;
     let t = Instant::now();
     // The rows do not match the episode counter on purpose (no training happened): the
     // read is complete, checksums included, before that last check refuses it.

@@ -15,7 +15,6 @@ use crate::bench::machine::{thread_cpu_ns, MachineInfo};
 use crate::env::{self, Env, EnvError, ModelSource};
 use crate::results::{self, JobStatus, ResultsError};
 use crate::sweep::config::JobConfig;
-use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::collections::HashSet;
@@ -259,7 +258,7 @@ fn time_pair(
     let start = *keys.learning_start;
     let pre = opts.pre_steps.min(start).max(1);
     *keys.learning_start = pre;
-    let mut rng = ChaCha8Rng::seed_from_u64(job.seed);
+    let mut rng = crate::rng::JobStreams::of(job.seed, job.rng_streams).agent_init();
     let mut agent = make_agent_for(&cfg, spec.spaces(), &mut rng)?;
     let o = env.reset(Some(job.seed))?;
     let mut w = Walker {
@@ -422,7 +421,7 @@ fn measure_jobs(
     let mut done = HashSet::new();
     let mut measured = Vec::new();
     for e in &entries {
-        let key = format!("{}/{}/seed-{}", e.env, e.algo, e.seed);
+        let key = e.key().to_string();
         let Some(job) = jobs.iter().find(|j| j.key() == key) else {
             continue;
         };

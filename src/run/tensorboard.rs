@@ -236,13 +236,11 @@ pub enum BackfillError {
     /// The folder, or a job's train.csv or test.csv, cannot be read.
     #[error("{0}")]
     Results(crate::results::ResultsError),
-    /// A finished job whose algorithm kind is missing or not one of ours.
-    #[error("{dir}: unknown algorithm kind {kind:?}")]
+    /// A finished job whose files name no algorithm kind of ours.
+    #[error("{dir}: unknown algorithm kind")]
     UnknownKind {
         /// The job's folder.
         dir: String,
-        /// The kind its files name, if any.
-        kind: Option<String>,
     },
     /// The event file cannot be made or written (the message names it).
     #[error("{0}")]
@@ -271,12 +269,7 @@ pub fn write_from_results(root: &Path) -> Result<Vec<PathBuf>, BackfillError> {
         let where_ = || job.dir.display().to_string();
         let kind = job
             .kind
-            .as_deref()
-            .and_then(AgentKind::named)
-            .ok_or_else(|| BackfillError::UnknownKind {
-                dir: where_(),
-                kind: job.kind.clone(),
-            })?;
+            .ok_or_else(|| BackfillError::UnknownKind { dir: where_() })?;
         let rows = job.train_rows().map_err(BackfillError::Results)?;
         let tests: Vec<TestRow> =
             results::read_csv(&job.dir.join("test.csv")).map_err(BackfillError::Results)?;
