@@ -754,3 +754,193 @@ fn a_checkpoint_that_cannot_be_updated_names_the_one_that_remains() {
         text(&o)
     );
 }
+
+// ---- Checkpoints that are another build's, or another config's under a shared root. ----
+
+/// The folders directly in `dir` whose names start with `prefix`.
+fn named(dir: &Path, prefix: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with(prefix))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn another_builds_checkpoint_is_moved_aside_until_the_job_is_done_and_any_build_rescues_it() {
+    let reference = folder(true);
+    let f = folder(false);
+    let only = ["--only", "Pendulum-v1/abq/*"];
+    let o = stop_after(&f, "2", &only);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    let job = f.out.join("Pendulum-v1/abq/seed-0");
+    let m = job.join("checkpoint/checkpoint.json");
+    let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(&m).unwrap()).unwrap();
+    v["build_id"] = "f".repeat(64).into();
+    std::fs::write(&m, common::sealed(v)).unwrap();
+    // Refused (another build), and kept beside the job's own checkpoint folder.
+    let o = stop_after(&f, "1", &only);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    let aside = job.join("checkpoint.build-ffffffffffff");
+    assert!(
+        text(&o).contains("checkpoint refused, starting over")
+            && text(&o).contains(&format!("moved aside to {}", aside.display()))
+            && text(&o).contains("--resume-any-build"),
+        "{}",
+        text(&o)
+    );
+    let kept: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(aside.join("checkpoint.json")).unwrap()).unwrap();
+    assert_eq!(kept["episode"], 2, "{kept}");
+    assert_eq!(named(&job, "checkpoint.build-").len(), 1);
+    // This build's own checkpoint is at episode 1 now.
+    let own: serde_json::Value = serde_json::from_slice(&std::fs::read(&m).unwrap()).unwrap();
+    assert_eq!(own["episode"], 1, "{own}");
+    // Asked to, the run takes the further one (episode 2 of the other build) and, once
+    // the job is done, deletes every checkpoint of it.
+    let o = run_into(&f.file, &f.out, &["--resume-any-build", only[0], only[1]]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        text(&o).contains("is further")
+            && text(&o).contains("resuming at episode 2")
+            && text(&o).contains("written by another build"),
+        "{}",
+        text(&o)
+    );
+    assert!(named(&job, "checkpoint").is_empty(), "{:?}", walk(&job));
+    let (a, b) = (
+        reference.out.join("Pendulum-v1/abq/seed-0/train.csv"),
+        job.join("train.csv"),
+    );
+    assert_eq!(common::comparable(&a), common::comparable(&b));
+}
+
+/// The hostile sweep with ABQ's batch size set to `batch` (the same job keys, another
+/// config).
+fn with_batch(dir: &Path, name: &str, batch: u32) -> PathBuf {
+    write(
+        dir,
+        name,
+        &SWEEP.replace(
+            "batch_size: 4, buffer_size: 500}\n  td3",
+            &format!("batch_size: {batch}, buffer_size: 500}}\n  td3"),
+        ),
+    )
+}
+
+#[test]
+fn a_shared_checkpoint_dir_keeps_each_configs_checkpoint_and_reads_the_unkeyed_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (
+        with_batch(dir.path(), "a.yaml", 4),
+        with_batch(dir.path(), "b.yaml", 8),
+    );
+    let ck = dir.path().join("ckpts");
+    let ckarg = ["--only", "Pendulum-v1/abq/*", "--checkpoint-dir", path(&ck)];
+    let go = |file: &Path, out: &str, extra: &[&str]| {
+        let mut args = vec!["--quiet"];
+        args.extend_from_slice(&ckarg);
+        args.extend_from_slice(extra);
+        run_into(file, &dir.path().join(out), &args)
+    };
+    for (file, out) in [(&a, "out-a"), (&b, "out-b")] {
+        let o = go(file, out, &["--max-episodes", "1"]);
+        assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+        assert!(!text(&o).contains("refused"), "{}", text(&o));
+    }
+    let seed = ck.join("Pendulum-v1/abq/seed-0");
+    let keyed = named(&seed, "config-");
+    assert_eq!(keyed.len(), 2, "one checkpoint per config: {:?}", walk(&ck));
+    // Each sweep resumes its own.
+    for (file, out) in [(&a, "out-a"), (&b, "out-b")] {
+        let o = run_into(
+            file,
+            &dir.path().join(out),
+            &[&ckarg[..], &["--max-episodes", "1"]].concat(),
+        );
+        assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+        assert!(text(&o).contains("resuming at episode 1"), "{}", text(&o));
+    }
+    // A checkpoint at the unkeyed path of earlier builds, of this config, is resumed; one
+    // of another config there is left alone.
+    let index: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("out-a/jobs.json")).unwrap())
+            .unwrap();
+    let hash = index["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["key"] == "Pendulum-v1/abq/seed-0")
+        .unwrap()["config_hash"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let a_dir = seed.join(format!("config-{hash}"));
+    assert!(keyed.contains(&a_dir), "{keyed:?}");
+    for f in walk(&a_dir) {
+        let name = f.file_name().unwrap().to_owned();
+        if name != ".lock" {
+            std::fs::rename(&f, seed.join(name)).unwrap();
+        }
+    }
+    std::fs::remove_dir_all(&a_dir).unwrap();
+    let o = go(&a, "out-a", &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("resuming at episode 2"), "{}", text(&o));
+    assert!(!seed.join("checkpoint.json").exists(), "{:?}", walk(&ck));
+    let left = walk(&ck);
+    assert!(
+        !left.is_empty() && left.iter().all(|p| !p.starts_with(&a_dir)),
+        "b's checkpoint stays, a's is gone: {left:?}"
+    );
+    let o = go(&b, "out-b", &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("resuming at episode 2"), "{}", text(&o));
+    assert!(walk(&ck).is_empty(), "{:?}", walk(&ck));
+}
+
+#[test]
+fn a_checkpoint_held_by_another_sweep_is_busy_not_shared() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = with_batch(dir.path(), "a.yaml", 4);
+    let ck = dir.path().join("ckpts");
+    let args = [
+        "--quiet",
+        "--only",
+        "Pendulum-v1/abq/*",
+        "--checkpoint-dir",
+        path(&ck),
+        "--max-episodes",
+        "1",
+    ];
+    let o = run_into(&file, &dir.path().join("one"), &args);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    let keyed = named(&ck.join("Pendulum-v1/abq/seed-0"), "config-");
+    assert_eq!(keyed.len(), 1);
+    // Another sweep's run holds it (flock, as a run does); this one, into another --out,
+    // leaves it alone.
+    let mut holder = Command::new("flock")
+        .arg(keyed[0].join(".lock"))
+        .args(["-c", "echo held; exec sleep 600"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = [0u8; 5];
+    holder.stdout.take().unwrap().read_exact(&mut line).unwrap();
+    let before = std::fs::read(keyed[0].join("checkpoint.json")).unwrap();
+    let o = run_into(&file, &dir.path().join("two"), &args);
+    let _ = holder.kill();
+    let _ = holder.wait();
+    assert!(
+        text(&o).contains("busy") && text(&o).contains(&keyed[0].display().to_string()),
+        "{}",
+        text(&o)
+    );
+    assert_eq!(
+        std::fs::read(keyed[0].join("checkpoint.json")).unwrap(),
+        before
+    );
+}

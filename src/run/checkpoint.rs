@@ -2,13 +2,14 @@
 //! of its test phase, so that a job stopped (time budget, SIGTERM, Ctrl-C, kill -9) and
 //! resumed ends with exactly the files an uninterrupted run writes.
 //!
-//! A checkpoint is a folder (by default `<job>/checkpoint/`) holding
+//! A checkpoint is a folder (by default `<job>/checkpoint/`; see [`Place`]) holding
 //! - `state-<ep>.safetensors`: online and target networks, optimiser moments and step
 //!   counts, the agent's counters and schedule positions (metadata);
 //! - `replay-<ep>.bin`: the filled part of the replay buffer and its ring position
 //!   ([`ReplayBuffer::write_to`]'s layout);
 //! - `train-<ep>.csv`: the train.csv rows so far;
-//! - `test-<ep>-<k>.csv`: in the test phase, the test.csv rows of the first k test episodes;
+//! - `test-<ep>-test-<k>.csv`: in the test phase, the test.csv rows of the first k test
+//!   episodes (the data files of a test-phase checkpoint are all tagged `<ep>-test-<k>`);
 //! - `checkpoint.json`: the manifest, written last (temp file, fsync, rename), so it is the
 //!   commit point: the job's config hash, the binary's version and build id, the episode
 //!   and step counters, both RNG streams (the run loop's: exploration, sampling, target
@@ -17,7 +18,9 @@
 //!
 //! A manifest that is not a small regular file, does not parse, fails its digest, names
 //! another config, job or binary, or whose files do not match their sizes and checksums is
-//! refused with the file and the reason; the job then starts from scratch. A checkpoint
+//! refused with the file and the reason; the job then starts from scratch (one refused
+//! only as another build's is first moved aside, [`move_aside`], and deleted with the job's
+//! other checkpoints once the job is done). A checkpoint
 //! that cannot be read at all (permission denied, an I/O error) is kept and reported:
 //! [`CheckpointError::io`] tells the two apart. Only one checkpoint is kept: a new one
 //! replaces the old.
@@ -53,6 +56,9 @@ pub struct CheckpointError {
     /// The file could not be read or written at all (permission, I/O): the checkpoint may
     /// be good, so a reader keeps it rather than starting over.
     pub io: bool,
+    /// Refused only because another build (or version) wrote it: the checkpoint is kept,
+    /// moved aside ([`move_aside`]), for `run --resume-any-build`.
+    pub other_build: bool,
 }
 
 fn err(path: &Path, message: impl Into<String>) -> CheckpointError {
@@ -60,6 +66,7 @@ fn err(path: &Path, message: impl Into<String>) -> CheckpointError {
         path: path.display().to_string(),
         message: message.into(),
         io: false,
+        other_build: false,
     }
 }
 
@@ -241,13 +248,159 @@ fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// The checkpoint folder of a job: `<job dir>/checkpoint`, or `<root>/<env>/<algo>/seed-k`
-/// under `--checkpoint-dir`.
-pub fn dir_for(job_dir: &Path, root: Option<&Path>, cfg: &JobConfig) -> PathBuf {
+/// Where a job's checkpoints live.
+///
+/// Inside the job's folder: `<job>/checkpoint` (the folder is already one config's: `run`
+/// refuses a folder made by another). Under a shared `--checkpoint-dir` root two sweeps
+/// may hold the same job key with different configs, so there the folder is keyed by the
+/// config's identity hash too, `<root>/<env>/<algo>/seed-k/config-<hash>`, and locked per
+/// job; the unkeyed `<root>/<env>/<algo>/seed-k` of earlier builds is still read when it
+/// holds a checkpoint of this very config (runs in flight have them).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Place {
+    /// The folder this build writes.
+    pub dir: PathBuf,
+    /// Under `--checkpoint-dir`: the unkeyed folder of earlier builds.
+    pub legacy: Option<PathBuf>,
+}
+
+/// The [`Place`] of the checkpoints of job (`env`, `algo`, `seed`) with config hash
+/// `config_hash`, whose results folder is `job_dir`, under `root` when given.
+pub fn place(
+    job_dir: &Path,
+    root: Option<&Path>,
+    (env, algo, seed): (&str, &str, u64),
+    config_hash: &str,
+) -> Place {
     match root {
-        Some(r) => results::job_dir(r, &cfg.env, &cfg.algo, cfg.seed),
-        None => job_dir.join("checkpoint"),
+        Some(r) => {
+            let legacy = results::job_dir(r, env, algo, seed);
+            Place {
+                dir: legacy.join(format!("config-{config_hash}")),
+                legacy: Some(legacy),
+            }
+        }
+        None => Place {
+            dir: job_dir.join("checkpoint"),
+            legacy: None,
+        },
     }
+}
+
+impl Place {
+    /// The folder a run resumes from and writes to: the unkeyed folder of an earlier build
+    /// when it holds a checkpoint of this job and config and the keyed one holds none,
+    /// else the keyed one. A checkpoint of another config there is not this job's, and is
+    /// left alone.
+    pub fn resolve(&self, job: &str, config_hash: &str) -> PathBuf {
+        let here = |d: &Path| d.join(MANIFEST).exists();
+        match &self.legacy {
+            Some(old) if !here(&self.dir) => match read_manifest(old) {
+                Ok(Some(m)) if m.job == job && m.config_hash == config_hash => old.clone(),
+                _ => self.dir.clone(),
+            },
+            _ => self.dir.clone(),
+        }
+    }
+
+    /// Deletes every checkpoint of a finished job: the folder it used (`used`), the keyed
+    /// folder and what was moved aside beside it. The unkeyed folder of `--checkpoint-dir`
+    /// loses only its own files: the keyed folders of other configs sit inside it.
+    pub fn remove(&self, used: &Path) {
+        for aside in asides(&self.dir) {
+            let _ = std::fs::remove_dir_all(aside);
+        }
+        if used != self.dir {
+            remove_files(used);
+        }
+        remove(&self.dir);
+        if let Some(old) = &self.legacy {
+            // Empty once no other config keeps a checkpoint there.
+            let _ = std::fs::remove_dir(old);
+        }
+    }
+}
+
+/// Removes the regular files of `dir` (not its folders), then `dir` itself if that
+/// leaves it empty.
+fn remove_files(dir: &Path) {
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries.flatten() {
+            if e.file_type().is_ok_and(|t| t.is_file()) {
+                let _ = std::fs::remove_file(e.path());
+            }
+        }
+    }
+    let _ = std::fs::remove_dir(dir);
+}
+
+/// The name prefix of the folders that checkpoints of `dir` refused as another build's
+/// were moved to: `<dir>.build-`.
+fn aside_prefix(dir: &Path) -> Option<String> {
+    let name = dir.file_name()?.to_string_lossy();
+    Some(format!("{name}.build-"))
+}
+
+/// The folders checkpoints of `dir` were moved aside to ([`move_aside`]), sorted.
+pub fn asides(dir: &Path) -> Vec<PathBuf> {
+    let (Some(parent), Some(prefix)) = (dir.parent(), aside_prefix(dir)) else {
+        return Vec::new();
+    };
+    let mut found: Vec<PathBuf> = std::fs::read_dir(parent)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
+        // Only real folders: a symlink planted at such a name is not followed.
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_dir()))
+        .map(|e| e.path())
+        .collect();
+    found.sort();
+    found
+}
+
+/// Moves the checkpoint in `dir`, written by build `build` (its id), aside into a new
+/// folder `<beside>.build-<first 12 digits>` (with `.1`, `.2`, ... when that name is
+/// taken), where `run --resume-any-build` still finds it ([`asides`] of `beside`); returns
+/// the new folder. Only the regular files of `dir` move (the unkeyed folder of
+/// `--checkpoint-dir` holds other configs' folders); nothing at a taken name is replaced.
+pub fn move_aside(dir: &Path, beside: &Path, build: &str) -> std::io::Result<PathBuf> {
+    let prefix = aside_prefix(beside).unwrap_or_default();
+    let clean: String = build
+        .chars()
+        .filter(char::is_ascii_alphanumeric)
+        .take(12)
+        .collect();
+    let mut to = None;
+    for n in 0..100u32 {
+        let name = match n {
+            0 => format!("{prefix}{clean}"),
+            n => format!("{prefix}{clean}.{n}"),
+        };
+        let candidate = beside.with_file_name(name);
+        // Made new: a name that is taken (by anything, a planted link included) is skipped.
+        match std::fs::create_dir(&candidate) {
+            Ok(()) => {
+                to = Some(candidate);
+                break;
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(e),
+        }
+    }
+    let to = to.ok_or_else(|| std::io::Error::other("no free name to move it to"))?;
+    for e in std::fs::read_dir(dir)? {
+        let e = e?;
+        let name = e.file_name();
+        let lock = name == crate::run::lock::LOCK_FILE;
+        if e.file_type()?.is_file() && !lock {
+            std::fs::rename(e.path(), to.join(&name))?;
+        }
+    }
+    if let Ok(d) = std::fs::File::open(&to) {
+        let _ = d.sync_all();
+    }
+    Ok(to)
 }
 
 /// Counts and hashes what passes through.
@@ -379,7 +532,8 @@ pub fn write(
     if let Ok(entries) = std::fs::read_dir(dir) {
         for e in entries.flatten() {
             let name = e.file_name().to_string_lossy().to_string();
-            if name != MANIFEST && !files.iter().any(|f| f.name == name) {
+            let ours = name == MANIFEST || name == crate::run::lock::LOCK_FILE;
+            if !ours && !files.iter().any(|f| f.name == name) {
                 let _ = std::fs::remove_file(e.path());
             }
         }
@@ -585,12 +739,15 @@ pub fn read(
     }
     let version = env!("CARGO_PKG_VERSION");
     if m.abq_bench_version != version || (m.build_id != build_id() && !any_build) {
-        return refuse(format!(
-            "written by abq-bench {} (build {}), this is {version} (build {}); another build may round differently",
-            m.abq_bench_version,
-            short(&m.build_id),
-            short(build_id())
-        ));
+        return Err(CheckpointError {
+            other_build: true,
+            ..err(&mpath, format!(
+                "written by abq-bench {} (build {}), this is {version} (build {}); another build may round differently",
+                m.abq_bench_version,
+                short(&m.build_id),
+                short(build_id())
+            ))
+        });
     }
     let (spath, sentry) = open_checked(dir, &m, "state-")?;
     let (rpath, rentry) = open_checked(dir, &m, "replay-")?;
@@ -695,4 +852,93 @@ fn short(id: &str) -> &str {
 /// Deletes the checkpoint folder of a finished job.
 pub fn remove(dir: &Path) {
     let _ = std::fs::remove_dir_all(dir);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    /// A sealed manifest of `job` with config `hash` (and no data files) in `dir`.
+    fn manifest_in(dir: &Path, job: &str, hash: &str) {
+        let rng = RngState::of(&ChaCha8Rng::seed_from_u64(0));
+        let m = Manifest {
+            format: FORMAT,
+            abq_bench_version: env!("CARGO_PKG_VERSION").into(),
+            build_id: "b".repeat(64),
+            job: job.into(),
+            config_hash: hash.into(),
+            episode: 1,
+            env_steps: 200,
+            wall_seconds: 1.0,
+            written_unix: 0,
+            rng: rng.clone(),
+            env_rng: rng,
+            test: None,
+            stalled_runs: 0,
+            other_builds: vec![],
+            files: vec![],
+            digest: String::new(),
+        };
+        std::fs::create_dir_all(dir).unwrap();
+        commit(dir, m).unwrap();
+    }
+
+    const JOB: (&str, &str, u64) = ("Pendulum-v1", "abq", 0);
+
+    #[test]
+    fn a_shared_root_keys_the_folder_by_config_and_reads_the_unkeyed_one_of_this_config() {
+        let d = tempfile::tempdir().unwrap();
+        let jd = d.path().join("out/job");
+        assert_eq!(place(&jd, None, JOB, "h1").dir, jd.join("checkpoint"));
+        assert_eq!(
+            place(&jd, None, JOB, "h1").resolve("k", "h1"),
+            jd.join("checkpoint")
+        );
+        let root = d.path().join("ck");
+        let p1 = place(&jd, Some(&root), JOB, "h1");
+        let p2 = place(&jd, Some(&root), JOB, "h2");
+        let old = p1.legacy.clone().unwrap();
+        assert_ne!(p1.dir, p2.dir);
+        assert!(p1.dir.starts_with(&old) && p2.dir.starts_with(&old));
+        // Nothing anywhere: the keyed folder.
+        assert_eq!(p1.resolve("k", "h1"), p1.dir);
+        // An unkeyed checkpoint of h1 is h1's to resume, not h2's.
+        manifest_in(&old, "k", "h1");
+        assert_eq!(p1.resolve("k", "h1"), old);
+        assert_eq!(p2.resolve("k", "h2"), p2.dir);
+        assert_eq!(p1.resolve("other", "h1"), p1.dir, "another job's");
+        // Once the keyed folder holds one, it wins.
+        manifest_in(&p1.dir, "k", "h1");
+        assert_eq!(p1.resolve("k", "h1"), p1.dir);
+    }
+
+    #[test]
+    fn moved_aside_checkpoints_are_found_never_replaced_and_removed_with_the_job() {
+        let d = tempfile::tempdir().unwrap();
+        let root = d.path().join("ck");
+        let p = place(&d.path().join("job"), Some(&root), JOB, "h1");
+        let p2 = place(&d.path().join("job"), Some(&root), JOB, "h2");
+        manifest_in(&p2.dir, "k", "h2");
+        // From the unkeyed folder only its files move: h2's keyed folder stays inside it.
+        let old = p.legacy.clone().unwrap();
+        manifest_in(&old, "k", "h1");
+        let a = move_aside(&old, &p.dir, "0123456789abcdef").unwrap();
+        assert_eq!(a, old.join("config-h1.build-0123456789ab"));
+        assert!(a.join(MANIFEST).is_file() && !old.join(MANIFEST).exists());
+        assert!(p2.dir.join(MANIFEST).is_file());
+        // A second one of the same build takes the next name; a planted link at a name is
+        // skipped, not followed.
+        std::os::unix::fs::symlink(d.path(), old.join("config-h1.build-0123456789ab.1")).unwrap();
+        manifest_in(&p.dir, "k", "h1");
+        let b = move_aside(&p.dir, &p.dir, "0123456789abcdef").unwrap();
+        assert_eq!(b, old.join("config-h1.build-0123456789ab.2"));
+        assert_eq!(asides(&p.dir), vec![a.clone(), b.clone()]);
+        assert!(asides(&p2.dir).is_empty());
+        // The job done: its checkpoints go, the other config's stays.
+        p.remove(&p.dir);
+        assert!(!a.exists() && !b.exists() && !p.dir.exists());
+        assert!(p2.dir.join(MANIFEST).is_file());
+        assert!(d.path().exists(), "the link's target is untouched");
+    }
 }

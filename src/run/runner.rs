@@ -403,8 +403,34 @@ fn run_locked(
     if let Err(e) = check_job_files(&job.dir, opts) {
         return JobOutcome::Conflict(e);
     }
+    let cfg = &job.config;
+    let place = checkpoint::place(
+        &job.dir,
+        opts.checkpoint_dir.as_deref(),
+        (&cfg.env, &cfg.algo, cfg.seed),
+        &cfg.hash(),
+    );
+    // Under a shared --checkpoint-dir another sweep (another --out) may run this very job:
+    // one writer per checkpoint too.
+    let ckpt_lock = match &place.legacy {
+        None => None,
+        Some(_) => match JobLock::acquire(&place.dir) {
+            Ok(l) => Some(l),
+            Err(LockError::Busy(h)) => {
+                let who = h.map_or("another process".into(), |h| h.to_string());
+                return JobOutcome::Busy(format!(
+                    "{who} (it holds the checkpoint {})",
+                    place.dir.display()
+                ));
+            }
+            Err(e @ LockError::NotAFile { .. }) => return JobOutcome::Conflict(e.to_string()),
+            // A checkpoint folder that cannot be made at all: the job runs, and its first
+            // checkpoint says that none could be written.
+            Err(_) => None,
+        },
+    };
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        run_job(&job.config, &job.dir, opts, slot, progress, stop)
+        run_job(&job.config, &job.dir, &place, opts, slot, progress, stop)
     }))
     .unwrap_or_else(|panic| {
         let what = panic
@@ -414,6 +440,7 @@ fn run_locked(
             .unwrap_or_default();
         fail_job(&job.config, &job.dir, None, JobError::Panic(what))
     });
+    drop(ckpt_lock);
     drop(lock);
     outcome
 }
@@ -551,6 +578,27 @@ fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), JobError> {
     Ok(write_atomic(&dir.join("config.yaml"), yaml.as_bytes())?)
 }
 
+/// With `--resume-any-build`: the checkpoint moved aside (as another build's) that holds
+/// this job and config further along than the one in `ckpt_dir`, if any.
+fn further_aside(cfg: &JobConfig, ckpt_dir: &Path, place: &checkpoint::Place) -> Option<PathBuf> {
+    let (key, hash) = (cfg.key(), cfg.hash());
+    let done = |d: &Path| {
+        checkpoint::read_manifest(d)
+            .ok()
+            .flatten()
+            .filter(|m| m.job == key && m.config_hash == hash)
+            .filter(|m| m.abq_bench_version == env!("CARGO_PKG_VERSION"))
+            .map(|m| m.episodes_done())
+    };
+    let here = done(ckpt_dir);
+    checkpoint::asides(&place.dir)
+        .into_iter()
+        .filter_map(|d| done(&d).map(|n| (n, d)))
+        .filter(|(n, _)| here.is_none_or(|h| *n > h))
+        .max_by_key(|(n, _)| *n)
+        .map(|(_, d)| d)
+}
+
 /// Runs in a row that may stop a job without it finishing an episode before a run says
 /// so and exits [`JobOutcome::Stopped`] with `stalled` set: a loop of requeues or re-runs
 /// that never gets through one episode ends instead of going on for ever.
@@ -631,60 +679,121 @@ impl Training {
     }
 
     /// The job's state from its checkpoint when there is a good one, else fresh; a
-    /// refused checkpoint is reported and the job starts over; one that cannot be read
-    /// (permission, I/O) is kept and the job fails with the reason.
+    /// refused checkpoint is reported and the job starts over (one refused only as another
+    /// build's is first moved aside); one that cannot be read (permission, I/O) is kept
+    /// and the job fails with the reason.
     fn start(
         cfg: &JobConfig,
         opts: &RunOptions,
         ckpt_dir: &Path,
+        place: &checkpoint::Place,
         progress: &dyn Progress,
     ) -> Result<Training, JobError> {
+        let aside = match opts.resume_any_build {
+            true => further_aside(cfg, ckpt_dir, place),
+            false => None,
+        };
+        if let Some(from) = aside {
+            let mut t = Training::fresh(cfg, opts)?;
+            match checkpoint::read(&from, cfg, t.agent.as_mut(), true) {
+                Ok(Some(r)) => {
+                    progress.note(
+                        cfg,
+                        &format!(
+                            "the checkpoint moved aside to {} is further",
+                            from.display()
+                        ),
+                    );
+                    t.resume(cfg, opts, r, progress)?;
+                    // Its position is written to the job's own folder from now on.
+                    t.resumed = false;
+                    return Ok(t);
+                }
+                Ok(None) => {}
+                Err(e) => progress.note(
+                    cfg,
+                    &format!("the checkpoint moved aside is refused too: {e}"),
+                ),
+            }
+        }
         let mut t = Training::fresh(cfg, opts)?;
         match checkpoint::read(ckpt_dir, cfg, t.agent.as_mut(), opts.resume_any_build) {
             Ok(None) => Ok(t),
             Ok(Some(r)) => {
-                let m = &r.manifest;
-                let at = position(cfg, m);
-                progress.note(
-                    cfg,
-                    &format!(
-                        "resuming at {at} (checkpoint written {})",
-                        crate::run::status::ago(m.written_unix)
-                    ),
-                );
-                t.train_env.set_reset_rng(r.env_rng);
-                t.rng = r.rng;
-                t.env_steps = m.env_steps;
-                t.wall_before = m.wall_seconds;
-                t.stalled_runs = m.stalled_runs;
-                t.other_builds = m.other_builds.clone();
-                if m.build_id != checkpoint::build_id() {
-                    progress.note(
-                        cfg,
-                        &format!(
-                            "the checkpoint was written by another build ({}); from here on the job runs on this one's rounding",
-                            &m.build_id[..m.build_id.len().min(12)]
-                        ),
-                    );
-                    t.other_builds.push(m.build_id.clone());
-                }
-                t.resumed = true;
-                t.rows = r.rows;
-                if let Some(rt) = r.test {
-                    let mut test = Testing::fresh(cfg, opts)?;
-                    test.env.set_reset_rng(rt.env_rng);
-                    test.rng = rt.rng;
-                    test.rows = rt.rows;
-                    t.test = Some(test);
-                }
+                t.resume(cfg, opts, r, progress)?;
                 Ok(t)
             }
             Err(e) if e.io => Err(JobError::CheckpointUnreadable(e)),
+            Err(e) if e.other_build => {
+                let build = checkpoint::read_manifest(ckpt_dir)
+                    .ok()
+                    .flatten()
+                    .map(|m| m.build_id)
+                    .unwrap_or_default();
+                let kept = match checkpoint::move_aside(ckpt_dir, &place.dir, &build) {
+                    Ok(to) => format!(
+                        "; it is kept, moved aside to {}, until the job is done (`run --resume-any-build` resumes it)",
+                        to.display()
+                    ),
+                    Err(me) => format!("; moving it aside failed ({me}), so it is replaced"),
+                };
+                progress.note(
+                    cfg,
+                    &format!("checkpoint refused, starting over: {e}{kept}"),
+                );
+                Training::fresh(cfg, opts)
+            }
             Err(e) => {
                 progress.note(cfg, &format!("checkpoint refused, starting over: {e}"));
                 Training::fresh(cfg, opts)
             }
         }
+    }
+
+    /// Continues from the checkpoint `r` read into this state's agent.
+    fn resume(
+        &mut self,
+        cfg: &JobConfig,
+        opts: &RunOptions,
+        r: checkpoint::Resumed,
+        progress: &dyn Progress,
+    ) -> Result<(), JobError> {
+        let t = self;
+        let m = &r.manifest;
+        let at = position(cfg, m);
+        progress.note(
+            cfg,
+            &format!(
+                "resuming at {at} (checkpoint written {})",
+                crate::run::status::ago(m.written_unix)
+            ),
+        );
+        t.train_env.set_reset_rng(r.env_rng);
+        t.rng = r.rng;
+        t.env_steps = m.env_steps;
+        t.wall_before = m.wall_seconds;
+        t.stalled_runs = m.stalled_runs;
+        t.other_builds = m.other_builds.clone();
+        if m.build_id != checkpoint::build_id() {
+            progress.note(
+                cfg,
+                &format!(
+                    "the checkpoint was written by another build ({}); from here on the job runs on this one's rounding",
+                    &m.build_id[..m.build_id.len().min(12)]
+                ),
+            );
+            t.other_builds.push(m.build_id.clone());
+        }
+        t.resumed = true;
+        t.rows = r.rows;
+        if let Some(rt) = r.test {
+            let mut test = Testing::fresh(cfg, opts)?;
+            test.env.set_reset_rng(rt.env_rng);
+            test.rng = rt.rng;
+            test.rows = rt.rows;
+            t.test = Some(test);
+        }
+        Ok(())
     }
 
     fn episode(&self) -> usize {
@@ -732,6 +841,7 @@ impl Training {
 fn run_job(
     cfg: &JobConfig,
     dir: &Path,
+    place: &checkpoint::Place,
     opts: &RunOptions,
     slot: usize,
     progress: &dyn Progress,
@@ -744,7 +854,7 @@ fn run_job(
         slot,
         progress,
         stop,
-        ckpt_dir: checkpoint::dir_for(dir, opts.checkpoint_dir.as_deref(), cfg),
+        ckpt_dir: place.resolve(&cfg.key(), &cfg.hash()),
         started: Instant::now(),
         episodes_this_run: Cell::new(0),
         saved_at: Cell::new(None),
@@ -753,7 +863,7 @@ fn run_job(
     if let Err(e) = prepare_dir(cfg, dir) {
         return fail_job(cfg, dir, None, e);
     }
-    let mut t = match Training::start(cfg, opts, &job.ckpt_dir, progress) {
+    let mut t = match Training::start(cfg, opts, &job.ckpt_dir, place, progress) {
         Ok(t) => t,
         Err(e) => return fail_job(cfg, dir, None, e),
     };
@@ -776,7 +886,7 @@ fn run_job(
     job.log(|b| b.tests_done(job.wall(&t), t.env_steps, tests));
     let outcome = finish_job(cfg, dir, opts, &t, job.wall(&t));
     if matches!(outcome, JobOutcome::Done(_)) {
-        checkpoint::remove(&job.ckpt_dir);
+        place.remove(&job.ckpt_dir);
     }
     outcome
 }

@@ -266,10 +266,13 @@ pub fn status(
     for e in &entries {
         let jd = results::job_dir(dir, &e.env, &e.algo, e.seed);
         let rows: Vec<TrainRow> = results::read_csv(&jd.join("train.csv")).unwrap_or_default();
-        let ckpt = match checkpoint_dir {
-            Some(r) => results::job_dir(r, &e.env, &e.algo, e.seed),
-            None => jd.join("checkpoint"),
-        };
+        let ckpt = checkpoint::place(
+            &jd,
+            checkpoint_dir,
+            (&e.env, &e.algo, e.seed),
+            &e.config_hash,
+        )
+        .resolve(&e.key, &e.config_hash);
         let read = checkpoint::read_manifest(&ckpt);
         let m = Measured::of(&rows, read.as_ref().ok().and_then(Option::as_ref));
         let state = job_state(&jd, read, m.as_ref().map_or(0, |m| m.episodes))?;
