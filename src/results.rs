@@ -269,6 +269,18 @@ pub fn job_status(dir: &Path) -> Result<JobStatus, ResultsError> {
     Ok(JobStatus::Unfinished)
 }
 
+/// The files every `run` writes into a job's folder that the folder of a job with a
+/// summary.json lacks (`config.yaml`: `status` and `play` read it). `report` and `check`
+/// need only summary.json, train.csv and test.csv ([`job_status`]), which hand-made and
+/// old folders hold too; `run` reruns, and `status` names, a job folder this finds
+/// incomplete.
+pub fn missing_run_files(dir: &Path) -> Vec<&'static str> {
+    ["config.yaml"]
+        .into_iter()
+        .filter(|f| !dir.join(f).is_file())
+        .collect()
+}
+
 fn subdirs(dir: &Path) -> Result<Vec<PathBuf>, ResultsError> {
     let mut v = Vec::new();
     for e in std::fs::read_dir(dir).map_err(io_err(dir))? {

@@ -944,3 +944,129 @@ fn a_checkpoint_held_by_another_sweep_is_busy_not_shared() {
         before
     );
 }
+
+// ---- A job is done only with all its files. ----
+
+#[test]
+fn a_done_job_without_its_config_is_incomplete_for_status_and_run_runs_it_again() {
+    let reference = folder(true);
+    let f = folder(true);
+    let job = f.out.join("Pendulum-v1/abq/seed-0");
+    std::fs::remove_file(job.join("config.yaml")).unwrap();
+    std::fs::remove_file(f.out.join("jobs.json")).unwrap();
+    let s = run(&["status", path(&f.out)]);
+    assert_eq!(s.status.code(), Some(0), "{}", text(&s));
+    let line = text(&s)
+        .lines()
+        .find(|l| l.starts_with("Pendulum-v1/abq/seed-0"))
+        .map(str::to_string)
+        .unwrap_or_else(|| panic!("listed: {}", text(&s)));
+    assert!(
+        line.contains("incomplete") && line.contains("without config.yaml"),
+        "{line}"
+    );
+    let (j, _) = status_of(&f.out, "Pendulum-v1/abq/seed-0");
+    assert_eq!(j["state"], "incomplete", "{j}");
+    assert_eq!(j["missing"], serde_json::json!(["config.yaml"]), "{j}");
+    // `report` and `check` need only the summary and the two CSVs, which are there.
+    assert_eq!(run(&["report", path(&f.out)]).status.code(), Some(0));
+    let o = run_into(&f.file, &f.out, &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        text(&o)
+            .contains("config.yaml is missing: the folder is incomplete, so the job runs again")
+            && text(&o).contains("1 done, 1 skipped"),
+        "{}",
+        text(&o)
+    );
+    assert!(job.join("config.yaml").is_file() && f.out.join("jobs.json").is_file());
+    let (j, _) = status_of(&f.out, "Pendulum-v1/abq/seed-0");
+    assert_eq!(j["state"], "done", "{j}");
+    common::assert_same_results(&reference.out, &f.out);
+}
+
+#[test]
+fn a_results_folder_deleted_while_a_job_runs_comes_back_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(
+        dir.path(),
+        "long.yaml",
+        &SWEEP.replace("train_episodes: 3", "train_episodes: 30"),
+    );
+    let (out, reference) = (dir.path().join("out"), dir.path().join("reference"));
+    let o = run_into(&file, &reference, &["--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let mut child = common::bin()
+        .args(["run", path(&file), "--out", path(&out), "--jobs", "1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id().to_string();
+    let (mut so, mut se) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
+    let drain_out = std::thread::spawn(move || {
+        let mut t = String::new();
+        let _ = so.read_to_string(&mut t);
+        t
+    });
+    let drain_err = std::thread::spawn(move || {
+        let mut t = String::new();
+        let _ = se.read_to_string(&mut t);
+        t
+    });
+    // Once the first job has written its config, stop the process, delete the whole
+    // results folder, and let it go on.
+    let first = out.join("Pendulum-v1/abq/seed-0");
+    let t = std::time::Instant::now();
+    while !first.join("config.yaml").is_file() && child.try_wait().unwrap().is_none() {
+        assert!(t.elapsed().as_secs() < 300, "timed out");
+        std::thread::sleep(std::time::Duration::from_millis(5)); // poll interval
+    }
+    let kill = |sig: &str| {
+        assert!(Command::new("kill")
+            .args([sig, &pid])
+            .status()
+            .unwrap()
+            .success())
+    };
+    kill("-STOP");
+    let mid_job = !first.join("summary.json").exists() && first.join("config.yaml").is_file();
+    std::fs::remove_dir_all(&out).unwrap();
+    kill("-CONT");
+    let status = child.wait().unwrap();
+    let said = drain_out.join().unwrap() + &drain_err.join().unwrap();
+    assert_eq!(status.code(), Some(0), "{said}");
+    if mid_job {
+        assert!(
+            said.contains("config.yaml") && said.contains("deleted while the job ran"),
+            "{said}"
+        );
+    }
+    // Every job folder with a summary has all its files; the job list is back.
+    for key in ["Pendulum-v1/abq/seed-0", "Pendulum-v1/td3/seed-0"] {
+        let d = out.join(key);
+        if d.join("summary.json").exists() {
+            for f in [
+                "config.yaml",
+                "train.csv",
+                "test.csv",
+                "agent.safetensors",
+                "tb",
+            ] {
+                assert!(d.join(f).exists(), "{key}: {f} missing: {said}");
+            }
+        }
+    }
+    assert!(out.join("jobs.json").is_file(), "{said}");
+    // status lists every job; a rerun finishes whatever is missing, to the same results.
+    let s = run(&["status", path(&out)]);
+    assert_eq!(s.status.code(), Some(0), "{}", text(&s));
+    assert!(
+        text(&s).contains("Pendulum-v1/abq/seed-0") && text(&s).contains("Pendulum-v1/td3/seed-0"),
+        "{}",
+        text(&s)
+    );
+    let o = run_into(&file, &out, &["--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    common::assert_same_results(&reference, &out);
+}

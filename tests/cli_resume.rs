@@ -725,9 +725,16 @@ fn checkpoint_dir_keeps_checkpoints_outside_the_results_and_cleans_up() {
     ];
     let o = run_into(&c.file, &c.out, &args);
     assert_eq!(o.status.code(), Some(3), "{}", text(&o));
-    assert!(ck
-        .join("HalfCheetah-v4/td3/seed-0/checkpoint.json")
-        .exists());
+    // Keyed by config under the shared root: seed-0/config-<hash>/.
+    let keyed: Vec<PathBuf> = walk(&ck.join("HalfCheetah-v4/td3/seed-0"))
+        .into_iter()
+        .filter(|p| p.file_name().is_some_and(|n| n == "checkpoint.json"))
+        .collect();
+    assert_eq!(keyed.len(), 1, "{keyed:?}");
+    assert!(keyed[0]
+        .parent()
+        .and_then(|d| d.file_name())
+        .is_some_and(|n| n.to_string_lossy().starts_with("config-")));
     assert_eq!(checkpoints(&c.out), 0, "nothing inside the results folder");
     let s = common::run(&[
         "status",

@@ -188,6 +188,13 @@ pub fn run_sweep(models: ModelSource, a: &RunArgs) -> Result<ExitCode> {
     let progress = CliProgress::new(mode, opts.jobs, Duration::from_secs(10));
     let outcome = runner::run(&planned, &opts, &progress, &stop);
     progress.finish();
+    // The job list is gone if the results folder was removed while the jobs ran (they
+    // write their own files again): `status` lists the sweep from it.
+    if !opts.out.join(status::INDEX).is_file() {
+        if let Err(e) = status::record_jobs(&opts.out, &sweep.jobs) {
+            errln!("cannot write the job list into {}: {e}", opts.out.display());
+        }
+    }
     Ok(summarise(&sweep.name, &opts, &outcome))
 }
 

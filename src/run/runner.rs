@@ -230,6 +230,9 @@ pub struct PlannedJob {
     pub dir: PathBuf,
     /// Done already (same config hash): the summary found.
     pub done: Option<Summary>,
+    /// summary.json is there but a file every run writes is not (the folder was damaged
+    /// after or while the job ran): the job is run again, and this says why.
+    pub incomplete: Option<String>,
 }
 
 /// Checks every job's folder and decides what to run.
@@ -240,6 +243,7 @@ pub fn plan(jobs: &[JobConfig], opts: &RunOptions) -> Result<Vec<PlannedJob>, Ru
         let dir = job_dir(&opts.out, &cfg.env, &cfg.algo, cfg.seed);
         let hash = cfg.hash();
         let mut done = None;
+        let mut incomplete = None;
         let before = conflicts.len();
         let cfg_path = dir.join("config.yaml");
         if cfg_path.exists() && !opts.force {
@@ -258,7 +262,17 @@ pub fn plan(jobs: &[JobConfig], opts: &RunOptions) -> Result<Vec<PlannedJob>, Ru
         }
         if !opts.force && conflicts.len() == before {
             match results::job_status(&dir) {
-                Ok(JobStatus::Done(s)) if s.config_hash == hash => done = Some(s),
+                Ok(JobStatus::Done(s)) if s.config_hash == hash => {
+                    match results::missing_run_files(&dir).as_slice() {
+                        [] => done = Some(s),
+                        missing => {
+                            incomplete = Some(format!(
+                                "summary.json is there but {} is missing: the folder is incomplete, so the job runs again",
+                                missing.join(", ")
+                            ))
+                        }
+                    }
+                }
                 Ok(JobStatus::Done(s)) => conflicts.push(format!(
                     "{}: summary.json was made by a different config (hash {}, now {hash}); use --force to redo it",
                     dir.display(),
@@ -272,6 +286,7 @@ pub fn plan(jobs: &[JobConfig], opts: &RunOptions) -> Result<Vec<PlannedJob>, Ru
             config: cfg.clone(),
             dir,
             done,
+            incomplete,
         });
     }
     if !conflicts.is_empty() {
@@ -310,6 +325,11 @@ pub fn run(
         .map(|c| (c.train_episodes + c.test_episodes) as u64)
         .sum();
     progress.sweep_started(&configs, planned.len() - to_run.len(), total);
+    for p in &to_run {
+        if let Some(why) = &p.incomplete {
+            progress.note(&p.config, why);
+        }
+    }
     let results: Mutex<Vec<Option<JobOutcome>>> = Mutex::new(vec![None; to_run.len()]);
     let next = AtomicUsize::new(0);
     let workers = opts.jobs.max(1).min(to_run.len().max(1));
@@ -574,6 +594,11 @@ fn prepare_dir(cfg: &JobConfig, dir: &Path) -> Result<(), JobError> {
             }
         }
     }
+    write_config(cfg, dir)
+}
+
+/// Writes the job's `config.yaml`.
+fn write_config(cfg: &JobConfig, dir: &Path) -> Result<(), JobError> {
     let yaml = serde_yaml::to_string(cfg).map_err(JobError::Config)?;
     Ok(write_atomic(&dir.join("config.yaml"), yaml.as_bytes())?)
 }
@@ -882,6 +907,9 @@ fn run_job(
         Ok(Some(reason)) => return job.stopped(&t, reason),
         Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
     }
+    if let Err(e) = job.restore_missing(&t) {
+        return fail_job(cfg, dir, None, e);
+    }
     let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
     job.log(|b| b.tests_done(job.wall(&t), t.env_steps, tests));
     let outcome = finish_job(cfg, dir, opts, &t, job.wall(&t));
@@ -980,6 +1008,41 @@ impl JobRun<'_> {
             }
             *last_ckpt = Instant::now();
         }
+    }
+
+    /// Writes again, from the job's state, the files of its folder that were deleted
+    /// while it ran (the whole results folder removed, say), and says so: summary.json,
+    /// written next, commits a job only with every file of it there.
+    fn restore_missing(&self, t: &Training) -> Result<(), JobError> {
+        let mut gone = Vec::new();
+        if !self.dir.join("config.yaml").is_file() {
+            write_config(self.cfg, self.dir)?;
+            gone.push("config.yaml");
+        }
+        if !t.rows.is_empty() && !self.dir.join("train.csv").is_file() {
+            self.write_train(&t.rows)?;
+            gone.push("train.csv");
+        }
+        let tb = self
+            .dir
+            .join(crate::run::tensorboard::DIR)
+            .join(crate::run::tensorboard::FILE);
+        // (Also when opening it failed earlier: the folder may have gone in between.)
+        if self.opts.tensorboard && !tb.is_file() {
+            self.open_board(t);
+            gone.push("the TensorBoard file");
+        }
+        if !gone.is_empty() {
+            self.progress.note(
+                self.cfg,
+                &format!(
+                    "{} of {} deleted while the job ran; written again from the job's state",
+                    gone.join(", "),
+                    self.dir.display()
+                ),
+            );
+        }
+        Ok(())
     }
 
     fn write_train(&self, rows: &[TrainRow]) -> Result<(), results::ResultsError> {

@@ -136,6 +136,12 @@ pub enum JobState {
         #[serde(skip_serializing_if = "Option::is_none")]
         unusable: Option<String>,
     },
+    /// summary.json is there, but a file every run writes is not (the folder was damaged
+    /// while or after the job ran): `run` runs the job again.
+    Incomplete {
+        /// The files missing.
+        missing: Vec<String>,
+    },
     /// Nothing yet.
     NotStarted,
 }
@@ -245,15 +251,25 @@ pub fn status(
             let cfg: Option<JobConfig> = crate::fsafe::read_to_string(&j.dir.join("config.yaml"))
                 .ok()
                 .and_then(|t| serde_yaml::from_str(&t).ok());
-            let Some(cfg) = cfg else { continue };
+            // Without config.yaml a summary still says what the job was (and the job is
+            // listed as incomplete).
+            let (train_episodes, test_episodes, config_hash) = match (cfg, &j.status) {
+                (Some(cfg), _) => (cfg.train_episodes, cfg.test_episodes, cfg.hash()),
+                (None, JobStatus::Done(s)) => (
+                    s.train_episodes,
+                    s.test_returns.len(),
+                    s.config_hash.clone(),
+                ),
+                (None, _) => continue,
+            };
             entries.push(IndexEntry {
                 key,
                 env: j.env,
                 algo: j.algo,
                 seed: j.seed,
-                train_episodes: cfg.train_episodes,
-                test_episodes: cfg.test_episodes,
-                config_hash: cfg.hash(),
+                train_episodes,
+                test_episodes,
+                config_hash,
             });
         }
     } else if entries.is_empty() {
@@ -314,7 +330,11 @@ fn job_state(
             holder,
         });
     }
+    let missing = results::missing_run_files(jd);
     Ok(match results::job_status(jd)? {
+        JobStatus::Done(_) if !missing.is_empty() => JobState::Incomplete {
+            missing: missing.into_iter().map(str::to_string).collect(),
+        },
         JobStatus::Done(s) => JobState::Done {
             test_mean: s.test_mean,
             wall_seconds: s.wall_seconds,
@@ -518,6 +538,15 @@ impl StatusReport {
                         None => "interrupted without a checkpoint: starts over".into(),
                     },
                 ),
+                JobState::Incomplete { missing } => (
+                    "incomplete",
+                    0,
+                    0,
+                    format!(
+                        "summary.json without {}: the next run runs it again",
+                        missing.join(", ")
+                    ),
+                ),
                 JobState::NotStarted => ("not started", 0, 0, String::new()),
             };
             let left = j.seconds_left.map_or("?".into(), duration);
@@ -534,7 +563,10 @@ impl StatusReport {
             count(|s| matches!(s, JobState::Running { .. })),
             count(|s| matches!(s, JobState::Resumable { .. })),
             count(|s| matches!(s, JobState::Failed { .. })),
-            count(|s| matches!(s, JobState::NotStarted | JobState::Interrupted { .. })),
+            count(|s| matches!(
+                s,
+                JobState::NotStarted | JobState::Interrupted { .. } | JobState::Incomplete { .. }
+            )),
         ));
         out.push_str(&format!(
             "training episodes: {} of {} done; test episodes: {} of {} done; env steps: {} done, about {} left\n",
