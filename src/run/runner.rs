@@ -127,6 +127,33 @@ impl StopSignal {
     }
 }
 
+/// The progress rule, written once: whether a stop for `reason` is honoured by a worker
+/// or a job that has finished `done` units in this run (jobs for a worker, episodes for a
+/// job). A signal is honoured at once; a time budget only once one unit is done, so that
+/// no budget, however short, keeps a sweep from progressing; the episode budget is per
+/// job ([`stop_before_episode`]), never a reason to stop the sweep.
+pub fn honoured(reason: StopReason, done: usize) -> bool {
+    match reason {
+        StopReason::EpisodeBudget => false,
+        StopReason::TimeBudget => done > 0,
+        StopReason::Terminated | StopReason::Interrupted => true,
+    }
+}
+
+/// Why a job stops before its next episode, if at all: its `--max-episodes` budget
+/// (`max_episodes`) spent by the `done` episodes of this run, else the sweep's request
+/// (`requested`) when the progress rule ([`honoured`]) lets it.
+pub fn stop_before_episode(
+    max_episodes: Option<usize>,
+    requested: Option<StopReason>,
+    done: usize,
+) -> Option<StopReason> {
+    if max_episodes.is_some_and(|n| done >= n) {
+        return Some(StopReason::EpisodeBudget);
+    }
+    requested.filter(|&r| honoured(r, done))
+}
+
 /// Why a sweep cannot start.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
@@ -339,14 +366,9 @@ pub fn run(
             s.spawn(move || {
                 let mut ran = 0usize;
                 loop {
-                    // An episode budget is per job; a time budget stops a worker once it has
-                    // run a job (each job it runs finishes an episode first), so every run
-                    // makes progress; a signal stops it at once.
-                    let sweep_stopped = stop.requested().is_some_and(|r| match r {
-                        StopReason::EpisodeBudget => false,
-                        StopReason::TimeBudget => ran > 0,
-                        _ => true,
-                    });
+                    // A worker takes no new job once the rule says stop: a time budget after
+                    // it has run one (which finished an episode), a signal at once.
+                    let sweep_stopped = stop.requested().is_some_and(|r| honoured(r, ran));
                     if sweep_stopped {
                         break;
                     }
@@ -975,15 +997,11 @@ impl JobRun<'_> {
     /// once this run has finished an episode of the job, so that no budget, however
     /// short, can keep a sweep from progressing; signals are honoured at once.
     fn stop_now(&self) -> Option<StopReason> {
-        let done = self.episodes_this_run.get();
-        if self.opts.max_episodes.is_some_and(|n| done >= n) {
-            return Some(StopReason::EpisodeBudget);
-        }
-        match self.stop.requested() {
-            Some(StopReason::TimeBudget) if done == 0 => None,
-            Some(StopReason::EpisodeBudget) => None,
-            r => r,
-        }
+        stop_before_episode(
+            self.opts.max_episodes,
+            self.stop.requested(),
+            self.episodes_this_run.get(),
+        )
     }
 
     /// One more episode finished: count it, and checkpoint when one is due (not after
@@ -1284,4 +1302,52 @@ fn finish_job(
         return fail_job(cfg, dir, None, e.into());
     }
     JobOutcome::Done(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use StopReason::*;
+
+    #[test]
+    fn a_time_budget_spent_before_the_first_episode_still_lets_one_run() {
+        assert_eq!(stop_before_episode(None, Some(TimeBudget), 0), None);
+        assert_eq!(
+            stop_before_episode(None, Some(TimeBudget), 1),
+            Some(TimeBudget)
+        );
+        // A worker likewise takes its first job, and no other.
+        assert!(!honoured(TimeBudget, 0) && honoured(TimeBudget, 1));
+    }
+
+    #[test]
+    fn signals_stop_at_once_and_the_episode_budget_is_per_job() {
+        for r in [Terminated, Interrupted] {
+            assert!(honoured(r, 0));
+            assert_eq!(stop_before_episode(None, Some(r), 0), Some(r));
+        }
+        // The sweep-wide episode budget request never stops a worker or a job by itself.
+        assert!(!honoured(EpisodeBudget, 5));
+        assert_eq!(stop_before_episode(None, Some(EpisodeBudget), 5), None);
+        // A job's own budget does, once this run has finished that many episodes.
+        assert_eq!(stop_before_episode(Some(2), None, 1), None);
+        assert_eq!(stop_before_episode(Some(2), None, 2), Some(EpisodeBudget));
+        assert_eq!(
+            stop_before_episode(Some(2), Some(Interrupted), 2),
+            Some(EpisodeBudget)
+        );
+        assert_eq!(stop_before_episode(None, None, 1000), None);
+    }
+
+    #[test]
+    fn the_strongest_reason_asked_for_wins() {
+        let s = StopSignal::new();
+        assert_eq!(s.requested(), None);
+        s.request(TimeBudget);
+        s.request(Interrupted);
+        s.request(Terminated);
+        assert_eq!(s.requested(), Some(Interrupted));
+        let spent = StopSignal::with_budget(Duration::ZERO);
+        assert_eq!(spent.requested(), Some(TimeBudget));
+    }
 }
