@@ -14,7 +14,6 @@ use crate::run::rollout::{run_episode, run_random_episode, RolloutError};
 use crate::run::tensorboard::Board;
 use crate::sweep::config::JobConfig;
 use rand_chacha::ChaCha8Rng;
-use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -894,7 +893,7 @@ fn run_job(
     progress: &dyn Progress,
     stop: &StopSignal,
 ) -> JobOutcome {
-    let job = JobRun {
+    let mut job = JobRun {
         cfg,
         dir,
         opts,
@@ -903,9 +902,9 @@ fn run_job(
         stop,
         ckpt_dir: place.resolve(&cfg.key(), &cfg.hash()),
         started: Instant::now(),
-        episodes_this_run: Cell::new(0),
-        saved_at: Cell::new(None),
-        board: RefCell::new(None),
+        episodes_this_run: 0,
+        saved_at: None,
+        board: None,
     };
     if let Err(e) = prepare_dir(cfg, dir) {
         return fail_job(cfg, dir, None, e);
@@ -933,7 +932,8 @@ fn run_job(
         return fail_job(cfg, dir, None, e);
     }
     let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
-    job.log(|b| b.tests_done(job.wall(&t), t.env_steps, tests));
+    let wall = job.wall(&t);
+    job.log(|b| b.tests_done(wall, t.env_steps, tests));
     let outcome = finish_job(cfg, dir, opts, &t, job.wall(&t));
     if matches!(outcome, JobOutcome::Done(_)) {
         place.remove(&job.ckpt_dir);
@@ -953,19 +953,19 @@ struct JobRun<'a> {
     ckpt_dir: PathBuf,
     started: Instant,
     /// Episodes (training or test) this run has finished.
-    episodes_this_run: Cell<usize>,
+    episodes_this_run: usize,
     /// The position (episodes done) of the last checkpoint this run wrote.
-    saved_at: Cell<Option<usize>>,
+    saved_at: Option<usize>,
     /// The job's TensorBoard event file, when it is written.
-    board: RefCell<Option<Board>>,
+    board: Option<Board>,
 }
 
 impl JobRun<'_> {
     /// (Re)writes the job's event file from the rows it starts from (a checkpoint's, or
     /// none); a failure is said once and the job goes on without it.
-    fn open_board(&self, t: &Training) {
+    fn open_board(&mut self, t: &Training) {
         match Board::open(self.dir, self.cfg.agent.kind(), &t.rows, t.wall_before) {
-            Ok(b) => *self.board.borrow_mut() = Some(b),
+            Ok(b) => self.board = Some(b),
             Err(e) => self.progress.note(
                 self.cfg,
                 &format!("TensorBoard file not written ({e}); the job goes on without it"),
@@ -975,12 +975,11 @@ impl JobRun<'_> {
 
     /// Appends to the event file; on an error says so and stops writing it (results
     /// never depend on it).
-    fn log(&self, f: impl FnOnce(&mut Board) -> std::io::Result<()>) {
-        let mut slot = self.board.borrow_mut();
-        let Some(b) = slot.as_mut() else { return };
+    fn log(&mut self, f: impl FnOnce(&mut Board) -> std::io::Result<()>) {
+        let Some(b) = self.board.as_mut() else { return };
         if let Err(e) = f(b) {
             let path = b.path().display().to_string();
-            *slot = None;
+            self.board = None;
             self.progress.note(
                 self.cfg,
                 &format!("TensorBoard file {path} not written any more ({e}); the job goes on"),
@@ -1000,14 +999,14 @@ impl JobRun<'_> {
         stop_before_episode(
             self.opts.max_episodes,
             self.stop.requested(),
-            self.episodes_this_run.get(),
+            self.episodes_this_run,
         )
     }
 
     /// One more episode finished: count it, and checkpoint when one is due (not after
     /// the last test episode: the job is about to write its results).
-    fn finished_episode(&self, t: &Training, last_ckpt: &mut Instant) {
-        self.episodes_this_run.set(self.episodes_this_run.get() + 1);
+    fn finished_episode(&mut self, t: &Training, last_ckpt: &mut Instant) {
+        self.episodes_this_run += 1;
         let cfg = self.cfg;
         let last = t
             .test
@@ -1019,7 +1018,7 @@ impl JobRun<'_> {
             .is_some_and(|every| last_ckpt.elapsed() >= every);
         if due && !last {
             match t.checkpoint(cfg, &self.ckpt_dir, self.wall(t), 0) {
-                Ok(_) => self.saved_at.set(Some(t.episodes_done())),
+                Ok(_) => self.saved_at = Some(t.episodes_done()),
                 Err(e) => self
                     .progress
                     .note(cfg, &format!("could not write the checkpoint: {e}")),
@@ -1031,7 +1030,7 @@ impl JobRun<'_> {
     /// Writes again, from the job's state, the files of its folder that were deleted
     /// while it ran (the whole results folder removed, say), and says so: summary.json,
     /// written next, commits a job only with every file of it there.
-    fn restore_missing(&self, t: &Training) -> Result<(), JobError> {
+    fn restore_missing(&mut self, t: &Training) -> Result<(), JobError> {
         let mut gone = Vec::new();
         if !self.dir.join("config.yaml").is_file() {
             write_config(self.cfg, self.dir)?;
@@ -1074,7 +1073,7 @@ impl JobRun<'_> {
     /// The training episodes left: `Ok(None)` when all are done (the test phase is then
     /// set up), `Ok(Some(reason))` when a stop came first (the caller checkpoints),
     /// `Err((episode, message))` on failure. Flushes train.csv every 20 s.
-    fn train(&self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, JobError)> {
+    fn train(&mut self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, JobError)> {
         let cfg = self.cfg;
         // A resumed curve replaces whatever a killed run flushed after its checkpoint.
         self.write_train(&t.rows)
@@ -1099,7 +1098,7 @@ impl JobRun<'_> {
             if t.episode() < cfg.train_episodes {
                 self.finished_episode(t, &mut last_ckpt);
             } else {
-                self.episodes_this_run.set(self.episodes_this_run.get() + 1);
+                self.episodes_this_run += 1;
             }
         }
         self.write_train(&t.rows).map_err(|e| (None, e.into()))?;
@@ -1109,7 +1108,7 @@ impl JobRun<'_> {
 
     /// One training episode (the env's reset stream was set from the job's streams),
     /// its row and its progress line.
-    fn train_episode(&self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), JobError> {
+    fn train_episode(&mut self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), JobError> {
         let ep = t.episode();
         let stats = run_episode(
             t.train_env.as_mut(),
@@ -1151,7 +1150,7 @@ impl JobRun<'_> {
 
     /// The greedy test episodes left (the test env's own stream): `Ok(None)`
     /// when all are done, `Ok(Some(reason))` when a stop came first.
-    fn test(&self, t: &mut Training) -> Result<Option<StopReason>, JobError> {
+    fn test(&mut self, t: &mut Training) -> Result<Option<StopReason>, JobError> {
         let cfg = self.cfg;
         if t.test.is_none() {
             t.test = Some(Testing::fresh(cfg, self.opts)?);
@@ -1207,11 +1206,11 @@ impl JobRun<'_> {
     /// checkpoint's data as it is and counts the stall in its manifest.
     fn stopped(&self, t: &Training, reason: StopReason) -> JobOutcome {
         let _ = self.write_train(&t.rows);
-        let progressed = self.episodes_this_run.get() > 0;
+        let progressed = self.episodes_this_run > 0;
         let stalled_runs = if progressed { 0 } else { t.stalled_runs + 1 };
         let saved = if !progressed && t.resumed {
             checkpoint::mark_stalled(&self.ckpt_dir).map(|_| ())
-        } else if self.saved_at.get() == Some(t.episodes_done()) {
+        } else if self.saved_at == Some(t.episodes_done()) {
             Ok(())
         } else {
             t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t), stalled_runs)
