@@ -1308,6 +1308,132 @@ mod tests {
     use super::*;
     use StopReason::*;
 
+    /// One tiny Pendulum job (3 training, 2 test episodes): in-process, no binary spawned.
+    fn job() -> JobConfig {
+        let yaml = "name: unit
+seeds: [0]
+train_episodes: 3
+test_episodes: 2
+algorithms:
+  abq: {kind: abq, trunk: [8], value_hidden: 4, branch_hidden: 4, learning_starts: 50, batch_size: 4, buffer_size: 500}
+envs:
+  - id: Pendulum-v1
+";
+        let sweep = crate::sweep::config::Sweep::parse(yaml, "unit.yaml").unwrap();
+        sweep.jobs.into_iter().next().unwrap()
+    }
+
+    fn options(out: &Path, max_episodes: Option<usize>) -> RunOptions {
+        let mut o = RunOptions::new(out.to_path_buf(), ModelSource::Embedded);
+        o.save_weights = false;
+        o.tensorboard = false;
+        o.checkpoint_every = None;
+        o.max_episodes = max_episodes;
+        o
+    }
+
+    /// Runs the job once into `out`; its outcome.
+    fn once(out: &Path, max_episodes: Option<usize>, stop: &StopSignal) -> JobOutcome {
+        let opts = options(out, max_episodes);
+        let planned = plan(&[job()], &opts).unwrap();
+        let mut o = run(&planned, &opts, &Silent, stop);
+        o.jobs.pop().unwrap().1
+    }
+
+    /// train.csv without its wall-clock column, and test.csv.
+    fn files(out: &Path) -> (Vec<String>, String) {
+        let dir = job_dir(out, "Pendulum-v1", "abq", 0);
+        let train = std::fs::read_to_string(dir.join("train.csv")).unwrap();
+        let train = train
+            .lines()
+            .map(|l| {
+                let cells: Vec<&str> = l.split(',').collect();
+                // wall_seconds is the one column that differs run to run.
+                let wall = train
+                    .lines()
+                    .next()
+                    .unwrap()
+                    .split(',')
+                    .position(|c| c == "wall_seconds")
+                    .unwrap();
+                cells
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| *i != wall)
+                    .map(|(_, c)| *c)
+                    .collect::<Vec<_>>()
+                    .join(",")
+            })
+            .collect();
+        (
+            train,
+            std::fs::read_to_string(dir.join("test.csv")).unwrap(),
+        )
+    }
+
+    #[test]
+    fn stopped_at_every_episode_boundary_of_both_phases_a_job_ends_in_the_uninterrupted_files() {
+        let d = tempfile::tempdir().unwrap();
+        let (whole, parts) = (d.path().join("whole"), d.path().join("parts"));
+        assert!(matches!(
+            once(&whole, None, &StopSignal::new()),
+            JobOutcome::Done(_)
+        ));
+        let mut positions = Vec::new();
+        loop {
+            match once(&parts, Some(1), &StopSignal::new()) {
+                JobOutcome::Stopped {
+                    reason: EpisodeBudget,
+                    episode,
+                    test_episode,
+                    checkpoint: true,
+                    stalled_runs: 0,
+                    ..
+                } => positions.push((episode, test_episode)),
+                JobOutcome::Done(_) => break,
+                other => panic!("{other:?}"),
+            }
+            assert!(positions.len() < 10, "{positions:?}");
+        }
+        // One episode a run: three boundaries in training, two in the test phase (the
+        // last test episode ends the job); each resume continued where the last stopped.
+        assert_eq!(positions, [(1, 0), (2, 0), (3, 0), (3, 1)]);
+        assert_eq!(files(&whole), files(&parts));
+        let ck = job_dir(&parts, "Pendulum-v1", "abq", 0).join("checkpoint");
+        assert!(!ck.exists(), "a done job keeps no checkpoint");
+    }
+
+    #[test]
+    fn a_time_budget_spent_before_the_first_episode_still_finishes_one_and_checkpoints_it() {
+        let d = tempfile::tempdir().unwrap();
+        for n in 1..=2 {
+            match once(d.path(), None, &StopSignal::with_budget(Duration::ZERO)) {
+                JobOutcome::Stopped {
+                    reason: TimeBudget,
+                    episode,
+                    checkpoint: true,
+                    stalled_runs: 0,
+                    ..
+                } => assert_eq!(episode, n),
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn a_signal_before_the_start_runs_nothing() {
+        let d = tempfile::tempdir().unwrap();
+        let stop = StopSignal::new();
+        stop.request(Terminated);
+        assert!(matches!(
+            once(d.path(), None, &stop),
+            JobOutcome::NotStarted
+        ));
+        assert!(!job_dir(d.path(), "Pendulum-v1", "abq", 0)
+            .join("config.yaml")
+            .exists());
+    }
+
     #[test]
     fn a_time_budget_spent_before_the_first_episode_still_lets_one_run() {
         assert_eq!(stop_before_episode(None, Some(TimeBudget), 0), None);
