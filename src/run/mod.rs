@@ -2,8 +2,11 @@
 //! checkpoints, locks, progress, status and the TensorBoard writer.
 
 pub mod checkpoint;
+pub mod job;
 pub mod lock;
 pub mod options;
+pub mod plan;
+pub mod pool;
 pub mod progress;
 pub mod rollout;
 pub mod runner;
