@@ -754,3 +754,319 @@ fn a_checkpoint_that_cannot_be_updated_names_the_one_that_remains() {
         text(&o)
     );
 }
+
+// ---- Checkpoints that are another build's, or another config's under a shared root. ----
+
+/// The folders directly in `dir` whose names start with `prefix`.
+fn named(dir: &Path, prefix: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.file_name().unwrap().to_string_lossy().starts_with(prefix))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn another_builds_checkpoint_is_moved_aside_until_the_job_is_done_and_any_build_rescues_it() {
+    let reference = folder(true);
+    let f = folder(false);
+    let only = ["--only", "Pendulum-v1/abq/*"];
+    let o = stop_after(&f, "2", &only);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    let job = f.out.join("Pendulum-v1/abq/seed-0");
+    let m = job.join("checkpoint/checkpoint.json");
+    let mut v: serde_json::Value = serde_json::from_slice(&std::fs::read(&m).unwrap()).unwrap();
+    v["build_id"] = "f".repeat(64).into();
+    std::fs::write(&m, common::sealed(v)).unwrap();
+    // Refused (another build), and kept beside the job's own checkpoint folder.
+    let o = stop_after(&f, "1", &only);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    let aside = job.join("checkpoint.build-ffffffffffff");
+    assert!(
+        text(&o).contains("checkpoint refused, starting over")
+            && text(&o).contains(&format!("moved aside to {}", aside.display()))
+            && text(&o).contains("--resume-any-build"),
+        "{}",
+        text(&o)
+    );
+    let kept: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(aside.join("checkpoint.json")).unwrap()).unwrap();
+    assert_eq!(kept["episode"], 2, "{kept}");
+    assert_eq!(named(&job, "checkpoint.build-").len(), 1);
+    // This build's own checkpoint is at episode 1 now.
+    let own: serde_json::Value = serde_json::from_slice(&std::fs::read(&m).unwrap()).unwrap();
+    assert_eq!(own["episode"], 1, "{own}");
+    // Asked to, the run takes the further one (episode 2 of the other build) and, once
+    // the job is done, deletes every checkpoint of it.
+    let o = run_into(&f.file, &f.out, &["--resume-any-build", only[0], only[1]]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        text(&o).contains("is further")
+            && text(&o).contains("resuming at episode 2")
+            && text(&o).contains("written by another build"),
+        "{}",
+        text(&o)
+    );
+    assert!(named(&job, "checkpoint").is_empty(), "{:?}", walk(&job));
+    let (a, b) = (
+        reference.out.join("Pendulum-v1/abq/seed-0/train.csv"),
+        job.join("train.csv"),
+    );
+    assert_eq!(common::comparable(&a), common::comparable(&b));
+}
+
+/// The hostile sweep with ABQ's batch size set to `batch` (the same job keys, another
+/// config).
+fn with_batch(dir: &Path, name: &str, batch: u32) -> PathBuf {
+    write(
+        dir,
+        name,
+        &SWEEP.replace(
+            "batch_size: 4, buffer_size: 500}\n  td3",
+            &format!("batch_size: {batch}, buffer_size: 500}}\n  td3"),
+        ),
+    )
+}
+
+#[test]
+fn a_shared_checkpoint_dir_keeps_each_configs_checkpoint_and_reads_the_unkeyed_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (
+        with_batch(dir.path(), "a.yaml", 4),
+        with_batch(dir.path(), "b.yaml", 8),
+    );
+    let ck = dir.path().join("ckpts");
+    let ckarg = ["--only", "Pendulum-v1/abq/*", "--checkpoint-dir", path(&ck)];
+    let go = |file: &Path, out: &str, extra: &[&str]| {
+        let mut args = vec!["--quiet"];
+        args.extend_from_slice(&ckarg);
+        args.extend_from_slice(extra);
+        run_into(file, &dir.path().join(out), &args)
+    };
+    for (file, out) in [(&a, "out-a"), (&b, "out-b")] {
+        let o = go(file, out, &["--max-episodes", "1"]);
+        assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+        assert!(!text(&o).contains("refused"), "{}", text(&o));
+    }
+    let seed = ck.join("Pendulum-v1/abq/seed-0");
+    let keyed = named(&seed, "config-");
+    assert_eq!(keyed.len(), 2, "one checkpoint per config: {:?}", walk(&ck));
+    // Each sweep resumes its own.
+    for (file, out) in [(&a, "out-a"), (&b, "out-b")] {
+        let o = run_into(
+            file,
+            &dir.path().join(out),
+            &[&ckarg[..], &["--max-episodes", "1"]].concat(),
+        );
+        assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+        assert!(text(&o).contains("resuming at episode 1"), "{}", text(&o));
+    }
+    // A checkpoint at the unkeyed path of earlier builds, of this config, is resumed; one
+    // of another config there is left alone.
+    let index: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("out-a/jobs.json")).unwrap())
+            .unwrap();
+    let hash = index["jobs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["key"] == "Pendulum-v1/abq/seed-0")
+        .unwrap()["config_hash"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let a_dir = seed.join(format!("config-{hash}"));
+    assert!(keyed.contains(&a_dir), "{keyed:?}");
+    for f in walk(&a_dir) {
+        let name = f.file_name().unwrap().to_owned();
+        if name != ".lock" {
+            std::fs::rename(&f, seed.join(name)).unwrap();
+        }
+    }
+    std::fs::remove_dir_all(&a_dir).unwrap();
+    let o = go(&a, "out-a", &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("resuming at episode 2"), "{}", text(&o));
+    assert!(!seed.join("checkpoint.json").exists(), "{:?}", walk(&ck));
+    let left = walk(&ck);
+    assert!(
+        !left.is_empty() && left.iter().all(|p| !p.starts_with(&a_dir)),
+        "b's checkpoint stays, a's is gone: {left:?}"
+    );
+    let o = go(&b, "out-b", &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("resuming at episode 2"), "{}", text(&o));
+    assert!(walk(&ck).is_empty(), "{:?}", walk(&ck));
+}
+
+#[test]
+fn a_checkpoint_held_by_another_sweep_is_busy_not_shared() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = with_batch(dir.path(), "a.yaml", 4);
+    let ck = dir.path().join("ckpts");
+    let args = [
+        "--quiet",
+        "--only",
+        "Pendulum-v1/abq/*",
+        "--checkpoint-dir",
+        path(&ck),
+        "--max-episodes",
+        "1",
+    ];
+    let o = run_into(&file, &dir.path().join("one"), &args);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    let keyed = named(&ck.join("Pendulum-v1/abq/seed-0"), "config-");
+    assert_eq!(keyed.len(), 1);
+    // Another sweep's run holds it (flock, as a run does); this one, into another --out,
+    // leaves it alone.
+    let mut holder = Command::new("flock")
+        .arg(keyed[0].join(".lock"))
+        .args(["-c", "echo held; exec sleep 600"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = [0u8; 5];
+    holder.stdout.take().unwrap().read_exact(&mut line).unwrap();
+    let before = std::fs::read(keyed[0].join("checkpoint.json")).unwrap();
+    let o = run_into(&file, &dir.path().join("two"), &args);
+    let _ = holder.kill();
+    let _ = holder.wait();
+    assert!(
+        text(&o).contains("busy") && text(&o).contains(&keyed[0].display().to_string()),
+        "{}",
+        text(&o)
+    );
+    assert_eq!(
+        std::fs::read(keyed[0].join("checkpoint.json")).unwrap(),
+        before
+    );
+}
+
+// ---- A job is done only with all its files. ----
+
+#[test]
+fn a_done_job_without_its_config_is_incomplete_for_status_and_run_runs_it_again() {
+    let reference = folder(true);
+    let f = folder(true);
+    let job = f.out.join("Pendulum-v1/abq/seed-0");
+    std::fs::remove_file(job.join("config.yaml")).unwrap();
+    std::fs::remove_file(f.out.join("jobs.json")).unwrap();
+    let s = run(&["status", path(&f.out)]);
+    assert_eq!(s.status.code(), Some(0), "{}", text(&s));
+    let line = text(&s)
+        .lines()
+        .find(|l| l.starts_with("Pendulum-v1/abq/seed-0"))
+        .map(str::to_string)
+        .unwrap_or_else(|| panic!("listed: {}", text(&s)));
+    assert!(
+        line.contains("incomplete") && line.contains("without config.yaml"),
+        "{line}"
+    );
+    let (j, _) = status_of(&f.out, "Pendulum-v1/abq/seed-0");
+    assert_eq!(j["state"], "incomplete", "{j}");
+    assert_eq!(j["missing"], serde_json::json!(["config.yaml"]), "{j}");
+    // `report` and `check` need only the summary and the two CSVs, which are there.
+    assert_eq!(run(&["report", path(&f.out)]).status.code(), Some(0));
+    let o = run_into(&f.file, &f.out, &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        text(&o)
+            .contains("config.yaml is missing: the folder is incomplete, so the job runs again")
+            && text(&o).contains("1 done, 1 skipped"),
+        "{}",
+        text(&o)
+    );
+    assert!(job.join("config.yaml").is_file() && f.out.join("jobs.json").is_file());
+    let (j, _) = status_of(&f.out, "Pendulum-v1/abq/seed-0");
+    assert_eq!(j["state"], "done", "{j}");
+    common::assert_same_results(&reference.out, &f.out);
+}
+
+#[test]
+fn a_results_folder_deleted_while_a_job_runs_comes_back_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(
+        dir.path(),
+        "long.yaml",
+        &SWEEP.replace("train_episodes: 3", "train_episodes: 30"),
+    );
+    let (out, reference) = (dir.path().join("out"), dir.path().join("reference"));
+    let o = run_into(&file, &reference, &["--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let mut child = common::bin()
+        .args(["run", path(&file), "--out", path(&out), "--jobs", "1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id().to_string();
+    let (mut so, mut se) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
+    let drain_out = std::thread::spawn(move || {
+        let mut t = String::new();
+        let _ = so.read_to_string(&mut t);
+        t
+    });
+    let drain_err = std::thread::spawn(move || {
+        let mut t = String::new();
+        let _ = se.read_to_string(&mut t);
+        t
+    });
+    // Once the first job has written its config, stop the process, delete the whole
+    // results folder, and let it go on.
+    let first = out.join("Pendulum-v1/abq/seed-0");
+    let t = std::time::Instant::now();
+    while !first.join("config.yaml").is_file() && child.try_wait().unwrap().is_none() {
+        assert!(t.elapsed().as_secs() < 300, "timed out");
+        std::thread::sleep(std::time::Duration::from_millis(5)); // poll interval
+    }
+    let kill = |sig: &str| {
+        assert!(Command::new("kill")
+            .args([sig, &pid])
+            .status()
+            .unwrap()
+            .success())
+    };
+    kill("-STOP");
+    let mid_job = !first.join("summary.json").exists() && first.join("config.yaml").is_file();
+    std::fs::remove_dir_all(&out).unwrap();
+    kill("-CONT");
+    let status = child.wait().unwrap();
+    let said = drain_out.join().unwrap() + &drain_err.join().unwrap();
+    assert_eq!(status.code(), Some(0), "{said}");
+    if mid_job {
+        assert!(
+            said.contains("config.yaml") && said.contains("deleted while the job ran"),
+            "{said}"
+        );
+    }
+    // Every job folder with a summary has all its files; the job list is back.
+    for key in ["Pendulum-v1/abq/seed-0", "Pendulum-v1/td3/seed-0"] {
+        let d = out.join(key);
+        if d.join("summary.json").exists() {
+            for f in [
+                "config.yaml",
+                "train.csv",
+                "test.csv",
+                "agent.safetensors",
+                "tb",
+            ] {
+                assert!(d.join(f).exists(), "{key}: {f} missing: {said}");
+            }
+        }
+    }
+    assert!(out.join("jobs.json").is_file(), "{said}");
+    // status lists every job; a rerun finishes whatever is missing, to the same results.
+    let s = run(&["status", path(&out)]);
+    assert_eq!(s.status.code(), Some(0), "{}", text(&s));
+    assert!(
+        text(&s).contains("Pendulum-v1/abq/seed-0") && text(&s).contains("Pendulum-v1/td3/seed-0"),
+        "{}",
+        text(&s)
+    );
+    let o = run_into(&file, &out, &["--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    common::assert_same_results(&reference, &out);
+}
