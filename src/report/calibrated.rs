@@ -20,12 +20,15 @@
 //!   [1.00, 1.00] there); over several envs, the same score interval on the mean of the
 //!   per-env probabilities, their variances averaged;
 //! - the mean over envs of normalised per-env means: a stratified t (each env's variance
-//!   of its mean, summed; Satterthwaite's df).
+//!   of its mean, summed; Satterthwaite's df);
+//! - the aggregate IQM, median over envs and optimality gap: a stratified delete-one-seed
+//!   jackknife standard error with t's quantile ([`stratified_jackknife`]); the percentile
+//!   bootstrap over three seeds an env covered 0.82-0.86 of them at 3 seeds a side.
 //!
 //! With one seed on a side there is no interval: one seed says nothing about the spread.
 
 use super::dist::{normal_quantile, t_quantile, welch_df};
-use super::stats::{iqm, mean, percentile_interval, sample_std, Interval, CONFIDENCE};
+use super::stats::{self, iqm, mean, percentile_interval, sample_std, Interval, CONFIDENCE};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -300,6 +303,92 @@ pub fn stratified_mean(tasks: &[Vec<f64>]) -> Option<Interval> {
     Some([m - half, m + half])
 }
 
+/// How a statistic of a score matrix weighs its runs, which sets the jackknife's factor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pooling {
+    /// A function of each task's mean (the median over tasks): leaving a run out moves
+    /// only its own task's mean, and (n_t − 1)/n_t is the classic factor.
+    PerTask,
+    /// A function of all runs pooled (the IQM, the optimality gap): leaving a run out also
+    /// shrinks the pool from N to N − 1, so the factor is n_t (N − 1)² / ((n_t − 1) N²),
+    /// which makes the variance of a pooled mean exactly Σ_t n_t s_t² / N².
+    Pooled,
+}
+
+/// The stratified delete-one jackknife variance of a statistic `f` of a score matrix (the
+/// per-seed values of each env): Σ_t c_t Σ_i (θ_(t,i) − θ̄_t)², where θ_(t,i) is `f` with
+/// seed i of env t left out and c_t the factor of `pooling`. Returns the variance and the
+/// run counts of the envs that have two or more (the others add nothing); `None` when
+/// none has.
+pub fn stratified_jackknife(
+    tasks: &[Vec<f64>],
+    pooling: Pooling,
+    f: impl Fn(&[Vec<f64>]) -> f64,
+) -> Option<(f64, Vec<usize>)> {
+    let total = tasks.iter().map(Vec::len).sum::<usize>() as f64;
+    let mut var = 0.0;
+    let mut sizes = Vec::new();
+    let mut rest: Vec<Vec<f64>> = tasks.to_vec();
+    for (t, task) in tasks.iter().enumerate() {
+        let n = task.len();
+        if n < 2 {
+            continue;
+        }
+        let leave_out: Vec<f64> = (0..n)
+            .map(|i| {
+                rest[t].clear();
+                rest[t].extend(
+                    task.iter()
+                        .enumerate()
+                        .filter(|(j, _)| *j != i)
+                        .map(|(_, v)| *v),
+                );
+                f(&rest)
+            })
+            .collect();
+        rest[t].clone_from(task);
+        let m = mean(&leave_out);
+        let nf = n as f64;
+        let factor = match pooling {
+            Pooling::PerTask => (nf - 1.0) / nf,
+            Pooling::Pooled => nf * (total - 1.0) * (total - 1.0) / ((nf - 1.0) * total * total),
+        };
+        var += factor * leave_out.iter().map(|v| (v - m) * (v - m)).sum::<f64>();
+        sizes.push(n);
+    }
+    (!sizes.is_empty()).then_some((var, sizes))
+}
+
+fn t_interval(value: f64, var: f64, df: f64) -> Interval {
+    let half = t_quantile(0.5 + CONFIDENCE / 2.0, df) * var.sqrt();
+    [value - half, value + half]
+}
+
+/// The aggregate IQM (all runs of all envs pooled) ± t times its stratified jackknife
+/// standard error, df Σ_t (n_t − 1).
+pub fn aggregate_iqm(tasks: &[Vec<f64>]) -> Option<Interval> {
+    let (var, sizes) = stratified_jackknife(tasks, Pooling::Pooled, stats::aggregate_iqm)?;
+    let df = sizes.iter().map(|n| *n as f64 - 1.0).sum();
+    Some(t_interval(stats::aggregate_iqm(tasks), var, df))
+}
+
+/// The median over envs of per-env means ± t times its stratified jackknife standard
+/// error, with the df of the smallest env: the median may rest on one env's mean alone
+/// (envs far apart), and then its interval is that env's t interval.
+pub fn aggregate_median(tasks: &[Vec<f64>]) -> Option<Interval> {
+    let (var, sizes) = stratified_jackknife(tasks, Pooling::PerTask, stats::aggregate_median)?;
+    let df = sizes.iter().min().map(|n| *n as f64 - 1.0)?;
+    Some(t_interval(stats::aggregate_median(tasks), var, df))
+}
+
+/// The optimality gap (a mean over all runs of max(0, 1 − score)) ± t times its
+/// stratified jackknife standard error, df Σ_t (n_t − 1).
+pub fn optimality_gap(tasks: &[Vec<f64>]) -> Option<Interval> {
+    let (var, sizes) = stratified_jackknife(tasks, Pooling::Pooled, stats::optimality_gap)?;
+    let df = sizes.iter().map(|n| *n as f64 - 1.0).sum();
+    Some(t_interval(stats::optimality_gap(tasks), var, df))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -394,5 +483,49 @@ mod tests {
             "{lo} {hi}"
         );
         assert_eq!(stratified_mean(&[vec![1.0], vec![2.0]]), None);
+    }
+
+    #[test]
+    fn stratified_jackknife_of_a_mean_is_the_classic_variance() {
+        let tasks = vec![vec![1.0, 2.0, 4.0], vec![0.5, 3.0], vec![7.0]];
+        // Pooled mean of 6 runs: Σ_t n_t s_t² / N² (the single-run env adds nothing).
+        let pooled_mean = |t: &[Vec<f64>]| mean(&t.iter().flatten().copied().collect::<Vec<_>>());
+        let (var, sizes) = stratified_jackknife(&tasks, Pooling::Pooled, pooled_mean).unwrap();
+        let s2 = |x: &[f64]| sample_std(x).unwrap().powi(2);
+        let want = (3.0 * s2(&tasks[0]) + 2.0 * s2(&tasks[1])) / 36.0;
+        assert!(near(var, want, 1e-12), "{var} {want}");
+        assert_eq!(sizes, vec![3, 2]);
+        // Mean of task means: Σ_t s_t² / (n_t T²), as the stratified t's.
+        let (var, _) =
+            stratified_jackknife(&tasks, Pooling::PerTask, stats::aggregate_mean).unwrap();
+        let want = (s2(&tasks[0]) / 3.0 + s2(&tasks[1]) / 2.0) / 9.0;
+        assert!(near(var, want, 1e-12), "{var} {want}");
+        assert_eq!(
+            stratified_jackknife(&[vec![1.0], vec![2.0]], Pooling::Pooled, pooled_mean),
+            None
+        );
+        // Envs far apart: the median is the middle env's mean, its interval that env's t.
+        let far = vec![
+            vec![0.0, 0.1, 0.2],
+            vec![10.0, 10.5, 11.5],
+            vec![20.0, 20.1, 20.3],
+        ];
+        let [lo, hi] = aggregate_median(&far).unwrap();
+        let [slo, shi] = student(&far[1]).unwrap();
+        assert!(
+            near(lo, slo, 1e-9) && near(hi, shi, 1e-9),
+            "{lo} {hi} vs {slo} {shi}"
+        );
+        // The IQM and the optimality gap have width, and hold their point.
+        let [lo, hi] = aggregate_iqm(&far).unwrap();
+        let v = stats::aggregate_iqm(&far);
+        assert!(lo < v && v < hi);
+        let scores = [vec![0.2, 0.5, 0.9], vec![0.1, 1.2, 0.4]];
+        let [lo, hi] = optimality_gap(&scores).unwrap();
+        let v = stats::optimality_gap(&scores);
+        assert!(
+            near(v, 2.9 / 6.0, 1e-12) && lo < v && v < hi && hi - lo < 2.0,
+            "{lo} {hi}"
+        );
     }
 }

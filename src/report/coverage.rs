@@ -96,16 +96,25 @@ pub enum Statistic {
     Improvement,
     /// The mean over five envs of per-env means (the normalised aggregate mean).
     AggregateMean,
+    /// The IQM of all runs of five envs (the normalised aggregate IQM).
+    AggregateIqm,
+    /// The median over five envs of per-env means.
+    AggregateMedian,
+    /// The mean of max(0, 1 − score) over all runs of five envs.
+    OptimalityGap,
 }
 
 impl Statistic {
     /// Every statistic, in the footnote's order.
-    pub const ALL: [Statistic; 5] = [
+    pub const ALL: [Statistic; 8] = [
         Statistic::CellMean,
         Statistic::Difference,
         Statistic::CellIqm,
         Statistic::Improvement,
         Statistic::AggregateMean,
+        Statistic::AggregateIqm,
+        Statistic::AggregateMedian,
+        Statistic::OptimalityGap,
     ];
 
     /// As the footnote prints it.
@@ -116,6 +125,9 @@ impl Statistic {
             Statistic::CellIqm => "cell IQM",
             Statistic::Improvement => "P(X > Y)",
             Statistic::AggregateMean => "aggregate mean",
+            Statistic::AggregateIqm => "aggregate IQM",
+            Statistic::AggregateMedian => "aggregate median",
+            Statistic::OptimalityGap => "optimality gap",
         }
     }
 
@@ -129,16 +141,49 @@ impl Statistic {
             Statistic::CellIqm => "jackknife-over-seeds t",
             Statistic::Improvement => "Newcombe score interval",
             Statistic::AggregateMean => "stratified t",
+            Statistic::AggregateIqm => "stratified jackknife t (pooled runs)",
+            Statistic::AggregateMedian => {
+                "stratified jackknife t with the df of one env (the median may rest on one)"
+            }
+            Statistic::OptimalityGap => "stratified jackknife t (pooled runs)",
         }
     }
 }
 
-/// Whether `statistic`'s default interval reaches 0.93 at every measured shape at 10
-/// seeds. The cell IQM does not with two-point seed effects (about 0.83): the jackknife
-/// over seeds of a trimmed mean is too short when the trimming cuts into one walking
-/// seed's episodes; its intervals are printed with that caveat.
+/// Whether `statistic`'s default interval meets the bar: at least 0.93 with normal seed
+/// effects at every measured seed count, and with every shape at 10 seeds. Claimed here,
+/// and measured both ways by `every_default_interval_holds_its_coverage`. Those that miss:
+/// - the cell IQM with two-point seed effects (about 0.83 at 10 seeds): the jackknife over
+///   seeds of a trimmed mean is too short when the trimming cuts into one walking seed's
+///   episodes;
+/// - the aggregate IQM and median, likewise with two-point seed effects: the trimmed mean
+///   and the median jump when one walking seed crosses the cut, which no variance estimate
+///   from the same few seeds sees (the percentile bootstrap fell as short: 0.82-0.94 for
+///   the IQM at 3-10 seeds, and below 0.90 at 3 seeds with normal seed effects).
+/// Their intervals are printed with the measured shortfall beside them.
 pub fn is_calibrated(statistic: Statistic) -> bool {
-    statistic != Statistic::CellIqm
+    !matches!(
+        statistic,
+        Statistic::CellIqm | Statistic::AggregateIqm | Statistic::AggregateMedian
+    )
+}
+
+/// Where `statistic`'s measured coverage is below 0.93, as "two-point at 3/5/10 seeds,
+/// normal at 3 seeds"; `None` where it never is.
+pub fn shortfall(statistic: Statistic) -> Option<String> {
+    let parts: Vec<String> = measured(statistic)
+        .iter()
+        .filter_map(|(shape, f)| {
+            let ns: Vec<String> = SEED_COUNTS
+                .iter()
+                .zip(f)
+                .filter(|(_, c)| **c < 0.93)
+                .map(|(n, _)| n.to_string())
+                .collect();
+            (!ns.is_empty()).then(|| format!("{} at {} seeds", shape.label(), ns.join("/")))
+        })
+        .collect();
+    (!parts.is_empty()).then(|| parts.join(", "))
 }
 
 /// One measured coverage figure.
@@ -177,7 +222,15 @@ fn seed_mean(shape: Shape, shift: f64, rng: &mut ChaCha8Rng) -> f64 {
 /// is at hand (the population IQM of episodes, P(X > Y)).
 fn truth(statistic: Statistic, shape: Shape, rng: &mut ChaCha8Rng) -> f64 {
     match statistic {
-        Statistic::CellMean | Statistic::AggregateMean => shape.mean(),
+        Statistic::CellMean | Statistic::AggregateMean | Statistic::AggregateMedian => shape.mean(),
+        Statistic::AggregateIqm | Statistic::OptimalityGap => {
+            let pop: Vec<f64> = (0..400_000).map(|_| seed_mean(shape, 0.0, rng)).collect();
+            if statistic == Statistic::AggregateIqm {
+                iqm(&pop)
+            } else {
+                mean(&pop.iter().map(|x| (1.0 - x).max(0.0)).collect::<Vec<_>>())
+            }
+        }
         Statistic::Difference => 0.0,
         Statistic::CellIqm => {
             let mut all = Vec::with_capacity(400_000);
@@ -228,11 +281,19 @@ pub fn simulate(statistic: Statistic, shape: Shape, n: usize, reps: usize, seed:
                 let y: Vec<f64> = (0..n).map(|_| seed_mean(shape, 0.0, &mut rng)).collect();
                 calibrated::improvement_interval(mann_whitney_fraction(&x, &y), n, n)
             }
-            Statistic::AggregateMean => {
+            Statistic::AggregateMean
+            | Statistic::AggregateIqm
+            | Statistic::AggregateMedian
+            | Statistic::OptimalityGap => {
                 let tasks: Vec<Vec<f64>> = (0..TASKS)
                     .map(|_| (0..n).map(|_| seed_mean(shape, 0.0, &mut rng)).collect())
                     .collect();
-                calibrated::stratified_mean(&tasks)
+                match statistic {
+                    Statistic::AggregateMean => calibrated::stratified_mean(&tasks),
+                    Statistic::AggregateIqm => calibrated::aggregate_iqm(&tasks),
+                    Statistic::AggregateMedian => calibrated::aggregate_median(&tasks),
+                    _ => calibrated::optimality_gap(&tasks),
+                }
             }
         };
         if interval.is_some_and(|[lo, hi]| lo <= truth && truth <= hi) {
@@ -310,6 +371,33 @@ pub const MEASURED: &[(Statistic, Shape, usize, f64)] = &[
     (Statistic::AggregateMean, Shape::TwoPoint, 3, 0.9845),
     (Statistic::AggregateMean, Shape::TwoPoint, 5, 0.9380),
     (Statistic::AggregateMean, Shape::TwoPoint, 10, 0.9415),
+    (Statistic::AggregateIqm, Shape::Normal, 3, 0.9360),
+    (Statistic::AggregateIqm, Shape::Normal, 5, 0.9380),
+    (Statistic::AggregateIqm, Shape::Normal, 10, 0.9435),
+    (Statistic::AggregateIqm, Shape::Lognormal, 3, 0.9355),
+    (Statistic::AggregateIqm, Shape::Lognormal, 5, 0.9405),
+    (Statistic::AggregateIqm, Shape::Lognormal, 10, 0.9485),
+    (Statistic::AggregateIqm, Shape::TwoPoint, 3, 0.7775),
+    (Statistic::AggregateIqm, Shape::TwoPoint, 5, 0.7745),
+    (Statistic::AggregateIqm, Shape::TwoPoint, 10, 0.8805),
+    (Statistic::AggregateMedian, Shape::Normal, 3, 0.9800),
+    (Statistic::AggregateMedian, Shape::Normal, 5, 0.9745),
+    (Statistic::AggregateMedian, Shape::Normal, 10, 0.9795),
+    (Statistic::AggregateMedian, Shape::Lognormal, 3, 0.9745),
+    (Statistic::AggregateMedian, Shape::Lognormal, 5, 0.9655),
+    (Statistic::AggregateMedian, Shape::Lognormal, 10, 0.9720),
+    (Statistic::AggregateMedian, Shape::TwoPoint, 3, 0.8205),
+    (Statistic::AggregateMedian, Shape::TwoPoint, 5, 0.8045),
+    (Statistic::AggregateMedian, Shape::TwoPoint, 10, 0.8380),
+    (Statistic::OptimalityGap, Shape::Normal, 3, 0.9420),
+    (Statistic::OptimalityGap, Shape::Normal, 5, 0.9450),
+    (Statistic::OptimalityGap, Shape::Normal, 10, 0.9520),
+    (Statistic::OptimalityGap, Shape::Lognormal, 3, 0.9300),
+    (Statistic::OptimalityGap, Shape::Lognormal, 5, 0.9270),
+    (Statistic::OptimalityGap, Shape::Lognormal, 10, 0.9410),
+    (Statistic::OptimalityGap, Shape::TwoPoint, 3, 0.9410),
+    (Statistic::OptimalityGap, Shape::TwoPoint, 5, 0.9395),
+    (Statistic::OptimalityGap, Shape::TwoPoint, 10, 0.9470),
 ];
 
 /// The measured figures of `statistic`, per shape, at 3, 5 and 10 seeds.
@@ -386,17 +474,39 @@ mod tests {
         }
     }
 
+    /// The bar: at least 0.93 with normal seed effects at every n, every shape at 10 seeds.
+    fn meets_the_bar(statistic: Statistic) -> bool {
+        MEASURED
+            .iter()
+            .filter(|r| r.0 == statistic && (r.1 == Shape::Normal || r.2 == 10))
+            .all(|r| r.3 >= 0.93)
+    }
+
     #[test]
     fn every_default_interval_holds_its_coverage() {
-        for &(statistic, shape, n, coverage) in MEASURED {
-            // At least 0.93 with normal seed effects at every n, every shape at 10 seeds.
-            if shape == Shape::Normal || (n == 10 && is_calibrated(statistic)) {
-                assert!(coverage >= 0.93, "{statistic:?} {shape:?} {n}: {coverage}");
-            }
-            // What `is_calibrated` says of the IQM is measured, not assumed.
-            if !is_calibrated(statistic) && shape == Shape::TwoPoint && n == 10 {
-                assert!(coverage < 0.93, "the IQM is calibrated now: {coverage}");
-            }
+        for statistic in Statistic::ALL {
+            // What `is_calibrated` claims is measured both ways: a calibrated interval meets
+            // the bar, and one printed with a caveat misses it (else the caveat is stale).
+            assert_eq!(
+                meets_the_bar(statistic),
+                is_calibrated(statistic),
+                "{statistic:?}: {:?}",
+                measured(statistic)
+            );
+            assert_eq!(shortfall(statistic).is_none(), {
+                MEASURED
+                    .iter()
+                    .filter(|r| r.0 == statistic)
+                    .all(|r| r.3 >= 0.93)
+            });
+        }
+        // The intervals the verdicts rest on are among the calibrated ones.
+        for s in [
+            Statistic::CellMean,
+            Statistic::Difference,
+            Statistic::Improvement,
+        ] {
+            assert!(is_calibrated(s), "{s:?}");
         }
     }
 }

@@ -112,6 +112,24 @@ impl Intervals {
             },
         }
     }
+
+    /// The aggregate IQM, median over envs and optimality gap of normalised scores.
+    pub fn aggregates(&self, tasks: &[Vec<f64>]) -> [Estimate; 3] {
+        type Stat = fn(&[Vec<f64>]) -> f64;
+        type Calibrated = fn(&[Vec<f64>]) -> Option<Interval>;
+        let each: [(Stat, Calibrated); 3] = [
+            (stats::aggregate_iqm, calibrated::aggregate_iqm),
+            (stats::aggregate_median, calibrated::aggregate_median),
+            (stats::optimality_gap, calibrated::optimality_gap),
+        ];
+        each.map(|(f, interval)| match self.method {
+            Method::Rliable => self.bootstrap.estimate(tasks, f),
+            Method::Calibrated => Estimate {
+                value: f(tasks),
+                ci95: interval(tasks),
+            },
+        })
+    }
 }
 
 /// The one-sided 95% upper bound of mean(x) − mean(y) over per-seed means (Welch): "X is
@@ -136,17 +154,17 @@ pub fn footnote(method: Method, bootstrap: &Bootstrap) -> Vec<String> {
                     .to_string(),
             );
             for s in Statistic::ALL {
-                let caveat = if coverage::is_calibrated(s) {
-                    ""
-                } else {
-                    " (below 0.93 when one seed in three walks, even at 10 seeds: read it as \
-                     a sketch)"
+                let caveat = match coverage::shortfall(s) {
+                    Some(at) if !coverage::is_calibrated(s) => {
+                        format!(" (below 0.93: {at}; read it as a sketch there)")
+                    }
+                    _ => String::new(),
                 };
                 lines.push(format!("- {}{caveat}.", coverage::footnote(s)));
             }
             lines.push(format!(
-                "- the aggregate IQM, median, optimality gap and profiles: rliable's stratified \
-                 percentile bootstrap, {} resamples, ChaCha8 seed {:#x} (not calibrated).",
+                "- the performance profiles: rliable's stratified percentile bootstrap, {} \
+                 resamples, ChaCha8 seed {:#x} (not calibrated).",
                 bootstrap.resamples, bootstrap.seed
             ));
             lines.push(

@@ -646,9 +646,9 @@ fn why_excluded(jobs: &[JobEntry], row: &EnvRow) -> Option<String> {
     (!missing.is_empty()).then(|| format!("no finished run of {}", missing.join(", ")))
 }
 
-/// One algorithm's aggregates over its normalised `scores[env][seed]`: the mean's
-/// interval by the table's method, the others' by the stratified percentile bootstrap
-/// (the profile's only when some env has two or more seeds).
+/// One algorithm's aggregates over its normalised `scores[env][seed]`: the intervals by
+/// the table's method, the profile's by the stratified percentile bootstrap (only when
+/// some env has two or more seeds).
 fn algo_aggregate(
     algo: &str,
     scores: Vec<Vec<f64>>,
@@ -660,12 +660,13 @@ fn algo_aggregate(
     let varies = s.iter().any(|t| t.len() >= 2);
     let profile_ci95 =
         varies.then(|| bootstrap.stratified(&s, |t| stats::performance_profile(t, profile_taus)));
+    let [iqm, median, optimality_gap] = iv.aggregates(&s);
     AlgoAggregate {
         algo: algo.to_string(),
-        iqm: bootstrap.estimate(&s, stats::aggregate_iqm),
+        iqm,
         mean: iv.aggregate_mean(&s),
-        median: bootstrap.estimate(&s, stats::aggregate_median),
-        optimality_gap: bootstrap.estimate(&s, stats::optimality_gap),
+        median,
+        optimality_gap,
         profile: stats::performance_profile(&s, profile_taus),
         profile_ci95,
         scores: s,
