@@ -160,6 +160,7 @@ impl Statistic {
 ///   and the median jump when one walking seed crosses the cut, which no variance estimate
 ///   from the same few seeds sees (the percentile bootstrap fell as short: 0.82-0.94 for
 ///   the IQM at 3-10 seeds, and below 0.90 at 3 seeds with normal seed effects).
+///
 /// Their intervals are printed with the measured shortfall beside them.
 pub fn is_calibrated(statistic: Statistic) -> bool {
     !matches!(
