@@ -3,7 +3,124 @@
 //! `tools/readme_report.sh`, so its numbers and verdict words cannot go stale), and the
 //! verdicts that differ between the calibrated intervals and rliable's bootstrap.
 
+use super::calibrated::welch_interval;
 use super::{algo_label, fmt_estimate, OrderVerdict, PaperOrder, Table};
+
+/// "A", "A and B", "A, B and C".
+fn and_list(items: &[&str]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.to_string(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
+/// The headline reading, generated: the paper's central claim (the first ABQ-BDQ pair of
+/// the table) env by env with its verdicts and exclusions, P(ABQ > BDQ) over envs, and per
+/// env the column with the highest mean, with the Welch 95% interval of its lead over the
+/// second and what that interval decides.
+pub fn headline(table: &Table) -> String {
+    let mut parts = Vec::new();
+    if let Some([a, b]) = table.abq_vs_bdq.first() {
+        let orders: Vec<(&str, &PaperOrder)> = table
+            .rows
+            .iter()
+            .filter_map(|r| {
+                let o = r.paper_order.iter().find(|o| {
+                    (o.ahead == *a && o.behind == *b) || (o.ahead == *b && o.behind == *a)
+                })?;
+                Some((r.env.as_str(), o))
+            })
+            .filter(|(_, o)| o.paper_difference.is_some())
+            .collect();
+        if !orders.is_empty() {
+            let by = |v: OrderVerdict| -> Vec<&str> {
+                orders
+                    .iter()
+                    .filter(|(_, o)| o.verdict() == Some(v))
+                    .map(|(e, _)| *e)
+                    .collect()
+            };
+            let mut said = Vec::new();
+            for v in [
+                OrderVerdict::Supported,
+                OrderVerdict::Reversed,
+                OrderVerdict::Undecided,
+            ] {
+                let envs = by(v);
+                if !envs.is_empty() {
+                    said.push(format!("{} on {}", v.label(), and_list(&envs)));
+                }
+            }
+            let excluded: Vec<&str> = orders
+                .iter()
+                .filter(|(_, o)| o.paper_gap_excluded() == Some(true))
+                .map(|(e, _)| *e)
+                .collect();
+            let mut s = format!(
+                "The paper's order of {} and {} (Table 2): {}",
+                algo_label(&orders[0].1.ahead),
+                algo_label(&orders[0].1.behind),
+                said.join(", ")
+            );
+            if excluded.is_empty() {
+                s.push_str("; the paper's gap is excluded on no env");
+            } else {
+                s.push_str(&format!(
+                    "; the paper's gap is excluded on {}",
+                    and_list(&excluded)
+                ));
+            }
+            s.push('.');
+            parts.push(s);
+        }
+        if let Some(p) = table.improvement_of(a, b) {
+            parts.push(format!(
+                "P({} > {}) over the envs both ran: {}.",
+                algo_label(a),
+                algo_label(b),
+                fmt_estimate(&p, 2)
+            ));
+        }
+    }
+    let leads: Vec<String> = table
+        .rows
+        .iter()
+        .filter_map(|row| {
+            let mut ranked: Vec<(usize, &super::Cell)> = row
+                .cells
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.mean.is_some())
+                .collect();
+            ranked.sort_by(|x, y| y.1.mean.partial_cmp(&x.1.mean).expect("finite means"));
+            let (i, best) = *ranked.first()?;
+            let name = algo_label(&table.algos[i].name);
+            let Some(&(j, second)) = ranked.get(1) else {
+                return Some(format!("{} {name}", row.env));
+            };
+            let lead = match welch_interval(&best.seed_means, &second.seed_means) {
+                Some([lo, hi]) => {
+                    let d = best.mean? - second.mean?;
+                    let word = if lo > 0.0 { "decided" } else { "undecided" };
+                    format!(
+                        " (over {} by {d:.1} [{lo:.1}, {hi:.1}]: {word})",
+                        algo_label(&table.algos[j].name)
+                    )
+                }
+                None => String::new(),
+            };
+            Some(format!("{} {name}{lead}", row.env))
+        })
+        .collect();
+    if !leads.is_empty() {
+        parts.push(format!(
+            "Highest mean test return per env, with its lead over the second (Welch 95%): {}.",
+            leads.join("; ")
+        ));
+    }
+    parts.join(" ")
+}
 
 fn pair_text(o: &PaperOrder) -> String {
     let ours = o.ours.map_or("—".into(), |e| fmt_estimate(&e, 1));
@@ -56,6 +173,11 @@ pub fn claims(table: &Table, rliable: Option<&Table>) -> String {
         count(OrderVerdict::Undecided),
         excluded
     ));
+    let head = headline(table);
+    if !head.is_empty() {
+        out.push_str(&head);
+        out.push_str("\n\n");
+    }
     for row in table.rows.iter().filter(|r| !r.paper_order.is_empty()) {
         out.push_str(&format!("- **{}**:", row.env));
         let pairs: Vec<String> = row.paper_order.iter().map(pair_text).collect();
