@@ -2,8 +2,8 @@
 //! our columns), then the aggregates and the probabilities of improvement.
 
 use super::{
-    algo_label, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label, paper_after, Cell,
-    CellState, Estimate, Exporter, Table, PAPER_CITATION,
+    algo_label, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label, paper_after,
+    stated_order, Cell, CellState, Estimate, Exporter, Table, LEARNING_WINDOWS, PAPER_CITATION,
 };
 
 /// A `tabular` (needs `booktabs`) preceded by a comment saying what the numbers are.
@@ -94,6 +94,182 @@ fn pair_tabulars(table: &Table, out: &mut String) {
             out.push_str(&r);
         }
         out.push_str("\\bottomrule\n\\end{tabular}\n");
+    }
+}
+
+/// A booktabs tabular: a comment, the header, the rows (nothing without rows).
+fn tabular(out: &mut String, comment: &str, header: &[String], rows: &[Vec<String>]) {
+    if rows.is_empty() {
+        return;
+    }
+    out.push('\n');
+    for line in comment.lines() {
+        out.push_str(&format!("% {line}\n"));
+    }
+    out.push_str(&format!(
+        "\\begin{{tabular}}{{l{}}}\n\\toprule\n{} \\\\\n\\midrule\n",
+        "r".repeat(header.len() - 1),
+        header.join(" & ")
+    ));
+    for r in rows {
+        out.push_str(&format!("{} \\\\\n", r.join(" & ")));
+    }
+    out.push_str("\\bottomrule\n\\end{tabular}\n");
+}
+
+/// The per-env IQM of all test episodes, the markdown's IQM table entry for entry.
+fn iqm_tabular(table: &Table, out: &mut String) {
+    let mut header = vec!["IQM".to_string()];
+    header.extend(table.algos.iter().map(|a| escape(&algo_label(&a.name))));
+    let rows: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .map(|row| {
+            let mut cols = vec![escape(&row.env)];
+            cols.extend(row.cells.iter().map(|c| match c.iqm {
+                Some(value) => estimate_at(
+                    &Estimate {
+                        value,
+                        ci95: c.iqm_ci95,
+                    },
+                    1,
+                ),
+                None => "--".to_string(),
+            }));
+            cols
+        })
+        .collect();
+    tabular(
+        out,
+        "Interquartile mean of all test episodes of all seeds [95% interval; methods below].",
+        &header,
+        &rows,
+    );
+}
+
+/// With `--paper`: every pair of the paper's order per env, the markdown's table entry for
+/// entry.
+fn paper_order_tabular(table: &Table, out: &mut String) {
+    let rows: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .flat_map(|row| {
+            row.paper_order.iter().map(|o| {
+                vec![
+                    escape(&row.env),
+                    format!(
+                        "{} $>$ {}",
+                        escape(&algo_label(&o.ahead)),
+                        escape(&algo_label(&o.behind))
+                    ),
+                    o.paper_difference
+                        .map_or("in words".into(), |d| format!("{d:+.1}")),
+                    o.ours.map_or("--".into(), |e| estimate_at(&e, 1)),
+                    o.verdict().map_or("--", |v| v.label()).to_string(),
+                    o.upper95.map_or("--".into(), |u| format!("{u:.1}")),
+                    match o.paper_gap_excluded() {
+                        Some(true) => "excluded".to_string(),
+                        Some(false) => "not excluded".to_string(),
+                        None => "--".to_string(),
+                    },
+                ]
+            })
+        })
+        .collect();
+    let header: Vec<String> = [
+        "Environment",
+        "Pair (paper)",
+        "Paper's gap",
+        "Ours [95\\%]",
+        "Ours says",
+        "Ahead by at most",
+        "Paper's gap",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let mut comment = String::from(
+        "The paper's order: each pair of its Table 2 row, ahead first; ours: the difference\n\
+         of our mean test returns in that order [95% interval]; supported / reversed: our\n\
+         interval above / below 0, else undecided; ahead by at most: our one-sided 95% upper\n\
+         bound; the paper's gap is excluded when it lies above that bound.",
+    );
+    for row in table
+        .rows
+        .iter()
+        .filter(|r| r.paper.is_none() && !r.paper_order.is_empty())
+    {
+        if let Some((words, _)) = stated_order(&row.env) {
+            comment.push_str(&format!(
+                "\n{}: not in Table 2; the pairs are the order the paper's text states, {words}.",
+                row.env
+            ));
+        }
+    }
+    tabular(out, &comment, &header, &rows);
+}
+
+/// Per window of the learning speed, the markdown's learning table entry for entry.
+fn learning_tabulars(table: &Table, out: &mut String) {
+    let learning = &table.learning;
+    for (w, fraction) in LEARNING_WINDOWS.iter().enumerate() {
+        let title = if *fraction >= 1.0 {
+            "Training return, whole run".to_string()
+        } else {
+            format!("Training return, first {:.0}\\%", fraction * 100.0)
+        };
+        let mut header = vec![title, "Episodes".to_string()];
+        header.extend(table.algos.iter().map(|a| escape(&algo_label(&a.name))));
+        for pair in &table.abq_vs_bdq {
+            let (a, b) = (escape(&algo_label(&pair[0])), escape(&algo_label(&pair[1])));
+            header.push(format!("{a} $-$ {b}"));
+            header.push(format!("$P({a} > {b})$"));
+        }
+        let mut rows: Vec<Vec<String>> = learning
+            .rows
+            .iter()
+            .map(|row| {
+                let win = &row.windows[w];
+                let mut cols = vec![escape(&row.env), format!("1--{}", win.episodes)];
+                cols.extend(
+                    win.cells
+                        .iter()
+                        .map(|c| c.as_ref().map_or("--".into(), |e| estimate_at(e, 1))),
+                );
+                for p in &win.abq_vs_bdq {
+                    match p {
+                        Some(p) => {
+                            cols.push(estimate_at(&p.difference, 1));
+                            cols.push(estimate_at(&p.probability, 2));
+                        }
+                        None => cols.extend(["--".to_string(), "--".to_string()]),
+                    }
+                }
+                cols
+            })
+            .collect();
+        let over: Vec<Option<&super::Improvement>> = learning
+            .over_envs
+            .iter()
+            .map(|per_window| per_window.get(w).and_then(Option::as_ref))
+            .collect();
+        if let Some(n) = over.iter().flatten().map(|i| i.envs.len()).max() {
+            let mut cols = vec![format!("over {n} envs"), "--".to_string()];
+            cols.extend(table.algos.iter().map(|_| "--".to_string()));
+            for i in &over {
+                cols.push("--".to_string());
+                cols.push(i.map_or("--".into(), |i| estimate_at(&i.probability, 2)));
+            }
+            rows.push(cols);
+        }
+        let comment = if w == 0 {
+            "Learning speed: each seed's mean training return over the episodes named (the area\n\
+             under its training curve, exploration on), then the mean over seeds [95% interval];\n\
+             differences and P on these per-seed values; over envs, P averaged over the envs both ran."
+        } else {
+            "Learning speed, as above."
+        };
+        tabular(out, comment, &header, &rows);
     }
 }
 
@@ -195,7 +371,12 @@ impl Exporter for LatexExporter {
             out.push_str(&format!("{} \\\\\n", cols.join(" & ")));
         }
         out.push_str("\\bottomrule\n\\end{tabular}\n");
+        iqm_tabular(table, &mut out);
         pair_tabulars(table, &mut out);
+        if paper {
+            paper_order_tabular(table, &mut out);
+        }
+        learning_tabulars(table, &mut out);
         aggregate_tabulars(table, &mut out);
         for line in super::intervals::footnote(table.intervals, &table.bootstrap) {
             out.push_str(&format!("% {line}\n"));
