@@ -1446,3 +1446,130 @@ fn calibrated_intervals_are_t_intervals_and_no_point_at_separation() {
         "{md}"
     );
 }
+
+/// "v [lo, hi]" at `d` decimals, as markdown prints an estimate.
+fn md_estimate(value: f64, ci: Option<[f64; 2]>, d: usize) -> String {
+    let mut s = format!("{value:.d$}");
+    if let Some([lo, hi]) = ci {
+        s.push_str(&format!(" [{lo:.d$}, {hi:.d$}]"));
+    }
+    s
+}
+
+/// "v {\scriptsize [lo, hi]}" at `d` decimals, as LaTeX prints an estimate.
+fn tex_estimate(value: f64, ci: Option<[f64; 2]>, d: usize) -> String {
+    let mut s = format!("{value:.d$}");
+    if let Some([lo, hi]) = ci {
+        s.push_str(&format!(" {{\\scriptsize [{lo:.d$}, {hi:.d$}]}}"));
+    }
+    s
+}
+
+#[test]
+fn four_formats_carry_the_same_learning_speed_and_paper_order() {
+    let dir = tempfile::tempdir().unwrap();
+    sample_results(dir.path());
+    // The whole pipeline (the learning speed is read from the train.csv files).
+    let text = |f: Format| report::report(dir.path(), &opts(f, true)).unwrap().text;
+    let json: Table = serde_json::from_str(&text(Format::Json)).unwrap();
+    let (md, tex, csv_text) = (text(Format::Md), text(Format::Latex), text(Format::Csv));
+    let mut r = csv::Reader::from_reader(csv_text.as_bytes());
+    let header = r.headers().unwrap().clone();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no CSV column {name}"))
+    };
+    let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+    let rec = |env: &str| rows.iter().find(|r| &r[0] == env).unwrap();
+    // Learning speed: every window of every env, every algorithm's cell.
+    let mut cells = 0;
+    for lrow in &json.learning.rows {
+        for (w, win) in lrow.windows.iter().enumerate() {
+            let stem = format!("train{:.0}", report::LEARNING_WINDOWS[w] * 100.0);
+            let texts: Vec<String> = win
+                .cells
+                .iter()
+                .map(|c| c.map_or("—".into(), |e| md_estimate(e.value, e.ci95, 1)))
+                .collect();
+            let md_line = format!(
+                "| {} | 1-{} | {} |",
+                lrow.env,
+                win.episodes,
+                texts.join(" | ")
+            );
+            assert!(md.contains(&md_line), "{md_line}\n{md}");
+            let texs: Vec<String> = win
+                .cells
+                .iter()
+                .map(|c| c.map_or("--".into(), |e| tex_estimate(e.value, e.ci95, 1)))
+                .collect();
+            let tex_line = format!("{} & 1--{} & {}", lrow.env, win.episodes, texs.join(" & "));
+            assert!(tex.contains(&tex_line), "{tex_line}\n{tex}");
+            let rec = rec(&lrow.env);
+            assert_eq!(
+                rec[col(&format!("{stem}_episodes"))],
+                win.episodes.to_string()
+            );
+            for (i, c) in win.cells.iter().enumerate() {
+                let name = &json.algos[i].name;
+                let got = rec[col(&format!("{name}_{stem}_mean"))].parse::<f64>().ok();
+                assert_eq!(got, c.map(|e| e.value), "{} {name} {stem}", lrow.env);
+                let lo = rec[col(&format!("{name}_{stem}_ci95_low"))]
+                    .parse::<f64>()
+                    .ok();
+                assert_eq!(lo, c.and_then(|e| e.ci95).map(|x| x[0]));
+                cells += c.is_some() as usize;
+            }
+        }
+    }
+    assert!(cells >= 4, "the fixture has learning curves: {cells}");
+    // The paper's order: every pair of every env with a Table 2 row.
+    let mut pairs = 0;
+    for row in &json.rows {
+        for o in &row.paper_order {
+            let Some(ours) = o.ours else { continue };
+            let label = |n: &str| Kind::parse(n).map_or(n.to_string(), |k| k.label().to_string());
+            let (ahead, behind) = (label(&o.ahead), label(&o.behind));
+            let verdict = o.verdict().map_or("—", |v| v.label());
+            let md_part = format!(
+                "| {} | {ahead} > {behind} | {} | {} | {verdict} |",
+                row.env,
+                o.paper_difference
+                    .map_or("in words".into(), |d| format!("{d:+.1}")),
+                md_estimate(ours.value, ours.ci95, 1)
+            );
+            assert!(md.contains(&md_part), "{md_part}\n{md}");
+            let tex_part = format!(
+                "{} & {ahead} $>$ {behind} & {} & {} & {}",
+                row.env,
+                o.paper_difference
+                    .map_or("in words".into(), |d| format!("{d:+.1}")),
+                tex_estimate(ours.value, ours.ci95, 1),
+                o.verdict().map_or("--", |v| v.label())
+            );
+            assert!(tex.contains(&tex_part), "{tex_part}\n{tex}");
+            let (x, y) = {
+                let pos = |n: &str| json.algos.iter().position(|a| a.name == n).unwrap();
+                if pos(&o.ahead) <= pos(&o.behind) {
+                    (&o.ahead, &o.behind)
+                } else {
+                    (&o.behind, &o.ahead)
+                }
+            };
+            let rec = rec(&row.env);
+            let f = |field: &str| rec[col(&format!("order_{x}_{y}_{field}"))].to_string();
+            assert_eq!(f("ahead"), o.ahead);
+            assert_eq!(f("ours").parse::<f64>().ok(), Some(ours.value));
+            assert_eq!(
+                f("ours_ci95_low").parse::<f64>().ok(),
+                ours.ci95.map(|c| c[0])
+            );
+            assert_eq!(f("verdict"), verdict.replace('—', ""));
+            assert_eq!(f("upper95").parse::<f64>().ok(), o.upper95);
+            pairs += 1;
+        }
+    }
+    assert!(pairs >= 1, "the fixture has a pair of the paper's order");
+}
