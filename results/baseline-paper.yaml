@@ -173,6 +173,22 @@ jobs:
   seed: 4
   test_mean: 489.64360481296734
 - env: Humanoid-v4
+  algo: abq
+  seed: 5
+  test_mean: 606.3867060945354
+- env: Humanoid-v4
+  algo: abq
+  seed: 6
+  test_mean: 570.2851876706875
+- env: Humanoid-v4
+  algo: abq
+  seed: 7
+  test_mean: 377.87805865054924
+- env: Humanoid-v4
+  algo: abq
+  seed: 8
+  test_mean: 562.4251933089591
+- env: Humanoid-v4
   algo: bdq
   seed: 0
   test_mean: 549.3424044159148
@@ -192,6 +208,22 @@ jobs:
   algo: bdq
   seed: 4
   test_mean: 344.6454778910821
+- env: Humanoid-v4
+  algo: bdq
+  seed: 5
+  test_mean: 416.33793190917845
+- env: Humanoid-v4
+  algo: bdq
+  seed: 6
+  test_mean: 510.459575900557
+- env: Humanoid-v4
+  algo: bdq
+  seed: 7
+  test_mean: 479.5017455217428
+- env: Humanoid-v4
+  algo: bdq
+  seed: 8
+  test_mean: 526.875603868259
 - env: Humanoid-v4
   algo: ddpg
   seed: 0
