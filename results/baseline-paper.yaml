@@ -189,6 +189,10 @@ jobs:
   seed: 8
   test_mean: 562.4251933089591
 - env: Humanoid-v4
+  algo: abq
+  seed: 9
+  test_mean: 462.09756329980564
+- env: Humanoid-v4
   algo: bdq
   seed: 0
   test_mean: 549.3424044159148
@@ -224,6 +228,10 @@ jobs:
   algo: bdq
   seed: 8
   test_mean: 526.875603868259
+- env: Humanoid-v4
+  algo: bdq
+  seed: 9
+  test_mean: 510.28025193000195
 - env: Humanoid-v4
   algo: ddpg
   seed: 0
