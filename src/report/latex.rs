@@ -9,6 +9,14 @@ use super::{
 /// A `tabular` (needs `booktabs`) preceded by a comment saying what the numbers are.
 pub struct LatexExporter;
 
+const STYLE: super::text::Style = super::text::Style {
+    text: escape,
+    estimate: estimate_at,
+    dash: "--",
+    range: "--",
+    ahead_of: " $>$ ",
+};
+
 /// Escapes LaTeX's special characters in free text (env ids, algorithm names).
 pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -150,32 +158,7 @@ fn iqm_tabular(table: &Table, out: &mut String) {
 /// With `--paper`: every pair of the paper's order per env, the markdown's table entry for
 /// entry.
 fn paper_order_tabular(table: &Table, out: &mut String) {
-    let rows: Vec<Vec<String>> = table
-        .rows
-        .iter()
-        .flat_map(|row| {
-            row.paper_order.iter().map(|o| {
-                vec![
-                    escape(&row.env),
-                    format!(
-                        "{} $>$ {}",
-                        escape(&algo_label(&o.ahead)),
-                        escape(&algo_label(&o.behind))
-                    ),
-                    o.paper_difference
-                        .map_or("in words".into(), |d| format!("{d:+.1}")),
-                    o.ours.map_or("--".into(), |e| estimate_at(&e, 1)),
-                    o.verdict().map_or("--", |v| v.label()).to_string(),
-                    o.upper95.map_or("--".into(), |u| format!("{u:.1}")),
-                    match o.paper_gap_excluded() {
-                        Some(true) => "excluded".to_string(),
-                        Some(false) => "not excluded".to_string(),
-                        None => "--".to_string(),
-                    },
-                ]
-            })
-        })
-        .collect();
+    let rows = super::text::paper_order_rows(table, &STYLE);
     let header: Vec<String> = [
         "Environment",
         "Pair (paper)",
@@ -211,7 +194,6 @@ fn paper_order_tabular(table: &Table, out: &mut String) {
 
 /// Per window of the learning speed, the markdown's learning table entry for entry.
 fn learning_tabulars(table: &Table, out: &mut String) {
-    let learning = &table.learning;
     for (w, fraction) in LEARNING_WINDOWS.iter().enumerate() {
         let title = if *fraction >= 1.0 {
             "Training return, whole run".to_string()
@@ -225,43 +207,7 @@ fn learning_tabulars(table: &Table, out: &mut String) {
             header.push(format!("{a} $-$ {b}"));
             header.push(format!("$P({a} > {b})$"));
         }
-        let mut rows: Vec<Vec<String>> = learning
-            .rows
-            .iter()
-            .map(|row| {
-                let win = &row.windows[w];
-                let mut cols = vec![escape(&row.env), format!("1--{}", win.episodes)];
-                cols.extend(
-                    win.cells
-                        .iter()
-                        .map(|c| c.as_ref().map_or("--".into(), |e| estimate_at(e, 1))),
-                );
-                for p in &win.abq_vs_bdq {
-                    match p {
-                        Some(p) => {
-                            cols.push(estimate_at(&p.difference, 1));
-                            cols.push(estimate_at(&p.probability, 2));
-                        }
-                        None => cols.extend(["--".to_string(), "--".to_string()]),
-                    }
-                }
-                cols
-            })
-            .collect();
-        let over: Vec<Option<&super::Improvement>> = learning
-            .over_envs
-            .iter()
-            .map(|per_window| per_window.get(w).and_then(Option::as_ref))
-            .collect();
-        if let Some(n) = over.iter().flatten().map(|i| i.envs.len()).max() {
-            let mut cols = vec![format!("over {n} envs"), "--".to_string()];
-            cols.extend(table.algos.iter().map(|_| "--".to_string()));
-            for i in &over {
-                cols.push("--".to_string());
-                cols.push(i.map_or("--".into(), |i| estimate_at(&i.probability, 2)));
-            }
-            rows.push(cols);
-        }
+        let rows = super::text::learning_rows(table, w, &STYLE);
         let comment = if w == 0 {
             "Learning speed: each seed's mean training return over the episodes named (the area\n\
              under its training curve, exploration on), then the mean over seeds [95% interval];\n\
@@ -290,7 +236,7 @@ fn aggregate_tabulars(table: &Table, out: &mut String) {
     if !agg.algos.is_empty() {
         out.push_str(&format!(
             "\n% Normalised scores (0 = random policy, 1 = reference) over {}; 95% intervals\n\
-             % (the mean's by the report's method; the others a stratified bootstrap, {} resamples, seed {:#x}).\n\
+             % (each by the report's method, below; the profiles a stratified bootstrap, {} resamples, seed {:#x}).\n\
              \\begin{{tabular}}{{lrrrr}}\n\\toprule\n\
              Algorithm & IQM & Mean & Median & Optimality gap \\\\\n\\midrule\n",
             escape(&agg.envs.join(", ")),

@@ -3,12 +3,20 @@
 
 use super::{
     algo_label, fmt_estimate, fmt_mean, fmt_paper, fmt_percent, fmt_spread, pair_label,
-    paper_after, reading, stated_order, Cell, CellState, Exporter, Improvement, Table,
-    LEARNING_WINDOWS, PAPER_CITATION,
+    paper_after, reading, stated_order, Cell, CellState, Exporter, Table, LEARNING_WINDOWS,
+    PAPER_CITATION,
 };
 
 /// Markdown tables with legends, the failed/unfinished jobs, and the reading last.
 pub struct MarkdownExporter;
+
+const STYLE: super::text::Style = super::text::Style {
+    text: str::to_string,
+    estimate: fmt_estimate,
+    dash: "—",
+    range: "-",
+    ahead_of: " > ",
+};
 
 fn marked(value: &str, rank: Option<usize>) -> String {
     match rank {
@@ -188,28 +196,7 @@ fn pair_tables(table: &Table, out: &mut String) {
 /// text states, where Table 2 has no row), the paper's gap, ours with its interval, and what
 /// ours says about the paper's order.
 fn paper_order_table(table: &Table, out: &mut String) {
-    let rows: Vec<Vec<String>> = table
-        .rows
-        .iter()
-        .flat_map(|row| {
-            row.paper_order.iter().map(|o| {
-                vec![
-                    row.env.clone(),
-                    format!("{} > {}", algo_label(&o.ahead), algo_label(&o.behind)),
-                    o.paper_difference
-                        .map_or("in words".into(), |d| format!("{d:+.1}")),
-                    o.ours.map_or("—".into(), |e| fmt_estimate(&e, 1)),
-                    o.verdict().map_or("—", |v| v.label()).to_string(),
-                    o.upper95.map_or("—".into(), |u| format!("{u:.1}")),
-                    match o.paper_gap_excluded() {
-                        Some(true) => "excluded".to_string(),
-                        Some(false) => "not excluded".to_string(),
-                        None => "—".to_string(),
-                    },
-                ]
-            })
-        })
-        .collect();
+    let rows = super::text::paper_order_rows(table, &STYLE);
     if rows.is_empty() {
         return;
     }
@@ -253,7 +240,6 @@ fn paper_order_table(table: &Table, out: &mut String) {
 /// first episodes, then per ABQ/BDQ pair the difference and P(ABQ > BDQ), with "over N
 /// envs" last.
 fn learning_tables(table: &Table, out: &mut String) {
-    let learning = &table.learning;
     for (w, fraction) in LEARNING_WINDOWS.iter().enumerate() {
         let title = if *fraction >= 1.0 {
             "Training return, whole run".to_string()
@@ -267,43 +253,7 @@ fn learning_tables(table: &Table, out: &mut String) {
             header.push(format!("{a} − {b}"));
             header.push(format!("P({a} > {b})"));
         }
-        let mut rows: Vec<Vec<String>> = learning
-            .rows
-            .iter()
-            .map(|row| {
-                let win = &row.windows[w];
-                let mut cols = vec![row.env.clone(), format!("1-{}", win.episodes)];
-                cols.extend(
-                    win.cells
-                        .iter()
-                        .map(|c| c.as_ref().map_or("—".into(), |e| fmt_estimate(e, 1))),
-                );
-                for p in &win.abq_vs_bdq {
-                    match p {
-                        Some(p) => {
-                            cols.push(fmt_estimate(&p.difference, 1));
-                            cols.push(fmt_estimate(&p.probability, 2));
-                        }
-                        None => cols.extend(["—".to_string(), "—".to_string()]),
-                    }
-                }
-                cols
-            })
-            .collect();
-        let over: Vec<Option<&Improvement>> = learning
-            .over_envs
-            .iter()
-            .map(|per_window| per_window.get(w).and_then(Option::as_ref))
-            .collect();
-        if let Some(n) = over.iter().flatten().map(|i| i.envs.len()).max() {
-            let mut cols = vec![format!("over {n} envs"), "—".to_string()];
-            cols.extend(table.algos.iter().map(|_| "—".to_string()));
-            for i in &over {
-                cols.push("—".into());
-                cols.push(i.map_or("—".into(), |i| fmt_estimate(&i.probability, 2)));
-            }
-            rows.push(cols);
-        }
+        let rows = super::text::learning_rows(table, w, &STYLE);
         out.push('\n');
         table_rows(out, &header, &rows);
     }

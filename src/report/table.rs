@@ -46,7 +46,7 @@ pub struct Table {
     #[serde(default)]
     pub intervals: Method,
     /// The bootstrap settings (rliable's intervals, the calibrated cell mean's
-    /// bootstrap-t part, the aggregates other than the mean).
+    /// bootstrap-t part, the performance profiles).
     pub bootstrap: Bootstrap,
     /// Every failed job, with its reason.
     pub failed: Vec<Failure>,
@@ -255,7 +255,7 @@ pub struct Excluded {
     pub reason: String,
 }
 
-/// One column's aggregate statistics, with stratified-bootstrap intervals.
+/// One column's aggregate statistics, with intervals by the table's method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AlgoAggregate {
     /// Algorithm name.

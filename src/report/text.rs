@@ -1,7 +1,7 @@
 //! The text pieces every exporter shares (labels, number formats, the paper's columns) and
 //! the one-line reading of a table, so that md, csv and latex print a number the same way.
 
-use super::{paper, Cell, Estimate, Kind, Table};
+use super::{paper, Cell, Estimate, Improvement, Kind, Table};
 
 /// Display name of an algorithm in table headers: the paper's four in capitals.
 pub(crate) fn algo_label(algo: &str) -> String {
@@ -123,4 +123,100 @@ pub fn reading(table: &Table) -> String {
         return "Reading: no finished job to read.".to_string();
     }
     format!("Reading: {}.", parts.join(". "))
+}
+
+/// How an exporter writes the pieces of a row that md and latex share: free text (an env
+/// id, a label), an estimate with its interval, "no value", the "1-500" of a window, ">".
+pub(crate) struct Style {
+    /// Free text as the format needs it (LaTeX escapes it).
+    pub text: fn(&str) -> String,
+    /// An estimate at some decimals.
+    pub estimate: fn(&Estimate, usize) -> String,
+    /// What stands for no value.
+    pub dash: &'static str,
+    /// Between the first and last episode of a window.
+    pub range: &'static str,
+    /// Between the two algorithms of an ordered pair.
+    pub ahead_of: &'static str,
+}
+
+/// The rows of the paper's order: per env every pair with the paper's gap, ours, the
+/// verdict, the one-sided bound and whether the paper's gap is excluded.
+pub(crate) fn paper_order_rows(table: &Table, st: &Style) -> Vec<Vec<String>> {
+    let dash = || st.dash.to_string();
+    table
+        .rows
+        .iter()
+        .flat_map(|row| {
+            row.paper_order.iter().map(move |o| {
+                vec![
+                    (st.text)(&row.env),
+                    format!(
+                        "{}{}{}",
+                        (st.text)(&algo_label(&o.ahead)),
+                        st.ahead_of,
+                        (st.text)(&algo_label(&o.behind))
+                    ),
+                    o.paper_difference
+                        .map_or("in words".into(), |d| format!("{d:+.1}")),
+                    o.ours.map_or_else(dash, |e| (st.estimate)(&e, 1)),
+                    o.verdict().map_or_else(dash, |v| v.label().to_string()),
+                    o.upper95.map_or_else(dash, |u| format!("{u:.1}")),
+                    match o.paper_gap_excluded() {
+                        Some(true) => "excluded".to_string(),
+                        Some(false) => "not excluded".to_string(),
+                        None => dash(),
+                    },
+                ]
+            })
+        })
+        .collect()
+}
+
+/// The rows of learning-speed window `w`: per env its episodes, each column's cell, each
+/// pair's difference and P; then P over the envs both ran, where there is one.
+pub(crate) fn learning_rows(table: &Table, w: usize, st: &Style) -> Vec<Vec<String>> {
+    let learning = &table.learning;
+    let dash = || st.dash.to_string();
+    let mut rows: Vec<Vec<String>> = learning
+        .rows
+        .iter()
+        .map(|row| {
+            let win = &row.windows[w];
+            let mut cols = vec![
+                (st.text)(&row.env),
+                format!("1{}{}", st.range, win.episodes),
+            ];
+            cols.extend(
+                win.cells
+                    .iter()
+                    .map(|c| c.as_ref().map_or_else(dash, |e| (st.estimate)(e, 1))),
+            );
+            for p in &win.abq_vs_bdq {
+                match p {
+                    Some(p) => {
+                        cols.push((st.estimate)(&p.difference, 1));
+                        cols.push((st.estimate)(&p.probability, 2));
+                    }
+                    None => cols.extend([dash(), dash()]),
+                }
+            }
+            cols
+        })
+        .collect();
+    let over: Vec<Option<&Improvement>> = learning
+        .over_envs
+        .iter()
+        .map(|per_window| per_window.get(w).and_then(Option::as_ref))
+        .collect();
+    if let Some(n) = over.iter().flatten().map(|i| i.envs.len()).max() {
+        let mut cols = vec![format!("over {n} envs"), dash()];
+        cols.extend(table.algos.iter().map(|_| dash()));
+        for i in &over {
+            cols.push(dash());
+            cols.push(i.map_or_else(dash, |i| (st.estimate)(&i.probability, 2)));
+        }
+        rows.push(cols);
+    }
+    rows
 }
