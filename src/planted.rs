@@ -92,6 +92,90 @@ pub fn active(bug: Bug) -> bool {
     planted() == Some(bug)
 }
 
+// The hooks. Each site of the code a planted change touches calls one of these, with the
+// value the production code computes; without the feature each is the identity (or
+// `false`, or nothing) and inlines away, so the change's own code lives here and the hot
+// paths carry one call each, no branch of their own.
+
+/// [`Bug::LrTenth`]: the learning rate an Adam step uses.
+#[inline(always)]
+pub fn learning_rate(lr: f64) -> f64 {
+    if active(Bug::LrTenth) {
+        lr / 10.0
+    } else {
+        lr
+    }
+}
+
+/// [`Bug::ReorderedSum`]: sums the rows of `dy` into `gb` in reverse order and returns
+/// `true`, or returns `false` (the caller sums them its own way).
+#[inline(always)]
+pub fn reversed_bias_sum<F>(gb: &mut [F], dy: &ndarray::ArrayView2<F>) -> bool
+where
+    F: Copy + std::ops::Add<Output = F>,
+{
+    if !active(Bug::ReorderedSum) {
+        return false;
+    }
+    for row in dy.rows().into_iter().rev() {
+        gb.iter_mut()
+            .zip(row.iter())
+            .for_each(|(g, &d)| *g = *g + d);
+    }
+    true
+}
+
+/// [`Bug::AbqBaselineZero`]: ABQ's shared baseline B as the forward pass uses it (`zero`
+/// instead of `b` when planted).
+#[inline(always)]
+pub fn abq_baseline<F>(b: F, zero: F) -> F {
+    if active(Bug::AbqBaselineZero) {
+        zero
+    } else {
+        b
+    }
+}
+
+/// [`Bug::AbqBaselineZero`]: whether the backward pass takes B's gradient (through the
+/// arg-max branch's advantages); not when B is forced to 0.
+#[inline(always)]
+pub fn abq_baseline_has_gradient() -> bool {
+    !active(Bug::AbqBaselineZero)
+}
+
+/// [`Bug::WrongBranchTarget`]: the branch whose bootstrapped value is branch `d`'s TD
+/// target, of `n` branches.
+#[inline(always)]
+pub fn target_branch(d: usize, n: usize) -> usize {
+    if active(Bug::WrongBranchTarget) {
+        (d + 1) % n
+    } else {
+        d
+    }
+}
+
+/// [`Bug::DdpgActorSignFlipped`]: applied to each of DDPG's actor gradients (weights and
+/// biases) before its Adam step; flips their sign when planted.
+#[inline(always)]
+pub fn ddpg_actor_gradient<'a, F>(grad: impl Iterator<Item = &'a mut F>)
+where
+    F: Copy + std::ops::Neg<Output = F> + 'a,
+{
+    if active(Bug::DdpgActorSignFlipped) {
+        grad.for_each(|g| *g = -*g);
+    }
+}
+
+/// [`Bug::Td3NoTargetUpdate`]: the Polyak rate TD3's targets move by (0 when planted).
+#[inline(always)]
+pub fn td3_target_rate(tau: f32) -> f32 {
+    if active(Bug::Td3NoTargetUpdate) {
+        0.0
+    } else {
+        tau
+    }
+}
+
 /// [`Bug::Weaker30`]: whether test episode `episode` of the job seeded `seed` is played by
 /// the random policy, and the RNG of its actions (independent of every stream of the job).
 pub fn weakened_test_episode(seed: u64, episode: usize) -> Option<rand_chacha::ChaCha8Rng> {

@@ -98,11 +98,7 @@ impl<F: Scalar> Adam<F> {
         // differently (the regression gate judged the change: docs/performance.md).
         let bc1 = 1.0 - c.beta1.powi(self.t);
         let bc2 = 1.0 - c.beta2.powi(self.t);
-        let lr = if crate::planted::active(crate::planted::Bug::LrTenth) {
-            c.lr / 10.0
-        } else {
-            c.lr
-        };
+        let lr = crate::planted::learning_rate(c.lr);
         let step = F::of(lr * bc2.sqrt() / bc1);
         let eps = F::of(c.eps * bc2.sqrt());
         let global = match c.global_clip_norm {

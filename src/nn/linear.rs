@@ -207,12 +207,7 @@ impl<F: Scalar> Linear<F> {
         self.gw_is_zero = false;
         self.gb.fill(F::zero());
         let gb = self.gb.as_slice_mut().expect("owned bias is contiguous");
-        if crate::planted::active(crate::planted::Bug::ReorderedSum) {
-            for row in dy.rows().into_iter().rev() {
-                gb.iter_mut()
-                    .zip(row.iter())
-                    .for_each(|(g, &d)| *g = *g + d);
-            }
+        if crate::planted::reversed_bias_sum(gb, dy) {
             return;
         }
         if let Some(d) = dy.as_slice() {

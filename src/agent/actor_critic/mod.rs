@@ -232,12 +232,9 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
             let a = actor_loss(&mut self.nets, &self.batch);
             self.progress.check_finite("actor loss", a)?;
             self.last_actor_loss = a;
-            if X::KIND == AgentKind::Ddpg
-                && crate::planted::active(crate::planted::Bug::DdpgActorSignFlipped)
-            {
+            if X::KIND == AgentKind::Ddpg {
                 for l in self.nets.actor.linears_mut() {
-                    l.gw.mapv_inplace(|g| -g);
-                    l.gb.mapv_inplace(|g| -g);
+                    crate::planted::ddpg_actor_gradient(l.gw.iter_mut().chain(l.gb.iter_mut()));
                 }
             }
             self.progress.adam_step(
@@ -245,9 +242,10 @@ impl<X: ActorCriticKind> Agent for ActorCriticAgent<X> {
                 &mut self.nets.actor,
                 "actor gradient",
             )?;
-            let frozen = X::KIND == AgentKind::Td3
-                && crate::planted::active(crate::planted::Bug::Td3NoTargetUpdate);
-            let tau = if frozen { 0.0 } else { self.p.tau as f32 };
+            let tau = match X::KIND {
+                AgentKind::Td3 => crate::planted::td3_target_rate(self.p.tau as f32),
+                _ => self.p.tau as f32,
+            };
             soft_update(&mut self.nets.actor_target, &self.nets.actor, tau);
             for (t, c) in self
                 .nets

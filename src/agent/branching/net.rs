@@ -10,7 +10,7 @@
 use crate::agent::replay::Transitions;
 use crate::nn::loss::LossKind;
 use crate::nn::{Activation, Linear, Mlp, Network, Scalar};
-use crate::planted::{self, Bug};
+use crate::planted;
 use ndarray::{s, Array2, ArrayView1, ArrayView2};
 use rand_chacha::ChaCha8Rng;
 
@@ -197,8 +197,7 @@ impl<F: Scalar> BranchingNet<F> {
             for d in 0..n {
                 let baseline = match self.aggregation {
                     Aggregation::Bdq => means[d],
-                    Aggregation::Abq if planted::active(Bug::AbqBaselineZero) => F::zero(),
-                    Aggregation::Abq => means[best],
+                    Aggregation::Abq => planted::abq_baseline(means[best], F::zero()),
                 };
                 // Eq. 6 (ABQ) / BDQ's dueling aggregation.
                 let (qd, ad) = (
@@ -271,8 +270,7 @@ impl<F: Scalar> BranchingNet<F> {
                             .for_each(|x| *x = *x - g);
                     }
                 }
-                Aggregation::Abq if planted::active(Bug::AbqBaselineZero) => {}
-                Aggregation::Abq => {
+                Aggregation::Abq if planted::abq_baseline_has_gradient() => {
                     // B is subtracted from every Q, and B is the arg-max branch's mean.
                     let g = sum(dq) * inv_bins;
                     let b = self.best[i];
@@ -280,6 +278,7 @@ impl<F: Scalar> BranchingNet<F> {
                         .iter_mut()
                         .for_each(|x| *x = *x - g);
                 }
+                Aggregation::Abq => {}
             }
         }
         let vcols = self.value_cols();
@@ -449,12 +448,7 @@ pub fn td_loss<F: Scalar>(
         let boot = gamma * (F::one() - batch.tr.terminated[i]);
         let mut y = scratch.y.row_mut(i);
         for d in 0..n {
-            // (planted: the next branch's value instead of this branch's)
-            let e = if planted::active(Bug::WrongBranchTarget) {
-                (d + 1) % n
-            } else {
-                d
-            };
+            let e = planted::target_branch(d, n);
             y[d] = q[e * bins + scratch.next_best[i * n + e]];
         }
         match p.target_mode {
