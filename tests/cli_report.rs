@@ -350,3 +350,32 @@ envs:
         "{t}"
     );
 }
+
+#[test]
+fn report_reads_out_a_named_pair_and_refuses_a_pair_it_does_not_have() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = tiny_results(dir.path());
+    let d = out.to_str().unwrap();
+    let o = run(&["report", d, "--pair", "abq:ddpg", "--readings"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let t = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(t.starts_with("**ABQ against DDPG**"), "{t}");
+    assert!(t.contains("- **Pendulum-v1** (2 v 2 seeds): "), "{t}");
+    assert!(t.contains("- **Over envs**: "), "{t}");
+    // The markdown table compares the pair asked for.
+    let o = run(&["report", d, "--pair", "abq:ddpg"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("| ABQ vs DDPG | ABQ − DDPG |"));
+    for (pair, says) in [
+        ("abq:sac", "--pair abq:sac: no algorithm sac in"),
+        ("abq", "expected X:Y"),
+        ("ddpg:ddpg", "a column against itself"),
+    ] {
+        let o = run(&["report", d, "--pair", pair]);
+        assert_eq!(o.status.code(), Some(2), "{pair}: {}", text(&o));
+        assert!(text(&o).contains(says), "{pair}: {}", text(&o));
+        assert!(o.stdout.is_empty(), "{pair}: nothing printed on stdout");
+    }
+    let o = run(&["report", d, "--claims", "--readings"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+}

@@ -1573,3 +1573,83 @@ fn four_formats_carry_the_same_learning_speed_and_paper_order() {
     }
     assert!(pairs >= 1, "the fixture has a pair of the paper's order");
 }
+
+#[test]
+fn a_named_pair_is_compared_env_by_env_and_read_out_from_the_same_numbers() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = curve(8, 0.0, 1.0, 0);
+    for (seed, (a, d)) in [(100.0, 50.0), (110.0, 55.0), (120.0, 60.0)]
+        .into_iter()
+        .enumerate()
+    {
+        write_done(dir.path(), "HalfCheetah-v4", "abq", seed as u64, a, &c);
+        write_done(dir.path(), "HalfCheetah-v4", "ddpg", seed as u64, d, &c);
+    }
+    write_done(dir.path(), "Pendulum-v1", "abq", 0, -150.0, &c);
+    write_done(dir.path(), "Pendulum-v1", "ddpg", 0, -140.0, &c);
+    let pair = vec![["abq".to_string(), "ddpg".to_string()]];
+    let readings = ReportOptions {
+        pairs: Some(pair.clone()),
+        readings: true,
+        ..ReportOptions::default()
+    };
+    let out = report::report(dir.path(), &readings).unwrap();
+    assert_eq!(out.table.abq_vs_bdq, pair);
+    let text = &out.text;
+    assert!(text.starts_with("**ABQ against DDPG**"), "{text}");
+    // The reading quotes the table's own estimate, with its verdict word.
+    let row = out.table.row("HalfCheetah-v4").unwrap();
+    let e = row.abq_vs_bdq_estimates[0].as_ref().unwrap();
+    let [lo, hi] = e.difference.ci95.expect("3 v 3 seeds have an interval");
+    assert!(lo > 0.0, "{lo}");
+    let quoted = format!("{:.1} [{lo:.1}, {hi:.1}] (*ABQ ahead*)", e.difference.value);
+    assert!(text.contains(&quoted), "{quoted} not in {text}");
+    assert!(
+        text.contains("- **HalfCheetah-v4** (3 v 3 seeds)"),
+        "{text}"
+    );
+    // One seed a side: no interval, no verdict.
+    assert!(
+        text.contains("- **Pendulum-v1** (1 v 1 seeds): -10.0 (one seed on a side, no interval: DDPG's mean above)"),
+        "{text}"
+    );
+    assert!(text.contains("- **Over envs**: ABQ ahead on HalfCheetah-v4; one seed on a side (no verdict) on Pendulum-v1; P(ABQ > DDPG) over the 2 envs both ran:"), "{text}");
+    // The learning-speed windows of the same pair.
+    assert!(
+        text.contains("mean training return, ABQ − DDPG, episodes 1-2: "),
+        "{text}"
+    );
+    // The markdown table compares the named pair, not ABQ against BDQ.
+    let md = report::report(
+        dir.path(),
+        &ReportOptions {
+            pairs: Some(pair),
+            ..ReportOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        md.text.contains("| ABQ vs DDPG | ABQ − DDPG |"),
+        "{}",
+        md.text
+    );
+
+    // Names that are not columns, and a column against itself, are refused by name.
+    let bad = |x: &str, y: &str| {
+        report::report(
+            dir.path(),
+            &ReportOptions {
+                pairs: Some(vec![[x.to_string(), y.to_string()]]),
+                ..ReportOptions::default()
+            },
+        )
+        .unwrap_err()
+        .to_string()
+    };
+    let e = bad("abq", "decqn-25");
+    assert!(
+        e.contains("--pair abq:decqn-25: no algorithm decqn-25") && e.contains("found abq, ddpg"),
+        "{e}"
+    );
+    assert!(bad("abq", "abq").contains("a column against itself"));
+}

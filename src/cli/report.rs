@@ -74,8 +74,16 @@ pub struct ReportArgs {
     paper: bool,
     /// Print only the paper's claims, one by one (each ordered pair's verdict, the paper's
     /// gap excluded or not), and the verdicts that differ under rliable's bootstrap.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "readings")]
     claims: bool,
+    /// Compare column X against column Y env by env (repeatable; default: every ABQ
+    /// column against every BDQ column), e.g. `--pair abq:decqn-25`.
+    #[arg(long = "pair", value_name = "X:Y")]
+    pairs: Vec<String>,
+    /// Print only the reading of each compared pair (see --pair), env by env: X − Y with
+    /// its interval and verdict, P(X > Y), and the learning-speed difference.
+    #[arg(long)]
+    readings: bool,
     /// Moving-average window of the plots, in episodes.
     #[arg(long, default_value_t = 100)]
     window: usize,
@@ -243,10 +251,21 @@ pub fn report(a: &ReportArgs) -> Result<ExitCode> {
     if a.window == 0 {
         anyhow::bail!("--window must be at least 1");
     }
+    let mut pairs = Vec::new();
+    for p in &a.pairs {
+        match p.split_once(':') {
+            Some((x, y)) if !x.is_empty() && !y.is_empty() => {
+                pairs.push([x.to_string(), y.to_string()])
+            }
+            _ => anyhow::bail!("--pair {p:?}: expected X:Y, e.g. abq:decqn-25"),
+        }
+    }
     let opts = ReportOptions {
         format: a.format.into(),
         intervals: a.intervals.into(),
         claims: a.claims,
+        pairs: (!pairs.is_empty()).then_some(pairs),
+        readings: a.readings,
         paper: a.paper,
         plots: a.plots.clone(),
         window: a.window,

@@ -236,3 +236,121 @@ pub fn claims(table: &Table, rliable: Option<&Table>) -> String {
     }
     out
 }
+
+/// What one pair's interval of X − Y says on one env.
+fn pair_verdict(x: &str, y: &str, d: &super::Estimate) -> String {
+    match d.ci95 {
+        Some([lo, _]) if lo > 0.0 => format!("*{x} ahead*"),
+        Some([_, hi]) if hi < 0.0 => format!("*{y} ahead*"),
+        Some(_) => "*undecided*".to_string(),
+        None if d.value > 0.0 => format!("one seed on a side, no interval: {x}'s mean above"),
+        None => format!("one seed on a side, no interval: {y}'s mean above"),
+    }
+}
+
+/// The reading of each compared pair of `table` (`report --pair X:Y --readings`), env by
+/// env: the difference of the mean test returns with its interval and what it decides,
+/// the one-sided bound, P(X > Y), and the same difference on the learning-speed windows;
+/// then over envs P(X > Y) and the envs each verdict holds on. Every number and verdict
+/// word is the report's own (docs/decqn.md pastes this text, refreshed by
+/// `tools/readme_report.sh`).
+pub fn pair_readings(table: &Table) -> String {
+    let mut out = String::new();
+    for (k, [xn, yn]) in table.abq_vs_bdq.iter().enumerate() {
+        let (x, y) = (algo_label(xn), algo_label(yn));
+        out.push_str(&format!(
+            "**{x} against {y}** ({x} − {y}: the difference of the mean test returns over \
+             seeds, [95% interval], as the report's footnote states its method and measured \
+             coverage):\n\n"
+        ));
+        let mut ahead: Vec<&str> = Vec::new();
+        let mut behind: Vec<&str> = Vec::new();
+        let mut undecided: Vec<&str> = Vec::new();
+        let mut one_seed: Vec<&str> = Vec::new();
+        for row in &table.rows {
+            let Some(e) = row.abq_vs_bdq_estimates.get(k).and_then(Option::as_ref) else {
+                continue;
+            };
+            let d = &e.difference;
+            match d.ci95 {
+                Some([lo, _]) if lo > 0.0 => ahead.push(&row.env),
+                Some([_, hi]) if hi < 0.0 => behind.push(&row.env),
+                Some(_) => undecided.push(&row.env),
+                None => one_seed.push(&row.env),
+            }
+            let mut s = format!(
+                "- **{}** ({} v {} seeds): {} ({})",
+                row.env,
+                e.seeds[0],
+                e.seeds[1],
+                fmt_estimate(d, 1),
+                pair_verdict(&x, &y, d)
+            );
+            if let Some(u) = e.upper95 {
+                s.push_str(&format!("; {x} ahead by at most {u:.1}"));
+            }
+            s.push_str(&format!(
+                "; P({x} > {y}) = {}",
+                fmt_estimate(&e.probability, 2)
+            ));
+            let windows: Vec<String> = table
+                .learning
+                .rows
+                .iter()
+                .find(|l| l.env == row.env)
+                .map(|l| {
+                    l.windows
+                        .iter()
+                        .filter_map(|w| {
+                            let p = w.abq_vs_bdq.get(k)?.as_ref()?;
+                            Some(format!(
+                                "episodes 1-{}: {}",
+                                w.episodes,
+                                fmt_estimate(&p.difference, 1)
+                            ))
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+            if !windows.is_empty() {
+                s.push_str(&format!(
+                    "; mean training return, {x} − {y}, {}",
+                    windows.join(", ")
+                ));
+            }
+            s.push_str(".\n");
+            out.push_str(&s);
+        }
+        let mut said = Vec::new();
+        for (envs, what) in [
+            (&ahead, format!("{x} ahead on")),
+            (&behind, format!("{y} ahead on")),
+            (&undecided, "undecided on".to_string()),
+            (&one_seed, "one seed on a side (no verdict) on".to_string()),
+        ] {
+            if !envs.is_empty() {
+                said.push(format!("{what} {}", and_list(envs)));
+            }
+        }
+        if !said.is_empty() {
+            out.push_str(&format!("- **Over envs**: {}", said.join("; ")));
+            if let Some(p) = table.improvement_of(xn, yn) {
+                let envs = table
+                    .improvement
+                    .iter()
+                    .find(|i| (i.x == *xn && i.y == *yn) || (i.x == *yn && i.y == *xn))
+                    .map_or(0, |i| i.envs.len());
+                out.push_str(&format!(
+                    "; P({x} > {y}) over the {envs} envs both ran: {}",
+                    fmt_estimate(&p, 2)
+                ));
+            }
+            out.push_str(".\n");
+        }
+        out.push('\n');
+    }
+    if out.is_empty() {
+        out.push_str("No pair of columns to compare (give --pair X:Y).\n");
+    }
+    out
+}

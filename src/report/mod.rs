@@ -36,9 +36,9 @@ pub use paper::{paper_row, stated_order, PaperRow, FIGURE_ORDER, PAPER_CITATION,
 pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
-    abq_vs_bdq_percent, build_table, build_table_with, Aggregate, AlgoAggregate, Cell, CellState,
-    Column, EnvRow, Excluded, Improvement, JobRef, Kind, OrderVerdict, PairOnEnv, PaperOrder,
-    Table,
+    abq_vs_bdq_percent, build_table, build_table_of, build_table_with, Aggregate, AlgoAggregate,
+    Cell, CellState, Column, EnvRow, Excluded, Improvement, JobRef, Kind, OrderVerdict, PairOnEnv,
+    PaperOrder, Table,
 };
 
 pub use text::reading;
@@ -84,6 +84,18 @@ pub enum ReportError {
     /// No finished job has a training curve to plot.
     #[error("{path}: no finished jobs to plot")]
     NothingToPlot { path: String },
+    /// `--pair X:Y` names a column the folders do not have.
+    #[error("--pair {x}:{y}: no algorithm {missing} in {root} (found {found})")]
+    UnknownPairColumn {
+        x: String,
+        y: String,
+        missing: String,
+        root: String,
+        found: String,
+    },
+    /// `--pair X:X`.
+    #[error("--pair {name}:{name}: a column against itself")]
+    PairWithItself { name: String },
     /// Two result folders reported together hold the same job.
     #[error("{job} is in both {first} and {second}: report them together only when their algorithm names differ (or leave one folder out)")]
     DuplicateJob {
@@ -125,6 +137,12 @@ pub struct ReportOptions {
     /// Print only the paper's claims, one by one, with the verdicts that differ from
     /// rliable's bootstrap (what docs/reproduction.md's section of that name is).
     pub claims: bool,
+    /// The column pairs compared env by env (X against Y, by name); `None`: every
+    /// ABQ-kind column against every BDQ-kind one.
+    pub pairs: Option<Vec<[String; 2]>>,
+    /// Print only the reading of each compared pair, env by env, generated from the
+    /// report's data (what docs/decqn.md's readings are).
+    pub readings: bool,
 }
 
 impl Default for ReportOptions {
@@ -137,6 +155,8 @@ impl Default for ReportOptions {
             normalization: None,
             intervals: IntervalMethod::Calibrated,
             claims: false,
+            pairs: None,
+            readings: false,
         }
     }
 }
@@ -218,15 +238,40 @@ pub fn report_many(roots: &[PathBuf], opts: &ReportOptions) -> Result<ReportOutp
         method: opts.intervals,
         bootstrap: Bootstrap::default(),
     };
-    let mut table = build_table_with(&jobs, &normalization, &iv);
+    if let Some(pairs) = &opts.pairs {
+        let names = table::columns(&jobs);
+        for [x, y] in pairs {
+            if x == y {
+                return Err(ReportError::PairWithItself { name: x.clone() });
+            }
+            for name in [x, y] {
+                if !names.iter().any(|c| &c.name == name) {
+                    return Err(ReportError::UnknownPairColumn {
+                        x: x.clone(),
+                        y: y.clone(),
+                        missing: name.clone(),
+                        root: root.display().to_string(),
+                        found: names
+                            .iter()
+                            .map(|c| c.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    });
+                }
+            }
+        }
+    }
+    let mut table = build_table_of(&jobs, &normalization, &iv, opts.pairs.as_deref());
     let curves = TrainCurves::read(&jobs)?;
     table.learning = learning_of(&jobs, &curves, &table);
-    let text = if opts.claims {
+    let text = if opts.readings {
+        claims::pair_readings(&table)
+    } else if opts.claims {
         let other = Intervals {
             method: IntervalMethod::Rliable,
             ..iv
         };
-        let rliable = build_table_with(&jobs, &normalization, &other);
+        let rliable = build_table_of(&jobs, &normalization, &other, opts.pairs.as_deref());
         claims::claims(&table, Some(&rliable))
     } else {
         render(&table, opts)

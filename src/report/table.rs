@@ -34,7 +34,9 @@ pub struct Column {
 pub struct Table {
     /// Columns ordered by kind (abq, bdq, ddpg, td3, unknown), then by name.
     pub algos: Vec<Column>,
-    /// The (ABQ-kind, BDQ-kind) column pairs compared in every row, in column order.
+    /// The column pairs compared in every row: by default every (ABQ-kind, BDQ-kind)
+    /// pair in column order, or the pairs `report --pair X:Y` names (the field keeps its
+    /// name so that JSON readers do not change).
     pub abq_vs_bdq: Vec<[String; 2]>,
     /// One row per environment, in the paper's order, then others sorted.
     pub rows: Vec<EnvRow>,
@@ -730,19 +732,34 @@ pub fn build_table(jobs: &[JobEntry], normalization: &Normalization) -> Table {
 
 /// [`build_table`] with the intervals of `iv`.
 pub fn build_table_with(jobs: &[JobEntry], normalization: &Normalization, iv: &Intervals) -> Table {
+    build_table_of(jobs, normalization, iv, None)
+}
+
+/// [`build_table_with`] comparing the column pairs `pairs` (by name, each X against Y)
+/// in every row instead of every ABQ-kind column against every BDQ-kind one. A name
+/// that is not a column is the caller's to refuse (`report` does, naming the columns).
+pub fn build_table_of(
+    jobs: &[JobEntry],
+    normalization: &Normalization,
+    iv: &Intervals,
+    pairs: Option<&[[String; 2]]>,
+) -> Table {
     let bootstrap = iv.bootstrap;
     let envs = sorted_names(jobs.iter().map(|j| j.env.as_str()), &ENV_ORDER);
     let algos = columns(jobs);
-    let abq_vs_bdq: Vec<[String; 2]> = algos
-        .iter()
-        .filter(|a| a.kind == Some(Kind::Abq))
-        .flat_map(|a| {
-            algos
-                .iter()
-                .filter(|b| b.kind == Some(Kind::Bdq))
-                .map(|b| [a.name.clone(), b.name.clone()])
-        })
-        .collect();
+    let abq_vs_bdq: Vec<[String; 2]> = match pairs {
+        Some(p) => p.to_vec(),
+        None => algos
+            .iter()
+            .filter(|a| a.kind == Some(Kind::Abq))
+            .flat_map(|a| {
+                algos
+                    .iter()
+                    .filter(|b| b.kind == Some(Kind::Bdq))
+                    .map(|b| [a.name.clone(), b.name.clone()])
+            })
+            .collect(),
+    };
     let rows: Vec<EnvRow> = envs
         .iter()
         .map(|env| {
