@@ -17,7 +17,10 @@
 #   the unit tests that see them.
 #
 # Every run and check is kept under OUT (OUT/<name>/seeds-<a>-<b>/ and its check.txt);
-# OUT/summary.md gets the counts. A finished run is not run again (delete OUT to redo).
+# OUT/summary.md gets the counts, OUT/widths.md each cell's interval width, OUT/about.md the
+# machine and binaries. A finished run is not run again (delete OUT to redo). The committed
+# copies are in results/gate-power/ (copy summary.md, verdicts.txt, unit.txt, widths.md and
+# about.md there; tools/readme_report.sh pastes them into README.md and docs/statistics.md).
 # About 140 core-minutes with the defaults (2 cores: 70 min). Not part of scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -86,6 +89,7 @@ unit_checks=(
   "abq-baseline-zero|--lib|abq_subtracts_the_largest_branch_mean"
   "wrong-branch-target|--test gradients|per_branch_targets_are_each_branchs_own"
 )
+: >"$out/unit.txt"
 for entry in "${unit_checks[@]}"; do
   IFS='|' read -r bug target filter <<<"$entry"
   # shellcheck disable=SC2086 # $target is two words on purpose
@@ -137,3 +141,29 @@ pattern_of() {
     echo "$row"
   done
 } | tee "$out/summary.md"
+
+# What each cell can see: the median width of its interval over the unchanged sets.
+{
+  echo "| cell | unchanged sets | median interval width |"
+  echo "|---|---:|---:|"
+  for dir in "$out"/unchanged/seeds-*; do
+    "$normal" check "$dir" --baseline results/baseline-ci.yaml --json
+    echo
+  done | python3 -c '
+import json, statistics, sys
+widths = {}
+for doc in sys.stdin.read().split("\n\n"):
+    if doc.strip():
+        for c in json.loads(doc)["cells"]:
+            if c.get("ci95"):
+                lo, hi = c["ci95"]
+                widths.setdefault(c["env"] + " " + c["algo"], []).append(hi - lo)
+for k in sorted(widths):
+    print(f"| {k} | {len(widths[k])} | {statistics.median(widths[k]):.2f} |")
+'
+} | tee "$out/widths.md"
+# Where and with what it ran.
+{
+  echo "Measured by \`tools/gate_power.sh\` (FALSE_ALARM_SETS=$false_alarm_sets, BUG_SETS=$bug_sets) on $(date -u +%F):"
+  echo "$(lscpu | sed -n 's/^Model name: *//p' | head -1) (family $(lscpu | sed -n 's/^CPU family: *//p'), model $(lscpu | sed -n 's/^Model: *//p')), $(nproc) cores; the binaries' sha256: $(sha256sum "$normal" | cut -c1-12) (production), $(sha256sum "$planted" | cut -c1-12) (planted-bugs), from commit $(git rev-parse --short HEAD)."
+} | tee "$out/about.md"

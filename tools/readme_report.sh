@@ -16,6 +16,9 @@
 #
 #   tools/readme_report.sh [--check] [BIN]      (BIN default: target/release/abq-bench)
 #
+# A block <!-- BEGIN include PATH --> ... <!-- END include --> becomes the committed file PATH
+# as it is (a measured table, e.g. results/gate-power/summary.md, that no binary prints).
+#
 # --check changes nothing and fails (exit 1) when a block differs from what the report
 # prints now: scripts/test.sh runs it, so a reading in the README or docs/ cannot go stale.
 set -euo pipefail
@@ -43,6 +46,21 @@ refresh() {
   local file=$1 line kind args n skipping=0 found=0
   : >"$tmp"
   while IFS= read -r line; do
+    if [[ $line =~ ^'<!-- BEGIN include '([^ ]+)' -->'$ ]]; then
+      [ "$skipping" = 0 ] || { echo "$file: a BEGIN line inside the $kind block before it: $line" >&2; exit 2; }
+      found=$((found + 1))
+      kind=include
+      [ -f "${BASH_REMATCH[1]}" ] || { echo "$file: include ${BASH_REMATCH[1]}: no such file" >&2; exit 2; }
+      printf '%s\n' "$line" >>"$tmp"
+      cat "${BASH_REMATCH[1]}" >>"$tmp"
+      skipping=1
+      continue
+    fi
+    if [[ $line =~ ^'<!-- END include -->'$ ]]; then
+      [ "$skipping" = 1 ] && [ "$kind" = include ] \
+        || { echo "$file: '$line' closes no include block" >&2; exit 2; }
+      skipping=0
+    fi
     if [[ $line =~ ^'<!-- BEGIN abq-bench '(report|plan)' '(.*)' -->'$ ]]; then
       [ "$skipping" = 0 ] || { echo "$file: a BEGIN line inside the $kind block before it: $line" >&2; exit 2; }
       found=$((found + 1))
