@@ -6,7 +6,8 @@
 use crate::agent::{make_agent_for, AgentError};
 use crate::env::{self, EnvError, ModelSource};
 use crate::results::TrainRow;
-use crate::run::checkpoint::{self, CheckpointError, JobState};
+use crate::run::checkpoint::{self, CheckpointError};
+use crate::run::state::{JobState, Phase};
 use crate::sweep::config::JobConfig;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -92,15 +93,14 @@ pub fn bench_checkpoint(
         &dir,
         cfg,
         &JobState {
-            episode: 0,
+            rows,
             env_steps: 0,
             wall_seconds: 0.0,
-            rows: &rows,
-            rng: &rng,
-            env_rng: env.reset_rng(),
-            test: None,
+            rng: rng.clone(),
+            env_rng: env.reset_rng().clone(),
+            phase: Phase::Train,
             stalled_runs: 0,
-            other_builds: &[],
+            other_builds: Vec::new(),
         },
         agent.as_ref(),
     )
@@ -108,8 +108,9 @@ pub fn bench_checkpoint(
     drop(agent);
     let mut fresh = make(&mut crate::rng::JobStreams::of(cfg.seed, cfg.rng_streams).agent_init())?;
     let t = Instant::now();
-    // The rows do not match the episode counter on purpose (no training happened): the
-    // read is complete, checksums included, before that last check refuses it.
+    // The rows do not match the step and episode counters on purpose (no training
+    // happened): the read is complete, checksums included, before those last checks
+    // refuse it.
     let _ = checkpoint::read(&dir, cfg, fresh.as_mut(), false);
     let read_seconds = t.elapsed().as_secs_f64();
     checkpoint::remove(&dir);

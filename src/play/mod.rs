@@ -155,8 +155,9 @@ pub fn play(
 ) -> Result<Vec<TestRow>, PlayError> {
     let mut env = env::make(&job.cfg.env, &job.cfg.env_kwargs, models)
         .map_err(|e| job_err(&job.dir, e.to_string()))?;
-    // The job's own test phase: its test streams (runner::Testing). Another env seed
-    // resets with that seed and gets the test loop stream of a layout-1 job of that seed.
+    // The job's own test phase: its test streams, as the run's test phase begins them
+    // (run::state::JobState::begin_tests) on a fresh env. Another env seed resets with
+    // that seed and gets the test loop stream of a layout-1 job of that seed.
     let own = opts.seed == job.test_seed();
     let mut rng = if own {
         let streams = JobStreams::of(job.cfg.seed, job.cfg.rng_streams);

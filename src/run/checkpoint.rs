@@ -1,6 +1,8 @@
 //! Mid-job checkpoints: the whole state of a job at an episode boundary of its training or
 //! of its test phase, so that a job stopped (time budget, SIGTERM, Ctrl-C, kill -9) and
-//! resumed ends with exactly the files an uninterrupted run writes.
+//! resumed ends with exactly the files an uninterrupted run writes. [`write`] takes the
+//! job's [`JobState`] and its agent, [`read`] gives them back; the manifest below is that
+//! state's layout on disk (rows in data files, counters and streams in the manifest).
 //!
 //! A checkpoint is a folder (by default `<job>/checkpoint/`; see [`Place`]) holding
 //! - `state-<ep>.safetensors`: online and target networks, optimiser moments and step
@@ -30,8 +32,8 @@
 use crate::agent::Agent;
 use crate::results::{self, TestRow, TrainRow};
 use crate::rng::RngState;
+use crate::run::state::{self, JobState, Phase, Tests};
 use crate::sweep::config::JobConfig;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::io::{BufReader, BufWriter, Read, Write};
@@ -161,62 +163,11 @@ impl Manifest {
     pub fn episodes_done(&self) -> usize {
         self.episode + self.test.as_ref().map_or(0, |t| t.episode)
     }
-}
 
-/// The test phase of a job to checkpoint.
-pub struct TestState<'a> {
-    /// test.csv rows so far.
-    pub rows: &'a [TestRow],
-    /// The test loop's RNG.
-    pub rng: &'a ChaCha8Rng,
-    /// The test env's reset-noise RNG.
-    pub env_rng: &'a ChaCha8Rng,
-}
-
-/// The test phase a resumed job continues.
-pub struct ResumedTest {
-    /// The test.csv rows so far.
-    pub rows: Vec<TestRow>,
-    /// The test loop's RNG.
-    pub rng: ChaCha8Rng,
-    /// The test env's reset-noise RNG.
-    pub env_rng: ChaCha8Rng,
-}
-
-/// What a resumed job continues from (the agent itself is restored in place).
-pub struct Resumed {
-    /// The manifest.
-    pub manifest: Manifest,
-    /// The train.csv rows so far.
-    pub rows: Vec<TrainRow>,
-    /// The run loop's RNG.
-    pub rng: ChaCha8Rng,
-    /// The training env's reset-noise RNG.
-    pub env_rng: ChaCha8Rng,
-    /// The test phase, when the checkpoint was taken in it.
-    pub test: Option<ResumedTest>,
-}
-
-/// The state of a job to checkpoint, besides the agent.
-pub struct JobState<'a> {
-    /// Training episodes done.
-    pub episode: usize,
-    /// Training env steps done.
-    pub env_steps: u64,
-    /// Wall seconds of the job so far.
-    pub wall_seconds: f64,
-    /// train.csv rows so far.
-    pub rows: &'a [TrainRow],
-    /// The run loop's RNG.
-    pub rng: &'a ChaCha8Rng,
-    /// The training env's reset-noise RNG.
-    pub env_rng: &'a ChaCha8Rng,
-    /// The test phase, once training is done.
-    pub test: Option<TestState<'a>>,
-    /// Runs in a row that stopped this job without finishing an episode.
-    pub stalled_runs: u32,
-    /// Other builds that ran earlier parts of the job.
-    pub other_builds: &'a [String],
+    /// Where the checkpoint stands, as people read it ([`JobState::position`]).
+    pub fn position(&self, cfg: &JobConfig) -> String {
+        state::position(cfg, self.episode, self.test.as_ref().map(|t| t.episode))
+    }
 }
 
 /// Size and time of one checkpoint write.
@@ -474,50 +425,28 @@ fn write_file(
     }
 }
 
-/// Writes a checkpoint of `agent` and `job` into `dir`, replacing the one there. On an
-/// error the previous checkpoint stays as it was and no new file is left behind.
+/// Writes a checkpoint of `agent` and the job's `state` into `dir`, replacing the one
+/// there. On an error the previous checkpoint stays as it was and no new file is left
+/// behind.
 pub fn write(
     dir: &Path,
     cfg: &JobConfig,
-    job: &JobState,
+    state: &JobState,
     agent: &dyn Agent,
 ) -> Result<Written, CheckpointError> {
     let started = Instant::now();
     crate::fsafe::ensure_dir(dir).map_err(|e| io_err(dir, e))?;
     // Every checkpoint names its files after its own position, so a new one never
     // overwrites a file the committed manifest still lists.
-    let tag = match &job.test {
-        None => job.episode.to_string(),
-        Some(t) => format!("{}-test-{}", job.episode, t.rows.len()),
+    let tag = match &state.phase {
+        Phase::Train => state.episode().to_string(),
+        Phase::Test(t) => format!("{}-test-{}", state.episode(), t.rows.len()),
     };
     let mut files = Vec::new();
-    let written = write_files(dir, &tag, job, agent, &mut files).and_then(|()| {
-        let manifest = Manifest {
-            format: FORMAT,
-            abq_bench_version: env!("CARGO_PKG_VERSION").to_string(),
-            build_id: build_id().to_string(),
-            job: cfg.key(),
-            config_hash: cfg.hash(),
-            episode: job.episode,
-            env_steps: job.env_steps,
-            wall_seconds: job.wall_seconds,
-            written_unix: SystemTime::now()
-                .duration_since(UNIX_EPOCH)
-                .map(|d| d.as_secs())
-                .unwrap_or(0),
-            rng: RngState::of(job.rng),
-            env_rng: RngState::of(job.env_rng),
-            test: job.test.as_ref().map(|t| TestProgress {
-                episode: t.rows.len(),
-                rng: RngState::of(t.rng),
-                env_rng: RngState::of(t.env_rng),
-            }),
-            stalled_runs: job.stalled_runs,
-            other_builds: job.other_builds.to_vec(),
-            files: files.clone(),
-            digest: String::new(),
-        };
-        commit(dir, manifest)
+    let written = write_files(dir, &tag, state, agent, &mut files).and_then(|()| {
+        let mut m = manifest_of(cfg, state);
+        m.files = files.clone();
+        commit(dir, m)
     });
     let json_bytes = match written {
         Ok(n) => n,
@@ -544,29 +473,63 @@ pub fn write(
     })
 }
 
+/// The manifest of `state` (no data files listed yet, not sealed): the state's counters
+/// and streams as the format has them; its rows go into data files. The one place a state
+/// becomes a manifest, as [`read`] is the one place the reverse happens.
+fn manifest_of(cfg: &JobConfig, state: &JobState) -> Manifest {
+    Manifest {
+        format: FORMAT,
+        abq_bench_version: env!("CARGO_PKG_VERSION").to_string(),
+        build_id: build_id().to_string(),
+        job: cfg.key(),
+        config_hash: cfg.hash(),
+        episode: state.episode(),
+        env_steps: state.env_steps,
+        wall_seconds: state.wall_seconds,
+        written_unix: SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .map(|d| d.as_secs())
+            .unwrap_or(0),
+        rng: RngState::of(&state.rng),
+        env_rng: RngState::of(&state.env_rng),
+        test: match &state.phase {
+            Phase::Train => None,
+            Phase::Test(t) => Some(TestProgress {
+                episode: t.rows.len(),
+                rng: RngState::of(&t.rng),
+                env_rng: RngState::of(&t.env_rng),
+            }),
+        },
+        stalled_runs: state.stalled_runs,
+        other_builds: state.other_builds.clone(),
+        files: Vec::new(),
+        digest: String::new(),
+    }
+}
+
 /// The data files of a checkpoint at `tag`, pushed onto `files` as each is written.
 fn write_files(
     dir: &Path,
     tag: &str,
-    job: &JobState,
+    state: &JobState,
     agent: &dyn Agent,
     files: &mut Vec<FileEntry>,
 ) -> Result<(), CheckpointError> {
-    let state = agent
+    let agent_state = agent
         .save_state()
         .map_err(|e| err(&dir.join(format!("state-{tag}.safetensors")), e.to_string()))?;
     files.push(write_file(dir, format!("state-{tag}.safetensors"), |w| {
-        w.write_all(&state)
+        w.write_all(&agent_state)
     })?);
     files.push(write_file(dir, format!("replay-{tag}.bin"), |mut w| {
         agent.replay().write_to(&mut w)
     })?);
     files.push(write_file(dir, format!("train-{tag}.csv"), |w| {
-        w.write_all(&results::to_csv(job.rows))
+        w.write_all(&results::to_csv(&state.rows))
     })?);
-    if let Some(t) = &job.test {
+    if let Phase::Test(t) = &state.phase {
         files.push(write_file(dir, format!("test-{tag}.csv"), |w| {
-            w.write_all(&results::to_csv(t.rows))
+            w.write_all(&results::to_csv(&t.rows))
         })?);
     }
     Ok(())
@@ -713,16 +676,18 @@ fn read_verified<T>(
     Ok(value)
 }
 
-/// Restores the checkpoint in `dir` into `agent`, after checking that it belongs to this
-/// job, config and binary (with `any_build`, any build of this version: the job then
-/// mixes two builds' rounding, which its manifest and summary record). `Ok(None)`: no checkpoint. On `Err` the agent may be partly
-/// overwritten: build a fresh one.
+/// Reads the checkpoint in `dir`: restores the agent's state into `agent` and returns the
+/// job's state and the manifest it came from (its build and time, for what the caller
+/// says about it), after checking that it belongs to this job, config and binary (with
+/// `any_build`, any build of this version: the job then mixes two builds' rounding, which
+/// its manifest and summary record). `Ok(None)`: no checkpoint. On `Err` the agent may be
+/// partly overwritten: build a fresh one.
 pub fn read(
     dir: &Path,
     cfg: &JobConfig,
     agent: &mut dyn Agent,
     any_build: bool,
-) -> Result<Option<Resumed>, CheckpointError> {
+) -> Result<Option<(JobState, Manifest)>, CheckpointError> {
     let Some(m) = read_manifest(dir)? else {
         return Ok(None);
     };
@@ -752,13 +717,13 @@ pub fn read(
     let (spath, sentry) = open_checked(dir, &m, "state-")?;
     let (rpath, rentry) = open_checked(dir, &m, "replay-")?;
     let (tpath, tentry) = open_checked(dir, &m, "train-")?;
-    let state = read_verified(&spath, &sentry, |r| {
+    let agent_state = read_verified(&spath, &sentry, |r| {
         let mut v = Vec::new();
         r.read_to_end(&mut v).map_err(|e| e.to_string())?;
         Ok(v)
     })?;
     agent
-        .load_state(&spath, &state)
+        .load_state(&spath, &agent_state)
         .map_err(|e| err(&spath, e.to_string()))?;
     read_verified(&rpath, &rentry, |mut r| {
         agent.replay_mut().read_from(&mut r)
@@ -780,19 +745,24 @@ pub fn read(
             m.episode
         ));
     }
+    // The one place a manifest becomes a state, as `manifest_of` is the reverse.
     let rng = m.rng.restore().map_err(|e| err(&mpath, e))?;
     let env_rng = m.env_rng.restore().map_err(|e| err(&mpath, e))?;
-    let test = match &m.test {
-        None => None,
-        Some(t) => Some(read_test(dir, &m, t, cfg)?),
+    let phase = match &m.test {
+        None => Phase::Train,
+        Some(t) => Phase::Test(read_test(dir, &m, t, cfg)?),
     };
-    Ok(Some(Resumed {
-        manifest: m,
+    let state = JobState {
         rows,
+        env_steps: m.env_steps,
+        wall_seconds: m.wall_seconds,
         rng,
         env_rng,
-        test,
-    }))
+        phase,
+        stalled_runs: m.stalled_runs,
+        other_builds: m.other_builds.clone(),
+    };
+    Ok(Some((state, m)))
 }
 
 /// The CSV rows of a checksummed data file (`what` names them in errors).
@@ -815,7 +785,7 @@ fn read_test(
     m: &Manifest,
     t: &TestProgress,
     cfg: &JobConfig,
-) -> Result<ResumedTest, CheckpointError> {
+) -> Result<Tests, CheckpointError> {
     let mpath = dir.join(MANIFEST);
     if m.episode != cfg.train_episodes || t.episode > cfg.test_episodes {
         return Err(err(
@@ -838,7 +808,7 @@ fn read_test(
             ),
         ));
     }
-    Ok(ResumedTest {
+    Ok(Tests {
         rows,
         rng: t.rng.restore().map_err(|e| err(&mpath, e))?,
         env_rng: t.env_rng.restore().map_err(|e| err(&mpath, e))?,
@@ -858,6 +828,7 @@ pub fn remove(dir: &Path) {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
 
     /// A sealed manifest of `job` with config `hash` (and no data files) in `dir`.
     fn manifest_in(dir: &Path, job: &str, hash: &str) {

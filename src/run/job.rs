@@ -1,9 +1,11 @@
 //! One job: the paper's Algorithm 1 for its training episodes, then its greedy test
-//! episodes, as a state machine that stops at episode boundaries into a checkpoint and
-//! resumes from one; its result files, `summary.json` last.
+//! episodes, as a state machine over one owned [`JobState`] that stops at episode
+//! boundaries into a checkpoint and resumes from one; its result files, `summary.json`
+//! last. The env and the agent run beside the state, made through a [`Maker`] (the
+//! registry's in a run, fakes in this module's tests).
 
-use crate::agent::{make_agent, Agent};
-use crate::env::{self, Env};
+use crate::agent::{make_agent_for, Agent};
+use crate::env::{self, Env, EnvSpec, ModelSource};
 use crate::results::{self, mean_std, write_atomic, Failure, Summary, TestRow, TrainRow};
 use crate::rng::JobStreams;
 use crate::run::checkpoint;
@@ -11,8 +13,9 @@ use crate::run::lock::LockError;
 use crate::run::plan::RunOptions;
 use crate::run::rollout::{run_episode, run_random_episode, RolloutError};
 use crate::run::runner::{
-    stop_before_episode, EpisodeEvent, JobOutcome, Phase, Progress, StopReason, StopSignal,
+    self, stop_before_episode, EpisodeEvent, JobOutcome, Progress, StopReason, StopSignal,
 };
+use crate::run::state::{JobState, Phase};
 use crate::run::tensorboard::Board;
 use crate::sweep::config::JobConfig;
 use rand_chacha::ChaCha8Rng;
@@ -188,235 +191,74 @@ fn further_aside(cfg: &JobConfig, ckpt_dir: &Path, place: &checkpoint::Place) ->
 /// that never gets through one episode ends instead of going on for ever.
 pub const STALL_LIMIT: u32 = 3;
 
-/// A job's state between episodes (of training or of the test phase): what a checkpoint
-/// holds.
-struct Training {
-    train_env: Box<dyn Env>,
-    agent: Box<dyn Agent>,
-    rng: ChaCha8Rng,
-    rows: Vec<TrainRow>,
-    env_steps: u64,
-    /// Wall seconds of earlier runs of this job (resumed from a checkpoint).
-    wall_before: f64,
-    /// The test phase, once training is done.
-    test: Option<Testing>,
-    /// Resumed from a checkpoint that is still on disk.
-    resumed: bool,
-    /// Runs in a row before this one that stopped the job without finishing an episode.
-    stalled_runs: u32,
-    /// Other builds that ran earlier parts of the job, oldest first.
-    other_builds: Vec<String>,
-}
-
-/// The greedy test phase's own env, RNG stream and rows.
-struct Testing {
-    env: Box<dyn Env>,
-    rng: ChaCha8Rng,
-    rows: Vec<TestRow>,
-}
-
-impl Testing {
-    /// The test env and stream of a job that has just finished training.
-    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Testing, JobError> {
-        let mut env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
-        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
-        env.set_reset_rng(streams.test_env());
-        Ok(Testing {
-            env,
-            rng: streams.test_loop(),
-            // Grown as episodes end: a capacity from the count is an allocation that a
-            // large count turns into an abort (the sweep checks the count, not this).
-            rows: Vec::new(),
-        })
-    }
-}
-
-impl Training {
-    /// Fresh envs, RNG and agent from the job's seed.
-    fn fresh(cfg: &JobConfig, opts: &RunOptions) -> Result<Training, JobError> {
-        let mut train_env = env::make(&cfg.env, &cfg.env_kwargs, &opts.models)?;
-        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
-        // The env's reset noise is set here, before its first reset, which then passes no
-        // seed (the same draws as `reset(seed)` under layout 1).
-        train_env.set_reset_rng(streams.train_env());
-        let mut init = streams.agent_init();
-        let spec = train_env.spec().clone();
-        let agent = make_agent(
-            &cfg.agent,
-            spec.obs_dim,
-            &spec.action_low,
-            &spec.action_high,
-            &mut init,
-        )?;
-        Ok(Training {
-            train_env,
-            agent,
-            rng: streams.train_loop(init),
-            rows: Vec::new(), // grown as episodes end, as Testing's
-            env_steps: 0,
-            wall_before: 0.0,
-            test: None,
-            resumed: false,
-            stalled_runs: 0,
-            other_builds: Vec::new(),
-        })
-    }
-
-    /// The job's state from its checkpoint when there is a good one, else fresh; a
-    /// refused checkpoint is reported and the job starts over (one refused only as another
-    /// build's is first moved aside); one that cannot be read (permission, I/O) is kept
-    /// and the job fails with the reason.
-    fn start(
-        cfg: &JobConfig,
-        opts: &RunOptions,
-        ckpt_dir: &Path,
-        place: &checkpoint::Place,
-        progress: &dyn Progress,
-    ) -> Result<Training, JobError> {
-        let aside = match opts.resume_any_build {
-            true => further_aside(cfg, ckpt_dir, place),
-            false => None,
-        };
-        if let Some(from) = aside {
-            let mut t = Training::fresh(cfg, opts)?;
-            match checkpoint::read(&from, cfg, t.agent.as_mut(), true) {
-                Ok(Some(r)) => {
-                    progress.note(
-                        cfg,
-                        &format!(
-                            "the checkpoint moved aside to {} is further",
-                            from.display()
-                        ),
-                    );
-                    t.resume(cfg, opts, r, progress)?;
-                    // Its position is written to the job's own folder from now on.
-                    t.resumed = false;
-                    return Ok(t);
-                }
-                Ok(None) => {}
-                Err(e) => progress.note(
-                    cfg,
-                    &format!("the checkpoint moved aside is refused too: {e}"),
-                ),
-            }
-        }
-        let mut t = Training::fresh(cfg, opts)?;
-        match checkpoint::read(ckpt_dir, cfg, t.agent.as_mut(), opts.resume_any_build) {
-            Ok(None) => Ok(t),
-            Ok(Some(r)) => {
-                t.resume(cfg, opts, r, progress)?;
-                Ok(t)
-            }
-            Err(e) if e.io => Err(JobError::CheckpointUnreadable(e)),
-            Err(e) if e.other_build => {
-                let build = checkpoint::read_manifest(ckpt_dir)
-                    .ok()
-                    .flatten()
-                    .map(|m| m.build_id)
-                    .unwrap_or_default();
-                let kept = match checkpoint::move_aside(ckpt_dir, &place.dir, &build) {
-                    Ok(to) => format!(
-                        "; it is kept, moved aside to {}, until the job is done (`run --resume-any-build` resumes it)",
-                        to.display()
-                    ),
-                    Err(me) => format!("; moving it aside failed ({me}), so it is replaced"),
-                };
-                progress.note(
-                    cfg,
-                    &format!("checkpoint refused, starting over: {e}{kept}"),
-                );
-                Training::fresh(cfg, opts)
-            }
-            Err(e) => {
-                progress.note(cfg, &format!("checkpoint refused, starting over: {e}"));
-                Training::fresh(cfg, opts)
-            }
-        }
-    }
-
-    /// Continues from the checkpoint `r` read into this state's agent.
-    fn resume(
-        &mut self,
-        cfg: &JobConfig,
-        opts: &RunOptions,
-        r: checkpoint::Resumed,
-        progress: &dyn Progress,
-    ) -> Result<(), JobError> {
-        let t = self;
-        let m = &r.manifest;
-        let at = position(cfg, m);
-        progress.note(
-            cfg,
-            &format!(
-                "resuming at {at} (checkpoint written {})",
-                crate::run::status::ago(m.written_unix)
-            ),
-        );
-        t.train_env.set_reset_rng(r.env_rng);
-        t.rng = r.rng;
-        t.env_steps = m.env_steps;
-        t.wall_before = m.wall_seconds;
-        t.stalled_runs = m.stalled_runs;
-        t.other_builds = m.other_builds.clone();
-        if m.build_id != checkpoint::build_id() {
-            progress.note(
-                cfg,
-                &format!(
-                    "the checkpoint was written by another build ({}); from here on the job runs on this one's rounding",
-                    &m.build_id[..m.build_id.len().min(12)]
-                ),
-            );
-            t.other_builds.push(m.build_id.clone());
-        }
-        t.resumed = true;
-        t.rows = r.rows;
-        if let Some(rt) = r.test {
-            let mut test = Testing::fresh(cfg, opts)?;
-            test.env.set_reset_rng(rt.env_rng);
-            test.rng = rt.rng;
-            test.rows = rt.rows;
-            t.test = Some(test);
-        }
-        Ok(())
-    }
-
-    fn episode(&self) -> usize {
-        self.rows.len()
-    }
-
-    /// Training plus test episodes done: a checkpoint's position.
-    fn episodes_done(&self) -> usize {
-        self.rows.len() + self.test.as_ref().map_or(0, |t| t.rows.len())
-    }
-
-    fn checkpoint(
+/// How a job makes what runs beside its state: a fresh env (one for each phase) and the
+/// agent. A run makes them from the registry and the agent config ([`Registry`]); the
+/// state machine's tests make fakes.
+pub(crate) trait Maker {
+    /// A fresh env of the job's env id and kwargs.
+    fn env(&self, cfg: &JobConfig) -> Result<Box<dyn Env>, JobError>;
+    /// The job's agent for an env of `spec`, its initial weights drawn from `init`.
+    fn agent(
         &self,
         cfg: &JobConfig,
-        dir: &Path,
-        wall: f64,
-        stalled_runs: u32,
-    ) -> Result<checkpoint::Written, checkpoint::CheckpointError> {
-        checkpoint::write(
-            dir,
-            cfg,
-            &checkpoint::JobState {
-                episode: self.episode(),
-                env_steps: self.env_steps,
-                wall_seconds: wall,
-                rows: &self.rows,
-                rng: &self.rng,
-                env_rng: self.train_env.reset_rng(),
-                test: self.test.as_ref().map(|t| checkpoint::TestState {
-                    rows: &t.rows,
-                    rng: &t.rng,
-                    env_rng: t.env.reset_rng(),
-                }),
-                stalled_runs,
-                other_builds: &self.other_builds,
-            },
-            self.agent.as_ref(),
-        )
+        spec: &EnvSpec,
+        init: &mut ChaCha8Rng,
+    ) -> Result<Box<dyn Agent>, JobError>;
+}
+
+/// The registry's envs (models from `models`) and the agents of [`make_agent_for`].
+struct Registry<'a> {
+    models: &'a ModelSource,
+}
+
+impl Maker for Registry<'_> {
+    fn env(&self, cfg: &JobConfig) -> Result<Box<dyn Env>, JobError> {
+        Ok(env::make(&cfg.env, &cfg.env_kwargs, self.models)?)
     }
+
+    fn agent(
+        &self,
+        cfg: &JobConfig,
+        spec: &EnvSpec,
+        init: &mut ChaCha8Rng,
+    ) -> Result<Box<dyn Agent>, JobError> {
+        Ok(make_agent_for(&cfg.agent, spec.spaces(), init)?)
+    }
+}
+
+/// What runs beside a job's state: the agent, and the env of the current phase. Each
+/// phase runs on an env fresh from the [`Maker`] (a resumed job's is fresh too); the env
+/// holds its reset RNG, which is the state's, only for the episode it runs ([`lent`]).
+struct Parts {
+    env: Box<dyn Env>,
+    agent: Box<dyn Agent>,
+}
+
+impl Parts {
+    /// A fresh env and agent (its weights from the job's streams), and the fresh state of
+    /// the job that goes with them.
+    fn fresh(maker: &dyn Maker, cfg: &JobConfig) -> Result<(JobState, Parts), JobError> {
+        let streams = JobStreams::of(cfg.seed, cfg.rng_streams);
+        let env = maker.env(cfg)?;
+        let mut init = streams.agent_init();
+        let agent = maker.agent(cfg, env.spec(), &mut init)?;
+        Ok((JobState::fresh(&streams, init), Parts { env, agent }))
+    }
+}
+
+/// Runs `episode` on `env` with its reset noise drawn from `reset_rng` (the state's): the
+/// env holds the stream for that episode only and hands it back where the episode left
+/// it, so between episodes the state alone says where every stream is. (The first reset
+/// then passes no seed: the same draws as `reset(seed)` under stream layout 1.)
+fn lent<T>(
+    env: &mut dyn Env,
+    reset_rng: &mut ChaCha8Rng,
+    episode: impl FnOnce(&mut dyn Env) -> T,
+) -> T {
+    env.set_reset_rng(reset_rng.clone());
+    let out = episode(env);
+    *reset_rng = env.reset_rng().clone();
+    out
 }
 
 /// One job: the paper's Algorithm 1 for `train_episodes`, then greedy test episodes with
@@ -431,15 +273,36 @@ pub(super) fn run_job(
     progress: &dyn Progress,
     stop: &StopSignal,
 ) -> JobOutcome {
+    let maker = Registry {
+        models: &opts.models,
+    };
+    run_job_with(&maker, cfg, dir, place, opts, slot, progress, stop)
+}
+
+/// [`run_job`] with the env and agent made by `maker`.
+#[allow(clippy::too_many_arguments)]
+fn run_job_with(
+    maker: &dyn Maker,
+    cfg: &JobConfig,
+    dir: &Path,
+    place: &checkpoint::Place,
+    opts: &RunOptions,
+    slot: usize,
+    progress: &dyn Progress,
+    stop: &StopSignal,
+) -> JobOutcome {
     let mut job = JobRun {
         cfg,
         dir,
         opts,
+        maker,
         slot,
         progress,
         stop,
         ckpt_dir: place.resolve(&cfg.key(), &cfg.hash()),
         started: Instant::now(),
+        wall_before: 0.0,
+        on_disk: false,
         episodes_this_run: 0,
         saved_at: None,
         board: None,
@@ -447,49 +310,55 @@ pub(super) fn run_job(
     if let Err(e) = prepare_dir(cfg, dir) {
         return fail_job(cfg, dir, None, e);
     }
-    let mut t = match Training::start(cfg, opts, &job.ckpt_dir, place, progress) {
-        Ok(t) => t,
+    let (mut t, mut parts) = match job.start(place) {
+        Ok(x) => x,
         Err(e) => return fail_job(cfg, dir, None, e),
     };
+    job.wall_before = t.wall_seconds;
     if opts.tensorboard {
         job.open_board(&t);
     }
-    if t.test.is_none() {
-        match job.train(&mut t) {
+    if matches!(t.phase, Phase::Train) {
+        match job.train(&mut t, &mut parts) {
             Ok(None) => {}
-            Ok(Some(reason)) => return job.stopped(&t, reason),
+            Ok(Some(reason)) => return job.stopped(&mut t, &parts, reason),
             Err((episode, e)) => return fail_job(cfg, dir, episode, e),
         }
     }
-    match job.test(&mut t) {
+    match job.test(&mut t, &mut parts) {
         Ok(None) => {}
-        Ok(Some(reason)) => return job.stopped(&t, reason),
+        Ok(Some(reason)) => return job.stopped(&mut t, &parts, reason),
         Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
     }
     if let Err(e) = job.restore_missing(&t) {
         return fail_job(cfg, dir, None, e);
     }
-    let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
-    let wall = job.wall(&t);
-    job.log(|b| b.tests_done(wall, t.env_steps, tests));
-    let outcome = finish_job(cfg, dir, opts, &t, job.wall(&t));
+    let wall = job.clock(&mut t);
+    job.log(|b| b.tests_done(wall, t.env_steps, t.test_rows()));
+    let wall = job.clock(&mut t);
+    let outcome = finish_job(cfg, dir, opts, &t, parts.agent.as_ref(), wall);
     if matches!(outcome, JobOutcome::Done(_)) {
         place.remove(&job.ckpt_dir);
     }
     outcome
 }
 
-/// What one run of a job works with: its config and folders, the run's options, and
-/// where it reports.
+/// What one run of a job works with: its config and folders, the run's options, what
+/// makes its env and agent, and where it reports; the job's state itself is passed in.
 struct JobRun<'a> {
     cfg: &'a JobConfig,
     dir: &'a Path,
     opts: &'a RunOptions,
+    maker: &'a dyn Maker,
     slot: usize,
     progress: &'a dyn Progress,
     stop: &'a StopSignal,
     ckpt_dir: PathBuf,
     started: Instant,
+    /// Wall seconds of the job's earlier runs (its checkpoint's).
+    wall_before: f64,
+    /// The state was resumed from the checkpoint in `ckpt_dir`, which is still there.
+    on_disk: bool,
     /// Episodes (training or test) this run has finished.
     episodes_this_run: usize,
     /// The position (episodes done) of the last checkpoint this run wrote.
@@ -499,10 +368,108 @@ struct JobRun<'a> {
 }
 
 impl JobRun<'_> {
+    /// The job's state from its checkpoint when there is a good one, else fresh, with the
+    /// env and agent beside it; a refused checkpoint is reported and the job starts over
+    /// (one refused only as another build's is first moved aside); one that cannot be read
+    /// (permission, I/O) is kept and the job fails with the reason.
+    fn start(&mut self, place: &checkpoint::Place) -> Result<(JobState, Parts), JobError> {
+        let (cfg, opts, progress) = (self.cfg, self.opts, self.progress);
+        let aside = match opts.resume_any_build {
+            true => further_aside(cfg, &self.ckpt_dir, place),
+            false => None,
+        };
+        if let Some(from) = aside {
+            let (_, mut parts) = Parts::fresh(self.maker, cfg)?;
+            match checkpoint::read(&from, cfg, parts.agent.as_mut(), true) {
+                Ok(Some((state, m))) => {
+                    progress.note(
+                        cfg,
+                        &format!(
+                            "the checkpoint moved aside to {} is further",
+                            from.display()
+                        ),
+                    );
+                    let state = self.resumed(state, &m);
+                    // Its position is written to the job's own folder from now on.
+                    self.on_disk = false;
+                    return Ok((state, parts));
+                }
+                Ok(None) => {}
+                Err(e) => progress.note(
+                    cfg,
+                    &format!("the checkpoint moved aside is refused too: {e}"),
+                ),
+            }
+        }
+        let (fresh, mut parts) = Parts::fresh(self.maker, cfg)?;
+        match checkpoint::read(
+            &self.ckpt_dir,
+            cfg,
+            parts.agent.as_mut(),
+            opts.resume_any_build,
+        ) {
+            Ok(None) => Ok((fresh, parts)),
+            Ok(Some((state, m))) => {
+                let state = self.resumed(state, &m);
+                self.on_disk = true;
+                Ok((state, parts))
+            }
+            Err(e) if e.io => Err(JobError::CheckpointUnreadable(e)),
+            Err(e) if e.other_build => {
+                let build = checkpoint::read_manifest(&self.ckpt_dir)
+                    .ok()
+                    .flatten()
+                    .map(|m| m.build_id)
+                    .unwrap_or_default();
+                let kept = match checkpoint::move_aside(&self.ckpt_dir, &place.dir, &build) {
+                    Ok(to) => format!(
+                        "; it is kept, moved aside to {}, until the job is done (`run --resume-any-build` resumes it)",
+                        to.display()
+                    ),
+                    Err(me) => format!("; moving it aside failed ({me}), so it is replaced"),
+                };
+                progress.note(
+                    cfg,
+                    &format!("checkpoint refused, starting over: {e}{kept}"),
+                );
+                Parts::fresh(self.maker, cfg)
+            }
+            Err(e) => {
+                progress.note(cfg, &format!("checkpoint refused, starting over: {e}"));
+                Parts::fresh(self.maker, cfg)
+            }
+        }
+    }
+
+    /// The state read from the checkpoint `m`, said where it resumes; a checkpoint of
+    /// another build adds that build to the job's.
+    fn resumed(&self, mut state: JobState, m: &checkpoint::Manifest) -> JobState {
+        let cfg = self.cfg;
+        self.progress.note(
+            cfg,
+            &format!(
+                "resuming at {} (checkpoint written {})",
+                state.position(cfg),
+                crate::run::status::ago(m.written_unix)
+            ),
+        );
+        if m.build_id != checkpoint::build_id() {
+            self.progress.note(
+                cfg,
+                &format!(
+                    "the checkpoint was written by another build ({}); from here on the job runs on this one's rounding",
+                    &m.build_id[..m.build_id.len().min(12)]
+                ),
+            );
+            state.other_builds.push(m.build_id.clone());
+        }
+        state
+    }
+
     /// (Re)writes the job's event file from the rows it starts from (a checkpoint's, or
     /// none); a failure is said once and the job goes on without it.
-    fn open_board(&mut self, t: &Training) {
-        match Board::open(self.dir, self.cfg.agent.kind(), &t.rows, t.wall_before) {
+    fn open_board(&mut self, t: &JobState) {
+        match Board::open(self.dir, self.cfg.agent.kind(), &t.rows, self.wall_before) {
             Ok(b) => self.board = Some(b),
             Err(e) => self.progress.note(
                 self.cfg,
@@ -525,9 +492,10 @@ impl JobRun<'_> {
         }
     }
 
-    /// Wall seconds of the job so far, earlier runs included.
-    fn wall(&self, t: &Training) -> f64 {
-        t.wall_before + self.started.elapsed().as_secs_f64()
+    /// Brings the state's wall clock to now (earlier runs included) and returns it.
+    fn clock(&self, t: &mut JobState) -> f64 {
+        t.wall_seconds = self.wall_before + self.started.elapsed().as_secs_f64();
+        t.wall_seconds
     }
 
     /// Why to stop before the next episode, if at all. A time budget is honoured only
@@ -541,25 +509,32 @@ impl JobRun<'_> {
         )
     }
 
-    /// One more episode finished: count it, and checkpoint when one is due (not after
-    /// the last test episode: the job is about to write its results).
-    fn finished_episode(&mut self, t: &Training, last_ckpt: &mut Instant) {
+    /// Writes a checkpoint of the job's state as of now.
+    fn checkpoint(
+        &self,
+        t: &mut JobState,
+        parts: &Parts,
+    ) -> Result<checkpoint::Written, checkpoint::CheckpointError> {
+        self.clock(t);
+        checkpoint::write(&self.ckpt_dir, self.cfg, t, parts.agent.as_ref())
+    }
+
+    /// One more episode finished: count it (the job is no longer stalled), and checkpoint
+    /// when one is due, except after the last episode of a phase (the test phase or the
+    /// results come next, at once).
+    fn finished_episode(&mut self, t: &mut JobState, parts: &Parts, last_ckpt: &mut Instant) {
         self.episodes_this_run += 1;
-        let cfg = self.cfg;
-        let last = t
-            .test
-            .as_ref()
-            .is_some_and(|x| x.rows.len() >= cfg.test_episodes);
+        t.stalled_runs = 0;
         let due = self
             .opts
             .checkpoint_every
             .is_some_and(|every| last_ckpt.elapsed() >= every);
-        if due && !last {
-            match t.checkpoint(cfg, &self.ckpt_dir, self.wall(t), 0) {
+        if due && !t.phase_done(self.cfg) {
+            match self.checkpoint(t, parts) {
                 Ok(_) => self.saved_at = Some(t.episodes_done()),
                 Err(e) => self
                     .progress
-                    .note(cfg, &format!("could not write the checkpoint: {e}")),
+                    .note(self.cfg, &format!("could not write the checkpoint: {e}")),
             }
             *last_ckpt = Instant::now();
         }
@@ -568,7 +543,7 @@ impl JobRun<'_> {
     /// Writes again, from the job's state, the files of its folder that were deleted
     /// while it ran (the whole results folder removed, say), and says so: summary.json,
     /// written next, commits a job only with every file of it there.
-    fn restore_missing(&mut self, t: &Training) -> Result<(), JobError> {
+    fn restore_missing(&mut self, t: &JobState) -> Result<(), JobError> {
         let mut gone = Vec::new();
         if !self.dir.join("config.yaml").is_file() {
             write_config(self.cfg, self.dir)?;
@@ -609,9 +584,13 @@ impl JobRun<'_> {
     }
 
     /// The training episodes left: `Ok(None)` when all are done (the test phase is then
-    /// set up), `Ok(Some(reason))` when a stop came first (the caller checkpoints),
-    /// `Err((episode, message))` on failure. Flushes train.csv every 20 s.
-    fn train(&mut self, t: &mut Training) -> Result<Option<StopReason>, (Option<usize>, JobError)> {
+    /// begun, on a fresh env), `Ok(Some(reason))` when a stop came first (the caller
+    /// checkpoints), `Err((episode, message))` on failure. Flushes train.csv every 20 s.
+    fn train(
+        &mut self,
+        t: &mut JobState,
+        parts: &mut Parts,
+    ) -> Result<Option<StopReason>, (Option<usize>, JobError)> {
         let cfg = self.cfg;
         // A resumed curve replaces whatever a killed run flushed after its checkpoint.
         self.write_train(&t.rows)
@@ -623,7 +602,7 @@ impl JobRun<'_> {
             if let Some(reason) = self.stop_now() {
                 return Ok(Some(reason));
             }
-            if let Err(e) = self.train_episode(t, &mut returns) {
+            if let Err(e) = self.train_episode(t, parts, &mut returns) {
                 let _ = self.write_train(&t.rows);
                 return Err((Some(ep), e));
             }
@@ -633,32 +612,30 @@ impl JobRun<'_> {
                     .map_err(|e| (Some(ep), e.into()))?;
                 last_flush = Instant::now();
             }
-            if t.episode() < cfg.train_episodes {
-                self.finished_episode(t, &mut last_ckpt);
-            } else {
-                self.episodes_this_run += 1;
-            }
+            self.finished_episode(t, parts, &mut last_ckpt);
         }
         self.write_train(&t.rows).map_err(|e| (None, e.into()))?;
-        t.test = Some(Testing::fresh(cfg, self.opts).map_err(|e| (None, e))?);
+        t.begin_tests(&JobStreams::of(cfg.seed, cfg.rng_streams));
+        parts.env = self.maker.env(cfg).map_err(|e| (None, e))?;
         Ok(None)
     }
 
-    /// One training episode (the env's reset stream was set from the job's streams),
-    /// its row and its progress line.
-    fn train_episode(&mut self, t: &mut Training, returns: &mut Vec<f64>) -> Result<(), JobError> {
+    /// One training episode, its row and its progress line.
+    fn train_episode(
+        &mut self,
+        t: &mut JobState,
+        parts: &mut Parts,
+        returns: &mut Vec<f64>,
+    ) -> Result<(), JobError> {
         let ep = t.episode();
-        let stats = run_episode(
-            t.train_env.as_mut(),
-            t.agent.as_mut(),
-            true,
-            None,
-            &mut t.rng,
-        )
+        let agent = parts.agent.as_mut();
+        let stats = lent(parts.env.as_mut(), &mut t.env_rng, |env| {
+            run_episode(env, agent, true, None, &mut t.rng)
+        })
         .map_err(JobError::TrainEpisode)?;
         t.env_steps += stats.length as u64;
         returns.push(stats.ret);
-        let w = self.wall(t);
+        let w = self.clock(t);
         t.rows.push(TrainRow {
             episode: ep,
             env_steps: t.env_steps,
@@ -676,7 +653,7 @@ impl JobRun<'_> {
             self.slot,
             self.cfg,
             &EpisodeEvent {
-                phase: Phase::Train,
+                phase: runner::Phase::Train,
                 episode: ep,
                 ret: stats.ret,
                 moving_avg: moving_avg(returns, 100),
@@ -686,18 +663,19 @@ impl JobRun<'_> {
         Ok(())
     }
 
-    /// The greedy test episodes left (the test env's own stream): `Ok(None)`
-    /// when all are done, `Ok(Some(reason))` when a stop came first.
-    fn test(&mut self, t: &mut Training) -> Result<Option<StopReason>, JobError> {
+    /// The greedy test episodes left (the test phase's own streams): `Ok(None)` when all
+    /// are done, `Ok(Some(reason))` when a stop came first.
+    fn test(
+        &mut self,
+        t: &mut JobState,
+        parts: &mut Parts,
+    ) -> Result<Option<StopReason>, JobError> {
         let cfg = self.cfg;
-        if t.test.is_none() {
-            t.test = Some(Testing::fresh(cfg, self.opts)?);
-        }
-        let mut returns: Vec<f64> = t.test.iter().flat_map(|x| &x.rows).map(|r| r.ret).collect();
+        let mut returns: Vec<f64> = t.test_rows().iter().map(|r| r.ret).collect();
         let (test_started, mut test_steps) = (Instant::now(), 0u64);
         let mut last_ckpt = Instant::now();
         loop {
-            let Some(x) = t.test.as_mut() else {
+            let Phase::Test(x) = &mut t.phase else {
                 return Err(JobError::Internal("no test phase"));
             };
             let ep = x.rows.len();
@@ -707,12 +685,13 @@ impl JobRun<'_> {
             if let Some(reason) = self.stop_now() {
                 return Ok(Some(reason));
             }
-            // The test env's reset stream was set from the job's streams (Testing::fresh).
-            let seed = None;
-            let s = match crate::planted::weakened_test_episode(cfg.seed, ep) {
-                Some(mut r) => run_random_episode(x.env.as_mut(), seed, &mut r),
-                None => run_episode(x.env.as_mut(), t.agent.as_mut(), false, seed, &mut x.rng),
-            }
+            let agent = parts.agent.as_mut();
+            let s = lent(parts.env.as_mut(), &mut x.env_rng, |env| {
+                match crate::planted::weakened_test_episode(cfg.seed, ep) {
+                    Some(mut r) => run_random_episode(env, None, &mut r),
+                    None => run_episode(env, agent, false, None, &mut x.rng),
+                }
+            })
             .map_err(|source| JobError::TestEpisode {
                 episode: ep,
                 source,
@@ -728,31 +707,33 @@ impl JobRun<'_> {
                 self.slot,
                 cfg,
                 &EpisodeEvent {
-                    phase: Phase::Test,
+                    phase: runner::Phase::Test,
                     episode: ep,
                     ret: s.ret,
                     moving_avg: moving_avg(&returns, 100),
                     steps_per_s: test_steps as f64 / test_started.elapsed().as_secs_f64().max(1e-9),
                 },
             );
-            self.finished_episode(t, &mut last_ckpt);
+            self.finished_episode(t, parts, &mut last_ckpt);
         }
     }
 
     /// Stopped on purpose: flush the curve, make sure a checkpoint holds the job's
-    /// position, say how far it got. A run that finished no episode of the job leaves its
-    /// checkpoint's data as it is and counts the stall in its manifest.
-    fn stopped(&self, t: &Training, reason: StopReason) -> JobOutcome {
+    /// position, say how far it got. A run that finished no episode of the job counts the
+    /// stall, and leaves the data of a checkpoint it resumed from as they are (only its
+    /// manifest counts the stall).
+    fn stopped(&self, t: &mut JobState, parts: &Parts, reason: StopReason) -> JobOutcome {
         let _ = self.write_train(&t.rows);
         let progressed = self.episodes_this_run > 0;
-        let stalled_runs = if progressed { 0 } else { t.stalled_runs + 1 };
-        let saved = if !progressed && t.resumed {
+        if !progressed {
+            t.stalled_runs += 1;
+        }
+        let saved = if !progressed && self.on_disk {
             checkpoint::mark_stalled(&self.ckpt_dir).map(|_| ())
         } else if self.saved_at == Some(t.episodes_done()) {
             Ok(())
         } else {
-            t.checkpoint(self.cfg, &self.ckpt_dir, self.wall(t), stalled_runs)
-                .map(|_| ())
+            self.checkpoint(t, parts).map(|_| ())
         };
         let (checkpoint, older_checkpoint) = match saved {
             Ok(()) => (true, None),
@@ -761,7 +742,7 @@ impl JobRun<'_> {
                 let older = checkpoint::read_manifest(&self.ckpt_dir)
                     .ok()
                     .flatten()
-                    .map(|m| position(self.cfg, &m));
+                    .map(|m| m.position(self.cfg));
                 let then = match &older {
                     Some(at) => format!(
                         "; the checkpoint at {at} remains, and the next run resumes from it"
@@ -779,21 +760,12 @@ impl JobRun<'_> {
             reason,
             episode: t.episode(),
             of: self.cfg.train_episodes,
-            test_episode: t.test.as_ref().map_or(0, |x| x.rows.len()),
+            test_episode: t.test_rows().len(),
             tests_of: self.cfg.test_episodes,
             checkpoint,
             older_checkpoint,
-            stalled_runs,
+            stalled_runs: t.stalled_runs,
         }
-    }
-}
-
-/// Where a checkpoint stands, as people read it: "episode 25 of 200" in training,
-/// "test episode 3 of 100" in the test phase.
-fn position(cfg: &JobConfig, m: &checkpoint::Manifest) -> String {
-    match &m.test {
-        None => format!("episode {} of {}", m.episode, cfg.train_episodes),
-        Some(p) => format!("test episode {} of {}", p.episode, cfg.test_episodes),
     }
 }
 
@@ -802,11 +774,11 @@ fn finish_job(
     cfg: &JobConfig,
     dir: &Path,
     opts: &RunOptions,
-    t: &Training,
+    t: &JobState,
+    agent: &dyn Agent,
     wall_seconds: f64,
 ) -> JobOutcome {
-    let (agent, env_steps) = (t.agent.as_ref(), t.env_steps);
-    let tests = t.test.as_ref().map_or(&[][..], |x| &x.rows[..]);
+    let tests = t.test_rows();
     if let Err(e) = write_atomic(&dir.join("test.csv"), &results::to_csv(tests)) {
         return fail_job(cfg, dir, None, e.into());
     }
@@ -823,7 +795,7 @@ fn finish_job(
         kind: Some(cfg.agent.kind()),
         seed: cfg.seed,
         train_episodes: cfg.train_episodes,
-        env_steps,
+        env_steps: t.env_steps,
         test_returns,
         test_mean,
         test_std,

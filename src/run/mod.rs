@@ -10,6 +10,7 @@ pub mod pool;
 pub mod progress;
 pub mod rollout;
 pub mod runner;
+pub mod state;
 pub mod status;
 pub mod summary;
 pub mod tensorboard;
