@@ -857,6 +857,161 @@ mod tests {
 
     const JOB: (&str, &str, u64) = ("Pendulum-v1", "abq", 0);
 
+    /// A fake agent four episodes into training, its buffer wrapped, and the job state
+    /// that goes with it (every stream moved off its start, odd positions included).
+    fn trained() -> (crate::run::fakes::FakeAgent, JobState) {
+        use crate::env::Env;
+        use crate::run::fakes::{FakeAgent, FakeEnv, OBS_DIM};
+        use rand::Rng;
+        let spec = FakeEnv::new().spec().clone();
+        let mut init = ChaCha8Rng::seed_from_u64(1);
+        let mut agent = FakeAgent::new(&spec, &mut init, Default::default());
+        let streams = crate::rng::JobStreams::of(7, 2);
+        let mut state = JobState::fresh(&streams, init);
+        for ep in 0..4 {
+            for i in 0..5 {
+                let obs = [0.1 * i as f32; OBS_DIM];
+                agent.observe(&obs, &[0.5, -0.25], f64::from(i), &obs, i == 4);
+                let _ = agent.update(&mut state.rng);
+            }
+            agent.end_episode(ep);
+            state.env_steps += 5;
+            state.rows.push(TrainRow {
+                episode: ep,
+                env_steps: state.env_steps,
+                ret: -1.25 * ep as f64,
+                length: 5,
+                exploration: 0.5,
+                loss: (ep > 0).then_some(0.125),
+                wall_seconds: 0.5 * ep as f64,
+                mean_q: (ep > 1).then_some(-3.5),
+            });
+        }
+        let _: u32 = state.env_rng.gen();
+        state.wall_seconds = 2.75;
+        state.stalled_runs = 2;
+        state.other_builds = vec!["b".repeat(64)];
+        (agent, state)
+    }
+
+    /// `state` in its test phase, `k` test episodes done.
+    fn testing(mut state: JobState, k: usize) -> JobState {
+        use rand::Rng;
+        state.begin_tests(&crate::rng::JobStreams::of(7, 2));
+        let Phase::Test(t) = &mut state.phase else {
+            unreachable!()
+        };
+        for ep in 0..k {
+            t.rows.push(TestRow {
+                episode: ep,
+                ret: 0.5 + ep as f64,
+                length: 3,
+            });
+            let _: u32 = t.rng.gen();
+            let _: u64 = t.env_rng.gen();
+        }
+        state
+    }
+
+    fn replay_bytes(agent: &dyn Agent) -> Vec<u8> {
+        let mut b = Vec::new();
+        agent.replay().write_to(&mut b).unwrap();
+        b
+    }
+
+    #[test]
+    fn a_state_written_is_the_state_read_back_in_either_phase() {
+        use crate::run::fakes::{FakeAgent, FakeEnv};
+        let cfg = crate::run::fakes::job(4, 3);
+        let d = tempfile::tempdir().unwrap();
+        let (agent, train) = trained();
+        for state in [train.clone(), testing(train.clone(), 0), testing(train, 2)] {
+            write(d.path(), &cfg, &state, &agent).unwrap();
+            let spec = crate::env::Env::spec(&FakeEnv::new()).clone();
+            let mut init = ChaCha8Rng::seed_from_u64(99);
+            let mut fresh = FakeAgent::new(&spec, &mut init, Default::default());
+            let (back, m) = read(d.path(), &cfg, &mut fresh, false).unwrap().unwrap();
+            assert_eq!(back, state);
+            assert_eq!(m.episodes_done(), state.episodes_done());
+            assert_eq!(m.position(&cfg), state.position(&cfg));
+            assert_eq!(fresh.save_state().unwrap(), agent.save_state().unwrap());
+            assert_eq!(replay_bytes(&fresh), replay_bytes(&agent));
+        }
+        // Only the last checkpoint's files remain.
+        let mut names: Vec<String> = std::fs::read_dir(d.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+            .collect();
+        names.sort();
+        assert_eq!(
+            names,
+            [
+                "checkpoint.json",
+                "replay-4-test-2.bin",
+                "state-4-test-2.safetensors",
+                "test-4-test-2.csv",
+                "train-4-test-2.csv"
+            ]
+        );
+    }
+
+    #[test]
+    fn the_manifest_keeps_the_fields_and_their_order_of_format_2() {
+        // What older builds read and write (deny_unknown_fields both ways): the state's
+        // one shape in memory must not move a field of the file.
+        let cfg = crate::run::fakes::job(4, 3);
+        let d = tempfile::tempdir().unwrap();
+        let (agent, train) = trained();
+        let keys = |text: &str| -> Vec<String> {
+            text.lines()
+                .filter(|l| l.starts_with("  \"") && !l.starts_with("   "))
+                .map(|l| l.trim_start().split('"').nth(1).unwrap().to_string())
+                .collect()
+        };
+        let all = [
+            "format",
+            "abq_bench_version",
+            "build_id",
+            "job",
+            "config_hash",
+            "episode",
+            "env_steps",
+            "wall_seconds",
+            "written_unix",
+            "rng",
+            "env_rng",
+            "test",
+            "stalled_runs",
+            "other_builds",
+            "files",
+            "digest",
+        ];
+        write(d.path(), &cfg, &testing(train.clone(), 2), &agent).unwrap();
+        let text = std::fs::read_to_string(d.path().join(MANIFEST)).unwrap();
+        assert_eq!(keys(&text), all);
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let names = |v: &serde_json::Value| -> Vec<String> {
+            let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+            k.sort();
+            k
+        };
+        assert_eq!(names(&v["test"]), ["env_rng", "episode", "rng"]);
+        assert_eq!(names(&v["rng"]), ["seed", "stream", "word_pos"]);
+        assert_eq!(names(&v["files"][0]), ["bytes", "crc32", "name"]);
+        assert_eq!(v["episode"], 4);
+        assert_eq!(v["test"]["episode"], 2);
+        // In training, `test` is null; one build's job writes no `other_builds`.
+        let state = JobState {
+            other_builds: Vec::new(),
+            ..train
+        };
+        write(d.path(), &cfg, &state, &agent).unwrap();
+        let text = std::fs::read_to_string(d.path().join(MANIFEST)).unwrap();
+        let want: Vec<&str> = all.into_iter().filter(|k| *k != "other_builds").collect();
+        assert_eq!(keys(&text), want);
+        assert!(text.contains("\"test\": null"), "{text}");
+    }
+
     #[test]
     fn a_shared_root_keys_the_folder_by_config_and_reads_the_unkeyed_one_of_this_config() {
         let d = tempfile::tempdir().unwrap();

@@ -812,3 +812,6 @@ fn finish_job(
     }
     JobOutcome::Done(summary)
 }
+
+#[cfg(test)]
+mod tests;

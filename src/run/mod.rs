@@ -2,6 +2,8 @@
 //! checkpoints, locks, progress, status and the TensorBoard writer.
 
 pub mod checkpoint;
+#[cfg(test)]
+pub(crate) mod fakes;
 pub mod job;
 pub mod lock;
 pub mod options;
