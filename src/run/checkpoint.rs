@@ -750,7 +750,7 @@ pub fn read(
     let env_rng = m.env_rng.restore().map_err(|e| err(&mpath, e))?;
     let phase = match &m.test {
         None => Phase::Train,
-        Some(t) => Phase::Test(read_test(dir, &m, t, cfg)?),
+        Some(t) => Phase::Test(Box::new(read_test(dir, &m, t, cfg)?)),
     };
     let state = JobState {
         rows,

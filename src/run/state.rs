@@ -37,8 +37,9 @@ pub struct JobState {
 pub enum Phase {
     /// Training episodes are left.
     Train,
-    /// Training is done; greedy test episodes run.
-    Test(Tests),
+    /// Training is done; greedy test episodes run. (Boxed: its two streams are most of
+    /// a state's bytes, which training does not need.)
+    Test(Box<Tests>),
 }
 
 /// The test phase: its rows so far and its own streams.
@@ -72,11 +73,11 @@ impl JobState {
 
     /// Training is done: the test phase starts, with its streams from the job's seed.
     pub fn begin_tests(&mut self, streams: &JobStreams) {
-        self.phase = Phase::Test(Tests {
+        self.phase = Phase::Test(Box::new(Tests {
             rows: Vec::new(), // grown as episodes end, as the training rows
             rng: streams.test_loop(),
             env_rng: streams.test_env(),
-        });
+        }));
     }
 
     /// Training episodes done (the index of the next one).
