@@ -2,6 +2,8 @@
 //! checkpoints, locks, progress, status and the TensorBoard writer.
 
 pub mod checkpoint;
+#[cfg(test)]
+pub(crate) mod fakes;
 pub mod job;
 pub mod lock;
 pub mod options;
@@ -10,6 +12,7 @@ pub mod pool;
 pub mod progress;
 pub mod rollout;
 pub mod runner;
+pub mod state;
 pub mod status;
 pub mod summary;
 pub mod tensorboard;
