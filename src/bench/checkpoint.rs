@@ -57,7 +57,7 @@ pub fn bench_checkpoint(
         make_agent_for(&cfg.agent, spec.spaces(), rng).map_err(CheckpointBenchError::Agent)
     };
     let mut agent = make(&mut rng)?;
-    let reachable = cfg.train_episodes.saturating_mul(spec.time_limit);
+    let reachable = cfg.budget().max_steps(spec.time_limit) as usize;
     let n = agent.replay().capacity().min(reachable);
     // Random transitions: what the bytes are does not change their cost.
     let mut obs: Vec<f32> = (0..spec.obs_dim).map(|_| rng.gen()).collect();
@@ -76,7 +76,7 @@ pub fn bench_checkpoint(
     }
     // A checkpoint follows an episode's end (an n-step agent stores its last steps there).
     agent.end_episode(0);
-    let rows: Vec<TrainRow> = (0..cfg.train_episodes / 2)
+    let rows: Vec<TrainRow> = (0..cfg.budget().min_episodes(spec.time_limit) / 2)
         .map(|e| TrainRow {
             episode: e,
             env_steps: (e * spec.time_limit) as u64,

@@ -271,10 +271,10 @@ fn time_pair(
     // The replay buffer at mid-run size: sampled rows then come from where the job's own
     // come from (RAM rather than cache). It needs no more memory than the job's own
     // buffer at that point, so a sweep that fits at --jobs N can be timed at N.
-    let mid_run = job.train_episodes / 2 * spec.time_limit;
+    let mid_run = (job.budget().max_steps(spec.time_limit) / 2) as usize;
     agent.replay_mut().replicate_to(mid_run);
     // The exploration of mid-training (epsilon decayed, greedy forwards on most steps).
-    agent.end_episode(job.train_episodes / 2);
+    agent.end_episode(job.budget().min_episodes(spec.time_limit) / 2);
     w.run(env.as_mut(), agent.as_mut(), &mut rng, opts.warmup, true)?;
     // Three equal chunks, the median kept: a burst of other work on a shared core moves
     // one chunk, not the estimate.
@@ -367,7 +367,7 @@ pub fn bench_sweep(
         .iter()
         .map(|j| {
             let p = pair_of(&pairs, j);
-            let train_steps = j.train_episodes * p.time_limit;
+            let train_steps = j.budget().max_steps(p.time_limit) as usize;
             JobProjection {
                 job: j.key(),
                 train_steps,

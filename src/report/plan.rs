@@ -342,7 +342,13 @@ pub fn write_sweep(root: &Path, plan: &Plan) -> Result<Option<String>, PlanError
         return Ok(None);
     }
     let key = |k: &str| serde_yaml::Value::String(k.to_string());
-    let mut top: Option<(serde_yaml::Value, serde_yaml::Value, serde_yaml::Value)> = None;
+    // (experiment, (budget key, its value), test episodes) of the first job.
+    type Top = (
+        serde_yaml::Value,
+        (&'static str, serde_yaml::Value),
+        serde_yaml::Value,
+    );
+    let mut top: Option<Top> = None;
     let mut algorithms: BTreeMap<String, serde_yaml::Value> = BTreeMap::new();
     let mut envs = Vec::new();
     for (env, add) in &extra {
@@ -357,11 +363,12 @@ pub fn write_sweep(root: &Path, plan: &Plan) -> Result<Option<String>, PlanError
         for (side, algo) in plan.pair.iter().enumerate() {
             let cfg = job_config(root, env, algo, e.seeds[side][0])?;
             let get = |k: &str| cfg.get(key(k)).cloned().unwrap_or(serde_yaml::Value::Null);
-            let this = (
-                get("experiment"),
-                get("train_episodes"),
-                get("test_episodes"),
-            );
+            // The training budget as the job has it: a step budget, else episodes.
+            let budget = match get("train_steps") {
+                serde_yaml::Value::Null => ("train_episodes", get("train_episodes")),
+                steps => ("train_steps", steps),
+            };
+            let this = (get("experiment"), budget, get("test_episodes"));
             match &top {
                 None => top = Some(this),
                 Some(t) if t.0 != this.0 => {
@@ -371,7 +378,7 @@ pub fn write_sweep(root: &Path, plan: &Plan) -> Result<Option<String>, PlanError
                     )))
                 }
                 Some(t) if (&t.1, &t.2) != (&this.1, &this.2) => {
-                    entry.insert(key("train_episodes"), this.1.clone());
+                    entry.insert(key(this.1 .0), this.1 .1.clone());
                     entry.insert(key("test_episodes"), this.2.clone());
                 }
                 _ => {}
@@ -421,7 +428,7 @@ pub fn write_sweep(root: &Path, plan: &Plan) -> Result<Option<String>, PlanError
         key("seeds"),
         serde_yaml::Value::Sequence(first[0].iter().map(|s| (*s).into()).collect()),
     );
-    file.insert(key("train_episodes"), train);
+    file.insert(key(train.0), train.1);
     file.insert(key("test_episodes"), test);
     file.insert(
         key("algorithms"),

@@ -33,7 +33,7 @@ use crate::agent::Agent;
 use crate::results::{self, TestRow, TrainRow};
 use crate::rng::RngState;
 use crate::run::state::{self, JobState, Phase, Tests};
-use crate::sweep::config::JobConfig;
+use crate::sweep::config::{JobConfig, TrainBudget};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::io::{BufReader, BufWriter, Read, Write};
@@ -787,12 +787,20 @@ fn read_test(
     cfg: &JobConfig,
 ) -> Result<Tests, CheckpointError> {
     let mpath = dir.join(MANIFEST);
-    if m.episode != cfg.train_episodes || t.episode > cfg.test_episodes {
+    let trained = match cfg.budget() {
+        TrainBudget::Episodes(n) => m.episode == n,
+        TrainBudget::Steps(n) => m.env_steps == n,
+    };
+    if !trained || t.episode > cfg.test_episodes {
         return Err(err(
             &mpath,
             format!(
-                "test episode {} after training episode {}, the job has {} and {}",
-                t.episode, m.episode, cfg.test_episodes, cfg.train_episodes
+                "test episode {} after training episode {} ({} env steps), the job has {} test episodes and trains for {}",
+                t.episode,
+                m.episode,
+                m.env_steps,
+                cfg.test_episodes,
+                cfg.budget().describe()
             ),
         ));
     }

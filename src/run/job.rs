@@ -11,13 +11,13 @@ use crate::rng::JobStreams;
 use crate::run::checkpoint;
 use crate::run::lock::LockError;
 use crate::run::plan::RunOptions;
-use crate::run::rollout::{run_episode, run_random_episode, RolloutError};
+use crate::run::rollout::{run_episode, run_random_episode, run_training_episode, RolloutError};
 use crate::run::runner::{
     self, stop_before_episode, EpisodeEvent, JobOutcome, Progress, StopReason, StopSignal,
 };
 use crate::run::state::{JobState, Phase};
 use crate::run::tensorboard::Board;
-use crate::sweep::config::JobConfig;
+use crate::sweep::config::{JobConfig, TrainBudget};
 use rand_chacha::ChaCha8Rng;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -328,7 +328,7 @@ fn run_job_with(
     match job.test(&mut t, &mut parts) {
         Ok(None) => {}
         Ok(Some(reason)) => return job.stopped(&mut t, &parts, reason),
-        Err(e) => return fail_job(cfg, dir, Some(cfg.train_episodes), e),
+        Err(e) => return fail_job(cfg, dir, Some(t.episode()), e),
     }
     if let Err(e) = job.restore_missing(&t) {
         return fail_job(cfg, dir, None, e);
@@ -597,7 +597,7 @@ impl JobRun<'_> {
             .map_err(|e| (Some(t.episode()), e.into()))?;
         let mut returns: Vec<f64> = t.rows.iter().map(|r| r.ret).collect();
         let (mut last_flush, mut last_ckpt) = (Instant::now(), Instant::now());
-        while t.episode() < cfg.train_episodes {
+        while !cfg.budget().reached(t.episode(), t.env_steps) {
             let ep = t.episode();
             if let Some(reason) = self.stop_now() {
                 return Ok(Some(reason));
@@ -629,8 +629,10 @@ impl JobRun<'_> {
     ) -> Result<(), JobError> {
         let ep = t.episode();
         let agent = parts.agent.as_mut();
+        // A step budget cuts the episode at its last step.
+        let max_steps = self.cfg.budget().steps_left(t.env_steps);
         let stats = lent(parts.env.as_mut(), &mut t.env_rng, |env| {
-            run_episode(env, agent, true, None, &mut t.rng)
+            run_training_episode(env, agent, &mut t.rng, max_steps)
         })
         .map_err(JobError::TrainEpisode)?;
         t.env_steps += stats.length as u64;
@@ -759,7 +761,12 @@ impl JobRun<'_> {
         JobOutcome::Stopped {
             reason,
             episode: t.episode(),
-            of: self.cfg.train_episodes,
+            of: match self.cfg.budget() {
+                TrainBudget::Episodes(n) => n,
+                // Not known before the budget is spent: at least one more while training.
+                TrainBudget::Steps(_) if matches!(t.phase, Phase::Train) => t.episode() + 1,
+                TrainBudget::Steps(_) => t.episode(),
+            },
             test_episode: t.test_rows().len(),
             tests_of: self.cfg.test_episodes,
             checkpoint,
@@ -794,7 +801,7 @@ fn finish_job(
         algo: cfg.algo.clone(),
         kind: Some(cfg.agent.kind()),
         seed: cfg.seed,
-        train_episodes: cfg.train_episodes,
+        train_episodes: t.episode(),
         env_steps: t.env_steps,
         test_returns,
         test_mean,

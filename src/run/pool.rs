@@ -37,7 +37,7 @@ pub fn run(
     let configs: Vec<JobConfig> = to_run.iter().map(|p| p.config.clone()).collect();
     let total: u64 = configs
         .iter()
-        .map(|c| (c.train_episodes + c.test_episodes) as u64)
+        .map(|c| super::progress::episodes_known(c) as u64)
         .sum();
     progress.sweep_started(&configs, planned.len() - to_run.len(), total);
     for p in &to_run {

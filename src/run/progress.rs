@@ -2,7 +2,7 @@
 //! sweep, one per running job), plain periodic log lines otherwise, or nothing.
 
 use crate::run::runner::{EpisodeEvent, JobOutcome, Phase, Progress};
-use crate::sweep::config::JobConfig;
+use crate::sweep::config::{JobConfig, TrainBudget};
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::Write;
 use std::sync::Mutex;
@@ -71,6 +71,15 @@ impl CliProgress {
     }
 }
 
+/// The episodes of `job` known before it runs: its training and test episodes, or under a
+/// step budget one training episode (more are counted as they come) and its tests.
+pub(super) fn episodes_known(job: &JobConfig) -> usize {
+    match job.budget() {
+        TrainBudget::Episodes(n) => n + job.test_episodes,
+        TrainBudget::Steps(_) => 1 + job.test_episodes,
+    }
+}
+
 impl Progress for CliProgress {
     fn sweep_started(&self, to_run: &[JobConfig], skipped: usize, total_episodes: u64) {
         self.sweep.set_length(total_episodes);
@@ -83,9 +92,7 @@ impl Progress for CliProgress {
     }
 
     fn job_started(&self, slot: usize, job: &JobConfig) {
-        let bar = self.multi.add(ProgressBar::new(
-            (job.train_episodes + job.test_episodes) as u64,
-        ));
+        let bar = self.multi.add(ProgressBar::new(episodes_known(job) as u64));
         bar.set_style(
             ProgressStyle::with_template("{prefix:>40} {pos:>5}/{len:<5} {msg}")
                 .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -115,6 +122,12 @@ impl Progress for CliProgress {
         let msg = format!("{phase_name} ep {episode:>5}  return {ret:>10.1}  avg100 {moving_avg:>10.1}  {steps_per_s:>7.0} steps/s");
         if let Ok(mut s) = self.slots.lock() {
             if let Some(Some((bar, last))) = s.get_mut(slot) {
+                // A step budget's episodes are counted as they come: each training
+                // episode after this run's first adds one to both bars.
+                if phase == Phase::Train && job.train_steps.is_some() && bar.position() > 0 {
+                    bar.inc_length(1);
+                    self.sweep.inc_length(1);
+                }
                 bar.inc(1);
                 bar.set_message(msg.clone());
                 if self.mode == Mode::Lines && last.elapsed() >= self.interval {
@@ -155,7 +168,9 @@ impl Progress for CliProgress {
             } => format!(
                 "stopped {} at {}{}",
                 job.key(),
-                if episode < of {
+                if let (Some(n), true) = (job.train_steps, episode < of) {
+                    format!("episode {episode} (of a {n}-env-step budget)")
+                } else if episode < of {
                     format!("episode {episode} of {of}")
                 } else {
                     format!("test episode {test_episode} of {tests_of}")

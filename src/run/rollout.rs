@@ -56,6 +56,32 @@ pub fn run_episode_watched(
     train: bool,
     seed: Option<u64>,
     rng: &mut ChaCha8Rng,
+    watch: impl FnMut(&dyn Env) -> Result<(), String>,
+) -> Result<EpisodeStats, RolloutError> {
+    episode(env, agent, train, seed, rng, None, watch)
+}
+
+/// One training episode ([`run_episode`] with `train = true`, the env's own reset stream)
+/// that a step budget cuts after `max_steps` env steps (`None`: it runs to its end). The
+/// cut is a truncation, as SB3 and CleanRL stop at `total_timesteps`: the last transition
+/// is stored as it came (it bootstraps unless the env terminated there), and the episode's
+/// row has the steps it ran.
+pub fn run_training_episode(
+    env: &mut dyn Env,
+    agent: &mut dyn Agent,
+    rng: &mut ChaCha8Rng,
+    max_steps: Option<u64>,
+) -> Result<EpisodeStats, RolloutError> {
+    episode(env, agent, true, None, rng, max_steps, |_| Ok(()))
+}
+
+fn episode(
+    env: &mut dyn Env,
+    agent: &mut dyn Agent,
+    train: bool,
+    seed: Option<u64>,
+    rng: &mut ChaCha8Rng,
+    max_steps: Option<u64>,
     mut watch: impl FnMut(&dyn Env) -> Result<(), String>,
 ) -> Result<EpisodeStats, RolloutError> {
     let action_dim = env.spec().action_dim();
@@ -84,7 +110,7 @@ pub fn run_episode_watched(
                 updates += 1;
             }
         }
-        if out.terminated || out.truncated {
+        if out.terminated || out.truncated || max_steps.is_some_and(|m| length as u64 >= m) {
             break;
         }
         std::mem::swap(&mut obs, &mut next_obs);

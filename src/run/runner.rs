@@ -116,7 +116,8 @@ pub enum JobOutcome {
         reason: StopReason,
         /// Training episodes done.
         episode: usize,
-        /// Training episodes of the job.
+        /// Training episodes of the job (under a step budget, not known before it is
+        /// spent: those done, plus one while training is not over).
         of: usize,
         /// Test episodes done.
         test_episode: usize,

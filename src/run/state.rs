@@ -6,7 +6,7 @@
 
 use crate::results::{TestRow, TrainRow};
 use crate::rng::JobStreams;
-use crate::sweep::config::JobConfig;
+use crate::sweep::config::{JobConfig, TrainBudget};
 use rand_chacha::ChaCha8Rng;
 
 /// A job at an episode boundary of its training or of its test phase.
@@ -103,7 +103,7 @@ impl JobState {
     /// testing: the job is).
     pub fn phase_done(&self, cfg: &JobConfig) -> bool {
         match &self.phase {
-            Phase::Train => self.rows.len() >= cfg.train_episodes,
+            Phase::Train => cfg.budget().reached(self.rows.len(), self.env_steps),
             Phase::Test(t) => t.rows.len() >= cfg.test_episodes,
         }
     }
@@ -127,7 +127,10 @@ impl JobState {
 /// `test_episode` (test episodes done) is given.
 pub fn position(cfg: &JobConfig, episode: usize, test_episode: Option<usize>) -> String {
     match test_episode {
-        None => format!("episode {episode} of {}", cfg.train_episodes),
+        None => match cfg.budget() {
+            TrainBudget::Episodes(n) => format!("episode {episode} of {n}"),
+            TrainBudget::Steps(n) => format!("episode {episode} ({n} env steps in all)"),
+        },
         Some(k) => format!("test episode {k} of {}", cfg.test_episodes),
     }
 }

@@ -8,7 +8,7 @@
 use crate::results::{self, write_atomic, JobStatus, TrainRow};
 use crate::run::checkpoint;
 use crate::run::lock::{Holder, JobLock};
-use crate::sweep::config::JobConfig;
+use crate::sweep::config::{JobConfig, TrainBudget};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -29,12 +29,25 @@ pub struct IndexEntry {
     pub algo: String,
     /// Seed.
     pub seed: u64,
-    /// Training episodes.
+    /// Training episodes (0 under a step budget).
     pub train_episodes: usize,
+    /// Training env steps, when they are the budget.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub train_steps: Option<u64>,
     /// Test episodes.
     pub test_episodes: usize,
     /// Config hash.
     pub config_hash: String,
+}
+
+impl IndexEntry {
+    /// What ends the job's training.
+    fn budget(&self) -> TrainBudget {
+        match self.train_steps {
+            Some(n) => TrainBudget::Steps(n),
+            None => TrainBudget::Episodes(self.train_episodes),
+        }
+    }
 }
 
 #[derive(Debug, Default, Serialize, Deserialize)]
@@ -58,6 +71,7 @@ pub fn record_jobs(root: &Path, jobs: &[JobConfig]) -> Result<(), results::Resul
             algo: j.algo.clone(),
             seed: j.seed,
             train_episodes: j.train_episodes,
+            train_steps: j.train_steps,
             test_episodes: j.test_episodes,
             config_hash: j.hash(),
         };
@@ -151,8 +165,13 @@ pub enum JobState {
 pub struct JobLine {
     /// `env/algo/seed-k`.
     pub key: String,
-    /// Training episodes of the job.
+    /// Training episodes of the job (0 under a step budget).
     pub train_episodes: usize,
+    /// Training env steps of the job, when they are its budget.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub train_steps: Option<u64>,
+    /// Training episodes done.
+    pub episodes_done: usize,
     /// Test episodes of the job.
     pub test_episodes: usize,
     /// Env steps trained so far.
@@ -253,10 +272,16 @@ pub fn status(
                 .and_then(|t| serde_yaml::from_str(&t).ok());
             // Without config.yaml a summary still says what the job was (and the job is
             // listed as incomplete).
-            let (train_episodes, test_episodes, config_hash) = match (cfg, &j.status) {
-                (Some(cfg), _) => (cfg.train_episodes, cfg.test_episodes, cfg.hash()),
+            let (train_episodes, train_steps, test_episodes, config_hash) = match (cfg, &j.status) {
+                (Some(cfg), _) => (
+                    cfg.train_episodes,
+                    cfg.train_steps,
+                    cfg.test_episodes,
+                    cfg.hash(),
+                ),
                 (None, JobStatus::Done(s)) => (
                     s.train_episodes,
+                    None,
                     s.test_returns.len(),
                     s.config_hash.clone(),
                 ),
@@ -268,6 +293,7 @@ pub fn status(
                 algo: j.algo,
                 seed: j.seed,
                 train_episodes,
+                train_steps,
                 test_episodes,
                 config_hash,
             });
@@ -416,7 +442,7 @@ fn project(
         // after a kill -9 it may hold fewer rows than the checkpoint.
         let (done_eps, done_tests, steps) = match &state {
             JobState::Done { .. } => (
-                e.train_episodes,
+                m.as_ref().map_or(e.train_episodes, |m| m.episodes),
                 e.test_episodes,
                 m.as_ref().map_or(0, |m| m.steps()),
             ),
@@ -433,21 +459,32 @@ fn project(
             } => (*episode, *test_episode, m.as_ref().map_or(0, |m| m.steps())),
             _ => (0, 0, 0),
         };
-        let left_eps = e.train_episodes.saturating_sub(done_eps);
         let left_tests = e.test_episodes.saturating_sub(done_tests);
-        // Test episodes are projected at the training rate per step: an upper bound, as
-        // they make no updates.
-        let (steps_left, seconds_left) = match (left_eps + left_tests, rate(e)) {
-            (0, _) => (Some(0), Some(0.0)),
-            (_, Some((sps, len))) => {
-                let s = (left_eps as f64 * len).round() as u64;
+        let done = matches!(state, JobState::Done { .. });
+        // Training steps left: a step budget says, an episode budget is projected at the
+        // measured steps per episode. Test episodes are projected at the training rate per
+        // step: an upper bound, as they make no updates.
+        let nothing_left = done || (e.budget().reached(done_eps, steps) && left_tests == 0);
+        let (steps_left, seconds_left) = match (e.budget(), rate(e)) {
+            _ if nothing_left => (Some(0), Some(0.0)),
+            (budget, Some((sps, len))) => {
+                let s = match budget {
+                    TrainBudget::Episodes(n) => {
+                        (n.saturating_sub(done_eps) as f64 * len).round() as u64
+                    }
+                    TrainBudget::Steps(n) => n.saturating_sub(steps),
+                };
                 let t = (left_tests as f64 * len).round() as u64;
                 (Some(s + t), Some((s + t) as f64 * sps))
             }
             (_, None) => (None, None),
         };
         report.episodes_done += done_eps;
-        report.episodes_total += e.train_episodes;
+        report.episodes_total += match e.budget() {
+            TrainBudget::Episodes(n) => n,
+            // Not known before the run: the episodes done count once done.
+            TrainBudget::Steps(_) => done_eps,
+        };
         report.test_episodes_done += done_tests;
         report.test_episodes_total += e.test_episodes;
         report.env_steps_done += steps;
@@ -469,6 +506,8 @@ fn project(
         report.jobs.push(JobLine {
             key: e.key.clone(),
             train_episodes: e.train_episodes,
+            train_steps: e.train_steps,
+            episodes_done: done_eps,
             test_episodes: e.test_episodes,
             env_steps: steps,
             steps_left,
@@ -550,9 +589,18 @@ impl StatusReport {
                 JobState::NotStarted => ("not started", 0, 0, String::new()),
             };
             let left = j.seconds_left.map_or("?".into(), duration);
+            // A step budget: the episodes so far, then the steps against the budget.
+            let (eps, of, detail) = match j.train_steps {
+                None => (eps, j.train_episodes.to_string(), detail),
+                Some(n) => (
+                    eps,
+                    "-".to_string(),
+                    format!("{} of {n} env steps; {detail}", j.env_steps),
+                ),
+            };
             out.push_str(&format!(
                 "{:<w$}  {:<11}  {:>6}/{:<6}  {:>4}/{:<4}  {:>10}  {detail}\n",
-                j.key, name, eps, j.train_episodes, tests, j.test_episodes, left
+                j.key, name, eps, of, tests, j.test_episodes, left
             ));
         }
         let count = |f: fn(&JobState) -> bool| self.jobs.iter().filter(|j| f(&j.state)).count();

@@ -86,8 +86,8 @@ impl Tally {
                     ..
                 } => {
                     t.stopped += 1;
-                    t.train_left += of - episode;
-                    t.test_left += tests_of - test_episode;
+                    t.train_left += of.saturating_sub(*episode);
+                    t.test_left += tests_of.saturating_sub(*test_episode);
                 }
                 JobOutcome::NotStarted => t.not_started += 1,
                 JobOutcome::Busy(_) => t.busy += 1,

@@ -6,8 +6,8 @@
 use super::locate::{locate, refuse_duplicate_keys, serde_field, Source};
 use super::preflight::EnvDims;
 use super::schema::{
-    check_episodes, is_plain_name, parse_duration, ConfigError, EnvEntry, EnvSeeds, ExperimentFile,
-    JobConfig,
+    check_episodes, check_train_steps, is_plain_name, parse_duration, ConfigError, EnvEntry,
+    EnvSeeds, ExperimentFile, JobConfig, TrainBudget,
 };
 use super::select::matches_pattern;
 use crate::agent::AgentConfig;
@@ -63,12 +63,26 @@ fn check_header(exp: &ExperimentFile, src: Source) -> Result<(), ConfigError> {
             ));
         }
     }
-    for (key, n) in [
-        ("train_episodes", exp.train_episodes),
-        ("test_episodes", exp.test_episodes),
-    ] {
-        check_episodes(key, n).map_err(|m| err(at(&[key]), m.to_string()))?;
+    match (exp.train_episodes, exp.train_steps) {
+        (Some(_), Some(_)) => {
+            return Err(err(
+                at(&["train_steps"]),
+                "train_episodes and train_steps: give one training budget, not both".into(),
+            ))
+        }
+        (None, None) => {
+            return Err(err(
+                None,
+                "missing field `train_episodes` (or `train_steps`): the training budget, in episodes or env steps".into(),
+            ))
+        }
+        (Some(n), None) => check_episodes("train_episodes", n)
+            .map_err(|m| err(at(&["train_episodes"]), m.to_string()))?,
+        (None, Some(n)) => check_train_steps("train_steps", n)
+            .map_err(|m| err(at(&["train_steps"]), m.to_string()))?,
     }
+    check_episodes("test_episodes", exp.test_episodes)
+        .map_err(|m| err(at(&["test_episodes"]), m.to_string()))?;
     if !crate::rng::JobStreams::LAYOUTS.contains(&exp.rng_streams) {
         return Err(err(
             at(&["rng_streams"]),
@@ -211,17 +225,36 @@ impl Parser<'_> {
             .parse_kwargs(&kwargs)
             .map_err(|x| self.kwargs_error(e, x.to_string()))?;
         let exp = self.exp;
-        let train_episodes = e.train_episodes.unwrap_or(exp.train_episodes);
-        let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
-        for (key, n) in [
-            ("train_episodes", train_episodes),
-            ("test_episodes", test_episodes),
-        ] {
-            check_episodes(key, n).map_err(|m| {
-                let at = self.at(&["envs", &format!("@{}", e.id), key]).or(env_at);
-                self.err(at, format!("envs[{}].{m}", e.id))
-            })?;
+        let key_at = |key: &str| self.at(&["envs", &format!("@{}", e.id), key]).or(env_at);
+        // The env's own budget, else the file's (check_header saw that it has one).
+        let budget = match (e.train_episodes, e.train_steps) {
+            (Some(_), Some(_)) => return Err(self.err(
+                key_at("train_steps"),
+                format!(
+                    "envs[{}].train_episodes and train_steps: give one training budget, not both",
+                    e.id
+                ),
+            )),
+            (Some(n), None) => TrainBudget::Episodes(n),
+            (None, Some(n)) => TrainBudget::Steps(n),
+            (None, None) => match exp.train_steps {
+                Some(n) => TrainBudget::Steps(n),
+                None => TrainBudget::Episodes(exp.train_episodes.unwrap_or_default()),
+            },
+        };
+        match budget {
+            TrainBudget::Episodes(n) => check_episodes("train_episodes", n)
+                .map_err(|m| self.err(key_at("train_episodes"), format!("envs[{}].{m}", e.id)))?,
+            TrainBudget::Steps(n) => check_train_steps("train_steps", n)
+                .map_err(|m| self.err(key_at("train_steps"), format!("envs[{}].{m}", e.id)))?,
         }
+        let (train_episodes, train_steps) = match budget {
+            TrainBudget::Episodes(n) => (n, None),
+            TrainBudget::Steps(n) => (0, Some(n)),
+        };
+        let test_episodes = e.test_episodes.unwrap_or(exp.test_episodes);
+        check_episodes("test_episodes", test_episodes)
+            .map_err(|m| self.err(key_at("test_episodes"), format!("envs[{}].{m}", e.id)))?;
         let algorithms = self.algorithms_of(e)?;
         let mut jobs = Vec::new();
         for algo in &algorithms {
@@ -235,6 +268,7 @@ impl Parser<'_> {
                     agent: agent.clone(),
                     seed,
                     train_episodes,
+                    train_steps,
                     test_episodes,
                     rng_streams: exp.rng_streams,
                 });
@@ -649,6 +683,83 @@ envs:
         assert!(e.starts_with("bad.yaml:"), "{e}");
         let e = bad(&GOOD.replace("kind: abq, lr: 1.0e-3", "kind: abq, bins: 1"));
         assert!(e.contains("bins"), "{e}");
+    }
+
+    #[test]
+    fn a_step_budget_stands_for_episodes_at_either_level_and_leaves_episode_hashes_alone() {
+        use crate::sweep::TrainBudget;
+        let episodes = Sweep::parse(GOOD, "good.yaml").unwrap();
+        let steps_text = GOOD.replace("train_episodes: 3", "train_steps: 500");
+        let steps = Sweep::parse(&steps_text, "s.yaml").unwrap();
+        // The file's budget for Pendulum; HalfCheetah keeps its own episode override.
+        assert_eq!(steps.jobs[0].budget(), TrainBudget::Steps(500));
+        assert_eq!(steps.jobs[0].train_episodes, 0);
+        assert_eq!(steps.jobs[4].budget(), TrainBudget::Episodes(1));
+        // A job under an episode budget has the JSON, and the hash, it always had.
+        assert_eq!(steps.jobs[4].hash(), episodes.jobs[4].hash());
+        assert!(!serde_json::to_string(&episodes.jobs[0])
+            .unwrap()
+            .contains("train_steps"));
+        let json = serde_json::to_string(&steps.jobs[0]).unwrap();
+        assert!(
+            json.contains("\"train_steps\":500") && !json.contains("train_episodes"),
+            "{json}"
+        );
+        assert_ne!(steps.jobs[0].hash(), episodes.jobs[0].hash());
+        // config.yaml round trip.
+        let back: JobConfig =
+            serde_yaml::from_str(&serde_yaml::to_string(&steps.jobs[0]).unwrap()).unwrap();
+        assert_eq!(back, steps.jobs[0]);
+        // An env entry's step budget overrides the file's episodes.
+        let per_env = GOOD.replace("    train_episodes: 1\n", "    train_steps: 1500\n");
+        let s = Sweep::parse(&per_env, "s.yaml").unwrap();
+        assert_eq!(s.jobs[4].budget(), TrainBudget::Steps(1500));
+        assert_eq!(s.jobs[0].budget(), TrainBudget::Episodes(3));
+        // One budget per level, not both, and not none; bounds at the key's line.
+        let e = bad(&GOOD.replace("train_episodes: 3", "train_episodes: 3\ntrain_steps: 9"));
+        assert!(
+            e.starts_with("bad.yaml:4:") && e.contains("give one training budget"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace(
+            "    train_episodes: 1\n",
+            "    train_episodes: 1\n    train_steps: 9\n",
+        ));
+        assert!(
+            e.starts_with("bad.yaml:17:")
+                && e.contains("envs[HalfCheetah-v4].train_episodes and train_steps"),
+            "{e}"
+        );
+        let e = bad(&GOOD.replace("train_episodes: 3\n", ""));
+        assert!(
+            e.contains("missing field `train_episodes` (or `train_steps`)"),
+            "{e}"
+        );
+        let e = bad(&steps_text.replace("train_steps: 500", "train_steps: 0"));
+        assert!(
+            e.starts_with("bad.yaml:3:") && e.contains("train_steps must be at least 1"),
+            "{e}"
+        );
+        let e = bad(&steps_text.replace("train_steps: 500", "train_steps: 10000000000"));
+        assert!(
+            e.starts_with("bad.yaml:3:") && e.contains("more than the 1000000000 env steps"),
+            "{e}"
+        );
+        let e = bad(&steps_text.replace("train_steps: 500", "train_steps: -5"));
+        assert!(e.starts_with("bad.yaml:3:"), "{e}");
+    }
+
+    #[test]
+    fn the_budget_says_when_training_is_over_and_where_it_cuts() {
+        use crate::sweep::TrainBudget::*;
+        assert!(!Episodes(3).reached(2, 10_000) && Episodes(3).reached(3, 0));
+        assert!(!Steps(500).reached(100, 499) && Steps(500).reached(2, 500));
+        assert_eq!(Episodes(3).steps_left(100), None);
+        assert_eq!(Steps(500).steps_left(400), Some(100));
+        assert_eq!(Steps(500).max_steps(200), 500);
+        assert_eq!(Episodes(3).max_steps(200), 600);
+        assert_eq!(Steps(500).min_episodes(200), 3);
+        assert_eq!(Steps(500).describe(), "500 env steps");
     }
 
     #[test]

@@ -17,5 +17,5 @@ pub mod config {
 }
 
 pub use expand::Sweep;
-pub use schema::{parse_duration, ConfigError, JobConfig};
+pub use schema::{parse_duration, ConfigError, JobConfig, TrainBudget};
 pub use select::{matches_pattern, SelectError, Selection};

@@ -4,7 +4,7 @@
 //! ```yaml
 //! name: quick
 //! seeds: [0, 1]
-//! train_episodes: 30          # shared defaults ...
+//! train_episodes: 30          # shared defaults ... (or `train_steps: 300000`: env steps)
 //! test_episodes: 5
 //! algorithms:                 # named algorithm configs: kind + every hyperparameter
 //!   abq: {kind: abq, lr: 1.0e-4}
@@ -12,7 +12,7 @@
 //! envs:
 //!   - id: HalfCheetah-v4
 //!     kwargs: {ctrl_cost_weight: 0.1}   # Gymnasium constructor kwargs
-//!     train_episodes: 50                # ... with per-env overrides
+//!     train_episodes: 50                # ... with per-env overrides (or train_steps)
 //!     algorithms: [abq, td3]            # subset (default: all)
 //!     overrides:                        # per-env hyperparameter overrides
 //!       abq: {lr: 5.0e-5}
@@ -48,6 +48,94 @@ fn default_test_episodes() -> usize {
 /// may run): 500 times the paper's 2000. A job keeps a row per episode in memory, so a
 /// count far past this is a typo that would end in an aborted allocation, not a run.
 pub const MAX_EPISODES: usize = 1_000_000;
+
+/// The most training env steps a job may have (`train_steps`): 500 times the largest
+/// budget of the zoo's MuJoCo tables (2M); a count past it is a typo, not a run.
+pub const MAX_TRAIN_STEPS: u64 = 1_000_000_000;
+
+/// What ends a job's training: a number of episodes (the paper's protocol), or a number
+/// of env steps (rl-baselines3-zoo's `n_timesteps`, CleanRL's `total_timesteps`), where the
+/// episode in progress is cut at exactly that step, as SB3 and CleanRL stop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrainBudget {
+    /// Whole training episodes.
+    Episodes(usize),
+    /// Env steps in all; the last episode is cut there.
+    Steps(u64),
+}
+
+impl TrainBudget {
+    /// Whether training is over after `episodes` episodes and `steps` env steps.
+    pub fn reached(self, episodes: usize, steps: u64) -> bool {
+        match self {
+            TrainBudget::Episodes(n) => episodes >= n,
+            TrainBudget::Steps(n) => steps >= n,
+        }
+    }
+
+    /// The env steps the episode that starts after `steps` may take before the budget
+    /// cuts it (`None`: an episode budget, which never cuts one).
+    pub fn steps_left(self, steps: u64) -> Option<u64> {
+        match self {
+            TrainBudget::Episodes(_) => None,
+            TrainBudget::Steps(n) => Some(n.saturating_sub(steps)),
+        }
+    }
+
+    /// The most env steps training can take, with episodes of at most `time_limit` steps.
+    pub fn max_steps(self, time_limit: usize) -> u64 {
+        match self {
+            TrainBudget::Episodes(n) => (n as u64).saturating_mul(time_limit as u64),
+            TrainBudget::Steps(n) => n,
+        }
+    }
+
+    /// The fewest training episodes there can be, with episodes of at most `time_limit`
+    /// steps (a step budget: its steps in episodes that all run to the limit).
+    pub fn min_episodes(self, time_limit: usize) -> usize {
+        match self {
+            TrainBudget::Episodes(n) => n,
+            TrainBudget::Steps(n) => n.div_ceil(time_limit.max(1) as u64) as usize,
+        }
+    }
+
+    /// "2000 episodes", "300000 env steps".
+    pub fn describe(self) -> String {
+        match self {
+            TrainBudget::Episodes(n) => format!("{n} episodes"),
+            TrainBudget::Steps(n) => format!("{n} env steps"),
+        }
+    }
+}
+
+/// A step budget out of bounds, naming its key.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum StepsError {
+    /// No steps at all.
+    #[error("{key} must be at least 1, found 0")]
+    Zero {
+        /// The budget's key.
+        key: String,
+    },
+    /// More than [`MAX_TRAIN_STEPS`].
+    #[error("{key}: {n} is more than the {MAX_TRAIN_STEPS} env steps a job may train for")]
+    TooMany {
+        /// The budget's key.
+        key: String,
+        /// The count.
+        n: u64,
+    },
+}
+
+/// Refuses 0 and more than [`MAX_TRAIN_STEPS`] for the step budget `key`.
+pub fn check_train_steps(key: &str, n: u64) -> Result<(), StepsError> {
+    let key = key.to_string();
+    match n {
+        0 => Err(StepsError::Zero { key }),
+        n if n > MAX_TRAIN_STEPS => Err(StepsError::TooMany { key, n }),
+        _ => Ok(()),
+    }
+}
 
 /// An episode count out of bounds, naming its key (a YAML key or a CLI flag).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -94,9 +182,13 @@ pub struct EnvEntry {
     /// Gymnasium constructor kwargs.
     #[serde(default)]
     pub kwargs: Option<serde_yaml::Value>,
-    /// Overrides the file's `train_episodes` for this env.
+    /// Overrides the file's training budget for this env with a number of episodes.
     #[serde(default)]
     pub train_episodes: Option<usize>,
+    /// Overrides the file's training budget for this env with a number of env steps
+    /// (one of `train_episodes` and `train_steps`).
+    #[serde(default)]
+    pub train_steps: Option<u64>,
     /// Overrides the file's `test_episodes` for this env.
     #[serde(default)]
     pub test_episodes: Option<usize>,
@@ -134,8 +226,13 @@ pub struct ExperimentFile {
     pub description: Option<String>,
     /// Seeds; one job per (env, algorithm, seed).
     pub seeds: Vec<u64>,
-    /// Training episodes per job (paper: 2000).
-    pub train_episodes: usize,
+    /// Training episodes per job (paper: 2000); one of this and `train_steps`.
+    #[serde(default)]
+    pub train_episodes: Option<usize>,
+    /// Training env steps per job, the episode in progress cut at the last one (the zoo's
+    /// `n_timesteps`); one of this and `train_episodes`.
+    #[serde(default)]
+    pub train_steps: Option<u64>,
     /// Greedy test episodes per job after training (paper: 100).
     #[serde(default = "default_test_episodes")]
     pub test_episodes: usize,
@@ -182,8 +279,14 @@ pub struct JobConfig {
     pub agent: AgentConfig,
     /// Seed of the agent, the env resets and the exploration.
     pub seed: u64,
-    /// Training episodes.
+    /// Training episodes; 0 (and left out of the JSON) when `train_steps` is the
+    /// budget. Read the budget with [`JobConfig::budget`].
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub train_episodes: usize,
+    /// Training env steps, when they are the budget instead of episodes; left out of the
+    /// JSON otherwise, so that every hash written before the key stays valid.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub train_steps: Option<u64>,
     /// Greedy test episodes.
     pub test_episodes: usize,
     /// Layout of the job's random streams (`rng::JobStreams`); absent means 1, the layout
@@ -192,7 +295,19 @@ pub struct JobConfig {
     pub rng_streams: u32,
 }
 
+fn is_zero(n: &usize) -> bool {
+    *n == 0
+}
+
 impl JobConfig {
+    /// What ends the job's training: `train_steps` when set, else `train_episodes`.
+    pub fn budget(&self) -> TrainBudget {
+        match self.train_steps {
+            Some(n) => TrainBudget::Steps(n),
+            None => TrainBudget::Episodes(self.train_episodes),
+        }
+    }
+
     /// The job's key: its folder under the results root and its name.
     pub fn job_key(&self) -> JobKey {
         JobKey::new(&self.env, &self.algo, self.seed)
