@@ -228,13 +228,15 @@ impl Parser<'_> {
         let key_at = |key: &str| self.at(&["envs", &format!("@{}", e.id), key]).or(env_at);
         // The env's own budget, else the file's (check_header saw that it has one).
         let budget = match (e.train_episodes, e.train_steps) {
-            (Some(_), Some(_)) => return Err(self.err(
-                key_at("train_steps"),
-                format!(
+            (Some(_), Some(_)) => {
+                return Err(self.err(
+                    key_at("train_steps"),
+                    format!(
                     "envs[{}].train_episodes and train_steps: give one training budget, not both",
                     e.id
                 ),
-            )),
+                ))
+            }
             (Some(n), None) => TrainBudget::Episodes(n),
             (None, Some(n)) => TrainBudget::Steps(n),
             (None, None) => match exp.train_steps {
