@@ -238,13 +238,35 @@ pub fn claims(table: &Table, rliable: Option<&Table>) -> String {
 }
 
 /// What one pair's interval of X − Y says on one env.
-fn pair_verdict(x: &str, y: &str, d: &super::Estimate) -> String {
-    match d.ci95 {
-        Some([lo, _]) if lo > 0.0 => format!("*{x} ahead*"),
-        Some([_, hi]) if hi < 0.0 => format!("*{y} ahead*"),
-        Some(_) => "*undecided*".to_string(),
-        None if d.value > 0.0 => format!("one seed on a side, no interval: {x}'s mean above"),
-        None => format!("one seed on a side, no interval: {y}'s mean above"),
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum PairVerdict {
+    XAhead,
+    YAhead,
+    Undecided,
+    /// One seed on a side: no interval, only which mean is above (X's: `true`).
+    OneSeed(bool),
+}
+
+impl PairVerdict {
+    fn of(d: &super::Estimate) -> PairVerdict {
+        match d.ci95 {
+            Some([lo, _]) if lo > 0.0 => PairVerdict::XAhead,
+            Some([_, hi]) if hi < 0.0 => PairVerdict::YAhead,
+            Some(_) => PairVerdict::Undecided,
+            None => PairVerdict::OneSeed(d.value > 0.0),
+        }
+    }
+
+    fn words(self, x: &str, y: &str) -> String {
+        match self {
+            PairVerdict::XAhead => format!("*{x} ahead*"),
+            PairVerdict::YAhead => format!("*{y} ahead*"),
+            PairVerdict::Undecided => "*undecided*".to_string(),
+            PairVerdict::OneSeed(above) => format!(
+                "one seed on a side, no interval: {}'s mean above",
+                if above { x } else { y }
+            ),
+        }
     }
 }
 
@@ -272,11 +294,12 @@ pub fn pair_readings(table: &Table) -> String {
                 continue;
             };
             let d = &e.difference;
-            match d.ci95 {
-                Some([lo, _]) if lo > 0.0 => ahead.push(&row.env),
-                Some([_, hi]) if hi < 0.0 => behind.push(&row.env),
-                Some(_) => undecided.push(&row.env),
-                None => one_seed.push(&row.env),
+            let verdict = PairVerdict::of(d);
+            match verdict {
+                PairVerdict::XAhead => ahead.push(&row.env),
+                PairVerdict::YAhead => behind.push(&row.env),
+                PairVerdict::Undecided => undecided.push(&row.env),
+                PairVerdict::OneSeed(_) => one_seed.push(&row.env),
             }
             let mut s = format!(
                 "- **{}** ({} v {} seeds): {} ({})",
@@ -284,7 +307,7 @@ pub fn pair_readings(table: &Table) -> String {
                 e.seeds[0],
                 e.seeds[1],
                 fmt_estimate(d, 1),
-                pair_verdict(&x, &y, d)
+                verdict.words(&x, &y)
             );
             if let Some(u) = e.upper95 {
                 s.push_str(&format!("; {x} ahead by at most {u:.1}"));

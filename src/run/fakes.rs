@@ -411,3 +411,26 @@ impl Agent for FakeAgent {
         &mut self.replay
     }
 }
+
+/// A job folder's train.csv without its wall-clock column (the one column that differs
+/// run to run), to compare two runs of one job.
+pub fn train_csv_without_wall(dir: &Path) -> String {
+    let train = std::fs::read_to_string(dir.join("train.csv")).expect("train.csv");
+    let wall = train
+        .lines()
+        .next()
+        .and_then(|h| h.split(',').position(|c| c == "wall_seconds"))
+        .expect("train.csv has a wall_seconds column");
+    train
+        .lines()
+        .map(|l| {
+            let kept: Vec<&str> = l
+                .split(',')
+                .enumerate()
+                .filter(|&(i, _)| i != wall)
+                .map(|(_, c)| c)
+                .collect();
+            kept.join(",") + "\n"
+        })
+        .collect()
+}

@@ -226,32 +226,10 @@ envs:
     }
 
     /// train.csv without its wall-clock column, and test.csv.
-    fn files(out: &Path) -> (Vec<String>, String) {
+    fn files(out: &Path) -> (String, String) {
         let dir = job_dir(out, "Pendulum-v1", "abq", 0);
-        let train = std::fs::read_to_string(dir.join("train.csv")).unwrap();
-        let train = train
-            .lines()
-            .map(|l| {
-                let cells: Vec<&str> = l.split(',').collect();
-                // wall_seconds is the one column that differs run to run.
-                let wall = train
-                    .lines()
-                    .next()
-                    .unwrap()
-                    .split(',')
-                    .position(|c| c == "wall_seconds")
-                    .unwrap();
-                cells
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, _)| *i != wall)
-                    .map(|(_, c)| *c)
-                    .collect::<Vec<_>>()
-                    .join(",")
-            })
-            .collect();
         (
-            train,
+            crate::run::fakes::train_csv_without_wall(&dir),
             std::fs::read_to_string(dir.join("test.csv")).unwrap(),
         )
     }

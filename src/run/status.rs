@@ -43,10 +43,7 @@ pub struct IndexEntry {
 impl IndexEntry {
     /// What ends the job's training.
     fn budget(&self) -> TrainBudget {
-        match self.train_steps {
-            Some(n) => TrainBudget::Steps(n),
-            None => TrainBudget::Episodes(self.train_episodes),
-        }
+        TrainBudget::of(self.train_episodes, self.train_steps)
     }
 }
 

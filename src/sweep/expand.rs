@@ -239,10 +239,9 @@ impl Parser<'_> {
             }
             (Some(n), None) => TrainBudget::Episodes(n),
             (None, Some(n)) => TrainBudget::Steps(n),
-            (None, None) => match exp.train_steps {
-                Some(n) => TrainBudget::Steps(n),
-                None => TrainBudget::Episodes(exp.train_episodes.unwrap_or_default()),
-            },
+            (None, None) => {
+                TrainBudget::of(exp.train_episodes.unwrap_or_default(), exp.train_steps)
+            }
         };
         match budget {
             TrainBudget::Episodes(n) => check_episodes("train_episodes", n)

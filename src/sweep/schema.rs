@@ -65,6 +65,14 @@ pub enum TrainBudget {
 }
 
 impl TrainBudget {
+    /// The budget a job's two fields hold: `train_steps` when set, else `train_episodes`.
+    pub fn of(train_episodes: usize, train_steps: Option<u64>) -> TrainBudget {
+        match train_steps {
+            Some(n) => TrainBudget::Steps(n),
+            None => TrainBudget::Episodes(train_episodes),
+        }
+    }
+
     /// Whether training is over after `episodes` episodes and `steps` env steps.
     pub fn reached(self, episodes: usize, steps: u64) -> bool {
         match self {
@@ -302,10 +310,7 @@ fn is_zero(n: &usize) -> bool {
 impl JobConfig {
     /// What ends the job's training: `train_steps` when set, else `train_episodes`.
     pub fn budget(&self) -> TrainBudget {
-        match self.train_steps {
-            Some(n) => TrainBudget::Steps(n),
-            None => TrainBudget::Episodes(self.train_episodes),
-        }
+        TrainBudget::of(self.train_episodes, self.train_steps)
     }
 
     /// The job's key: its folder under the results root and its name.

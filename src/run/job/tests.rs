@@ -107,25 +107,7 @@ impl Bench {
     /// train.csv without its wall-clock column, test.csv, and the saved agent.
     fn files(&self) -> (String, String, Vec<u8>) {
         let dir = self.dir();
-        let train = std::fs::read_to_string(dir.join("train.csv")).unwrap();
-        let wall = train
-            .lines()
-            .next()
-            .unwrap()
-            .split(',')
-            .position(|c| c == "wall_seconds")
-            .unwrap();
-        let train = train
-            .lines()
-            .map(|l| {
-                let cells: Vec<&str> = l.split(',').collect();
-                let kept: Vec<&str> = (0..cells.len())
-                    .filter(|&i| i != wall)
-                    .map(|i| cells[i])
-                    .collect();
-                kept.join(",") + "\n"
-            })
-            .collect();
+        let train = crate::run::fakes::train_csv_without_wall(&dir);
         (
             train,
             std::fs::read_to_string(dir.join("test.csv")).unwrap(),
