@@ -13,7 +13,8 @@
 //! - difference of two cells' means: Welch's t (unequal spreads, Satterthwaite's df);
 //! - IQM of a cell: the pooled-episode IQM ± t_{n−1} times its delete-one-seed jackknife
 //!   standard error (the IQM has no closed-form variance; the jackknife over seeds
-//!   measures the spread that matters);
+//!   measures the spread that matters), widened to the cell mean's interval, which sees
+//!   the seeds the IQM's trimming hides ([`cell_iqm`]);
 //! - P(X > Y) on one env: Newcombe's (2006) score interval for the Mann-Whitney
 //!   probability ("method 5"), which stays inside [0, 1] and is not a point at complete
 //!   separation (3 v 3 seeds have only 20 splits: a percentile bootstrap printed
@@ -21,9 +22,12 @@
 //!   per-env probabilities, their variances averaged;
 //! - the mean over envs of normalised per-env means: a stratified t (each env's variance
 //!   of its mean, summed; Satterthwaite's df);
-//! - the aggregate IQM, median over envs and optimality gap: a stratified delete-one-seed
-//!   jackknife standard error with t's quantile ([`stratified_jackknife`]); the percentile
-//!   bootstrap over three seeds an env covered 0.82-0.86 of them at 3 seeds a side.
+//! - the aggregate IQM and optimality gap: a stratified delete-one-seed jackknife standard
+//!   error with t's quantile ([`stratified_jackknife`]), the IQM's widened to the aggregate
+//!   mean's stratified t (as the cell IQM's to the cell mean's); the percentile bootstrap
+//!   over three seeds an env covered 0.82-0.86 of them at 3 seeds a side;
+//! - the median over envs of per-env means: the median of the envs' own [`cell_mean`]
+//!   bounds (the median is monotone in each env's mean).
 //!
 //! With one seed on a side there is no interval: one seed says nothing about the spread.
 
@@ -364,21 +368,56 @@ fn t_interval(value: f64, var: f64, df: f64) -> Interval {
     [value - half, value + half]
 }
 
+/// The hull of two intervals.
+fn hull(a: Interval, b: Interval) -> Interval {
+    [a[0].min(b[0]), a[1].max(b[1])]
+}
+
+/// The default interval of a cell's IQM of pooled test episodes: [`iqm_jackknife`],
+/// widened to the [`cell_mean`] interval of the per-seed means where that reaches further.
+/// The IQM trims away the episodes of a seed that walks far from the others, so at up to
+/// ten seeds its jackknife does not see that seed, while the IQM of the population does
+/// count such seeds (one in three): the jackknife alone covered 0.83 at 10 seeds with
+/// two-point seed effects, the Tukey-McLaughlin (winsorized) interval as little; the mean
+/// sees every seed. `None` below two seeds.
+pub fn cell_iqm(seeds: &[&[f64]], seed: u64) -> Option<Interval> {
+    let means: Vec<f64> = seeds.iter().map(|s| mean(s)).collect();
+    Some(hull(iqm_jackknife(seeds)?, cell_mean(&means, seed)?))
+}
+
 /// The aggregate IQM (all runs of all envs pooled) ± t times its stratified jackknife
-/// standard error, df Σ_t (n_t − 1).
+/// standard error, df Σ_t (n_t − 1), widened to the [`stratified_mean`] interval where that
+/// reaches further (as [`cell_iqm`], and for the same reason: with two-point seed effects
+/// the trimming hides the walking runs whenever fewer than a quarter walk, and the
+/// jackknife alone covered 0.78-0.88; the Tukey-McLaughlin interval of the pooled runs
+/// 0.76-0.88).
 pub fn aggregate_iqm(tasks: &[Vec<f64>]) -> Option<Interval> {
     let (var, sizes) = stratified_jackknife(tasks, Pooling::Pooled, stats::aggregate_iqm)?;
     let df = sizes.iter().map(|n| *n as f64 - 1.0).sum();
-    Some(t_interval(stats::aggregate_iqm(tasks), var, df))
+    let jackknife = t_interval(stats::aggregate_iqm(tasks), var, df);
+    Some(hull(jackknife, stratified_mean(tasks)?))
 }
 
-/// The median over envs of per-env means ± t times its stratified jackknife standard
-/// error, with the df of the smallest env: the median may rest on one env's mean alone
-/// (envs far apart), and then its interval is that env's t interval.
-pub fn aggregate_median(tasks: &[Vec<f64>]) -> Option<Interval> {
-    let (var, sizes) = stratified_jackknife(tasks, Pooling::PerTask, stats::aggregate_median)?;
-    let df = sizes.iter().min().map(|n| *n as f64 - 1.0)?;
-    Some(t_interval(stats::aggregate_median(tasks), var, df))
+/// The median over envs of per-env means: from the median over envs of each env's
+/// [`cell_mean`] bounds, [median of lower bounds, median of upper bounds]. The median is
+/// non-decreasing in every env's mean, so it lies in that interval whenever the envs that
+/// decide it hold their means: with envs far apart it is the middle env's interval, and
+/// with envs alike the median of their bounds is narrower than any one's. An env with one
+/// seed adds its mean as both bounds. `None` unless some env has two seeds. (A stratified
+/// jackknife t covered 0.80-0.84 with two-point seed effects: the jackknife of a median is
+/// inconsistent.) `seed` starts the bootstrap-t part of [`cell_mean`].
+pub fn aggregate_median(tasks: &[Vec<f64>], seed: u64) -> Option<Interval> {
+    if tasks.iter().all(|t| t.len() < 2) {
+        return None;
+    }
+    let (lo, hi): (Vec<f64>, Vec<f64>) = tasks
+        .iter()
+        .map(|t| {
+            let [lo, hi] = cell_mean(t, seed).unwrap_or([mean(t), mean(t)]);
+            (lo, hi)
+        })
+        .unzip();
+    Some([stats::median(&lo), stats::median(&hi)])
 }
 
 /// The optimality gap (a mean over all runs of max(0, 1 − score)) ± t times its
@@ -510,7 +549,7 @@ mod tests {
             vec![10.0, 10.5, 11.5],
             vec![20.0, 20.1, 20.3],
         ];
-        let [lo, hi] = aggregate_median(&far).unwrap();
+        let [lo, hi] = aggregate_median(&far, 1).unwrap();
         let [slo, shi] = student(&far[1]).unwrap();
         assert!(
             near(lo, slo, 1e-9) && near(hi, shi, 1e-9),

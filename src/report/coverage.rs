@@ -138,35 +138,16 @@ impl Statistic {
                 "Student t over per-seed means (from 5 seeds with the bootstrap-t)"
             }
             Statistic::Difference => "Welch t over per-seed means",
-            Statistic::CellIqm => "jackknife-over-seeds t",
+            Statistic::CellIqm => "jackknife-over-seeds t, widened to the cell mean's interval",
             Statistic::Improvement => "Newcombe score interval",
             Statistic::AggregateMean => "stratified t",
-            Statistic::AggregateIqm => "stratified jackknife t (pooled runs)",
-            Statistic::AggregateMedian => {
-                "stratified jackknife t with the df of one env (the median may rest on one)"
+            Statistic::AggregateIqm => {
+                "stratified jackknife t (pooled runs), widened to the aggregate mean's"
             }
+            Statistic::AggregateMedian => "the median of the envs' own cell-mean bounds",
             Statistic::OptimalityGap => "stratified jackknife t (pooled runs)",
         }
     }
-}
-
-/// Whether `statistic`'s default interval meets the bar: at least 0.93 with normal seed
-/// effects at every measured seed count, and with every shape at 10 seeds. Claimed here,
-/// and measured both ways by `every_default_interval_holds_its_coverage`. Those that miss:
-/// - the cell IQM with two-point seed effects (about 0.83 at 10 seeds): the jackknife over
-///   seeds of a trimmed mean is too short when the trimming cuts into one walking seed's
-///   episodes;
-/// - the aggregate IQM and median, likewise with two-point seed effects: the trimmed mean
-///   and the median jump when one walking seed crosses the cut, which no variance estimate
-///   from the same few seeds sees (the percentile bootstrap fell as short: 0.82-0.94 for
-///   the IQM at 3-10 seeds, and below 0.90 at 3 seeds with normal seed effects).
-///
-/// Their intervals are printed with the measured shortfall beside them.
-pub fn is_calibrated(statistic: Statistic) -> bool {
-    !matches!(
-        statistic,
-        Statistic::CellIqm | Statistic::AggregateIqm | Statistic::AggregateMedian
-    )
 }
 
 /// Where `statistic`'s measured coverage is below 0.93, as "two-point at 3/5/10 seeds,
@@ -275,7 +256,9 @@ pub fn simulate(statistic: Statistic, shape: Shape, n: usize, reps: usize, seed:
                     seed_episodes(shape, 0.0, &mut rng, s);
                 }
                 let refs: Vec<&[f64]> = seeds.iter().map(Vec::as_slice).collect();
-                calibrated::iqm_jackknife(&refs)
+                // One bootstrap seed for every repetition, as the report uses one; the
+                // episodes drawn are then those the jackknife alone was measured on.
+                calibrated::cell_iqm(&refs, seed)
             }
             Statistic::Improvement => {
                 let x: Vec<f64> = (0..n).map(|_| seed_mean(shape, 1.0, &mut rng)).collect();
@@ -292,7 +275,7 @@ pub fn simulate(statistic: Statistic, shape: Shape, n: usize, reps: usize, seed:
                 match statistic {
                     Statistic::AggregateMean => calibrated::stratified_mean(&tasks),
                     Statistic::AggregateIqm => calibrated::aggregate_iqm(&tasks),
-                    Statistic::AggregateMedian => calibrated::aggregate_median(&tasks),
+                    Statistic::AggregateMedian => calibrated::aggregate_median(&tasks, seed),
                     _ => calibrated::optimality_gap(&tasks),
                 }
             }
@@ -345,15 +328,15 @@ pub const MEASURED: &[(Statistic, Shape, usize, f64)] = &[
     (Statistic::Difference, Shape::TwoPoint, 3, 0.9720),
     (Statistic::Difference, Shape::TwoPoint, 5, 0.9845),
     (Statistic::Difference, Shape::TwoPoint, 10, 0.9690),
-    (Statistic::CellIqm, Shape::Normal, 3, 0.9600),
-    (Statistic::CellIqm, Shape::Normal, 5, 0.9405),
-    (Statistic::CellIqm, Shape::Normal, 10, 0.9390),
-    (Statistic::CellIqm, Shape::Lognormal, 3, 0.9300),
-    (Statistic::CellIqm, Shape::Lognormal, 5, 0.9355),
-    (Statistic::CellIqm, Shape::Lognormal, 10, 0.9425),
+    (Statistic::CellIqm, Shape::Normal, 3, 0.9625),
+    (Statistic::CellIqm, Shape::Normal, 5, 0.9700),
+    (Statistic::CellIqm, Shape::Normal, 10, 0.9720),
+    (Statistic::CellIqm, Shape::Lognormal, 3, 0.9360),
+    (Statistic::CellIqm, Shape::Lognormal, 5, 0.9595),
+    (Statistic::CellIqm, Shape::Lognormal, 10, 0.9690),
     (Statistic::CellIqm, Shape::TwoPoint, 3, 0.6655),
-    (Statistic::CellIqm, Shape::TwoPoint, 5, 0.8405),
-    (Statistic::CellIqm, Shape::TwoPoint, 10, 0.8275),
+    (Statistic::CellIqm, Shape::TwoPoint, 5, 0.8730),
+    (Statistic::CellIqm, Shape::TwoPoint, 10, 0.9760),
     (Statistic::Improvement, Shape::Normal, 3, 0.9380),
     (Statistic::Improvement, Shape::Normal, 5, 0.9600),
     (Statistic::Improvement, Shape::Normal, 10, 0.9505),
@@ -372,24 +355,24 @@ pub const MEASURED: &[(Statistic, Shape, usize, f64)] = &[
     (Statistic::AggregateMean, Shape::TwoPoint, 3, 0.9845),
     (Statistic::AggregateMean, Shape::TwoPoint, 5, 0.9380),
     (Statistic::AggregateMean, Shape::TwoPoint, 10, 0.9415),
-    (Statistic::AggregateIqm, Shape::Normal, 3, 0.9360),
-    (Statistic::AggregateIqm, Shape::Normal, 5, 0.9380),
-    (Statistic::AggregateIqm, Shape::Normal, 10, 0.9435),
-    (Statistic::AggregateIqm, Shape::Lognormal, 3, 0.9355),
-    (Statistic::AggregateIqm, Shape::Lognormal, 5, 0.9405),
-    (Statistic::AggregateIqm, Shape::Lognormal, 10, 0.9485),
-    (Statistic::AggregateIqm, Shape::TwoPoint, 3, 0.7775),
-    (Statistic::AggregateIqm, Shape::TwoPoint, 5, 0.7745),
-    (Statistic::AggregateIqm, Shape::TwoPoint, 10, 0.8805),
-    (Statistic::AggregateMedian, Shape::Normal, 3, 0.9800),
-    (Statistic::AggregateMedian, Shape::Normal, 5, 0.9745),
-    (Statistic::AggregateMedian, Shape::Normal, 10, 0.9795),
-    (Statistic::AggregateMedian, Shape::Lognormal, 3, 0.9745),
-    (Statistic::AggregateMedian, Shape::Lognormal, 5, 0.9655),
-    (Statistic::AggregateMedian, Shape::Lognormal, 10, 0.9720),
-    (Statistic::AggregateMedian, Shape::TwoPoint, 3, 0.8205),
-    (Statistic::AggregateMedian, Shape::TwoPoint, 5, 0.8045),
-    (Statistic::AggregateMedian, Shape::TwoPoint, 10, 0.8380),
+    (Statistic::AggregateIqm, Shape::Normal, 3, 0.9725),
+    (Statistic::AggregateIqm, Shape::Normal, 5, 0.9705),
+    (Statistic::AggregateIqm, Shape::Normal, 10, 0.9705),
+    (Statistic::AggregateIqm, Shape::Lognormal, 3, 0.9800),
+    (Statistic::AggregateIqm, Shape::Lognormal, 5, 0.9795),
+    (Statistic::AggregateIqm, Shape::Lognormal, 10, 0.9800),
+    (Statistic::AggregateIqm, Shape::TwoPoint, 3, 0.9745),
+    (Statistic::AggregateIqm, Shape::TwoPoint, 5, 0.9845),
+    (Statistic::AggregateIqm, Shape::TwoPoint, 10, 0.9810),
+    (Statistic::AggregateMedian, Shape::Normal, 3, 0.9995),
+    (Statistic::AggregateMedian, Shape::Normal, 5, 1.0000),
+    (Statistic::AggregateMedian, Shape::Normal, 10, 1.0000),
+    (Statistic::AggregateMedian, Shape::Lognormal, 3, 0.9975),
+    (Statistic::AggregateMedian, Shape::Lognormal, 5, 0.9985),
+    (Statistic::AggregateMedian, Shape::Lognormal, 10, 0.9990),
+    (Statistic::AggregateMedian, Shape::TwoPoint, 3, 0.8415),
+    (Statistic::AggregateMedian, Shape::TwoPoint, 5, 0.9830),
+    (Statistic::AggregateMedian, Shape::TwoPoint, 10, 1.0000),
     (Statistic::OptimalityGap, Shape::Normal, 3, 0.9420),
     (Statistic::OptimalityGap, Shape::Normal, 5, 0.9450),
     (Statistic::OptimalityGap, Shape::Normal, 10, 0.9520),
@@ -470,7 +453,7 @@ mod tests {
                 c.coverage
             );
             if c.shape == Shape::Normal || c.seeds == 10 {
-                assert!(c.coverage >= 0.93 || !is_calibrated(c.statistic), "{c:?}");
+                assert!(c.coverage >= 0.93, "{c:?}");
             }
         }
     }
@@ -486,14 +469,13 @@ mod tests {
     #[test]
     fn every_default_interval_holds_its_coverage() {
         for statistic in Statistic::ALL {
-            // What `is_calibrated` claims is measured both ways: a calibrated interval meets
-            // the bar, and one printed with a caveat misses it (else the caveat is stale).
-            assert_eq!(
+            assert!(
                 meets_the_bar(statistic),
-                is_calibrated(statistic),
                 "{statistic:?}: {:?}",
                 measured(statistic)
             );
+            // Below the bar only at 3 or 5 seeds with two-point seed effects, and the
+            // footnote says where.
             assert_eq!(shortfall(statistic).is_none(), {
                 MEASURED
                     .iter()
@@ -501,13 +483,19 @@ mod tests {
                     .all(|r| r.3 >= 0.93)
             });
         }
-        // The intervals the verdicts rest on are among the calibrated ones.
-        for s in [
-            Statistic::CellMean,
-            Statistic::Difference,
-            Statistic::Improvement,
-        ] {
-            assert!(is_calibrated(s), "{s:?}");
+        // At 3 seeds and two-point seed effects no interval covers when all three seeds
+        // land on one point; there each interval is at least Student/Welch t's (the cell
+        // mean's, within twice the Monte Carlo error of the difference of two figures at
+        // 2000 repetitions, 0.015).
+        let at = |s: Statistic| {
+            MEASURED
+                .iter()
+                .find(|r| r.0 == s && r.1 == Shape::TwoPoint && r.2 == 3)
+                .unwrap()
+                .3
+        };
+        for s in Statistic::ALL {
+            assert!(at(s) >= at(Statistic::CellMean) - 0.03, "{s:?}: {}", at(s));
         }
     }
 }

@@ -51,7 +51,7 @@ impl Intervals {
             Method::Rliable => self.bootstrap.seeds_and_episodes(seeds),
             Method::Calibrated => {
                 let mean = calibrated::cell_mean(&seed_means(seeds), self.bootstrap.seed)?;
-                Some((mean, calibrated::iqm_jackknife(seeds)?))
+                Some((mean, calibrated::cell_iqm(seeds, self.bootstrap.seed)?))
             }
         }
     }
@@ -115,20 +115,30 @@ impl Intervals {
 
     /// The aggregate IQM, median over envs and optimality gap of normalised scores.
     pub fn aggregates(&self, tasks: &[Vec<f64>]) -> [Estimate; 3] {
-        type Stat = fn(&[Vec<f64>]) -> f64;
-        type Calibrated = fn(&[Vec<f64>]) -> Option<Interval>;
-        let each: [(Stat, Calibrated); 3] = [
-            (stats::aggregate_iqm, calibrated::aggregate_iqm),
-            (stats::aggregate_median, calibrated::aggregate_median),
-            (stats::optimality_gap, calibrated::optimality_gap),
-        ];
-        each.map(|(f, interval)| match self.method {
-            Method::Rliable => self.bootstrap.estimate(tasks, f),
-            Method::Calibrated => Estimate {
-                value: f(tasks),
-                ci95: interval(tasks),
-            },
-        })
+        let seed = self.bootstrap.seed;
+        let calibrated = |value: f64, ci95: Option<Interval>| Estimate { value, ci95 };
+        match self.method {
+            Method::Rliable => [
+                stats::aggregate_iqm,
+                stats::aggregate_median,
+                stats::optimality_gap,
+            ]
+            .map(|f| self.bootstrap.estimate(tasks, f)),
+            Method::Calibrated => [
+                calibrated(
+                    stats::aggregate_iqm(tasks),
+                    calibrated::aggregate_iqm(tasks),
+                ),
+                calibrated(
+                    stats::aggregate_median(tasks),
+                    calibrated::aggregate_median(tasks, seed),
+                ),
+                calibrated(
+                    stats::optimality_gap(tasks),
+                    calibrated::optimality_gap(tasks),
+                ),
+            ],
+        }
     }
 }
 
@@ -155,10 +165,8 @@ pub fn footnote(method: Method, bootstrap: &Bootstrap) -> Vec<String> {
             );
             for s in Statistic::ALL {
                 let caveat = match coverage::shortfall(s) {
-                    Some(at) if !coverage::is_calibrated(s) => {
-                        format!(" (below 0.93: {at}; read it as a sketch there)")
-                    }
-                    _ => String::new(),
+                    Some(at) => format!(" (below 0.93: {at})"),
+                    None => String::new(),
                 };
                 lines.push(format!("- {}{caveat}.", coverage::footnote(s)));
             }
