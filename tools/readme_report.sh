@@ -7,6 +7,9 @@
 # that the tables are the report's, number for number, after every landed job.
 # A BEGIN line that ends its ARGS with `| paragraphs N` keeps only the output's first N
 # paragraphs (runs of non-blank lines): README.md shows Table 2 and its footnote that way.
+# One that ends them with `| from PREFIX` keeps only the lines from the first one that
+# starts with PREFIX to the end of its paragraph (README.md shows the intervals' measured
+# coverage that way).
 #
 # Where the blocks live: README.md (Table 2, the count of the claims' verdicts),
 # docs/reproduction.md (the whole report, "The paper's claims, one by one": `report
@@ -41,9 +44,19 @@ first_paragraphs() {
     END { if (inpara) done++; if (done < n) exit 3 }'
 }
 
+# The lines of stdin from the first that starts with $1 to the end of its paragraph; fails
+# when no line starts so.
+from_line() {
+  awk -v p="$1" '
+    !keep && index($0, p) == 1 { keep = 1 }
+    keep && /^[[:space:]]*$/ { exit }
+    keep { print; found = 1 }
+    END { if (!found) exit 3 }'
+}
+
 # Rewrites the blocks of file $1 into $tmp; prints the number of blocks it found.
 refresh() {
-  local file=$1 line kind args n skipping=0 found=0
+  local file=$1 line kind args n prefix skipping=0 found=0
   : >"$tmp"
   while IFS= read -r line; do
     if [[ $line =~ ^'<!-- BEGIN include '([^ ]+)' -->'$ ]]; then
@@ -66,10 +79,13 @@ refresh() {
       found=$((found + 1))
       kind=${BASH_REMATCH[1]}
       args=${BASH_REMATCH[2]}
-      n=
+      n= prefix=
       if [[ $args =~ ^(.*[^ ])' | paragraphs '([1-9][0-9]*)$ ]]; then
         args=${BASH_REMATCH[1]}
         n=${BASH_REMATCH[2]}
+      elif [[ $args =~ ^(.*[^ ])' | from '(.+)$ ]]; then
+        args=${BASH_REMATCH[1]}
+        prefix=${BASH_REMATCH[2]}
       fi
       printf '%s\n' "$line" >>"$tmp"
       # shellcheck disable=SC2086 # the arguments are words on purpose
@@ -77,6 +93,9 @@ refresh() {
       if [ -n "$n" ]; then
         first_paragraphs "$n" <"$tmp.out" >>"$tmp" \
           || { echo "$file: \`abq-bench $kind $args\` printed fewer than $n paragraphs" >&2; exit 2; }
+      elif [ -n "$prefix" ]; then
+        from_line "$prefix" <"$tmp.out" >>"$tmp" \
+          || { echo "$file: \`abq-bench $kind $args\` printed no line starting '$prefix'" >&2; exit 2; }
       else
         cat "$tmp.out" >>"$tmp"
       fi
