@@ -1653,3 +1653,145 @@ fn a_named_pair_is_compared_env_by_env_and_read_out_from_the_same_numbers() {
     );
     assert!(bad("abq", "abq").contains("a column against itself"));
 }
+
+/// The gap by action dimensions (the paper's thesis): each env's normalised ABQ − BDQ, the
+/// least-squares slope against log2(dims) by hand, the same numbers in every format, and
+/// its plot; an env with no BDQ seed and one without a normalisation are not points.
+#[test]
+fn gap_by_action_dims_is_computed_once_and_rendered_in_every_format() {
+    let dir = tempfile::tempdir().unwrap();
+    let c = curve(5, 0.0, 1.0, 0);
+    // (env, dims, ABQ seeds, BDQ seeds); every env: 0 = 0, 1 = 1000.
+    let cells: [(&str, f64, [f64; 3], [f64; 3]); 3] = [
+        (
+            "Pendulum-v1",
+            1.0,
+            [100.0, 140.0, 120.0],
+            [110.0, 130.0, 150.0],
+        ),
+        (
+            "HalfCheetah-v4",
+            6.0,
+            [300.0, 320.0, 340.0],
+            [200.0, 220.0, 260.0],
+        ),
+        (
+            "Humanoid-v4",
+            17.0,
+            [500.0, 520.0, 560.0],
+            [300.0, 310.0, 350.0],
+        ),
+    ];
+    for (env, _, abq, bdq) in &cells {
+        for (seed, (a, b)) in abq.iter().zip(bdq).enumerate() {
+            write_done(dir.path(), env, "abq", seed as u64, *a, &c);
+            write_done(dir.path(), env, "bdq", seed as u64, *b, &c);
+        }
+    }
+    write_done(dir.path(), "Ant-v4", "abq", 0, 700.0, &c);
+    write_done(dir.path(), "Hopper-v4", "abq", 0, 900.0, &c);
+    write_done(dir.path(), "Hopper-v4", "bdq", 0, 800.0, &c);
+    let norm = Normalization {
+        random_command: "test".into(),
+        random_policy: "test".into(),
+        envs: ["Pendulum-v1", "HalfCheetah-v4", "Humanoid-v4", "Ant-v4"]
+            .iter()
+            .map(|e| norm_entry(e, 0.0, 1000.0))
+            .collect(),
+    };
+    let jobs = scan(dir.path()).unwrap();
+    let t = build_table(&jobs, &norm);
+    assert_eq!(t.dims.len(), 1);
+    let trend = &t.dims[0];
+    let envs: Vec<&str> = trend.points.iter().map(|p| p.env.as_str()).collect();
+    assert_eq!(envs, ["Pendulum-v1", "HalfCheetah-v4", "Humanoid-v4"]);
+    assert_eq!(
+        trend.left_out,
+        [(
+            "Hopper-v4".to_string(),
+            "no random-policy score in the normalisation file".to_string()
+        )]
+    );
+    // By hand: d = mean(ABQ − BDQ) / 1000 per env; slope = Σ (x − x̄) d / Σ (x − x̄)².
+    let mean = |v: &[f64; 3]| v.iter().sum::<f64>() / 3.0;
+    let d: Vec<f64> = cells
+        .iter()
+        .map(|(_, _, a, b)| (mean(a) - mean(b)) / 1000.0)
+        .collect();
+    let x: Vec<f64> = cells.iter().map(|c| c.1.log2()).collect();
+    let mx = x.iter().sum::<f64>() / 3.0;
+    let sxx: f64 = x.iter().map(|v| (v - mx) * (v - mx)).sum();
+    let slope: f64 = x.iter().zip(&d).map(|(x, d)| (x - mx) * d).sum::<f64>() / sxx;
+    let got = trend.slope.unwrap();
+    assert!(
+        (got.value - slope).abs() < 1e-12,
+        "{} vs {slope}",
+        got.value
+    );
+    let [lo, hi] = got.ci95.unwrap();
+    assert!(lo < slope && slope < hi, "{lo} {hi}");
+    assert_eq!(
+        trend.trend.unwrap() == report::dims::Trend::Undecided,
+        lo <= 0.0 && 0.0 <= hi
+    );
+    for (p, want) in trend.points.iter().zip(&d) {
+        assert!((p.difference.value - want).abs() < 1e-12);
+        assert_eq!(p.seeds, [3, 3]);
+    }
+    // Every format carries the same numbers.
+    let json: Table = serde_json::from_str(&render(&t, &opts(Format::Json, false))).unwrap();
+    assert_eq!(json.dims, t.dims);
+    let md = render(&t, &opts(Format::Md, false));
+    let tex = render(&t, &opts(Format::Latex, false));
+    let csv_text = render(&t, &opts(Format::Csv, false));
+    let mut r = csv::Reader::from_reader(csv_text.as_bytes());
+    let header = r.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+    for p in &trend.points {
+        let [plo, phi] = p.difference.ci95.unwrap();
+        let md_line = format!(
+            "| {} | {} | {:.3} [{plo:.3}, {phi:.3}] | 3 v 3 |",
+            p.env, p.action_dims, p.difference.value
+        );
+        assert!(md.contains(&md_line), "{md_line}\n{md}");
+        let tex_line = format!(
+            "{} & {} & {:.3} {{\\scriptsize [{plo:.3}, {phi:.3}]}} & 3 v 3 \\\\",
+            p.env, p.action_dims, p.difference.value
+        );
+        assert!(tex.contains(&tex_line), "{tex_line}\n{tex}");
+        let rec = rows.iter().find(|r| &r[0] == p.env.as_str()).unwrap();
+        let num = |name: &str| rec[col(name)].parse::<f64>().unwrap();
+        assert_eq!(num("abq_vs_bdq_action_dims"), p.action_dims as f64);
+        assert_eq!(num("abq_vs_bdq_norm_diff"), p.difference.value);
+        assert_eq!(num("abq_vs_bdq_norm_diff_ci95_low"), plo);
+        assert_eq!(num("abq_vs_bdq_dims_slope"), got.value);
+        assert_eq!(num("abq_vs_bdq_dims_slope_ci95_high"), hi);
+    }
+    let sentence = format!(
+        "over 3 envs of 1-17 dims: {:.3} [{lo:.3}, {hi:.3}]",
+        got.value
+    );
+    assert!(md.contains(&sentence), "{sentence}\n{md}");
+    assert!(tex.contains(&format!("slope per doubling & -- & {:.3}", got.value)));
+    // The plot: written, with ABQ's colour on it.
+    let out = dir.path().join("plots");
+    let files = write_plots(dir.path(), &jobs, &t, &out, 2).unwrap();
+    let name = report::dims_plot_name(&["abq".into(), "bdq".into()]);
+    assert!(files.contains(&out.join(&name)), "{files:?}");
+    let img = image::open(out.join(&name)).unwrap().to_rgb8();
+    let coloured = img
+        .pixels()
+        .filter(|p| p.0.iter().max().unwrap() - p.0.iter().min().unwrap() > 60)
+        .count();
+    assert!(coloured > 500, "{coloured}");
+    // With two envs there is no slope, and no plot.
+    let two: Vec<JobEntry> = jobs
+        .iter()
+        .filter(|j| j.env != "Humanoid-v4")
+        .cloned()
+        .collect();
+    let t2 = build_table(&two, &norm);
+    assert!(t2.dims[0].slope.is_none());
+    assert!(!render(&t2, &opts(Format::Md, false)).contains("by action dimensions"));
+}

@@ -307,26 +307,66 @@ pub fn stratified_mean(tasks: &[Vec<f64>]) -> Option<Interval> {
     Some([m - half, m + half])
 }
 
-/// How a statistic of a score matrix weighs its runs, which sets the jackknife's factor.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Pooling {
-    /// A function of each task's mean (the median over tasks): leaving a run out moves
-    /// only its own task's mean, and (n_t − 1)/n_t is the classic factor.
-    PerTask,
-    /// A function of all runs pooled (the IQM, the optimality gap): leaving a run out also
-    /// shrinks the pool from N to N − 1, so the factor is n_t (N − 1)² / ((n_t − 1) N²),
-    /// which makes the variance of a pooled mean exactly Σ_t n_t s_t² / N².
-    Pooled,
+/// A linear combination Σ_t w_t (mean(x_t) − mean(y_t)) of per-task differences of means
+/// (the slope of the gap against action dimensions, [`super::dims`]), with its t interval:
+/// variance Σ_t w_t² (s²_x,t / n_x,t + s²_y,t / n_y,t), Satterthwaite's df over those
+/// parts (as [`stratified_mean`], which is the case w_t = 1/T with no y). `None` when a
+/// task has no seed on a side or the lengths differ; the interval is `None` unless every
+/// side of every task with a weight has two seeds (a side of one seed says nothing of its
+/// spread, and counting it as none would narrow the interval).
+pub fn linear_contrast(
+    x: &[Vec<f64>],
+    y: &[Vec<f64>],
+    w: &[f64],
+) -> Option<(f64, Option<Interval>)> {
+    if x.len() != w.len() || y.len() != w.len() || x.iter().chain(y).any(|v| v.is_empty()) {
+        return None;
+    }
+    let value: f64 = w
+        .iter()
+        .zip(x.iter().zip(y))
+        .map(|(w, (a, b))| w * (mean(a) - mean(b)))
+        .sum();
+    if w.iter()
+        .zip(x.iter().zip(y))
+        .any(|(w, (a, b))| *w != 0.0 && (a.len() < 2 || b.len() < 2))
+    {
+        return Some((value, None));
+    }
+    // (w² s² / n, n − 1) of every side.
+    let parts: Vec<(f64, f64)> = w
+        .iter()
+        .zip(x.iter().zip(y))
+        .flat_map(|(w, (a, b))| [(w, a), (w, b)])
+        .filter_map(|(w, v)| {
+            let s = sample_std(v)?;
+            let n = v.len() as f64;
+            Some((w * w * s * s / n, n - 1.0))
+        })
+        .collect();
+    if parts.is_empty() {
+        return Some((value, None));
+    }
+    let var: f64 = parts.iter().map(|p| p.0).sum();
+    let denom: f64 = parts.iter().map(|(v, df)| v * v / df).sum();
+    let df = if denom > 0.0 {
+        var * var / denom
+    } else {
+        parts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min)
+    };
+    Some((value, Some(t_interval(value, var, df))))
 }
 
-/// The stratified delete-one jackknife variance of a statistic `f` of a score matrix (the
-/// per-seed values of each env): Σ_t c_t Σ_i (θ_(t,i) − θ̄_t)², where θ_(t,i) is `f` with
-/// seed i of env t left out and c_t the factor of `pooling`. Returns the variance and the
+/// The stratified delete-one jackknife variance of a statistic `f` of all runs of a score
+/// matrix pooled (the per-seed values of each env; the IQM, the optimality gap):
+/// Σ_t c_t Σ_i (θ_(t,i) − θ̄_t)², where θ_(t,i) is `f` with seed i of env t left out.
+/// Leaving a run out also shrinks the pool from N to N − 1, so the factor is
+/// c_t = n_t (N − 1)² / ((n_t − 1) N²), which makes the variance of a pooled mean exactly
+/// Σ_t n_t s_t² / N². Returns the variance and the
 /// run counts of the envs that have two or more (the others add nothing); `None` when
 /// none has.
 pub fn stratified_jackknife(
     tasks: &[Vec<f64>],
-    pooling: Pooling,
     f: impl Fn(&[Vec<f64>]) -> f64,
 ) -> Option<(f64, Vec<usize>)> {
     let total = tasks.iter().map(Vec::len).sum::<usize>() as f64;
@@ -353,10 +393,7 @@ pub fn stratified_jackknife(
         rest[t].clone_from(task);
         let m = mean(&leave_out);
         let nf = n as f64;
-        let factor = match pooling {
-            Pooling::PerTask => (nf - 1.0) / nf,
-            Pooling::Pooled => nf * (total - 1.0) * (total - 1.0) / ((nf - 1.0) * total * total),
-        };
+        let factor = nf * (total - 1.0) * (total - 1.0) / ((nf - 1.0) * total * total);
         var += factor * leave_out.iter().map(|v| (v - m) * (v - m)).sum::<f64>();
         sizes.push(n);
     }
@@ -392,7 +429,7 @@ pub fn cell_iqm(seeds: &[&[f64]], seed: u64) -> Option<Interval> {
 /// jackknife alone covered 0.78-0.88; the Tukey-McLaughlin interval of the pooled runs
 /// 0.76-0.88).
 pub fn aggregate_iqm(tasks: &[Vec<f64>]) -> Option<Interval> {
-    let (var, sizes) = stratified_jackknife(tasks, Pooling::Pooled, stats::aggregate_iqm)?;
+    let (var, sizes) = stratified_jackknife(tasks, stats::aggregate_iqm)?;
     let df = sizes.iter().map(|n| *n as f64 - 1.0).sum();
     let jackknife = t_interval(stats::aggregate_iqm(tasks), var, df);
     Some(hull(jackknife, stratified_mean(tasks)?))
@@ -423,7 +460,7 @@ pub fn aggregate_median(tasks: &[Vec<f64>], seed: u64) -> Option<Interval> {
 /// The optimality gap (a mean over all runs of max(0, 1 − score)) ± t times its
 /// stratified jackknife standard error, df Σ_t (n_t − 1).
 pub fn optimality_gap(tasks: &[Vec<f64>]) -> Option<Interval> {
-    let (var, sizes) = stratified_jackknife(tasks, Pooling::Pooled, stats::optimality_gap)?;
+    let (var, sizes) = stratified_jackknife(tasks, stats::optimality_gap)?;
     let df = sizes.iter().map(|n| *n as f64 - 1.0).sum();
     Some(t_interval(stats::optimality_gap(tasks), var, df))
 }
@@ -525,22 +562,46 @@ mod tests {
     }
 
     #[test]
+    fn a_linear_contrast_by_hand() {
+        // Two tasks, weights 1 and −1: (mean 2 − mean 1) − (mean 5 − mean 5) = 1; variance
+        // 1/3 + 1/3 (the y side of task 1 and the x of task 2 have no spread: 0).
+        let x = vec![vec![1.0, 2.0, 3.0], vec![5.0, 5.0]];
+        let y = vec![vec![0.0, 1.0, 2.0], vec![4.0, 6.0]];
+        let (v, ci) = linear_contrast(&x, &y, &[1.0, -1.0]).unwrap();
+        assert!(near(v, 1.0 - 0.0, 1e-12), "{v}");
+        let [lo, hi] = ci.unwrap();
+        let var = 1.0 / 3.0 + 1.0 / 3.0 + 0.0 + 2.0 / 2.0;
+        // Satterthwaite: parts 1/3 (df 2), 1/3 (df 2), 0 (df 1), 1 (df 1).
+        let df = var * var / ((1.0f64 / 9.0) / 2.0 * 2.0 + 1.0);
+        let half = t_quantile(0.975, df) * var.sqrt();
+        assert!(
+            near(hi - v, half, 1e-9) && near(v - lo, half, 1e-9),
+            "{lo} {hi}"
+        );
+        // With one weight it is Welch's interval of that task.
+        let (v, ci) = linear_contrast(&x[..1], &y[..1], &[1.0]).unwrap();
+        let welch = welch_interval(&x[0], &y[0]).unwrap();
+        assert!(near(v, 1.0, 1e-12) && near(ci.unwrap()[0], welch[0], 1e-9));
+        // One seed on a side: a value, no interval; a side without seeds: none.
+        assert_eq!(
+            linear_contrast(&[vec![1.0]], &[vec![0.5, 0.5]], &[2.0]),
+            Some((1.0, None))
+        );
+        assert_eq!(linear_contrast(&[vec![]], &[vec![0.5]], &[2.0]), None);
+    }
+
+    #[test]
     fn stratified_jackknife_of_a_mean_is_the_classic_variance() {
         let tasks = vec![vec![1.0, 2.0, 4.0], vec![0.5, 3.0], vec![7.0]];
         // Pooled mean of 6 runs: Σ_t n_t s_t² / N² (the single-run env adds nothing).
         let pooled_mean = |t: &[Vec<f64>]| mean(&t.iter().flatten().copied().collect::<Vec<_>>());
-        let (var, sizes) = stratified_jackknife(&tasks, Pooling::Pooled, pooled_mean).unwrap();
+        let (var, sizes) = stratified_jackknife(&tasks, pooled_mean).unwrap();
         let s2 = |x: &[f64]| sample_std(x).unwrap().powi(2);
         let want = (3.0 * s2(&tasks[0]) + 2.0 * s2(&tasks[1])) / 36.0;
         assert!(near(var, want, 1e-12), "{var} {want}");
         assert_eq!(sizes, vec![3, 2]);
-        // Mean of task means: Σ_t s_t² / (n_t T²), as the stratified t's.
-        let (var, _) =
-            stratified_jackknife(&tasks, Pooling::PerTask, stats::aggregate_mean).unwrap();
-        let want = (s2(&tasks[0]) / 3.0 + s2(&tasks[1]) / 2.0) / 9.0;
-        assert!(near(var, want, 1e-12), "{var} {want}");
         assert_eq!(
-            stratified_jackknife(&[vec![1.0], vec![2.0]], Pooling::Pooled, pooled_mean),
+            stratified_jackknife(&[vec![1.0], vec![2.0]], pooled_mean),
             None
         );
         // Envs far apart: the median is the middle env's mean, its interval that env's t.

@@ -102,11 +102,14 @@ pub enum Statistic {
     AggregateMedian,
     /// The mean of max(0, 1 − score) over all runs of five envs.
     OptimalityGap,
+    /// The least-squares slope of per-env differences of means against log2(action
+    /// dimensions) over the thirteen envs, their spreads 1/4 to 4 times one another.
+    DimsSlope,
 }
 
 impl Statistic {
     /// Every statistic, in the footnote's order.
-    pub const ALL: [Statistic; 8] = [
+    pub const ALL: [Statistic; 9] = [
         Statistic::CellMean,
         Statistic::Difference,
         Statistic::CellIqm,
@@ -115,6 +118,7 @@ impl Statistic {
         Statistic::AggregateIqm,
         Statistic::AggregateMedian,
         Statistic::OptimalityGap,
+        Statistic::DimsSlope,
     ];
 
     /// As the footnote prints it.
@@ -128,6 +132,7 @@ impl Statistic {
             Statistic::AggregateIqm => "aggregate IQM",
             Statistic::AggregateMedian => "aggregate median",
             Statistic::OptimalityGap => "optimality gap",
+            Statistic::DimsSlope => "slope over action dims",
         }
     }
 
@@ -146,6 +151,7 @@ impl Statistic {
             }
             Statistic::AggregateMedian => "the median of the envs' own cell-mean bounds",
             Statistic::OptimalityGap => "stratified jackknife t (pooled runs)",
+            Statistic::DimsSlope => "t with Σ w² of the envs' variances, Satterthwaite df",
         }
     }
 }
@@ -184,6 +190,9 @@ pub struct Coverage {
 /// Tasks of the aggregate-mean simulation (the paper's five envs).
 const TASKS: usize = 5;
 
+/// Action dimensions of the slope simulation: the thirteen envs of `env list`.
+const DIMS: [usize; 13] = [1, 1, 1, 2, 2, 3, 4, 6, 6, 7, 8, 17, 17];
+
 /// One seed: its episodes into `out`, returning their mean.
 fn seed_episodes(shape: Shape, shift: f64, rng: &mut ChaCha8Rng, out: &mut Vec<f64>) -> f64 {
     let effect = shape.draw(rng) + shift;
@@ -213,7 +222,7 @@ fn truth(statistic: Statistic, shape: Shape, rng: &mut ChaCha8Rng) -> f64 {
                 mean(&pop.iter().map(|x| (1.0 - x).max(0.0)).collect::<Vec<_>>())
             }
         }
-        Statistic::Difference => 0.0,
+        Statistic::Difference | Statistic::DimsSlope => 0.0,
         Statistic::CellIqm => {
             let mut all = Vec::with_capacity(400_000);
             let mut buf = Vec::new();
@@ -264,6 +273,21 @@ pub fn simulate(statistic: Statistic, shape: Shape, n: usize, reps: usize, seed:
                 let x: Vec<f64> = (0..n).map(|_| seed_mean(shape, 1.0, &mut rng)).collect();
                 let y: Vec<f64> = (0..n).map(|_| seed_mean(shape, 0.0, &mut rng)).collect();
                 calibrated::improvement_interval(mann_whitney_fraction(&x, &y), n, n)
+            }
+            Statistic::DimsSlope => {
+                // Env e's seeds spread 4^(2e/12 − 1) times the shape's: 1/4 to 4.
+                let side = |rng: &mut ChaCha8Rng| -> Vec<Vec<f64>> {
+                    (0..DIMS.len())
+                        .map(|e| {
+                            let scale = 4f64.powf(2.0 * e as f64 / 12.0 - 1.0);
+                            (0..n).map(|_| scale * seed_mean(shape, 0.0, rng)).collect()
+                        })
+                        .collect()
+                };
+                let (x, y) = (side(&mut rng), side(&mut rng));
+                let logs: Vec<f64> = DIMS.iter().map(|d| (*d as f64).log2()).collect();
+                let w = super::dims::slope_weights(&logs).expect("13 envs, 6 distinct dims");
+                calibrated::linear_contrast(&x, &y, &w).and_then(|(_, ci)| ci)
             }
             Statistic::AggregateMean
             | Statistic::AggregateIqm
@@ -382,6 +406,15 @@ pub const MEASURED: &[(Statistic, Shape, usize, f64)] = &[
     (Statistic::OptimalityGap, Shape::TwoPoint, 3, 0.9410),
     (Statistic::OptimalityGap, Shape::TwoPoint, 5, 0.9395),
     (Statistic::OptimalityGap, Shape::TwoPoint, 10, 0.9470),
+    (Statistic::DimsSlope, Shape::Normal, 3, 0.9625),
+    (Statistic::DimsSlope, Shape::Normal, 5, 0.9590),
+    (Statistic::DimsSlope, Shape::Normal, 10, 0.9515),
+    (Statistic::DimsSlope, Shape::Lognormal, 3, 0.9675),
+    (Statistic::DimsSlope, Shape::Lognormal, 5, 0.9590),
+    (Statistic::DimsSlope, Shape::Lognormal, 10, 0.9540),
+    (Statistic::DimsSlope, Shape::TwoPoint, 3, 0.9695),
+    (Statistic::DimsSlope, Shape::TwoPoint, 5, 0.9580),
+    (Statistic::DimsSlope, Shape::TwoPoint, 10, 0.9530),
 ];
 
 /// The measured figures of `statistic`, per shape, at 3, 5 and 10 seeds.

@@ -119,6 +119,19 @@ impl Exporter for CsvExporter {
                 }
             }
         }
+        for [a, b] in &table.abq_vs_bdq {
+            for field in [
+                "action_dims",
+                "norm_diff",
+                "norm_diff_ci95_low",
+                "norm_diff_ci95_high",
+                "dims_slope",
+                "dims_slope_ci95_low",
+                "dims_slope_ci95_high",
+            ] {
+                header.push(format!("{a}_vs_{b}_{field}"));
+            }
+        }
         let pairs = if paper {
             order_pairs(table)
         } else {
@@ -201,6 +214,23 @@ impl Exporter for CsvExporter {
                         }
                         None => rec.extend(std::iter::repeat_n(String::new(), 6)),
                     }
+                }
+            }
+            for k in 0..table.abq_vs_bdq.len() {
+                // The env's point, and the pair's slope on every row that has a point.
+                let trend = table.dims.get(k);
+                match trend.and_then(|t| t.points.iter().find(|p| p.env == row.env)) {
+                    Some(p) => {
+                        let slope = trend.and_then(|t| t.slope);
+                        rec.push(p.action_dims.to_string());
+                        rec.push(num(Some(p.difference.value)));
+                        rec.push(num(p.difference.ci95.map(|c| c[0])));
+                        rec.push(num(p.difference.ci95.map(|c| c[1])));
+                        rec.push(num(slope.map(|s| s.value)));
+                        rec.push(num(slope.and_then(|s| s.ci95).map(|c| c[0])));
+                        rec.push(num(slope.and_then(|s| s.ci95).map(|c| c[1])));
+                    }
+                    None => rec.extend(std::iter::repeat_n(String::new(), 7)),
                 }
             }
             for (x, y) in &pairs {

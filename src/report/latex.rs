@@ -105,6 +105,45 @@ fn pair_tabulars(table: &Table, out: &mut String) {
     }
 }
 
+/// Per compared pair with a slope: the normalised difference by action dimensions, then
+/// the slope as a last row, the markdown's table entry for entry.
+fn dims_tabulars(table: &Table, out: &mut String) {
+    for trend in &table.dims {
+        let (Some(sentence), Some(slope)) = (trend.sentence(), trend.slope) else {
+            continue;
+        };
+        let (a, b) = (
+            escape(&algo_label(&trend.pair[0])),
+            escape(&algo_label(&trend.pair[1])),
+        );
+        let mut rows: Vec<Vec<String>> = trend
+            .points
+            .iter()
+            .map(|p| {
+                vec![
+                    escape(&p.env),
+                    p.action_dims.to_string(),
+                    estimate(&p.difference),
+                    format!("{} v {}", p.seeds[0], p.seeds[1]),
+                ]
+            })
+            .collect();
+        rows.push(vec![
+            "slope per doubling".into(),
+            "--".into(),
+            estimate(&slope),
+            trend.trend.map_or("--".into(), |t| t.label().to_string()),
+        ]);
+        let header = [
+            "Environment".to_string(),
+            "Action dims".to_string(),
+            format!("{a} $-$ {b} (normalised)"),
+            "Seeds".to_string(),
+        ];
+        tabular(out, &sentence.replace('−', "-"), &header, &rows);
+    }
+}
+
 /// A booktabs tabular: a comment, the header, the rows (nothing without rows).
 fn tabular(out: &mut String, comment: &str, header: &[String], rows: &[Vec<String>]) {
     if rows.is_empty() {
@@ -319,6 +358,7 @@ impl Exporter for LatexExporter {
         out.push_str("\\bottomrule\n\\end{tabular}\n");
         iqm_tabular(table, &mut out);
         pair_tabulars(table, &mut out);
+        dims_tabulars(table, &mut out);
         if paper {
             paper_order_tabular(table, &mut out);
         }

@@ -192,6 +192,41 @@ fn pair_tables(table: &Table, out: &mut String) {
     }
 }
 
+/// Per compared pair with a slope: the normalised difference on each env by its action
+/// dimensions, and the slope against log2(dims) with its verdict.
+fn dims_tables(table: &Table, out: &mut String) {
+    for trend in &table.dims {
+        let Some(sentence) = trend.sentence() else {
+            continue;
+        };
+        let (a, b) = (algo_label(&trend.pair[0]), algo_label(&trend.pair[1]));
+        let header = vec![
+            format!("{} by action dimensions", pair_label(&trend.pair)),
+            "Action dims".to_string(),
+            format!("{a} − {b} (normalised)"),
+            "Seeds".to_string(),
+        ];
+        out.push('\n');
+        table_rows(out, &header, &trend.rows());
+        let left_out = if trend.left_out.is_empty() {
+            String::new()
+        } else {
+            let names: Vec<String> = trend
+                .left_out
+                .iter()
+                .map(|(env, why)| format!("{env} ({why})"))
+                .collect();
+            format!(" Left out: {}.", names.join(", "))
+        };
+        out.push_str(&format!(
+            "\n{a} − {b}: the difference of the normalised mean test returns over seeds \
+             (0: random policy, 1: the reference; Welch 95% interval). {sentence} The slope's \
+             interval: Σ w² Var of the envs' differences, Satterthwaite's df (coverage below).\
+             {left_out}\n"
+        ));
+    }
+}
+
 /// With `--paper`: every pair of the paper's Table 2 ordering per env (or of the order its
 /// text states, where Table 2 has no row), the paper's gap, ours with its interval, and what
 /// ours says about the paper's order.
@@ -375,6 +410,7 @@ impl Exporter for MarkdownExporter {
         {
             iqm_table(table, &mut out);
             pair_tables(table, &mut out);
+            dims_tables(table, &mut out);
             if paper {
                 paper_order_table(table, &mut out);
             }

@@ -9,6 +9,7 @@ mod check;
 mod claims;
 pub mod coverage;
 mod csv;
+pub mod dims;
 mod dist;
 mod gate;
 pub mod intervals;
@@ -33,7 +34,7 @@ pub use intervals::{Intervals, Method as IntervalMethod};
 pub use learning::{Learning, LearningRow, LearningWindow, WINDOWS as LEARNING_WINDOWS};
 pub use normalize::{NormEntry, Normalization};
 pub use paper::{paper_row, stated_order, PaperRow, FIGURE_ORDER, PAPER_CITATION, PAPER_KINDS};
-pub use plot::{aggregate_plot_names, plot_file_names, write_plots};
+pub use plot::{aggregate_plot_names, dims_plot_name, plot_file_names, write_plots};
 pub use stats::{Bootstrap, Estimate, Interval};
 pub use table::{
     abq_vs_bdq_percent, build_table, build_table_of, build_table_with, Aggregate, AlgoAggregate,

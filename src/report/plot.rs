@@ -1040,8 +1040,131 @@ impl Plots<'_> {
             safe_png(&path, |p| draw_profile(p, table, colours)).map_err(plot_err(&path))?;
             written.push(path);
         }
+        for trend in table.dims.iter().filter(|t| t.slope.is_some()) {
+            let colour = table
+                .algos
+                .iter()
+                .position(|c| c.name == trend.pair[0])
+                .map_or(GREY, |i| colours[i]);
+            let path = out_dir.join(dims_plot_name(&trend.pair));
+            safe_png(&path, |p| draw_dims(p, trend, colour)).map_err(plot_err(&path))?;
+            written.push(path);
+        }
         Ok(written)
     }
+}
+
+/// The file name of a compared pair's gap-by-action-dimensions plot.
+pub fn dims_plot_name(pair: &[String; 2]) -> String {
+    format!(
+        "dims_{}_vs_{}.png",
+        safe_name(&pair[0]),
+        safe_name(&pair[1])
+    )
+}
+
+/// A pair's normalised gap on each env against its action dimensions (log scale), each
+/// with its 95% interval, and the least-squares line whose slope the report prints.
+fn draw_dims(path: &Path, trend: &super::dims::DimsTrend, colour: RGBColor) -> DrawResult {
+    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (body, foot) = root.split_vertically(SIZE.1 - FOOTNOTE_SPACE);
+    let (a, b) = (algo_label(&trend.pair[0]), algo_label(&trend.pair[1]));
+    let slope = trend.slope.map_or(String::new(), |s| {
+        let ci = s
+            .ci95
+            .map_or(String::new(), |[lo, hi]| format!(" [{lo:.3}, {hi:.3}]"));
+        format!(
+            "; line: least squares, slope {:.3}{ci} per doubling",
+            s.value
+        )
+    });
+    footnote(
+        &foot,
+        &format!("0 = random policy, 1 = reference; bars: Welch 95% intervals{slope}"),
+    )?;
+    let x = |d: usize| (d as f64).log2();
+    let xs: Vec<f64> = trend.points.iter().map(|p| x(p.action_dims)).collect();
+    let (x0, x1) = range(xs.iter().copied());
+    let (y0, y1) = range(trend.points.iter().flat_map(|p| {
+        let [lo, hi] = p.difference.ci95.unwrap_or([p.difference.value; 2]);
+        [lo, hi, 0.0]
+    }));
+    let pad = 0.08 * (x1 - x0).max(1.0);
+    let mut chart = ChartBuilder::on(&body)
+        .caption(
+            format!("{a} − {b} by action dimensions (normalised test return)"),
+            (FAMILY, 22),
+        )
+        .margin(14)
+        .x_label_area_size(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d((x0 - pad)..(x1 + pad), y0..y1)?;
+    // Labels at the powers of two only (dims 1, 2, 4, 8, 16).
+    let x_fmt = |v: &f64| {
+        let r = v.round();
+        if (v - r).abs() < 1e-6 && r >= 0.0 {
+            format!("{}", r.exp2())
+        } else {
+            String::new()
+        }
+    };
+    let y_fmt = |v: &f64| trim(*v, 2);
+    chart
+        .configure_mesh()
+        .x_desc("Action dimensions (log scale)")
+        .y_desc(format!("{a} − {b}"))
+        .x_labels(((x1 + pad - (x0 - pad)) * 10.0).round() as usize + 1)
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .disable_x_mesh()
+        .label_style((FAMILY, 16))
+        .axis_desc_style((FAMILY, 18))
+        .bold_line_style(RGBColor(225, 225, 225))
+        .light_line_style(WHITE)
+        .draw()?;
+    chart.draw_series(DashedLineSeries::new(
+        [(x0 - pad, 0.0), (x1 + pad, 0.0)],
+        6,
+        4,
+        RGBColor(120, 120, 120).stroke_width(2),
+    ))?;
+    if let Some(s) = trend.slope {
+        let (mx, my) = (
+            stats::mean(&xs),
+            stats::mean(
+                &trend
+                    .points
+                    .iter()
+                    .map(|p| p.difference.value)
+                    .collect::<Vec<_>>(),
+            ),
+        );
+        chart.draw_series(LineSeries::new(
+            [x0, x1].map(|v| (v, my + s.value * (v - mx))),
+            colour.stroke_width(2),
+        ))?;
+    }
+    for (p, xv) in trend.points.iter().zip(&xs) {
+        if let Some([lo, hi]) = p.difference.ci95 {
+            chart.draw_series(std::iter::once(PathElement::new(
+                vec![(*xv, lo), (*xv, hi)],
+                lighten(colour, 0.35).stroke_width(3),
+            )))?;
+        }
+        chart.draw_series(std::iter::once(Circle::new(
+            (*xv, p.difference.value),
+            5,
+            colour.filled(),
+        )))?;
+        chart.draw_series(std::iter::once(Text::new(
+            p.env.clone(),
+            (*xv + 0.015 * (x1 - x0 + 2.0 * pad), p.difference.value),
+            (FAMILY, 13).into_font().color(&GREY),
+        )))?;
+    }
+    root.present()?;
+    Ok(())
 }
 
 /// Each aggregated algorithm with its legend label and colour.

@@ -58,6 +58,11 @@ pub struct Table {
     /// training curves; empty from [`build_table`], which reads test returns only).
     #[serde(default)]
     pub learning: Learning,
+    /// Per compared pair, the normalised difference on each env by its action dimensions
+    /// and the slope against log2(dims) (the paper's thesis that ABQ's lead grows with the
+    /// action space).
+    #[serde(default)]
+    pub dims: Vec<super::dims::DimsTrend>,
 }
 
 /// One job, by name.
@@ -812,7 +817,7 @@ pub fn build_table_of(
             seed: j.seed,
         })
         .collect();
-    Table {
+    let mut table = Table {
         algos,
         abq_vs_bdq,
         rows,
@@ -823,7 +828,16 @@ pub fn build_table_of(
         failed,
         unfinished,
         learning: Learning::default(),
-    }
+        dims: Vec::new(),
+    };
+    let excluded: Vec<(String, String)> = table
+        .aggregate
+        .excluded
+        .iter()
+        .map(|e| (e.env.clone(), e.reason.clone()))
+        .collect();
+    table.dims = super::dims::dims_trends(&table, &excluded);
+    table
 }
 
 #[cfg(test)]
