@@ -27,11 +27,15 @@ pub enum Bug {
     /// Rounding only (must pass): the sum of a branch's advantages and the bias gradients
     /// are accumulated in reverse order.
     ReorderedSum,
+    /// Every transition is stored as not terminated, so every agent bootstraps through a
+    /// fall (an env's `terminated`) as through a time limit. Invisible on envs that only
+    /// truncate (Pendulum, HalfCheetah).
+    IgnoreTerminated,
 }
 
 impl Bug {
     /// Every planted change, in the order the power script runs them.
-    pub const ALL: [Bug; 7] = [
+    pub const ALL: [Bug; 8] = [
         Bug::AbqBaselineZero,
         Bug::WrongBranchTarget,
         Bug::LrTenth,
@@ -39,6 +43,7 @@ impl Bug {
         Bug::DdpgActorSignFlipped,
         Bug::Weaker30,
         Bug::ReorderedSum,
+        Bug::IgnoreTerminated,
     ];
 
     /// The name `ABQ_PLANTED_BUG` takes.
@@ -51,6 +56,7 @@ impl Bug {
             Bug::DdpgActorSignFlipped => "ddpg-actor-sign-flipped",
             Bug::Weaker30 => "weaker-30",
             Bug::ReorderedSum => "reordered-sum",
+            Bug::IgnoreTerminated => "ignore-terminated",
         }
     }
 }
@@ -174,6 +180,13 @@ pub fn td3_target_rate(tau: f32) -> f32 {
     } else {
         tau
     }
+}
+
+/// [`Bug::IgnoreTerminated`]: the `terminated` flag a training transition is stored with
+/// (`false` when planted).
+#[inline(always)]
+pub fn stored_terminated(terminated: bool) -> bool {
+    terminated && !active(Bug::IgnoreTerminated)
 }
 
 /// [`Bug::Weaker30`]: whether test episode `episode` of the job seeded `seed` is played by

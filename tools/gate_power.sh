@@ -82,12 +82,13 @@ for ((k = 0; k < false_alarm_sets; k++)); do
   fi
 done
 
-# The two ABQ-only changes move no return measurably at the CI sweep's budget
-# (docs/statistics.md, "Regression check"); the unit tests see them: each must fail its
-# test, which passes without it.
+# The two ABQ-only changes move no return measurably at the CI sweep's budget, and
+# ignore-terminated none on its envs, which only truncate (docs/statistics.md, "Regression
+# check"); the unit tests see them: each must fail its test, which passes without it.
 unit_checks=(
   "abq-baseline-zero|--lib|abq_subtracts_the_largest_branch_mean"
   "wrong-branch-target|--test gradients|per_branch_targets_are_each_branchs_own"
+  "ignore-terminated|--lib|terminated_steps_reach_the_agent_as_terminal"
 )
 : >"$out/unit.txt"
 for entry in "${unit_checks[@]}"; do

@@ -53,6 +53,8 @@ pub struct Calls {
     pub act_greedy: usize,
     /// `observe` calls.
     pub observe: usize,
+    /// `observe` calls of a terminal transition (`terminated`).
+    pub observe_terminated: usize,
     /// `update` calls.
     pub update: usize,
     /// `end_episode` calls.
@@ -312,7 +314,10 @@ impl Agent for FakeAgent {
         next_obs: &[f32],
         terminated: bool,
     ) {
-        count(&self.calls, |c| c.observe += 1);
+        count(&self.calls, |c| {
+            c.observe += 1;
+            c.observe_terminated += usize::from(terminated);
+        });
         for (s, a) in self.scratch.iter_mut().zip(action) {
             *s = *a as f32;
         }

@@ -103,7 +103,8 @@ fn episode(
         length += 1;
         if train {
             // Truncation bootstraps: only `terminated` ends the target.
-            agent.observe(&obs, &action, out.reward, &next_obs, out.terminated);
+            let terminated = crate::planted::stored_terminated(out.terminated);
+            agent.observe(&obs, &action, out.reward, &next_obs, terminated);
             if let Some(l) = agent.update(rng)? {
                 loss_sum += l as f64;
                 q_sum += agent.mean_q().map_or(0.0, f64::from);

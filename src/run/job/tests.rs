@@ -345,3 +345,34 @@ fn each_phase_runs_on_a_fresh_env_and_the_job_makes_one_agent() {
     assert_eq!(c.observe, c.act_explore);
     assert_eq!(c.end_episode, TRAIN);
 }
+
+#[test]
+fn terminated_steps_reach_the_agent_as_terminal_and_truncated_ones_do_not() {
+    // The fake env ends each episode after 2 to 5 steps: terminated before its limit of
+    // TIME_LIMIT steps, truncated at it. So the terminal transitions the agent is told of
+    // are exactly the training episodes shorter than the limit (`ignore-terminated`, the
+    // planted change that bootstraps through every fall, fails this).
+    let b = Bench::new();
+    b.finish();
+    let (train, _, _) = b.files();
+    let header: Vec<&str> = train.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|c| *c == "length").unwrap();
+    let lengths: Vec<usize> = train
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(col).unwrap().parse().unwrap())
+        .collect();
+    let terminated = lengths
+        .iter()
+        .filter(|&&l| l < crate::run::fakes::TIME_LIMIT)
+        .count();
+    assert!(
+        terminated > 0 && terminated < lengths.len(),
+        "the fake's episodes both terminate and truncate: {lengths:?}"
+    );
+    assert_eq!(
+        b.fakes.calls().observe_terminated,
+        terminated,
+        "{lengths:?}"
+    );
+}
