@@ -17,7 +17,8 @@
 //!   `rng`, `planted`, `fsafe`;
 //! - `cluster` (Slurm) uses `sweep`, `run`, `agent`, `env`, `results`;
 //! - `report` (tables, plots, the regression check, the seed planner) uses `results`,
-//!   `agent`, `input`, `fsafe`;
+//!   `agent`, `env` (the registry's action dimensions of an env id, for the gap by action
+//!   dimensions; no physics), `input`, `fsafe`;
 //! - `play` (watching a finished job) uses `run`, `sweep`, `env`, `agent`, `mujoco`,
 //!   `results`, `input`, `rng`, `fsafe`;
 //! - `bench` (benchmarks, machine facts) uses `run`, `sweep`, `env`, `agent`, `nn`,
