@@ -11,6 +11,7 @@
 use super::branching::net::TargetMode;
 pub use super::decqn::DecqnConfig;
 use super::kind::AgentKind;
+pub use super::sac::SacConfig;
 use crate::nn::loss::LossKind;
 use serde::{Deserialize, Serialize};
 
@@ -38,6 +39,8 @@ pub enum AgentConfig {
     Td3(Td3Config),
     /// DecQN (Seyde et al. 2023): decoupled per-dimension utilities.
     Decqn(DecqnConfig),
+    /// Soft Actor-Critic (Haarnoja et al. 2018).
+    Sac(SacConfig),
 }
 
 /// Exploration of the branching agents.
@@ -451,6 +454,7 @@ impl AgentConfig {
             AgentConfig::Ddpg(c) => c.validate(),
             AgentConfig::Td3(c) => c.validate(),
             AgentConfig::Decqn(c) => c.validate(),
+            AgentConfig::Sac(c) => c.validate(),
         }?;
         // Every kind samples its batches from its buffer: a batch larger than the buffer
         // would draw the same transitions over and over, never what was asked for.
@@ -476,6 +480,7 @@ impl AgentConfig {
             AgentConfig::Ddpg(_) => AgentKind::Ddpg,
             AgentConfig::Td3(_) => AgentKind::Td3,
             AgentConfig::Decqn(_) => AgentKind::Decqn,
+            AgentConfig::Sac(_) => AgentKind::Sac,
         }
     }
 
@@ -484,7 +489,7 @@ impl AgentConfig {
         match self {
             AgentConfig::Abq(c) | AgentConfig::Bdq(c) => Some(c.bins),
             AgentConfig::Decqn(c) => Some(c.bins),
-            AgentConfig::Ddpg(_) | AgentConfig::Td3(_) => None,
+            AgentConfig::Ddpg(_) | AgentConfig::Td3(_) | AgentConfig::Sac(_) => None,
         }
     }
 
@@ -499,6 +504,11 @@ impl AgentConfig {
             AgentConfig::Ddpg(c) => c.replay_keys_mut(),
             AgentConfig::Td3(c) => c.replay_keys_mut(),
             AgentConfig::Decqn(c) => ReplayKeysMut {
+                buffer_size: &mut c.buffer_size,
+                batch_size: &mut c.batch_size,
+                learning_start: &mut c.learning_starts,
+            },
+            AgentConfig::Sac(c) => ReplayKeysMut {
                 buffer_size: &mut c.buffer_size,
                 batch_size: &mut c.batch_size,
                 learning_start: &mut c.learning_starts,

@@ -6,6 +6,7 @@ use super::branching::net::Aggregation;
 use super::config::{
     AgentConfig, BranchingConfig, DdpgConfig, DecqnConfig, Td3Config, ABQ_TARGET_MODE,
 };
+use super::sac::SacConfig;
 use std::fmt;
 
 /// Which algorithm an agent runs.
@@ -24,17 +25,20 @@ pub enum AgentKind {
     Td3,
     /// DecQN (Seyde et al. 2023), decoupled Q-learning.
     Decqn,
+    /// Soft Actor-Critic (Haarnoja et al. 2018) with the learned temperature.
+    Sac,
 }
 
 impl AgentKind {
     /// Every kind, in the order benchmarks and tables list them (the paper's four first,
     /// in its column order).
-    pub const ALL: [AgentKind; 5] = [
+    pub const ALL: [AgentKind; 6] = [
         AgentKind::Abq,
         AgentKind::Bdq,
         AgentKind::Ddpg,
         AgentKind::Td3,
         AgentKind::Decqn,
+        AgentKind::Sac,
     ];
 
     /// `abq`, `bdq`, `ddpg` or `td3`: the YAML `kind`, the CLI value and the file tag.
@@ -45,6 +49,7 @@ impl AgentKind {
             AgentKind::Ddpg => "ddpg",
             AgentKind::Td3 => "td3",
             AgentKind::Decqn => "decqn",
+            AgentKind::Sac => "sac",
         }
     }
 
@@ -56,6 +61,7 @@ impl AgentKind {
             AgentKind::Ddpg => "DDPG",
             AgentKind::Td3 => "TD3",
             AgentKind::Decqn => "DecQN",
+            AgentKind::Sac => "SAC",
         }
     }
 
@@ -67,6 +73,7 @@ impl AgentKind {
             AgentKind::Ddpg => "DDPG as in the TD3 authors' \"OurDDPG\"",
             AgentKind::Td3 => "TD3 (Fujimoto et al. 2018)",
             AgentKind::Decqn => "DecQN (Seyde et al. 2023), decoupled Q-learning",
+            AgentKind::Sac => "Soft Actor-Critic (Haarnoja et al. 2018), learned temperature",
         }
     }
 
@@ -93,6 +100,7 @@ impl AgentKind {
             AgentKind::Ddpg => AgentConfig::Ddpg(DdpgConfig::default()),
             AgentKind::Td3 => AgentConfig::Td3(Td3Config::default()),
             AgentKind::Decqn => AgentConfig::Decqn(DecqnConfig::default()),
+            AgentKind::Sac => AgentConfig::Sac(SacConfig::default()),
         }
     }
 
@@ -101,7 +109,7 @@ impl AgentKind {
     pub fn family(self) -> Family {
         match self {
             AgentKind::Abq | AgentKind::Bdq | AgentKind::Decqn => Family::CriticOnly,
-            AgentKind::Ddpg | AgentKind::Td3 => Family::ActorCritic,
+            AgentKind::Ddpg | AgentKind::Td3 | AgentKind::Sac => Family::ActorCritic,
         }
     }
 
@@ -110,7 +118,7 @@ impl AgentKind {
     pub fn width_key(self) -> &'static str {
         match self {
             AgentKind::Abq | AgentKind::Bdq => "trunk",
-            AgentKind::Ddpg | AgentKind::Td3 => "critic_hidden",
+            AgentKind::Ddpg | AgentKind::Td3 | AgentKind::Sac => "critic_hidden",
             AgentKind::Decqn => "hidden",
         }
     }
@@ -123,6 +131,7 @@ impl AgentKind {
             AgentKind::Ddpg => [44, 160, 44],
             AgentKind::Td3 => [255, 127, 14],
             AgentKind::Decqn => [148, 103, 189],
+            AgentKind::Sac => [140, 86, 75],
         }
     }
 }
@@ -132,7 +141,7 @@ impl AgentKind {
 pub enum Family {
     /// ABQ, BDQ, DecQN: one Q-network and its target.
     CriticOnly,
-    /// DDPG, TD3: an actor and its critics.
+    /// DDPG, TD3, SAC: an actor and its critics.
     ActorCritic,
 }
 

@@ -94,6 +94,17 @@ pub fn job_memory(cfg: &AgentConfig, obs_dim: usize, action_dim: usize) -> Memor
         }
         AgentConfig::Ddpg(c) => actor_critic(obs_dim, action_dim, c),
         AgentConfig::Td3(c) => actor_critic(obs_dim, action_dim, c),
+        AgentConfig::Sac(c) => {
+            let (params, widths) = c.sizes(obs_dim, action_dim);
+            (
+                c.buffer_size,
+                ActionStorage::Continuous,
+                params,
+                c.batch_size,
+                widths,
+                0,
+            )
+        }
         AgentConfig::Decqn(c) => {
             let (params, widths) = c.sizes(obs_dim, action_dim);
             let storage = ActionStorage::Bins;

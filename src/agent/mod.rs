@@ -1,5 +1,5 @@
 //! The agents the run loop drives: ABQ and BDQ (one branching type), DDPG and TD3 (one
-//! actor-critic type), DecQN, behind the [`Agent`] trait, plus the replay buffer.
+//! actor-critic type), DecQN, SAC, behind the [`Agent`] trait, plus the replay buffer.
 
 pub mod actor_critic;
 pub mod branching;
@@ -9,6 +9,7 @@ pub mod kind;
 pub mod memory;
 pub mod priority;
 pub mod replay;
+pub mod sac;
 pub mod state;
 
 pub use branching::net::{Aggregation, TargetMode};
@@ -17,11 +18,27 @@ pub use config::{
     InvalidValue, TargetUnit, TargetUpdate, Td3Config,
 };
 pub use kind::AgentKind;
+pub use sac::SacConfig;
 
 use actor_critic::ActorCriticAgent;
 use branching::BranchingAgent;
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;
+
+/// A scalar an agent reports after each update beyond the loss and mean Q every agent
+/// has (SAC: its temperature, entropy, actor and temperature losses). Its name is the
+/// train.csv column holding the mean over an episode's updates and, as `losses/<name>`
+/// (CleanRL's tags), its TensorBoard tag; the run loop and the result files know no
+/// agent's names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Metric(pub &'static str);
+
+impl Metric {
+    /// The TensorBoard tag of a metric column named `name`.
+    pub fn tag_of(name: &str) -> String {
+        format!("losses/{name}")
+    }
+}
 
 /// Errors of agent construction, training and weight files.
 #[derive(Debug, thiserror::Error)]
@@ -84,6 +101,15 @@ pub trait Agent: Send {
     /// Mean Q of the last update's minibatch (the online critic's value of the stored
     /// actions; branching agents: over the branches too), None before the first update.
     fn mean_q(&self) -> Option<f32>;
+    /// The agent's own metrics, in a fixed order (none unless it reports some).
+    fn metric_names(&self) -> &'static [Metric] {
+        &[]
+    }
+    /// The last update's values of [`Agent::metric_names`], in their order, into `out`
+    /// (as long as the names); read right after an update returned a loss.
+    fn metrics(&self, out: &mut [f64]) {
+        debug_assert!(out.is_empty(), "an agent with metrics writes them");
+    }
     /// Writes all networks (online and target) as safetensors.
     fn save(&self, path: &Path) -> Result<(), AgentError>;
     /// Reads networks written by [`Agent::save`] for the same config and env.
@@ -152,6 +178,7 @@ pub fn make_agent(
         AgentConfig::Ddpg(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
         AgentConfig::Td3(c) => Box::new(ActorCriticAgent::new(c, obs_dim, low, high, rng)),
         AgentConfig::Decqn(c) => Box::new(decqn::DecqnAgent::new(c, obs_dim, low, high, rng)),
+        AgentConfig::Sac(c) => Box::new(sac::SacAgent::new(c, obs_dim, low, high, rng)),
     })
 }
 
