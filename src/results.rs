@@ -56,6 +56,128 @@ pub struct TrainRow {
     /// Wall-clock seconds since the job started (the last column: everything before it
     /// is reproducible bit for bit).
     pub wall_seconds: f64,
+    /// The agent's own metrics (`crate::agent::Agent::metric_names`: SAC's temperature,
+    /// entropy, ...), each the mean over the episode's updates; one column each, named
+    /// by the metric, between `mean_q` and `wall_seconds` (see [`train_csv`]). Empty for
+    /// the agents without any, whose files are as they always were.
+    #[serde(skip)]
+    pub metrics: Vec<(String, Option<f64>)>,
+}
+
+/// The columns of train.csv every agent has, in order (`wall_seconds` last, after the
+/// agent's own metrics).
+pub const TRAIN_COLUMNS: [&str; 8] = [
+    "episode",
+    "env_steps",
+    "return",
+    "length",
+    "exploration",
+    "loss",
+    "mean_q",
+    "wall_seconds",
+];
+
+/// One field of a train.csv row, serialised as serde serialises the row's own field (so
+/// the bytes are those of [`to_csv`] for the same values).
+enum Cell {
+    Int(u64),
+    Float(f64),
+    Maybe(Option<f64>),
+}
+
+impl Serialize for Cell {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Cell::Int(v) => s.serialize_u64(*v),
+            Cell::Float(v) => s.serialize_f64(*v),
+            Cell::Maybe(v) => v.serialize(s),
+        }
+    }
+}
+
+/// train.csv's bytes: [`TRAIN_COLUMNS`] with the agent's metric columns (in the order
+/// they first appear in the rows) before `wall_seconds`; a row without a metric leaves
+/// its cell empty. Rows without metrics give exactly [`to_csv`]'s bytes.
+pub fn train_csv(rows: &[TrainRow]) -> Vec<u8> {
+    let mut names: Vec<&str> = Vec::new();
+    for (n, _) in rows.iter().flat_map(|r| &r.metrics) {
+        if !names.contains(&n.as_str()) {
+            names.push(n);
+        }
+    }
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::new());
+    let (fixed, wall) = TRAIN_COLUMNS.split_at(TRAIN_COLUMNS.len() - 1);
+    let header = fixed.iter().chain(&names).chain(wall);
+    // Writing into memory cannot fail.
+    w.write_record(header).expect("CSV header into memory");
+    let mut cells = Vec::with_capacity(TRAIN_COLUMNS.len() + names.len());
+    for r in rows {
+        cells.clear();
+        cells.extend([
+            Cell::Int(r.episode as u64),
+            Cell::Int(r.env_steps),
+            Cell::Float(r.ret),
+            Cell::Int(r.length as u64),
+            Cell::Float(r.exploration),
+            Cell::Maybe(r.loss),
+            Cell::Maybe(r.mean_q),
+        ]);
+        for n in &names {
+            let v = r.metrics.iter().find(|(m, _)| m == n).and_then(|(_, v)| *v);
+            cells.push(Cell::Maybe(v));
+        }
+        cells.push(Cell::Float(r.wall_seconds));
+        w.serialize(&cells)
+            .expect("CSV serialisation of a train row");
+    }
+    w.into_inner().expect("CSV writer into memory")
+}
+
+/// Rows of train.csv text from `r`: the columns of [`TRAIN_COLUMNS`] by name (files
+/// written before `mean_q` existed read it as empty), every other column an agent
+/// metric (an empty cell: None).
+pub fn train_rows_from(r: impl std::io::Read) -> Result<Vec<TrainRow>, String> {
+    let mut rd = csv::Reader::from_reader(r);
+    let headers = rd.headers().map_err(|e| e.to_string())?.clone();
+    let extra: Vec<(usize, String)> = headers
+        .iter()
+        .enumerate()
+        .filter(|(_, h)| !TRAIN_COLUMNS.contains(h))
+        .map(|(i, h)| (i, h.to_string()))
+        .collect();
+    let mut rows = Vec::new();
+    for (i, rec) in rd.records().enumerate() {
+        let rec = rec.map_err(|e| format!("row {}: {e}", i + 1))?;
+        let mut row: TrainRow = rec
+            .deserialize(Some(&headers))
+            .map_err(|e| format!("row {}: {e}", i + 1))?;
+        for (c, name) in &extra {
+            let cell = rec.get(*c).unwrap_or("");
+            let v = match cell {
+                "" => None,
+                t => Some(t.parse::<f64>().map_err(|_| {
+                    format!(
+                        "row {}: column {name}: expected a number, found {t:?}",
+                        i + 1
+                    )
+                })?),
+            };
+            row.metrics.push((name.clone(), v));
+        }
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// Reads a train.csv file ([`train_rows_from`]).
+pub fn read_train_csv(path: &Path) -> Result<Vec<TrainRow>, ResultsError> {
+    let file = crate::fsafe::open_to_read(path).map_err(io_err(path))?;
+    train_rows_from(std::io::BufReader::new(file)).map_err(|message| ResultsError::Corrupt {
+        path: path.display().to_string(),
+        message,
+    })
 }
 
 /// One greedy test episode (a row of `test.csv`).
@@ -279,7 +401,7 @@ impl JobEntry {
 
     /// The training curve of this job.
     pub fn train_rows(&self) -> Result<Vec<TrainRow>, ResultsError> {
-        read_csv(&self.dir.join("train.csv"))
+        read_train_csv(&self.dir.join("train.csv"))
     }
 }
 
@@ -442,6 +564,7 @@ mod tests {
                 loss: None,
                 wall_seconds: 0.1,
                 mean_q: None,
+                metrics: Vec::new(),
             },
             TrainRow {
                 episode: 1,
@@ -452,6 +575,7 @@ mod tests {
                 loss: Some(0.5),
                 wall_seconds: 0.2,
                 mean_q: Some(-3.75),
+                metrics: Vec::new(),
             },
         ];
         let p = dir.path().join("a/b/train.csv");
@@ -473,6 +597,50 @@ mod tests {
         std::fs::remove_file(&old).unwrap();
         // No temp files are left behind.
         assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+        // train.csv without agent metrics is byte for byte the rows' plain serde CSV
+        // (what every file before the metrics holds), and reads back.
+        assert_eq!(train_csv(&rows), to_csv(&rows));
+        assert_eq!(read_train_csv(&p).unwrap(), rows);
+        assert_eq!(train_rows_from(&to_csv(&rows)[..]).unwrap(), rows);
+        // Old files read by the train.csv reader too.
+        std::fs::write(&old, "episode,env_steps,return,length,exploration,loss,wall_seconds\n0,10,-1.5,10,1.0,,0.1\n1,20,2.25,10,0.9,0.5,0.2\n").unwrap();
+        assert_eq!(read_train_csv(&old).unwrap(), want);
+    }
+
+    #[test]
+    fn agent_metrics_are_columns_before_wall_seconds_and_read_back() {
+        let row = |ep: usize, alpha: Option<f64>, h: Option<f64>| TrainRow {
+            episode: ep,
+            env_steps: 200 * (ep as u64 + 1),
+            ret: -1000.5 + ep as f64,
+            length: 200,
+            exploration: 1.0,
+            loss: alpha.map(|_| 0.5),
+            mean_q: alpha.map(|_| -7.25),
+            wall_seconds: 0.1 * ep as f64,
+            metrics: vec![("alpha".into(), alpha), ("entropy".into(), h)],
+        };
+        let rows = vec![row(0, None, None), row(1, Some(0.9), Some(-0.123456789))];
+        let bytes = train_csv(&rows);
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        assert_eq!(
+            text,
+            "episode,env_steps,return,length,exploration,loss,mean_q,alpha,entropy,wall_seconds\n\
+             0,200,-1000.5,200,1.0,,,,,0.0\n\
+             1,400,-999.5,200,1.0,0.5,-7.25,0.9,-0.123456789,0.1\n"
+        );
+        assert_eq!(train_rows_from(&bytes[..]).unwrap(), rows);
+        // The serde reader of the fixed columns ignores the metric columns.
+        let plain: Vec<TrainRow> = csv::Reader::from_reader(&bytes[..])
+            .deserialize()
+            .collect::<Result<_, _>>()
+            .unwrap();
+        assert!(plain.iter().all(|r| r.metrics.is_empty()));
+        assert_eq!(plain[1].mean_q, Some(-7.25));
+        assert_eq!(plain[1].wall_seconds, 0.1);
+        let bad = "episode,env_steps,return,length,exploration,loss,mean_q,alpha,wall_seconds\n0,1,0.0,1,1.0,,,x,0.0\n";
+        let e = train_rows_from(bad.as_bytes()).unwrap_err();
+        assert!(e.contains("alpha") && e.contains("row 1"), "{e}");
     }
 
     #[test]

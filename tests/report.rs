@@ -48,6 +48,7 @@ fn curve(episodes: usize, start: f64, slope: f64, seed: u64) -> Vec<TrainRow> {
                 loss: (i > 0).then_some(0.5),
                 wall_seconds: i as f64 * 0.01,
                 mean_q: None,
+                metrics: Vec::new(),
             }
         })
         .collect()

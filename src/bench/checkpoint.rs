@@ -86,6 +86,7 @@ pub fn bench_checkpoint(
             loss: Some(0.0),
             wall_seconds: 0.0,
             mean_q: None,
+            metrics: Vec::new(),
         })
         .collect();
     let dir = scratch.join(format!("{}-{}", cfg.env, cfg.algo));

@@ -525,7 +525,7 @@ fn write_files(
         agent.replay().write_to(&mut w)
     })?);
     files.push(write_file(dir, format!("train-{tag}.csv"), |w| {
-        w.write_all(&results::to_csv(&state.rows))
+        w.write_all(&results::train_csv(&state.rows))
     })?);
     if let Phase::Test(t) = &state.phase {
         files.push(write_file(dir, format!("test-{tag}.csv"), |w| {
@@ -728,7 +728,9 @@ pub fn read(
     read_verified(&rpath, &rentry, |mut r| {
         agent.replay_mut().read_from(&mut r)
     })?;
-    let rows: Vec<TrainRow> = read_rows(&tpath, &tentry, "train")?;
+    let rows: Vec<TrainRow> = read_verified(&tpath, &tentry, |r| {
+        results::train_rows_from(r).map_err(|e| format!("train rows: {e}"))
+    })?;
     if rows.len() != m.episode || rows.last().map_or(0, |r| r.env_steps) != m.env_steps {
         return refuse(format!(
             "{} rows ending at env step {}, the manifest says episode {} at step {}",
@@ -893,6 +895,7 @@ mod tests {
                 loss: (ep > 0).then_some(0.125),
                 wall_seconds: 0.5 * ep as f64,
                 mean_q: (ep > 1).then_some(-3.5),
+                metrics: vec![("alpha".into(), (ep > 1).then_some(0.25))],
             });
         }
         let _: u32 = state.env_rng.gen();

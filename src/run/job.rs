@@ -579,7 +579,7 @@ impl JobRun<'_> {
         match rows.is_empty() {
             // No rows yet: no file (a CSV without rows would not even have its header).
             true => Ok(()),
-            false => write_atomic(&self.dir.join("train.csv"), &results::to_csv(rows)),
+            false => write_atomic(&self.dir.join("train.csv"), &results::train_csv(rows)),
         }
     }
 
@@ -647,6 +647,11 @@ impl JobRun<'_> {
             loss: stats.loss,
             wall_seconds: w,
             mean_q: stats.mean_q,
+            metrics: stats
+                .metrics
+                .iter()
+                .map(|&(name, v)| (name.to_string(), v))
+                .collect(),
         });
         if let Some(row) = t.rows.last() {
             self.log(|b| b.train_episode(row));

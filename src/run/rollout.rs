@@ -6,7 +6,7 @@ use crate::env::{Env, EnvError};
 use rand_chacha::ChaCha8Rng;
 
 /// What one episode gave.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct EpisodeStats {
     /// Undiscounted return.
     pub ret: f64,
@@ -18,6 +18,9 @@ pub struct EpisodeStats {
     pub exploration: f64,
     /// Mean over the episode's updates of their minibatch's mean Q (None without updates).
     pub mean_q: Option<f64>,
+    /// The agent's own metrics ([`Agent::metric_names`]), each the mean over the
+    /// episode's updates (None without updates).
+    pub metrics: Vec<(&'static str, Option<f64>)>,
 }
 
 /// Why an episode could not finish.
@@ -92,6 +95,9 @@ fn episode(
     let exploration = agent.exploration();
     let (mut ret, mut length) = (0.0, 0);
     let (mut loss_sum, mut q_sum, mut updates) = (0.0f64, 0.0f64, 0usize);
+    // The agent's metrics: summed over the updates, read into `last` after each one.
+    let names = agent.metric_names();
+    let (mut sums, mut last) = (vec![0.0f64; names.len()], vec![0.0f64; names.len()]);
     loop {
         agent.act(&obs, train, rng, &mut action);
         let out = env.step(&action)?;
@@ -107,6 +113,8 @@ fn episode(
             if let Some(l) = agent.update(rng)? {
                 loss_sum += l as f64;
                 q_sum += agent.mean_q().map_or(0.0, f64::from);
+                agent.metrics(&mut last);
+                sums.iter_mut().zip(&last).for_each(|(s, &v)| *s += v);
                 updates += 1;
             }
         }
@@ -124,6 +132,11 @@ fn episode(
         loss: (updates > 0).then(|| loss_sum / updates as f64),
         exploration,
         mean_q: (updates > 0).then(|| q_sum / updates as f64),
+        metrics: names
+            .iter()
+            .zip(&sums)
+            .map(|(m, &s)| (m.0, (updates > 0).then(|| s / updates as f64)))
+            .collect(),
     })
 }
 
@@ -141,5 +154,6 @@ pub fn run_random_episode(
         loss: None,
         exploration: 0.0,
         mean_q: None,
+        metrics: Vec::new(),
     })
 }

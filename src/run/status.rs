@@ -304,7 +304,8 @@ pub fn status(
     let mut measured: Vec<Option<Measured>> = Vec::new();
     for e in &entries {
         let jd = results::job_dir(dir, &e.env, &e.algo, e.seed);
-        let rows: Vec<TrainRow> = results::read_csv(&jd.join("train.csv")).unwrap_or_default();
+        let rows: Vec<TrainRow> =
+            results::read_train_csv(&jd.join("train.csv")).unwrap_or_default();
         let ckpt = checkpoint::place(
             &jd,
             checkpoint_dir,

@@ -14,7 +14,7 @@
 //! every episode.
 
 use crate::agent::kind::Family;
-use crate::agent::AgentKind;
+use crate::agent::{AgentKind, Metric};
 use crate::results::{TestRow, TrainRow};
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
@@ -130,6 +130,12 @@ pub fn train_events(out: &mut Vec<u8>, tags: Tags, epoch: f64, row: &TrainRow) {
     }
     if let Some(q) = row.mean_q {
         put(tags.q, q);
+    }
+    // The agent's own metrics, under tags their column names give.
+    for (name, v) in &row.metrics {
+        if let Some(v) = v {
+            put(&Metric::tag_of(name), *v);
+        }
     }
 }
 
