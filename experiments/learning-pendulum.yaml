@@ -18,6 +18,7 @@
 #   ddpg -155.5 -146.1 -135.5  mean -145.7   (~100 s per seed)
 #   td3  -149.7 -147.2 -122.4  mean -139.8   (~115 s per seed)
 #   decqn -150.0 -149.4 -128.3 mean -142.6   (~100 s per seed, AMD EPYC, both cores busy)
+#   sac   (see tests/learning.rs pendulum_sac; recorded below once run)
 # DecQN: its authors' values (decqn/config_default.py, experiments/decqn.yaml) with their
 # 2 bins (bang-bang: -2 or +2), but lr 1e-3 for the short run as ABQ/BDQ; at their 1e-4
 # seed 0 gave -622.1 after 100 episodes, 3 bins at 3e-4 -241.3.
@@ -57,5 +58,13 @@ algorithms:
   decqn:
     kind: decqn
     lr: 0.001
+  # SAC: SB3's defaults with the zoo's Pendulum-v1 learning rate (sac.yml: 1e-3, one rate
+  # for actor, critics and temperature) and the 2000 random start steps of DDPG/TD3 above.
+  sac:
+    kind: sac
+    actor_lr: 0.001
+    critic_lr: 0.001
+    alpha_lr: 0.001
+    learning_starts: 2000
 envs:
   - id: Pendulum-v1

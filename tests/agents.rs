@@ -54,6 +54,13 @@ fn small(kind: AgentKind) -> AgentConfig {
             target_update_every: 10,
             ..DecqnConfig::default()
         }),
+        AgentKind::Sac => AgentConfig::Sac(SacConfig {
+            actor_hidden: vec![16, 16],
+            critic_hidden: vec![16, 16],
+            batch_size: 16,
+            learning_starts: 50,
+            ..SacConfig::default()
+        }),
     }
 }
 

@@ -797,6 +797,54 @@ envs:
     assert_same_results(&reference, &out);
 }
 
+/// SAC, stopped every two episodes, ends with the uninterrupted run's files: its
+/// temperature and the temperature's Adam state are in the checkpoint, and its own
+/// metric columns come back from the checkpoint's train rows.
+#[test]
+fn sac_stopped_every_two_episodes_resumes_to_identical_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(
+        dir.path(),
+        "sac.yaml",
+        "name: sac-resume
+seeds: [0]
+train_episodes: 5
+test_episodes: 2
+algorithms:
+  sac: {kind: sac, actor_hidden: [16], critic_hidden: [16], learning_starts: 300, batch_size: 8, buffer_size: 2500, alpha_lr: 0.01}
+envs:
+  - id: Pendulum-v1
+  - id: HalfCheetah-v4
+  - id: BipedalWalker-v3
+",
+    );
+    let reference = dir.path().join("reference");
+    let o = run_into(&file, &reference, &["--quiet", "--jobs", "2"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let train =
+        std::fs::read_to_string(reference.join("HalfCheetah-v4/sac/seed-0/train.csv")).unwrap();
+    assert!(
+        train.starts_with("episode,env_steps,return,length,exploration,loss,mean_q,alpha,entropy,actor_loss,alpha_loss,wall_seconds\n"),
+        "{train}"
+    );
+    let out = dir.path().join("out");
+    let mut runs = Vec::new();
+    for _ in 0..5 {
+        let o = run_into(
+            &file,
+            &out,
+            &["--quiet", "--jobs", "2", "--max-episodes", "2"],
+        );
+        runs.push(o.status.code());
+        if o.status.code() == Some(0) {
+            break;
+        }
+        assert_eq!(o.status.code(), Some(3), "{}", text(&o));
+    }
+    assert_eq!(runs, [Some(3), Some(3), Some(3), Some(0)]);
+    assert_same_results(&reference, &out);
+}
+
 #[test]
 fn a_checkpoint_of_another_build_resumes_only_when_asked_and_says_so() {
     let c = case(3);

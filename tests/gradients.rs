@@ -13,6 +13,9 @@ use abq_bench::agent::branching::net::{
     TdScratch,
 };
 use abq_bench::agent::decqn::{decqn_loss, decqn_net, DecqnBatch, DecqnScratch};
+use abq_bench::agent::sac::net::{
+    actor_loss as sac_actor_loss, alpha_loss, critic_loss as sac_critic_loss, SacBatch, SacNets,
+};
 use abq_bench::nn::loss::LossKind;
 use abq_bench::nn::{Activation, Mlp, Network};
 use ndarray::{Array2, Zip};
@@ -623,4 +626,235 @@ fn decqn_target_is_the_mean_over_dimensions_of_the_double_q_values() {
     let l0 = c.loss();
     c.target.layers[2].b.iter_mut().for_each(|x| *x += 100.0);
     assert_eq!(c.loss(), l0);
+}
+
+/// SAC's networks and a random minibatch: 3 action dimensions on a box of half ranges
+/// 0.5, 1 and 2 (so the rescale's log-determinant is not 0), terminated rows, the
+/// reparameterisation noise of both samples drawn, distinct critic targets, and one
+/// dimension's log-std pushed above the clamp on some rows.
+struct SacCase {
+    nets: SacNets<f64>,
+    batch: SacBatch<f64>,
+    half: Vec<f64>,
+    alpha: f64,
+}
+
+impl SacCase {
+    /// `clamp`: put dimension 0's log-std at the lower clamp on about half the rows.
+    fn new(seed: u64, clamp: bool) -> SacCase {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (b, od, ad) = (8, 5, 3);
+        let half = vec![0.5, 1.0, 2.0];
+        let mut nets = SacNets::<f64>::new(od, &half, &[7, 6], &[9, 6], b, &mut rng);
+        for t in nets.critic_targets.iter_mut() {
+            *t = Mlp::new(
+                &[od + ad, 9, 6, 1],
+                Activation::Relu,
+                Activation::Identity,
+                b,
+                &mut rng,
+            );
+        }
+        let mut batch = SacBatch::zeros(b, od, ad);
+        batch.tr.obs = rand2(&mut rng, b, od) * 2.0;
+        if clamp {
+            // Log-std of dimension 0 at the lower clamp (-20): rows on both sides of it.
+            // (At the upper one, sigma = e^2 saturates the tanh: 1 - u^2 rounds in f64
+            // next to the 1e-6 added to it, and finite differences become noise.)
+            let mut raw: Vec<f64> = nets
+                .actor
+                .forward_from(&batch.tr.obs.view())
+                .column(ad)
+                .to_vec();
+            raw.sort_by(f64::total_cmp);
+            let last = nets.actor.layers.len() - 1;
+            nets.actor.layers[last].b[ad] += -20.0 - 0.5 * (raw[3] + raw[4]);
+        }
+        batch.tr.next_obs = rand2(&mut rng, b, od) * 2.0;
+        batch.action = rand2(&mut rng, b, ad);
+        batch
+            .tr
+            .reward
+            .iter_mut()
+            .for_each(|r| *r = rng.gen_range(-2.0..2.0));
+        batch
+            .tr
+            .terminated
+            .iter_mut()
+            .enumerate()
+            .for_each(|(i, d)| *d = (i % 4 == 0) as u8 as f64);
+        let normal = |rng: &mut ChaCha8Rng| {
+            // Box-Muller: standard normal draws without another crate.
+            let (u1, u2): (f64, f64) = (rng.gen_range(1e-9..1.0), rng.gen_range(0.0..1.0));
+            (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+        };
+        batch.noise.iter_mut().for_each(|e| *e = normal(&mut rng));
+        batch
+            .next_noise
+            .iter_mut()
+            .for_each(|e| *e = normal(&mut rng));
+        SacCase {
+            nets,
+            batch,
+            half,
+            alpha: 0.37,
+        }
+    }
+    fn critic(&mut self) -> f64 {
+        sac_critic_loss(&mut self.nets, &self.batch, 0.95, self.alpha)
+    }
+    fn actor(&mut self) -> f64 {
+        sac_actor_loss(&mut self.nets, &self.batch, self.alpha)
+    }
+    /// The actor's raw outputs (mu | log-std before the clamp) at `obs`.
+    fn actor_out(&mut self, obs: &Array2<f64>) -> Array2<f64> {
+        self.nets.actor.forward_from(&obs.view()).to_owned()
+    }
+    /// The squashed sample and its log-probability, written out from the paper's
+    /// Appendix C: u = tanh(mu + sigma eps), log pi = sum_d [log N(x_d; mu_d, sigma_d)
+    /// - ln(1 - u_d^2 + 1e-6) - ln half_d].
+    fn sample_by_hand(&mut self, obs: &Array2<f64>, eps: &Array2<f64>) -> (Array2<f64>, Vec<f64>) {
+        let out = self.actor_out(obs);
+        let (b, m) = eps.dim();
+        let mut u = Array2::zeros((b, m));
+        let mut logp = vec![0.0; b];
+        for i in 0..b {
+            for d in 0..m {
+                let mu = out[[i, d]];
+                let sigma = out[[i, m + d]].clamp(-20.0, 2.0).exp();
+                let x = mu + sigma * eps[[i, d]];
+                let gauss = -(x - mu).powi(2) / (2.0 * sigma * sigma)
+                    - sigma.ln()
+                    - 0.5 * (2.0 * std::f64::consts::PI).ln();
+                u[[i, d]] = x.tanh();
+                logp[i] += gauss - (1.0 - x.tanh().powi(2) + 1e-6).ln() - self.half[d].ln();
+            }
+        }
+        (u, logp)
+    }
+}
+
+#[test]
+fn sac_critic_losses_match_finite_differences() {
+    let mut c = SacCase::new(21, true);
+    c.critic();
+    for k in 0..2 {
+        let a = analytic(&c.nets.critics[k]);
+        let n = numeric(&mut c, |c| &mut c.nets.critics[k], |c| c.critic());
+        compare(&format!("SAC critic {k}"), &a, &n).unwrap();
+    }
+}
+
+#[test]
+fn sac_actor_loss_matches_finite_differences_through_the_sample_and_the_tanh_term() {
+    for seed in [22, 23] {
+        let mut c = SacCase::new(seed, true);
+        // Some rows clamp the log-std of dimension 0, some do not: both branches count.
+        let out = c.actor_out(&c.batch.tr.obs.clone());
+        let clamped = out.column(3).iter().filter(|&&x| x < -20.0).count();
+        assert!(clamped > 0 && clamped < 8, "{clamped} rows clamped");
+        c.actor();
+        let a = analytic(&c.nets.actor);
+        let n = numeric(&mut c, |c| &mut c.nets.actor, |c| c.actor());
+        compare(&format!("SAC actor (seed {seed})"), &a, &n).unwrap();
+        // The temperature term alone: with the critics' share removed (alpha large), the
+        // gradient still matches, so the log-det term is not hidden behind the Q term.
+        c.alpha = 50.0;
+        c.actor();
+        let a = analytic(&c.nets.actor);
+        let n = numeric(&mut c, |c| &mut c.nets.actor, |c| c.actor());
+        compare(&format!("SAC actor, alpha 50 (seed {seed})"), &a, &n).unwrap();
+    }
+}
+
+#[test]
+fn sac_alpha_loss_gradient_matches_finite_differences() {
+    let mut c = SacCase::new(24, false);
+    c.actor();
+    let (b, target) = (8, -3.0);
+    for log_alpha in [-1.3, 0.0, 0.8] {
+        let (loss, g) = alpha_loss(&c.nets, b, log_alpha, target);
+        let (lp, _) = alpha_loss(&c.nets, b, log_alpha + H, target);
+        let (lm, _) = alpha_loss(&c.nets, b, log_alpha - H, target);
+        let n = (lp - lm) / (2.0 * H);
+        assert!((g - n).abs() < 1e-6 + 1e-5 * g.abs(), "{g} vs {n}");
+        // SB3's loss: -mean(log_alpha * (log pi + target entropy)).
+        let (_, logp) = c.sample_by_hand(&c.batch.tr.obs.clone(), &c.batch.noise.clone());
+        let want = -logp.iter().map(|l| log_alpha * (l + target)).sum::<f64>() / b as f64;
+        assert!(
+            (loss - want).abs() < 1e-12 * want.abs().max(1.0),
+            "{loss} vs {want}"
+        );
+    }
+}
+
+/// A seed whose twin targets each give the minimum on some rows.
+const SAC_TARGET_SEED: u64 = 38;
+
+#[test]
+fn sac_target_is_the_soft_min_of_the_twin_targets_without_bootstrap_on_termination() {
+    let mut c = SacCase::new(SAC_TARGET_SEED, false);
+    let got = c.critic();
+    let (b, od, ad) = (8, 5, 3);
+    // The same loss written out with plain ndarray operations.
+    let (u, logp) = c.sample_by_hand(&c.batch.tr.next_obs.clone(), &c.batch.next_noise.clone());
+    let mut x = Array2::zeros((b, od + ad));
+    x.slice_mut(ndarray::s![.., ..od])
+        .assign(&c.batch.tr.next_obs);
+    x.slice_mut(ndarray::s![.., od..]).assign(&u);
+    let q1 = c.nets.critic_targets[0]
+        .forward_from(&x.view())
+        .column(0)
+        .to_owned();
+    let q2 = c.nets.critic_targets[1]
+        .forward_from(&x.view())
+        .column(0)
+        .to_owned();
+    assert!(q1.iter().zip(&q2).any(|(a, b)| a < b) && q1.iter().zip(&q2).any(|(a, b)| a > b));
+    let y: Vec<f64> = (0..b)
+        .map(|i| {
+            let soft = q1[i].min(q2[i]) - c.alpha * logp[i];
+            c.batch.tr.reward[i] + 0.95 * (1.0 - c.batch.tr.terminated[i]) * soft
+        })
+        .collect();
+    // A terminated row's target is its reward alone.
+    assert_eq!(y[0], c.batch.tr.reward[0]);
+    let mut sa = Array2::zeros((b, od + ad));
+    sa.slice_mut(ndarray::s![.., ..od]).assign(&c.batch.tr.obs);
+    sa.slice_mut(ndarray::s![.., od..]).assign(&c.batch.action);
+    let mut expect = 0.0;
+    for k in 0..2 {
+        let q = c.nets.critics[k]
+            .forward_from(&sa.view())
+            .column(0)
+            .to_owned();
+        expect += 0.5 * (0..b).map(|i| (q[i] - y[i]).powi(2)).sum::<f64>() / b as f64;
+    }
+    assert!(
+        (got - expect).abs() < 1e-12 * expect.abs().max(1.0),
+        "{got} vs {expect}"
+    );
+    // The actor loss written out likewise: mean(alpha log pi - min_i Q_i(s, u)).
+    let got = c.actor();
+    let (u, logp) = c.sample_by_hand(&c.batch.tr.obs.clone(), &c.batch.noise.clone());
+    sa.slice_mut(ndarray::s![.., od..]).assign(&u);
+    let q1 = c.nets.critics[0]
+        .forward_from(&sa.view())
+        .column(0)
+        .to_owned();
+    let q2 = c.nets.critics[1]
+        .forward_from(&sa.view())
+        .column(0)
+        .to_owned();
+    let expect = (0..b)
+        .map(|i| c.alpha * logp[i] - q1[i].min(q2[i]))
+        .sum::<f64>()
+        / b as f64;
+    assert!(
+        (got - expect).abs() < 1e-12 * expect.abs().max(1.0),
+        "{got} vs {expect}"
+    );
+    for (i, l) in logp.iter().enumerate() {
+        assert!((c.nets.logp[i] - l).abs() < 1e-12 * l.abs().max(1.0));
+    }
 }

@@ -147,6 +147,12 @@ fn pendulum_decqn() {
 
 #[test]
 #[ignore]
+fn pendulum_sac() {
+    pendulum("sac");
+}
+
+#[test]
+#[ignore]
 fn halfcheetah_abq() {
     halfcheetah("abq");
 }
@@ -237,11 +243,11 @@ fn quick_sweep_runs_every_agent_on_both_envs_with_seeds_for_intervals() {
 
 #[test]
 fn learning_files_are_valid_sweeps_with_every_agent() {
-    // DecQN has the Pendulum check only (see learning-halfcheetah.yaml).
+    // DecQN and SAC have the Pendulum check only (see learning-halfcheetah.yaml).
     for (f, want) in [
         (
             "learning-pendulum.yaml",
-            &["abq", "bdq", "ddpg", "decqn", "td3"][..],
+            &["abq", "bdq", "ddpg", "decqn", "sac", "td3"][..],
         ),
         (
             "learning-halfcheetah.yaml",

@@ -29,6 +29,7 @@ algorithms:
   bdq: {<<: *branching, kind: bdq, target_update: {every: 50, unit: steps}}
   ddpg: {<<: *actor_critic, kind: ddpg}
   td3: {<<: *actor_critic, kind: td3}
+  sac: {kind: sac, actor_hidden: [16], critic_hidden: [16], batch_size: 8, buffer_size: 500, learning_starts: 60}
   decqn: {kind: decqn, bins: 3, hidden: [16], batch_size: 8, buffer_size: 500, learning_starts: 60, train_every: 2, target_update_every: 10}
 
 envs:
