@@ -1,18 +1,20 @@
-//! Every agent hyperparameter, deserialised from YAML (`kind: abq|bdq|ddpg|td3|decqn`;
-//! DecQN's keys live with the agent, in `decqn.rs`).
-//!
-//! Defaults: network sizes, 25 bins, epsilon-greedy and the episode-wise hard target copy
-//! come from the ABQ paper (Sec. 3.3, Algorithm 1); what the paper leaves open comes from
-//! BDQ's reference code (atavakol/action-branching-agents) for ABQ/BDQ, and from the TD3
-//! author code (sfujim/TD3, `TD3.py` / `OurDDPG.py`) for TD3/DDPG. ABQ and BDQ share one
-//! config type so that they can only differ where the YAML says so, and in one default:
-//! ABQ's TD target is the paper's per-branch one (Eq. 7), BDQ's its reference's mean.
+//! An agent's configuration as YAML gives it (`kind: abq|bdq|ddpg|td3|decqn|sac` and the
+//! kind's keys): the [`AgentConfig`] enum over the kinds, and what every kind's config
+//! shares (the key validators, [`InvalidValue`], the replay keys, [`is_default`]). Each
+//! kind's own keys live beside the agent, in its family folder or file:
+//! `branching/config.rs` (ABQ, BDQ), `actor_critic/config.rs` (DDPG, TD3), `decqn.rs`,
+//! `sac/config.rs`; they are re-exported here.
 
-use super::branching::net::TargetMode;
+pub use super::actor_critic::config::{
+    ActorCriticConfig, ActorCriticKind, DdpgConfig, DdpgExtras, Td3Config, Td3Extras,
+};
+use super::branching::config::abq_config;
+pub use super::branching::config::{
+    BranchExploration, BranchingConfig, TargetUnit, TargetUpdate, ABQ_TARGET_MODE,
+};
 pub use super::decqn::DecqnConfig;
 use super::kind::AgentKind;
 pub use super::sac::SacConfig;
-use crate::nn::loss::LossKind;
 use serde::{Deserialize, Serialize};
 
 /// Whether `v` is its type's default. A key added to a config after results exist must
@@ -43,260 +45,6 @@ pub enum AgentConfig {
     Sac(SacConfig),
 }
 
-/// Exploration of the branching agents.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum BranchExploration {
-    /// The paper: with probability epsilon a uniformly random action (all branches),
-    /// epsilon linear in the episode index from `start` to `end` over `decay_episodes`.
-    EpsilonGreedy {
-        /// Epsilon in the first episode.
-        start: f64,
-        /// Epsilon from episode `decay_episodes` on.
-        end: f64,
-        /// Episodes of the linear decay.
-        decay_episodes: usize,
-    },
-    /// BDQ's reference: the greedy bin's value plus N(0, (sigma (high - low) / 2)^2),
-    /// clipped to the bounds; the buffer stores the nearest bin.
-    Gaussian {
-        /// Noise standard deviation as a fraction of the half range (BDQ: 0.2).
-        sigma: f64,
-    },
-}
-
-/// When the target network is overwritten with the online one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum TargetUnit {
-    /// Every `every` training episodes (the paper's Algorithm 1, line 28).
-    Episodes,
-    /// Every `every` env steps (BDQ's reference: 1000).
-    Steps,
-}
-
-/// Hard target copy schedule.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TargetUpdate {
-    /// Period.
-    pub every: usize,
-    /// Unit of the period.
-    pub unit: TargetUnit,
-}
-
-/// ABQ and BDQ hyperparameters (one type: the two agents share structure and values).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct BranchingConfig {
-    /// Sub-actions per dimension (paper: 25). At most 256 (stored as u8).
-    pub bins: usize,
-    /// Shared trunk widths (paper: 256, 128).
-    pub trunk: Vec<usize>,
-    /// State-value hidden width (paper: 64).
-    pub value_hidden: usize,
-    /// Hidden width of each branch (paper: 64).
-    pub branch_hidden: usize,
-    /// Adam learning rate (BDQ: 1e-4).
-    pub lr: f64,
-    /// Adam epsilon (TensorFlow/PyTorch default 1e-8).
-    pub adam_eps: f64,
-    /// Discount (BDQ: 0.99).
-    pub gamma: f64,
-    /// Minibatch size (BDQ: 64).
-    pub batch_size: usize,
-    /// Replay capacity in transitions (BDQ: 1e6).
-    pub buffer_size: usize,
-    /// Transitions stored before the first update (BDQ: 1000).
-    pub learning_starts: usize,
-    /// One update every this many env steps (BDQ: 1).
-    pub train_every: usize,
-    /// Shared (`mean`, BDQ's reference and BDQ's default) or per-branch (`independent`,
-    /// the paper's Eq. 7 and ABQ's default) TD target.
-    pub target_mode: TargetMode,
-    /// Regression loss (BDQ: squared error).
-    pub loss: LossKind,
-    /// Clip each parameter tensor's gradient to this norm (BDQ: 10); null: no clipping.
-    pub grad_clip_norm: Option<f64>,
-    /// Scale the trunk's gradients by 1/(branches + 1) (BDQ: yes).
-    pub scale_trunk_grad: bool,
-    /// Exploration (paper: epsilon-greedy).
-    pub exploration: BranchExploration,
-    /// Hard target copy (paper: every T episodes; T = 1 here, which on the 1000-step
-    /// MuJoCo tasks equals BDQ's 1000 steps).
-    pub target_update: TargetUpdate,
-}
-
-/// ABQ's `target_mode` when the YAML does not set it: the paper's per-branch TD target
-/// (Eq. 7, one target per branch d from `Q-_d(s', argmax_a Q_d(s', a))`).
-pub const ABQ_TARGET_MODE: TargetMode = TargetMode::Independent;
-
-/// An ABQ config: [`BranchingConfig`] with [`ABQ_TARGET_MODE`] for a missing `target_mode`
-/// (the one default in which ABQ and BDQ differ); every other key as for BDQ.
-fn abq_config<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BranchingConfig, D::Error> {
-    use serde::de::Error;
-    let mut v = serde_yaml::Value::deserialize(d)?;
-    if let serde_yaml::Value::Mapping(m) = &mut v {
-        if !m.contains_key("target_mode") {
-            let mode = serde_yaml::to_value(ABQ_TARGET_MODE).map_err(D::Error::custom)?;
-            m.insert("target_mode".into(), mode);
-        }
-    }
-    BranchingConfig::deserialize(v).map_err(D::Error::custom)
-}
-
-impl Default for BranchingConfig {
-    /// BDQ's defaults (ABQ's are these with [`ABQ_TARGET_MODE`]).
-    fn default() -> Self {
-        BranchingConfig {
-            bins: 25,
-            trunk: vec![256, 128],
-            value_hidden: 64,
-            branch_hidden: 64,
-            lr: 1e-4,
-            adam_eps: 1e-8,
-            gamma: 0.99,
-            batch_size: 64,
-            buffer_size: 1_000_000,
-            learning_starts: 1000,
-            train_every: 1,
-            target_mode: TargetMode::Mean,
-            loss: LossKind::SquaredError,
-            grad_clip_norm: Some(10.0),
-            scale_trunk_grad: true,
-            // The paper gives no values; 1 -> 0.05 over the first 10% of its 2000 episodes.
-            exploration: BranchExploration::EpsilonGreedy {
-                start: 1.0,
-                end: 0.05,
-                decay_episodes: 200,
-            },
-            target_update: TargetUpdate {
-                every: 1,
-                unit: TargetUnit::Episodes,
-            },
-        }
-    }
-}
-
-/// DDPG and TD3 hyperparameters (TD3 author code `TD3.py` / `OurDDPG.py`): the keys the
-/// two share, with what sets the kind apart in `extras` ([`DdpgExtras`]: nothing,
-/// [`Td3Extras`]: target smoothing and the delayed actor). The extras sit between
-/// `exploration_noise` and `train_every` so that the serialised key order, and with it
-/// every job's config hash, is that of the YAML keys as they always were.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ActorCriticConfig<X> {
-    /// Actor hidden widths (256, 256).
-    pub actor_hidden: Vec<usize>,
-    /// Critic hidden widths, each of the critics (256, 256).
-    pub critic_hidden: Vec<usize>,
-    /// Actor learning rate (3e-4).
-    pub actor_lr: f64,
-    /// Critic learning rate (3e-4).
-    pub critic_lr: f64,
-    /// Adam epsilon (1e-8).
-    pub adam_eps: f64,
-    /// Discount (0.99).
-    pub gamma: f64,
-    /// Polyak factor of the target update (0.005).
-    pub tau: f64,
-    /// Minibatch size (256).
-    pub batch_size: usize,
-    /// Replay capacity (1e6).
-    pub buffer_size: usize,
-    /// Uniformly random actions for this many env steps; updates start after them
-    /// (25 000 in the author code, 10 000 in the 2018 paper).
-    pub start_steps: usize,
-    /// Exploration noise std as a fraction of the half action range (0.1).
-    pub exploration_noise: f64,
-    /// The keys of this kind only.
-    #[serde(flatten)]
-    pub extras: X,
-    /// One update every this many env steps (1).
-    pub train_every: usize,
-}
-
-/// DDPG ("OurDDPG" of the TD3 authors).
-pub type DdpgConfig = ActorCriticConfig<DdpgExtras>;
-/// TD3 (Fujimoto et al. 2018).
-pub type Td3Config = ActorCriticConfig<Td3Extras>;
-
-impl<X: Default> Default for ActorCriticConfig<X> {
-    fn default() -> Self {
-        ActorCriticConfig {
-            actor_hidden: vec![256, 256],
-            critic_hidden: vec![256, 256],
-            actor_lr: 3e-4,
-            critic_lr: 3e-4,
-            adam_eps: 1e-8,
-            gamma: 0.99,
-            tau: 0.005,
-            batch_size: 256,
-            buffer_size: 1_000_000,
-            start_steps: 25_000,
-            exploration_noise: 0.1,
-            extras: X::default(),
-            train_every: 1,
-        }
-    }
-}
-
-/// What TD3 adds to DDPG (author code `TD3.py`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Td3Extras {
-    /// Target policy smoothing noise std, fraction of the half range (0.2).
-    pub policy_noise: f64,
-    /// Clip of the smoothing noise, fraction of the half range (0.5).
-    pub noise_clip: f64,
-    /// Actor and target updates every this many critic updates (2).
-    pub policy_delay: usize,
-}
-
-impl Default for Td3Extras {
-    fn default() -> Self {
-        Td3Extras {
-            policy_noise: 0.2,
-            noise_clip: 0.5,
-            policy_delay: 2,
-        }
-    }
-}
-
-/// DDPG has no keys of its own: it is TD3 with one critic, no smoothing, no delay.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct DdpgExtras {}
-
-/// DDPG or TD3: what the one actor-critic agent needs to know of its kind.
-pub trait ActorCriticKind: Clone + Send + 'static {
-    /// The kind (the tag of saved weights and states).
-    const KIND: AgentKind;
-    /// Two critics and the clipped double-Q target (TD3) or one (DDPG).
-    const TWIN: bool;
-    /// Smoothing noise, its clip and the actor delay (DDPG: 0, 0, 1: none of them).
-    fn td3(&self) -> Td3Extras;
-}
-
-impl ActorCriticKind for DdpgExtras {
-    const KIND: AgentKind = AgentKind::Ddpg;
-    const TWIN: bool = false;
-    fn td3(&self) -> Td3Extras {
-        Td3Extras {
-            policy_noise: 0.0,
-            noise_clip: 0.0,
-            policy_delay: 1,
-        }
-    }
-}
-
-impl ActorCriticKind for Td3Extras {
-    const KIND: AgentKind = AgentKind::Td3;
-    const TWIN: bool = true;
-    fn td3(&self) -> Td3Extras {
-        *self
-    }
-}
-
 /// A config value that cannot work: the key's dotted path (`exploration.end`) and what is
 /// wrong with it, so that a caller can point at the key without reading the message.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -319,7 +67,7 @@ fn invalid(key: &'static str, problem: String) -> InvalidValue {
     InvalidValue { key, problem }
 }
 
-pub(super) fn positive(key: &'static str, v: f64) -> Result<(), InvalidValue> {
+pub(in crate::agent) fn positive(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if v > 0.0 && v.is_finite() {
         Ok(())
     } else {
@@ -330,7 +78,11 @@ pub(super) fn positive(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     }
 }
 
-pub(super) fn at_least(key: &'static str, v: usize, min: usize) -> Result<(), InvalidValue> {
+pub(in crate::agent) fn at_least(
+    key: &'static str,
+    v: usize,
+    min: usize,
+) -> Result<(), InvalidValue> {
     if v >= min {
         Ok(())
     } else {
@@ -338,7 +90,7 @@ pub(super) fn at_least(key: &'static str, v: usize, min: usize) -> Result<(), In
     }
 }
 
-pub(super) fn unit_interval(key: &'static str, v: f64) -> Result<(), InvalidValue> {
+pub(in crate::agent) fn unit_interval(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if (0.0..=1.0).contains(&v) {
         Ok(())
     } else {
@@ -346,7 +98,7 @@ pub(super) fn unit_interval(key: &'static str, v: f64) -> Result<(), InvalidValu
     }
 }
 
-pub(super) fn non_negative(key: &'static str, v: f64) -> Result<(), InvalidValue> {
+pub(in crate::agent) fn non_negative(key: &'static str, v: f64) -> Result<(), InvalidValue> {
     if v >= 0.0 && v.is_finite() {
         Ok(())
     } else {
@@ -357,7 +109,7 @@ pub(super) fn non_negative(key: &'static str, v: f64) -> Result<(), InvalidValue
     }
 }
 
-pub(super) fn widths(key: &'static str, w: &[usize]) -> Result<(), InvalidValue> {
+pub(in crate::agent) fn widths(key: &'static str, w: &[usize]) -> Result<(), InvalidValue> {
     if w.is_empty() || w.contains(&0) {
         Err(invalid(
             key,
@@ -369,7 +121,7 @@ pub(super) fn widths(key: &'static str, w: &[usize]) -> Result<(), InvalidValue>
 }
 
 /// Bins are stored as `u8` in the replay buffer.
-pub(super) fn at_most_256_bins(bins: usize) -> Result<(), InvalidValue> {
+pub(in crate::agent) fn at_most_256_bins(bins: usize) -> Result<(), InvalidValue> {
     if bins > 256 {
         return Err(invalid(
             "bins",
@@ -377,62 +129,6 @@ pub(super) fn at_most_256_bins(bins: usize) -> Result<(), InvalidValue> {
         ));
     }
     Ok(())
-}
-
-impl BranchingConfig {
-    fn validate(&self) -> Result<(), InvalidValue> {
-        at_least("bins", self.bins, 2)?;
-        at_most_256_bins(self.bins)?;
-        widths("trunk", &self.trunk)?;
-        at_least("value_hidden", self.value_hidden, 1)?;
-        at_least("branch_hidden", self.branch_hidden, 1)?;
-        positive("lr", self.lr)?;
-        positive("adam_eps", self.adam_eps)?;
-        unit_interval("gamma", self.gamma)?;
-        at_least("batch_size", self.batch_size, 1)?;
-        at_least("buffer_size", self.buffer_size, 1)?;
-        at_least("train_every", self.train_every, 1)?;
-        if let Some(c) = self.grad_clip_norm {
-            positive("grad_clip_norm", c)?;
-        }
-        match &self.exploration {
-            BranchExploration::EpsilonGreedy { start, end, .. } => {
-                unit_interval("exploration.start", *start)?;
-                unit_interval("exploration.end", *end)?;
-            }
-            BranchExploration::Gaussian { sigma } => non_negative("exploration.sigma", *sigma)?,
-        }
-        at_least("target_update.every", self.target_update.every, 1)
-    }
-}
-
-impl<X: ActorCriticKind> ActorCriticConfig<X> {
-    fn validate(&self) -> Result<(), InvalidValue> {
-        widths("actor_hidden", &self.actor_hidden)?;
-        widths("critic_hidden", &self.critic_hidden)?;
-        positive("actor_lr", self.actor_lr)?;
-        positive("critic_lr", self.critic_lr)?;
-        positive("adam_eps", self.adam_eps)?;
-        unit_interval("gamma", self.gamma)?;
-        unit_interval("tau", self.tau)?;
-        at_least("batch_size", self.batch_size, 1)?;
-        at_least("buffer_size", self.buffer_size, 1)?;
-        at_least("train_every", self.train_every, 1)?;
-        let td3 = self.extras.td3();
-        at_least("policy_delay", td3.policy_delay, 1)?;
-        non_negative("exploration_noise", self.exploration_noise)?;
-        non_negative("policy_noise", td3.policy_noise)?;
-        non_negative("noise_clip", td3.noise_clip)
-    }
-
-    /// The replay keys, by reference.
-    fn replay_keys_mut(&mut self) -> ReplayKeysMut<'_> {
-        ReplayKeysMut {
-            buffer_size: &mut self.buffer_size,
-            batch_size: &mut self.batch_size,
-            learning_start: &mut self.start_steps,
-        }
-    }
 }
 
 /// The replay keys every kind has, by reference (DDPG and TD3 call the learning start
@@ -520,6 +216,7 @@ impl AgentConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::agent::branching::net::TargetMode;
 
     #[test]
     fn yaml_with_kind_and_partial_keys_uses_the_defaults() {

@@ -1,6 +1,7 @@
 //! The DDPG and TD3 agents: one type over [`ActorCriticNets`]; DDPG is the case of one
 //! critic, no target smoothing and no actor delay (as "OurDDPG" vs "TD3" of the authors).
 
+pub mod config;
 pub mod net;
 
 use crate::agent::config::{ActorCriticConfig, ActorCriticKind, Td3Extras};

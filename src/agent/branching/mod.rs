@@ -1,6 +1,7 @@
 //! The ABQ and BDQ agents: one type over [`BranchingNet`], differing only in its
 //! [`Aggregation`] (paper Algorithm 1).
 
+pub mod config;
 pub mod net;
 
 use crate::agent::config::{BranchExploration, BranchingConfig, TargetUnit};
