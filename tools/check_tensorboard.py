@@ -7,7 +7,8 @@
 For each job folder (one with train.csv and a tb/ folder): every training episode is one
 step (the env step at its end) of charts/episodic_return, charts/episodic_length and
 charts/SPS, of the exploration tag, and of the loss and mean-Q tags once learning has
-started; the values equal train.csv's as float32. A finished job also has
+started, and every column an agent adds to train.csv (SAC's alpha, entropy, actor_loss,
+alpha_loss) as `losses/<column>`; the values equal train.csv's as float32. A finished job also has
 eval/mean_reward (the mean of test.csv's returns) and eval/mean_ep_length. Exit 1 on the
 first job that does not match, 2 when no job is found.
 
@@ -22,7 +23,11 @@ from pathlib import Path
 import numpy as np
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-BRANCHING = {"abq", "bdq"}
+# The critic-only kinds (AgentKind::family in src/agent/kind.rs): their tags are DQN's.
+CRITIC_ONLY = {"abq", "bdq", "decqn"}
+# train.csv's columns every agent has (results::TRAIN_COLUMNS); any other is an agent's
+# own metric, whose TensorBoard tag is losses/<column> (agent::Metric::tag_of).
+FIXED_COLUMNS = {"episode", "env_steps", "return", "length", "exploration", "loss", "mean_q", "wall_seconds"}
 
 
 def f32(x):
@@ -30,7 +35,7 @@ def f32(x):
 
 
 def tags_for(kind):
-    if kind in BRANCHING:
+    if kind in CRITIC_ONLY:
         return "charts/epsilon", "losses/td_loss", "losses/q_values"
     return "charts/exploration_noise", "losses/qf_loss", "losses/qf1_values"
 
@@ -75,6 +80,8 @@ def check_job(job):
         (loss, col("loss")),
         (q, col("mean_q")),
     ]
+    header = list(rows[0].keys()) if rows else []
+    checks += [(f"losses/{c}", col(c)) for c in header if c not in FIXED_COLUMNS]
     for tag, want in checks:
         err = check_series(job, acc, tag, want)
         if err:
