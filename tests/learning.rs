@@ -33,6 +33,9 @@ fn run_algo(sweep: &Sweep, algo: &str) -> Vec<(u64, f64)> {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut opts = RunOptions::new(dir.path().to_path_buf(), ModelSource::Embedded);
     opts.save_weights = false;
+    // The seeds side by side: each job is one thread with its own streams, so what it
+    // returns does not depend on how many run at once (only how long the test takes).
+    opts.jobs = jobs.len();
     let planned = runner::plan(&jobs, &opts).expect("plan");
     let outcome = runner::run(&planned, &opts, &Silent, &StopSignal::new());
     outcome
