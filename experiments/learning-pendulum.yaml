@@ -57,5 +57,13 @@ algorithms:
   decqn:
     kind: decqn
     lr: 0.001
+  # SAC: SB3's defaults with the zoo's Pendulum-v1 learning rate (sac.yml: 1e-3, one rate
+  # for actor, critics and temperature) and the 2000 random start steps of DDPG/TD3 above.
+  sac:
+    kind: sac
+    actor_lr: 0.001
+    critic_lr: 0.001
+    alpha_lr: 0.001
+    learning_starts: 2000
 envs:
   - id: Pendulum-v1

@@ -33,6 +33,9 @@ fn run_algo(sweep: &Sweep, algo: &str) -> Vec<(u64, f64)> {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut opts = RunOptions::new(dir.path().to_path_buf(), ModelSource::Embedded);
     opts.save_weights = false;
+    // The seeds side by side: each job is one thread with its own streams, so what it
+    // returns does not depend on how many run at once (only how long the test takes).
+    opts.jobs = jobs.len();
     let planned = runner::plan(&jobs, &opts).expect("plan");
     let outcome = runner::run(&planned, &opts, &Silent, &StopSignal::new());
     outcome
@@ -147,6 +150,12 @@ fn pendulum_decqn() {
 
 #[test]
 #[ignore]
+fn pendulum_sac() {
+    pendulum("sac");
+}
+
+#[test]
+#[ignore]
 fn halfcheetah_abq() {
     halfcheetah("abq");
 }
@@ -237,11 +246,11 @@ fn quick_sweep_runs_every_agent_on_both_envs_with_seeds_for_intervals() {
 
 #[test]
 fn learning_files_are_valid_sweeps_with_every_agent() {
-    // DecQN has the Pendulum check only (see learning-halfcheetah.yaml).
+    // DecQN and SAC have the Pendulum check only (see learning-halfcheetah.yaml).
     for (f, want) in [
         (
             "learning-pendulum.yaml",
-            &["abq", "bdq", "ddpg", "decqn", "td3"][..],
+            &["abq", "bdq", "ddpg", "decqn", "sac", "td3"][..],
         ),
         (
             "learning-halfcheetah.yaml",
