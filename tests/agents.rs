@@ -22,7 +22,8 @@ fn small(kind: AgentKind) -> AgentConfig {
                 exploration: BranchExploration::EpsilonGreedy {
                     start: 1.0,
                     end: 0.1,
-                    decay_episodes: 2,
+                    decay_episodes: Some(2),
+                    decay_steps: None,
                 },
                 ..BranchingConfig::default()
             };
@@ -211,6 +212,43 @@ fn epsilon_decays_linearly_per_episode_and_greedy_acts_do_not_explore() {
     }
     // Bins map onto the 5-value grid of [-2, 2].
     assert!([-2.0, -1.0, 0.0, 1.0, 2.0].contains(&first[0]));
+}
+
+#[test]
+fn epsilon_decays_linearly_per_env_step_with_decay_steps_and_episode_ends_leave_it() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let cfg = match small(AgentKind::Bdq) {
+        AgentConfig::Bdq(c) => AgentConfig::Bdq(BranchingConfig {
+            exploration: BranchExploration::EpsilonGreedy {
+                start: 1.0,
+                end: 0.2,
+                decay_episodes: None,
+                decay_steps: Some(4),
+            },
+            ..c
+        }),
+        other => panic!("{other:?}"),
+    };
+    cfg.validate().unwrap();
+    let mut a = make_agent(&cfg, 3, &[-2.0], &[2.0], &mut rng).expect("agent");
+    assert_eq!(a.exploration(), 1.0);
+    let obs = [0.1f32, 0.2, 0.3];
+    let mut act = [0.0];
+    let mut seen = Vec::new();
+    for step in 0..6 {
+        a.act(&obs, true, &mut rng, &mut act);
+        a.observe(&obs, &act, -1.0, &obs, false);
+        seen.push(a.exploration());
+        if step == 1 {
+            // An episode's end does not move a step-wise decay.
+            a.end_episode(0);
+            assert_eq!(a.exploration(), seen[1]);
+        }
+    }
+    let want = [0.8, 0.6, 0.4, 0.2, 0.2, 0.2];
+    for (got, want) in seen.iter().zip(want) {
+        assert!((got - want).abs() < 1e-12, "{seen:?}");
+    }
 }
 
 /// Whether the actor changed at each of six updates on a filled buffer.

@@ -41,10 +41,10 @@ fn every_job_of_the_experiment_files_keeps_its_hash() {
             None => wrong.push(format!("{} {}: no longer in the file", k.0, k.1)),
         }
     }
-    for k in got.keys().filter(|k| !want.contains_key(k)) {
+    for (k, h) in got.iter().filter(|(k, _)| !want.contains_key(*k)) {
         wrong.push(format!(
-            "{} {}: a new job; add its line to tests/data/config-hashes.tsv",
-            k.0, k.1
+            "{} {}: a new job; add its line to tests/data/config-hashes.tsv: {}\t{}\t{h}",
+            k.0, k.1, k.0, k.1
         ));
     }
     assert!(

@@ -294,6 +294,22 @@ mod tests {
             e.to_string(),
             "exploration.end must be in [0, 1], found 1.5"
         );
+        // The decay in episodes or in env steps, one or the other.
+        let e = bad("kind: abq\nexploration: {kind: epsilon_greedy, start: 1.0, end: 0.1, decay_episodes: 5, decay_steps: 500}\n");
+        assert_eq!(e.key, "exploration.decay_steps");
+        assert!(e.to_string().contains("not both"), "{e}");
+        let e = bad("kind: abq\nexploration: {kind: epsilon_greedy, start: 1.0, end: 0.1}\n");
+        assert_eq!(e.key, "exploration.decay_episodes");
+        let steps: AgentConfig = serde_yaml::from_str(
+            "kind: abq\nexploration: {kind: epsilon_greedy, start: 1.0, end: 0.1, decay_steps: 500}\n",
+        )
+        .unwrap();
+        steps.validate().unwrap();
+        let text = serde_yaml::to_string(&steps).unwrap();
+        assert!(
+            text.contains("decay_steps: 500") && !text.contains("decay_episodes"),
+            "{text}"
+        );
         let e = bad("kind: ddpg\nbatch_size: 9\nbuffer_size: 8\n");
         assert_eq!(e.key, "batch_size");
         assert!(e

@@ -18,14 +18,21 @@ use serde::{Deserialize, Serialize};
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum BranchExploration {
     /// The paper: with probability epsilon a uniformly random action (all branches),
-    /// epsilon linear in the episode index from `start` to `end` over `decay_episodes`.
+    /// epsilon linear from `start` to `end` over the first `decay_episodes` episodes, or
+    /// over the first `decay_steps` env steps (one or the other: under a step budget
+    /// episodes differ in length from env to env).
     EpsilonGreedy {
-        /// Epsilon in the first episode.
+        /// Epsilon at the start.
         start: f64,
-        /// Epsilon from episode `decay_episodes` on.
+        /// Epsilon once the decay is over.
         end: f64,
-        /// Episodes of the linear decay.
-        decay_episodes: usize,
+        /// Episodes of the linear decay (epsilon set at each episode's end).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        decay_episodes: Option<usize>,
+        /// Env steps of the linear decay (epsilon set at each step); no key, and so the
+        /// config hash they always had, for the episode-wise decay.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        decay_steps: Option<usize>,
     },
     /// BDQ's reference: the greedy bin's value plus N(0, (sigma (high - low) / 2)^2),
     /// clipped to the bounds; the buffer stores the nearest bin.
@@ -140,7 +147,8 @@ impl Default for BranchingConfig {
             exploration: BranchExploration::EpsilonGreedy {
                 start: 1.0,
                 end: 0.05,
-                decay_episodes: 200,
+                decay_episodes: Some(200),
+                decay_steps: None,
             },
             target_update: TargetUpdate {
                 every: 1,
@@ -168,9 +176,29 @@ impl BranchingConfig {
             positive("grad_clip_norm", c)?;
         }
         match &self.exploration {
-            BranchExploration::EpsilonGreedy { start, end, .. } => {
+            BranchExploration::EpsilonGreedy {
+                start,
+                end,
+                decay_episodes,
+                decay_steps,
+            } => {
                 unit_interval("exploration.start", *start)?;
                 unit_interval("exploration.end", *end)?;
+                match (decay_episodes, decay_steps) {
+                    (Some(_), Some(_)) => {
+                        return Err(InvalidValue {
+                            key: "exploration.decay_steps",
+                            problem: "give decay_episodes or decay_steps, not both".into(),
+                        })
+                    }
+                    (None, None) => {
+                        return Err(InvalidValue {
+                            key: "exploration.decay_episodes",
+                            problem: "missing: give decay_episodes or decay_steps".into(),
+                        })
+                    }
+                    _ => {}
+                }
             }
             BranchExploration::Gaussian { sigma } => non_negative("exploration.sigma", *sigma)?,
         }

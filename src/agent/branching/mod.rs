@@ -175,6 +175,15 @@ impl Agent for BranchingAgent {
         self.buffer
             .push_bins(obs, &self.last_bins, reward, next_obs, terminated);
         self.progress.env_steps += 1;
+        if let BranchExploration::EpsilonGreedy {
+            start,
+            end,
+            decay_steps: Some(n),
+            ..
+        } = self.cfg.exploration
+        {
+            self.epsilon = linear_decay(start, end, self.progress.env_steps, n);
+        }
     }
 
     fn update(&mut self, rng: &mut ChaCha8Rng) -> Result<Option<f32>, AgentError> {
@@ -228,15 +237,11 @@ impl Agent for BranchingAgent {
         if let BranchExploration::EpsilonGreedy {
             start,
             end,
-            decay_episodes,
+            decay_episodes: Some(n),
+            ..
         } = self.cfg.exploration
         {
-            let frac = if decay_episodes == 0 {
-                1.0
-            } else {
-                (episodes as f64 / decay_episodes as f64).min(1.0)
-            };
-            self.epsilon = start + (end - start) * frac;
+            self.epsilon = linear_decay(start, end, episodes, n);
         }
     }
 
@@ -293,4 +298,15 @@ impl Agent for BranchingAgent {
     fn replay_mut(&mut self) -> &mut ReplayBuffer {
         &mut self.buffer
     }
+}
+
+/// Epsilon after `done` of the decay's `over` episodes or steps: linear from `start` to
+/// `end`, then `end` (at once when `over` is 0).
+fn linear_decay(start: f64, end: f64, done: usize, over: usize) -> f64 {
+    let frac = if over == 0 {
+        1.0
+    } else {
+        (done as f64 / over as f64).min(1.0)
+    };
+    start + (end - start) * frac
 }
