@@ -257,7 +257,7 @@ fn bad_kwargs_and_bench_options_name_the_cause() {
     for (args, words) in [
         (
             &["bench", "agent", "--agent", "abx"][..],
-            "[possible values: abq, bdq, ddpg, td3, decqn]",
+            "[possible values: abq, bdq, ddpg, td3, decqn, sac]",
         ),
         (
             &["bench", "agent", "--gemm-size", "100000"][..],

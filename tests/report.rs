@@ -111,7 +111,7 @@ fn write_unfinished(root: &Path, env: &str, algo: &str, seed: u64) {
     write_atomic(&dir.join("train.csv"), &to_csv(&curve(2, 0.0, 1.0, seed))).unwrap();
 }
 
-/// HalfCheetah: abq 100/110/120, bdq 90/100, ddpg 50, td3 failed, sac 60.
+/// HalfCheetah: abq 100/110/120, bdq 90/100, ddpg 50, td3 failed, ppo 60.
 /// Ant: abq 10, bdq unfinished, td3 200. Pendulum: abq -150, bdq -160.
 fn sample_results(root: &Path) {
     let c = curve(5, 0.0, 1.0, 0);
@@ -123,7 +123,7 @@ fn sample_results(root: &Path) {
     }
     write_done(root, "HalfCheetah-v4", "ddpg", 0, 50.0, &c);
     write_failed(root, "HalfCheetah-v4", "td3", 0, "NaN in the critic");
-    write_done(root, "HalfCheetah-v4", "sac", 0, 60.0, &c);
+    write_done(root, "HalfCheetah-v4", "ppo", 0, 60.0, &c);
     write_done(root, "Ant-v4", "abq", 0, 10.0, &c);
     write_unfinished(root, "Ant-v4", "bdq", 0);
     write_done(root, "Ant-v4", "td3", 0, 200.0, &c);
@@ -186,7 +186,7 @@ fn sample_table() -> (tempfile::TempDir, Vec<JobEntry>, Table) {
 #[test]
 fn table_layout_statistics_and_ranks() {
     let (_dir, _jobs, t) = sample_table();
-    assert_eq!(t.algo_names(), ["abq", "bdq", "ddpg", "td3", "sac"]);
+    assert_eq!(t.algo_names(), ["abq", "bdq", "ddpg", "td3", "ppo"]);
     // No kind recorded in these summaries: the four kind names are their own kind.
     let kinds: Vec<Option<Kind>> = t.algos.iter().map(|c| c.kind).collect();
     assert_eq!(
@@ -256,7 +256,7 @@ fn table_layout_statistics_and_ranks() {
     assert_eq!(
         why,
         [
-            ("Pendulum-v1", "no finished run of ddpg, td3, sac"),
+            ("Pendulum-v1", "no finished run of ddpg, td3, ppo"),
             ("HalfCheetah-v4", "no finished run of td3"),
             ("Ant-v4", "no random-policy score in the normalisation file"),
         ]
@@ -274,7 +274,7 @@ fn table_layout_statistics_and_ranks() {
         "Ant: td3 200 > abq 10, the only shared env"
     );
     // td3 finished only on Ant, where only abq also finished: no bdq/td3, ddpg/td3,
-    // td3/sac pair; the other 7 of the 10 pairs.
+    // td3/ppo pair; the other 7 of the 10 pairs.
     assert_eq!(t.improvement.len(), 7);
     assert!(t.improvement_of("bdq", "td3").is_none());
 }
@@ -340,7 +340,7 @@ fn markdown_marks_best_and_second_and_shows_failed_and_missing() {
             .unwrap_or_else(|| panic!("no row {env} in\n{md}"))
             .to_string()
     };
-    assert!(md.starts_with("| Environment | ABQ | BDQ | DDPG | TD3 | sac | ABQ vs BDQ |\n"));
+    assert!(md.starts_with("| Environment | ABQ | BDQ | DDPG | TD3 | ppo | ABQ vs BDQ |\n"));
     let hc: Vec<String> = line("HalfCheetah-v4")
         .split(" | ")
         .map(str::to_string)
@@ -379,7 +379,7 @@ fn latex_csv_and_json() {
     let (_dir, _jobs, t) = sample_table();
     let tex = render(&t, &opts(Format::Latex, false));
     assert!(tex.contains("\\begin{tabular}{lrrrrrr}"), "{tex}");
-    assert!(tex.contains("\\toprule\nEnvironment & ABQ & BDQ & DDPG & TD3 & sac & ABQ vs BDQ \\\\"));
+    assert!(tex.contains("\\toprule\nEnvironment & ABQ & BDQ & DDPG & TD3 & ppo & ABQ vs BDQ \\\\"));
     let hc = tex
         .lines()
         .find(|l| l.starts_with("HalfCheetah-v4 &"))
@@ -1261,7 +1261,7 @@ fn the_order_the_papers_text_states_where_table_2_has_no_row() {
 fn the_papers_ordering_pair_by_pair() {
     let (_dir, _jobs, t) = sample_table();
     let hc = &t.row("HalfCheetah-v4").unwrap().paper_order;
-    // The paper's HalfCheetah row: ABQ > BDQ > DDPG > TD3; sac has no kind, so no pair.
+    // The paper's HalfCheetah row: ABQ > BDQ > DDPG > TD3; ppo has no kind, so no pair.
     let pairs: Vec<(&str, &str)> = hc
         .iter()
         .map(|o| (o.ahead.as_str(), o.behind.as_str()))

@@ -866,7 +866,8 @@ mod tests {
     #[test]
     fn kinds_parse_and_order() {
         assert_eq!(Kind::parse("TD3"), Some(Kind::Td3));
-        assert_eq!(Kind::parse("sac"), None);
+        assert_eq!(Kind::parse("sac"), Some(Kind::Sac));
+        assert_eq!(Kind::parse("ppo"), None);
         assert!(Kind::Abq < Kind::Bdq && Kind::Ddpg < Kind::Td3);
         assert_eq!(linspace(0.0, 1.0, 3), [0.0, 0.5, 1.0]);
     }

@@ -671,10 +671,10 @@ envs:
             e.starts_with("bad.yaml:14:") && e.contains("unknown environment 'Walker-v9'"),
             "{e}"
         );
-        let e = bad(&GOOD.replace("kind: td3", "kind: sac"));
-        assert!(e.contains("sac"), "{e}");
-        let e = bad(&GOOD.replace("algorithms: [td3]", "algorithms: [sac]"));
-        assert!(e.contains("unknown algorithm 'sac'"), "{e}");
+        let e = bad(&GOOD.replace("kind: td3", "kind: ppo"));
+        assert!(e.contains("ppo"), "{e}");
+        let e = bad(&GOOD.replace("algorithms: [td3]", "algorithms: [ppo]"));
+        assert!(e.contains("unknown algorithm 'ppo'"), "{e}");
         let e = bad(&GOOD.replace("{g: 9.81}", "{gravity: 9.81}"));
         assert!(
             e.starts_with("bad.yaml:11:") && e.contains("gravity"),
