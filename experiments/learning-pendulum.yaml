@@ -18,6 +18,8 @@
 #   ddpg -155.5 -146.1 -135.5  mean -145.7   (~100 s per seed)
 #   td3  -149.7 -147.2 -122.4  mean -139.8   (~115 s per seed)
 #   decqn -150.0 -149.4 -128.3 mean -142.6   (~100 s per seed, AMD EPYC, both cores busy)
+#   sac  -145.2 -150.2 -119.9  mean -138.4   (~4200 s per seed, the three side by side beside
+#        four other CPU-bound processes on 2 cores)
 # DecQN: its authors' values (decqn/config_default.py, experiments/decqn.yaml) with their
 # 2 bins (bang-bang: -2 or +2), but lr 1e-3 for the short run as ABQ/BDQ; at their 1e-4
 # seed 0 gave -622.1 after 100 episodes, 3 bins at 3e-4 -241.3.
