@@ -116,7 +116,7 @@ impl Intervals {
     /// The aggregate IQM, median over envs and optimality gap of normalised scores.
     pub fn aggregates(&self, tasks: &[Vec<f64>]) -> [Estimate; 3] {
         let seed = self.bootstrap.seed;
-        let calibrated = |value: f64, ci95: Option<Interval>| Estimate { value, ci95 };
+        let estimate = |value: f64, ci95: Option<Interval>| Estimate { value, ci95 };
         match self.method {
             Method::Rliable => [
                 stats::aggregate_iqm,
@@ -125,15 +125,15 @@ impl Intervals {
             ]
             .map(|f| self.bootstrap.estimate(tasks, f)),
             Method::Calibrated => [
-                calibrated(
+                estimate(
                     stats::aggregate_iqm(tasks),
                     calibrated::aggregate_iqm(tasks),
                 ),
-                calibrated(
+                estimate(
                     stats::aggregate_median(tasks),
                     calibrated::aggregate_median(tasks, seed),
                 ),
-                calibrated(
+                estimate(
                     stats::optimality_gap(tasks),
                     calibrated::optimality_gap(tasks),
                 ),
