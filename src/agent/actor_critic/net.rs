@@ -115,7 +115,9 @@ impl<F: Scalar> AcBatch<F> {
     }
 }
 
-fn write_sa<F: Scalar>(
+/// Writes `[obs | u]` into the first `obs.nrows()` rows of `critic`'s input (the
+/// critics of DDPG, TD3 and SAC read the state and the action side by side).
+pub(crate) fn write_sa<F: Scalar>(
     critic: &mut Mlp<F>,
     obs: &ArrayView2<F>,
     u: &ArrayView2<F>,

@@ -13,6 +13,7 @@
 //! (the tanh correction of the paper's Appendix C with SB3's epsilon, and the rescale to
 //! the env's bounds, CleanRL's `log(action_scale)`; on a [-1, 1] box the last term is 0).
 
+use crate::agent::actor_critic::net::write_sa;
 use crate::agent::replay::Transitions;
 use crate::nn::{Activation, Mlp, Network, Scalar};
 use ndarray::{s, Array1, Array2, ArrayView2};
@@ -190,18 +191,6 @@ impl<F: Scalar> SacBatch<F> {
             next_noise: Array2::zeros((batch, action_dim)),
         }
     }
-}
-
-fn write_sa<F: Scalar>(
-    critic: &mut Mlp<F>,
-    obs: &ArrayView2<F>,
-    u: &ArrayView2<F>,
-    obs_dim: usize,
-) {
-    let b = obs.nrows();
-    let mut x = critic.input_mut(b);
-    x.slice_mut(s![.., ..obs_dim]).assign(obs);
-    x.slice_mut(s![.., obs_dim..]).assign(u);
 }
 
 /// Critic loss of SAC (SB3 `sac.py`), gradients left in each critic's layers:
